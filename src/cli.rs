@@ -1,0 +1,25 @@
+//! Command-line interface: clap derive types and dispatch. No logic lives here.
+use clap::{Parser, Subcommand};
+
+/// Benchmark harness for target-driven 6-DoF grasping in dense clutter (MuJoCo).
+#[derive(Parser, Debug)]
+#[command(name = "clutterbench", version, about)]
+pub struct Cli {
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+#[derive(Subcommand, Debug)]
+pub enum Command {
+    /// List the six scenarios with their object counts.
+    Scenarios,
+}
+
+pub fn run(cli: Cli) -> anyhow::Result<()> {
+    match cli.command {
+        Command::Scenarios => {
+            println!("(scenarios not yet built)");
+            Ok(())
+        }
+    }
+}

@@ -1,0 +1,15 @@
+//! clutterbench: a benchmark harness for target-driven 6-DoF grasping in dense clutter,
+//! reproducing G2N2 (Lou, Yang, Choi, ICRA 2022) on MuJoCo.
+//!
+//! Module map (one concern each):
+//! - [`math`]: poses, frames, small geometry helpers (nalgebra).
+//! - [`objects`]: the object library: mesh generator, URDF writer and loader.
+//! - [`sim`]: the only code that touches MuJoCo: world building, scenes, Panda control,
+//!   ray-cast camera, grasp execution.
+//! - [`rng`]: seed derivation, so every scene and trial is reproducible from integers.
+#![warn(missing_docs)]
+
+pub mod math;
+pub mod objects;
+pub mod rng;
+pub mod sim;

@@ -1,0 +1,1 @@
+//! The object library: generated meshes, URDF files, and their loader.
