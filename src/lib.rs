@@ -6,10 +6,12 @@
 //! - [`objects`]: the object library: mesh generator, URDF writer and loader.
 //! - [`sim`]: the only code that touches MuJoCo: world building, scenes, Panda control,
 //!   ray-cast camera, grasp execution.
+//! - [`observation`]: what a planner sees (depth, masks, clouds, target ids).
 //! - [`rng`]: seed derivation, so every scene and trial is reproducible from integers.
 #![warn(missing_docs)]
 
 pub mod math;
 pub mod objects;
+pub mod observation;
 pub mod rng;
 pub mod sim;
