@@ -1,1 +1,5 @@
-//! The only code that touches MuJoCo (mujoco-rs).
+//! The only code that touches MuJoCo (mujoco-rs): model assembly, scenes, the Panda's IK and
+//! grasp execution, and the ray-cast camera.
+pub mod mjcf;
+pub mod world;
+pub mod ik;

@@ -1,0 +1,118 @@
+<!--
+  Franka Emika Panda with the Franka Hand, written for clutterbench from the public kinematics
+  (Craig's modified DH: a_{i-1}, d_i, alpha_{i-1}; see README "Panda model").
+  Body i sits at (a, -d sin(alpha), d cos(alpha)) in body i-1, rotated Rx(alpha); every arm joint
+  turns about its body's z axis. Collision geometry: capsules along each link's shell and joint
+  housings, boxes for the palm and fingers. Robot geoms use contype 2 / conaffinity 0, so the robot
+  collides with the table and objects (contype 1, conaffinity 3) but not with itself.
+  Control: joint-space position servos with gravity compensation (body gravcomp); the two fingers
+  are coupled by an equality and driven through a tendon by one force-limited position servo
+  (target = half-opening per finger, 0..0.04 m; squeeze force up to 70 N).
+-->
+<mujoco model="panda">
+  <compiler angle="radian" autolimits="true"/>
+  <default>
+    <default class="panda">
+      <joint armature="0.1" damping="1"/>
+      <geom type="capsule" contype="2" conaffinity="0" group="1" rgba="0.93 0.93 0.95 1" density="0"/>
+      <default class="finger">
+        <joint type="slide" range="0 0.04" armature="0.02" damping="5"/>
+        <geom type="box" condim="4" friction="1.0 0.02 0.0001" rgba="0.2 0.2 0.22 1"
+              solref="0.004 1" solimp="0.95 0.99 0.001"/>
+      </default>
+    </default>
+  </default>
+
+  <worldbody>
+    <body name="panda_link0" childclass="panda" pos="0 0 0">
+      <inertial pos="-0.04 0 0.06" mass="3.06" diaginertia="0.009 0.012 0.012"/>
+      <geom name="link0_shell" fromto="-0.05 0 0.03 0 0 0.14" size="0.075"/>
+      <body name="panda_link1" pos="0 0 0.333" gravcomp="1">
+        <inertial pos="0 -0.03 -0.12" mass="4.97" diaginertia="0.070 0.067 0.009"/>
+        <joint name="joint1" range="-2.8973 2.8973"/>
+        <geom name="link1_shell" fromto="0 0 -0.19 0 0 -0.03" size="0.065"/>
+        <geom name="link1_housing" fromto="0 -0.055 0 0 0.055 0" size="0.062"/>
+        <body name="panda_link2" quat="0.70710678 -0.70710678 0 0" gravcomp="1">
+          <inertial pos="0 -0.07 0.03" mass="0.65" diaginertia="0.008 0.003 0.008"/>
+          <joint name="joint2" range="-1.7628 1.7628"/>
+          <geom name="link2_housing" fromto="0 0 -0.055 0 0 0.055" size="0.062"/>
+          <geom name="link2_shell" fromto="0 0 0 0 -0.2 0" size="0.062"/>
+          <body name="panda_link3" pos="0 -0.316 0" quat="0.70710678 0.70710678 0 0" gravcomp="1">
+            <inertial pos="0.04 0.02 -0.07" mass="3.23" diaginertia="0.037 0.036 0.011"/>
+            <joint name="joint3" range="-2.8973 2.8973"/>
+            <geom name="link3_shell" fromto="0 0 -0.14 0 0 -0.03" size="0.062"/>
+            <geom name="link3_elbow" fromto="0 0 0 0.0825 0 0" size="0.058"/>
+            <body name="panda_link4" pos="0.0825 0 0" quat="0.70710678 0.70710678 0 0" gravcomp="1">
+              <inertial pos="-0.05 0.05 0.03" mass="3.59" diaginertia="0.026 0.026 0.011"/>
+              <joint name="joint4" range="-3.0718 -0.0698"/>
+              <geom name="link4_housing" fromto="0 0 -0.055 0 0 0.055" size="0.058"/>
+              <geom name="link4_shell" fromto="0 0 0 -0.0825 0.1 0" size="0.058"/>
+              <body name="panda_link5" pos="-0.0825 0.384 0" quat="0.70710678 -0.70710678 0 0" gravcomp="1">
+                <inertial pos="0 0.04 -0.11" mass="1.23" diaginertia="0.036 0.032 0.005"/>
+                <joint name="joint5" range="-2.8973 2.8973"/>
+                <geom name="link5_shell" fromto="0 0 -0.27 0 0 -0.1" size="0.056"/>
+                <geom name="link5_wrist" fromto="0 0.075 -0.11 0 0.075 -0.02" size="0.035"/>
+                <body name="panda_link6" quat="0.70710678 0.70710678 0 0" gravcomp="1">
+                  <inertial pos="0.06 -0.01 0.01" mass="1.67" diaginertia="0.002 0.004 0.005"/>
+                  <joint name="joint6" range="-0.0175 3.7525"/>
+                  <geom name="link6_housing" fromto="0 0 -0.04 0 0 0.02" size="0.055"/>
+                  <geom name="link6_shell" fromto="0 0 0 0.088 0 0" size="0.048"/>
+                  <body name="panda_link7" pos="0.088 0 0" quat="0.70710678 0.70710678 0 0" gravcomp="1">
+                    <inertial pos="0 0 0.08" mass="0.74" diaginertia="0.001 0.001 0.001"/>
+                    <joint name="joint7" range="-2.8973 2.8973"/>
+                    <geom name="link7_shell" fromto="0 0 -0.01 0 0 0.085" size="0.045"/>
+                    <!-- Franka Hand: on the flange (d = 0.107), turned -45 deg about the flange z. -->
+                    <body name="panda_hand" pos="0 0 0.107" quat="0.92387953 0 0 -0.38268343" gravcomp="1">
+                      <inertial pos="0 0 0.03" mass="0.73" diaginertia="0.0025 0.0005 0.0024"/>
+                      <geom name="hand_mount" type="cylinder" pos="0 0 0.006" size="0.035 0.006"/>
+                      <geom name="hand_palm" type="box" pos="0 0 0.0332" size="0.025 0.1 0.0252"/>
+                      <site name="tcp" pos="0 0 0.1034" size="0.005" rgba="1 0 0 1" group="3"/>
+                      <body name="left_finger" pos="0 0 0.0584" gravcomp="1">
+                        <inertial pos="0 0.01 0.027" mass="0.015" diaginertia="2.4e-6 2.4e-6 4e-7"/>
+                        <joint name="finger_left" class="finger" axis="0 1 0"/>
+                        <geom name="left_finger_pad" class="finger" pos="0 0.006 0.027" size="0.0105 0.006 0.027"/>
+                      </body>
+                      <body name="right_finger" pos="0 0 0.0584" gravcomp="1">
+                        <inertial pos="0 -0.01 0.027" mass="0.015" diaginertia="2.4e-6 2.4e-6 4e-7"/>
+                        <joint name="finger_right" class="finger" axis="0 -1 0"/>
+                        <geom name="right_finger_pad" class="finger" pos="0 -0.006 0.027" size="0.0105 0.006 0.027"/>
+                      </body>
+                    </body>
+                  </body>
+                </body>
+              </body>
+            </body>
+          </body>
+        </body>
+      </body>
+    </body>
+  </worldbody>
+
+  <tendon>
+    <fixed name="finger_split">
+      <joint joint="finger_left" coef="0.5"/>
+      <joint joint="finger_right" coef="0.5"/>
+    </fixed>
+  </tendon>
+
+  <equality>
+    <joint joint1="finger_left" joint2="finger_right" solref="0.005 1" solimp="0.95 0.99 0.001"/>
+  </equality>
+
+  <actuator>
+    <position name="act_joint1" joint="joint1" kp="3000" kv="300" forcerange="-87 87" ctrlrange="-2.8973 2.8973"/>
+    <position name="act_joint2" joint="joint2" kp="3000" kv="300" forcerange="-87 87" ctrlrange="-1.7628 1.7628"/>
+    <position name="act_joint3" joint="joint3" kp="3000" kv="300" forcerange="-87 87" ctrlrange="-2.8973 2.8973"/>
+    <position name="act_joint4" joint="joint4" kp="3000" kv="300" forcerange="-87 87" ctrlrange="-3.0718 -0.0698"/>
+    <position name="act_joint5" joint="joint5" kp="1000" kv="100" forcerange="-12 12" ctrlrange="-2.8973 2.8973"/>
+    <position name="act_joint6" joint="joint6" kp="1000" kv="100" forcerange="-12 12" ctrlrange="-0.0175 3.7525"/>
+    <position name="act_joint7" joint="joint7" kp="1000" kv="100" forcerange="-12 12" ctrlrange="-2.8973 2.8973"/>
+    <!-- Tendon length = mean finger opening; force on each finger = 0.5 x tendon force. -->
+    <position name="act_fingers" tendon="finger_split" kp="3000" kv="40" forcerange="-140 140" ctrlrange="0 0.04"/>
+  </actuator>
+
+  <keyframe>
+    <key name="ready" qpos="0 -0.78539816 0 -2.35619449 0 1.57079633 0.78539816 0.04 0.04"
+         ctrl="0 -0.78539816 0 -2.35619449 0 1.57079633 0.78539816 0.04"/>
+  </keyframe>
+</mujoco>

@@ -1,0 +1,181 @@
+//! A compiled MuJoCo model plus the indices the harness needs (robot joints, actuators, finger
+//! geoms, TCP site, object bodies, and the geom-to-instance map), looked up once by name.
+use crate::math::{pose_from_pos_mat, Pose};
+use anyhow::{anyhow, Context, Result};
+use mujoco_rs::prelude::*;
+use mujoco_rs::wrappers::mj_model::traits::ModelType;
+
+/// Names of the seven arm joints in mjcf/panda.xml.
+pub const ARM_JOINTS: [&str; 7] = ["joint1", "joint2", "joint3", "joint4", "joint5", "joint6", "joint7"];
+/// The Panda's ready pose (FACTS.md).
+pub const READY_Q: [f64; 7] = [
+    0.0,
+    -std::f64::consts::FRAC_PI_4,
+    0.0,
+    -3.0 * std::f64::consts::FRAC_PI_4,
+    0.0,
+    std::f64::consts::FRAC_PI_2,
+    std::f64::consts::FRAC_PI_4,
+];
+/// Largest finger opening per finger, metres (the hand opens 2 x this).
+pub const FINGER_MAX: f64 = 0.04;
+
+/// Indices into a compiled model.
+#[derive(Clone, Debug)]
+pub struct Layout {
+    /// qpos address of each arm joint.
+    pub arm_qpos: [usize; 7],
+    /// dof address of each arm joint.
+    pub arm_dof: [usize; 7],
+    /// Joint limits of each arm joint.
+    pub arm_range: [(f64, f64); 7],
+    /// qpos addresses of the two finger joints.
+    pub finger_qpos: [usize; 2],
+    /// Actuator index of each arm joint servo.
+    pub arm_act: [usize; 7],
+    /// Actuator index of the finger servo (target = opening per finger).
+    pub finger_act: usize,
+    /// The TCP site.
+    pub tcp_site: usize,
+    /// Left and right finger pad geoms.
+    pub finger_geoms: [usize; 2],
+    /// Per geom: the object instance it belongs to, or -1.
+    pub geom_instance: Vec<i32>,
+    /// Per geom: true for robot geoms.
+    pub geom_is_robot: Vec<bool>,
+    /// Per object instance: its body id.
+    pub object_body: Vec<usize>,
+    /// Per object instance: qpos address of its free joint (x y z qw qx qy qz).
+    pub object_qpos: Vec<usize>,
+    /// Per object instance: dof address of its free joint.
+    pub object_dof: Vec<usize>,
+    /// The depth camera, if the model has one.
+    pub camera: Option<usize>,
+}
+
+fn id(model: &MjModel, ty: MjtObjBase, name: &str) -> Result<usize> {
+    model.name_to_id(ty, name).ok_or_else(|| anyhow!("model has no {ty:?} named '{name}'"))
+}
+
+impl Layout {
+    /// Looks every index up; `n_objects` bodies named obj0.. are expected.
+    pub fn new(model: &MjModel, n_objects: usize) -> Result<Layout> {
+        let mut arm_qpos = [0; 7];
+        let mut arm_dof = [0; 7];
+        let mut arm_range = [(0.0, 0.0); 7];
+        let mut arm_act = [0; 7];
+        for (i, name) in ARM_JOINTS.iter().enumerate() {
+            let j = id(model, MjtObjBase::mjOBJ_JOINT, name)?;
+            arm_qpos[i] = model.jnt_qposadr()[j] as usize;
+            arm_dof[i] = model.jnt_dofadr()[j] as usize;
+            let r = model.jnt_range()[j];
+            arm_range[i] = (r[0], r[1]);
+            arm_act[i] = id(model, MjtObjBase::mjOBJ_ACTUATOR, &format!("act_{name}"))?;
+        }
+        let fl = id(model, MjtObjBase::mjOBJ_JOINT, "finger_left")?;
+        let fr = id(model, MjtObjBase::mjOBJ_JOINT, "finger_right")?;
+        let finger_qpos = [model.jnt_qposadr()[fl] as usize, model.jnt_qposadr()[fr] as usize];
+        let finger_act = id(model, MjtObjBase::mjOBJ_ACTUATOR, "act_fingers")?;
+        let tcp_site = id(model, MjtObjBase::mjOBJ_SITE, "tcp")?;
+        let finger_geoms = [
+            id(model, MjtObjBase::mjOBJ_GEOM, "left_finger_pad")?,
+            id(model, MjtObjBase::mjOBJ_GEOM, "right_finger_pad")?,
+        ];
+        let robot_root = id(model, MjtObjBase::mjOBJ_BODY, "panda_link0")?;
+        let nbody = model.ffi().nbody as usize;
+        let parent = model.body_parentid();
+        // A body is a robot body when panda_link0 is among its ancestors.
+        let is_robot_body: Vec<bool> = (0..nbody)
+            .map(|mut b| loop {
+                if b == robot_root {
+                    break true;
+                }
+                if b == 0 {
+                    break false;
+                }
+                b = parent[b] as usize;
+            })
+            .collect();
+        let mut object_body = Vec::with_capacity(n_objects);
+        let mut object_qpos = Vec::with_capacity(n_objects);
+        let mut object_dof = Vec::with_capacity(n_objects);
+        let mut body_instance = vec![-1i32; nbody];
+        for i in 0..n_objects {
+            let b = id(model, MjtObjBase::mjOBJ_BODY, &super::mjcf::object_body_name(i))
+                .context("the scene's object bodies do not match its object list")?;
+            let j = model.body_jntadr()[b];
+            if j < 0 {
+                return Err(anyhow!("object body obj{i} has no free joint"));
+            }
+            object_body.push(b);
+            object_qpos.push(model.jnt_qposadr()[j as usize] as usize);
+            object_dof.push(model.jnt_dofadr()[j as usize] as usize);
+            body_instance[b] = i as i32;
+        }
+        let geom_body = model.geom_bodyid();
+        let geom_instance = geom_body.iter().map(|&b| body_instance[b as usize]).collect();
+        let geom_is_robot = geom_body.iter().map(|&b| is_robot_body[b as usize]).collect();
+        let camera = model.name_to_id(MjtObjBase::mjOBJ_CAMERA, "depth_cam");
+        Ok(Layout {
+            arm_qpos,
+            arm_dof,
+            arm_range,
+            finger_qpos,
+            arm_act,
+            finger_act,
+            tcp_site,
+            finger_geoms,
+            geom_instance,
+            geom_is_robot,
+            object_body,
+            object_qpos,
+            object_dof,
+            camera,
+        })
+    }
+
+    /// The arm joint angles in `data`.
+    pub fn arm_q<M: ModelType>(&self, data: &MjData<M>) -> [f64; 7] {
+        let qpos = data.qpos();
+        std::array::from_fn(|i| qpos[self.arm_qpos[i]])
+    }
+
+    /// Sets arm joint angles (and zero velocities) in `data`; call forward/kinematics after.
+    pub fn set_arm_q<M: ModelType>(&self, data: &mut MjData<M>, q: &[f64; 7]) {
+        for i in 0..7 {
+            data.qpos_mut()[self.arm_qpos[i]] = q[i];
+            data.qvel_mut()[self.arm_dof[i]] = 0.0;
+        }
+    }
+
+    /// Sets the arm servo targets.
+    pub fn set_arm_ctrl<M: ModelType>(&self, data: &mut MjData<M>, q: &[f64; 7]) {
+        for i in 0..7 {
+            data.ctrl_mut()[self.arm_act[i]] = q[i];
+        }
+    }
+
+    /// Sets the finger servo target: the opening of each finger (half the hand's width).
+    pub fn set_finger_ctrl<M: ModelType>(&self, data: &mut MjData<M>, per_finger: f64) {
+        data.ctrl_mut()[self.finger_act] = per_finger.clamp(0.0, FINGER_MAX);
+    }
+
+    /// World pose of the TCP site.
+    pub fn tcp_pose<M: ModelType>(&self, data: &MjData<M>) -> Pose {
+        pose_from_pos_mat(data.site_xpos()[self.tcp_site], data.site_xmat()[self.tcp_site])
+    }
+
+    /// World pose of object instance `i` (from qpos; valid without a forward pass).
+    pub fn object_pose<M: ModelType>(&self, data: &MjData<M>, i: usize) -> Pose {
+        let a = self.object_qpos[i];
+        let q = &data.qpos()[a..a + 7];
+        crate::math::pose_from_pos_quat([q[0], q[1], q[2]], [q[3], q[4], q[5], q[6]])
+    }
+
+    /// Linear and angular speed of object instance `i`.
+    pub fn object_speed<M: ModelType>(&self, data: &MjData<M>, i: usize) -> (f64, f64) {
+        let a = self.object_dof[i];
+        let v = &data.qvel()[a..a + 6];
+        ((v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt(), (v[3] * v[3] + v[4] * v[4] + v[5] * v[5]).sqrt())
+    }
+}
