@@ -10,6 +10,7 @@
 //! - [`rng`]: seed derivation, so every scene and trial is reproducible from integers.
 #![warn(missing_docs)]
 
+pub mod imaging;
 pub mod math;
 pub mod objects;
 pub mod observation;

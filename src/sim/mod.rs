@@ -2,4 +2,7 @@
 //! grasp execution, and the ray-cast camera.
 pub mod mjcf;
 pub mod world;
+pub mod camera;
 pub mod ik;
+pub mod scenario;
+pub mod scene;

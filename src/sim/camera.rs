@@ -1,0 +1,206 @@
+//! The single-view depth camera, by ray casting (`mj_multiRay`; no OpenGL, no display):
+//! z-depth, geom ids (hence perfect instance masks), a Lambert-shaded RGB image from geom
+//! colours for people to look at, an optional depth-noise model, and back-projection.
+use super::world::Layout;
+use crate::math::{pose_from_pos_mat, Pose};
+use crate::observation::{InstanceCloud, Intrinsics, Observation, NO_INSTANCE};
+use anyhow::{anyhow, Result};
+use mujoco_rs::prelude::*;
+use mujoco_rs::wrappers::mj_model::traits::ModelType;
+use nalgebra::{Matrix3, Point3, Vector3};
+use rand::Rng;
+use rand_distr::{Distribution, Normal};
+use serde::Serialize;
+
+/// Depth noise: Gaussian with a depth-squared standard deviation (structured-light sensors'
+/// error grows with z^2), plus dropout of pixels at depth edges.
+#[derive(Clone, Copy, Debug, Serialize)]
+pub struct DepthNoise {
+    /// Standard deviation at 1 m, metres (sigma(z) = sigma_at_1m * z^2).
+    pub sigma_at_1m: f64,
+    /// Depth jump to a 4-neighbour that marks an edge pixel, metres.
+    pub edge_jump: f64,
+    /// Probability that an edge pixel returns no depth.
+    pub edge_dropout: f64,
+}
+
+impl Default for DepthNoise {
+    fn default() -> Self {
+        // About 1.5 mm at the workspace's 0.8 m range, like a D415 at close range.
+        DepthNoise { sigma_at_1m: 0.0025, edge_jump: 0.01, edge_dropout: 0.5 }
+    }
+}
+
+/// Camera settings.
+#[derive(Clone, Copy, Debug, Serialize)]
+pub struct CameraConfig {
+    /// Image width, pixels.
+    pub width: usize,
+    /// Image height, pixels.
+    pub height: usize,
+    /// Optional depth noise.
+    pub noise: Option<DepthNoise>,
+    /// Farthest depth returned, metres.
+    pub max_depth: f64,
+}
+
+impl Default for CameraConfig {
+    fn default() -> Self {
+        CameraConfig { width: 640, height: 480, noise: None, max_depth: 3.0 }
+    }
+}
+
+/// One rendered view.
+#[derive(Clone, Debug)]
+pub struct Frame {
+    /// Intrinsics.
+    pub intrinsics: Intrinsics,
+    /// World pose of the OpenCV camera frame.
+    pub world_from_camera: Pose,
+    /// z-depth per pixel, metres, 0 = no return.
+    pub depth: Vec<f32>,
+    /// Instance id per pixel ([`NO_INSTANCE`] for table, robot, background).
+    pub instance_mask: Vec<i32>,
+    /// Geom id per pixel, -1 for none.
+    pub geom: Vec<i32>,
+    /// Shaded colour image, RGB8 row-major.
+    pub rgb: Vec<u8>,
+}
+
+/// Intrinsics from a vertical field of view and a resolution (square pixels, centred).
+pub fn intrinsics_from_fovy(fovy_deg: f64, width: usize, height: usize) -> Intrinsics {
+    let f = 0.5 * height as f64 / (0.5 * fovy_deg.to_radians()).tan();
+    Intrinsics { width, height, fx: f, fy: f, cx: 0.5 * width as f64, cy: 0.5 * height as f64 }
+}
+
+/// The camera's OpenCV-frame pose and intrinsics in the current state (`forward` done).
+pub fn camera_pose<M: ModelType>(data: &MjData<M>, layout: &Layout, cfg: &CameraConfig) -> Result<(Pose, Intrinsics)> {
+    let cam = layout.camera.ok_or_else(|| anyhow!("the model has no camera named 'depth_cam'"))?;
+    let model = data.model();
+    let fovy = model.cam_fovy()[cam];
+    // MuJoCo's camera frame has +y up and looks along -z; OpenCV's has +y down, looks along +z.
+    let mj = pose_from_pos_mat(data.cam_xpos()[cam], data.cam_xmat()[cam]);
+    let flip = nalgebra::UnitQuaternion::from_rotation_matrix(&nalgebra::Rotation3::from_matrix_unchecked(Matrix3::from_diagonal(
+        &Vector3::new(1.0, -1.0, -1.0),
+    )));
+    let world_from_camera = Pose::from_parts(mj.translation, mj.rotation * flip);
+    Ok((world_from_camera, intrinsics_from_fovy(fovy, cfg.width, cfg.height)))
+}
+
+/// Renders depth, masks and colour. `rng` drives the noise model (unused without noise).
+pub fn render<M: ModelType, R: Rng>(data: &mut MjData<M>, layout: &Layout, cfg: &CameraConfig, rng: &mut R) -> Result<Frame> {
+    let (world_from_camera, k) = camera_pose(data, layout, cfg)?;
+    let rot = world_from_camera.rotation.to_rotation_matrix();
+    let n = k.width * k.height;
+    let mut dirs = Vec::with_capacity(n);
+    for v in 0..k.height {
+        for u in 0..k.width {
+            let r = k.ray(u, v);
+            let d = rot * Vector3::new(r[0], r[1], r[2]);
+            dirs.push([d.x, d.y, d.z]);
+        }
+    }
+    let origin = world_from_camera.translation.vector;
+    let mut normals = vec![[0.0; 3]; n];
+    // Groups 0 (objects, table) and 1 (robot) are seen; 2+ (markers) are not.
+    let groups: [u8; 6] = [1, 1, 0, 0, 0, 0];
+    let (geoms, dist) = data.multi_ray(&[origin.x, origin.y, origin.z], &dirs, Some(&groups), true, None, cfg.max_depth * 2.0, Some(&mut normals));
+    let mut depth = vec![0f32; n];
+    let mut geom = vec![-1i32; n];
+    let mut instance_mask = vec![NO_INSTANCE; n];
+    let mut rgb = vec![0u8; 3 * n];
+    let model = data.model();
+    let geom_rgba = model.geom_rgba();
+    let geom_matid = model.geom_matid();
+    let mat_rgba = model.mat_rgba();
+    // A light from above and slightly behind the camera.
+    let light = Vector3::new(0.3, -0.2, 1.0).normalize();
+    for i in 0..n {
+        // The ray vector has unit z in the camera frame, so its parameter is the z-depth.
+        let Some(g) = geoms[i] else {
+            rgb[3 * i..3 * i + 3].copy_from_slice(&[40, 42, 48]);
+            continue;
+        };
+        let z = dist[i];
+        if !(z > 0.0) || z > cfg.max_depth {
+            continue;
+        }
+        depth[i] = z as f32;
+        geom[i] = g as i32;
+        instance_mask[i] = layout.geom_instance[g];
+        let base = if geom_matid[g] >= 0 { mat_rgba[geom_matid[g] as usize] } else { geom_rgba[g] };
+        let nrm = Vector3::from(normals[i]);
+        let shade = 0.35 + 0.65 * nrm.dot(&light).abs();
+        for c in 0..3 {
+            rgb[3 * i + c] = (255.0 * (base[c] as f64 * shade).clamp(0.0, 1.0)) as u8;
+        }
+    }
+    if let Some(noise) = cfg.noise {
+        apply_noise(&mut depth, k.width, k.height, &noise, rng);
+    }
+    Ok(Frame { intrinsics: k, world_from_camera, depth, instance_mask, geom, rgb })
+}
+
+/// Gaussian depth noise plus edge dropout, in place.
+pub fn apply_noise<R: Rng>(depth: &mut [f32], width: usize, height: usize, noise: &DepthNoise, rng: &mut R) {
+    let clean = depth.to_vec();
+    let unit = Normal::new(0.0, 1.0).expect("valid normal");
+    for v in 0..height {
+        for u in 0..width {
+            let i = v * width + u;
+            let z = clean[i];
+            if z <= 0.0 {
+                continue;
+            }
+            let mut edge = false;
+            for (du, dv) in [(-1i64, 0i64), (1, 0), (0, -1), (0, 1)] {
+                let (uu, vv) = (u as i64 + du, v as i64 + dv);
+                if uu < 0 || vv < 0 || uu >= width as i64 || vv >= height as i64 {
+                    continue;
+                }
+                let zn = clean[vv as usize * width + uu as usize];
+                if zn <= 0.0 || (zn - z).abs() as f64 > noise.edge_jump {
+                    edge = true;
+                }
+            }
+            if edge && rng.gen::<f64>() < noise.edge_dropout {
+                depth[i] = 0.0;
+                continue;
+            }
+            let sigma = noise.sigma_at_1m * (z as f64).powi(2);
+            depth[i] = (z as f64 + sigma * unit.sample(rng)).max(0.0) as f32;
+        }
+    }
+}
+
+/// Back-projects masked pixels into per-instance world-frame clouds (sorted by instance).
+pub fn instance_clouds(frame: &Frame) -> Vec<InstanceCloud> {
+    let k = &frame.intrinsics;
+    let mut by_instance: std::collections::BTreeMap<usize, Vec<Point3<f64>>> = Default::default();
+    for v in 0..k.height {
+        for u in 0..k.width {
+            let i = v * k.width + u;
+            let (z, id) = (frame.depth[i] as f64, frame.instance_mask[i]);
+            if z <= 0.0 || id < 0 {
+                continue;
+            }
+            let r = k.ray(u, v);
+            let p = frame.world_from_camera * Point3::new(r[0] * z, r[1] * z, z);
+            by_instance.entry(id as usize).or_default().push(p);
+        }
+    }
+    by_instance.into_iter().map(|(instance, points)| InstanceCloud { instance, points }).collect()
+}
+
+/// The planner's view of a frame.
+pub fn observation(frame: &Frame, target_instances: &[usize], table_height: f64) -> Observation {
+    Observation {
+        intrinsics: frame.intrinsics,
+        world_from_camera: frame.world_from_camera,
+        depth: frame.depth.clone(),
+        instance_mask: frame.instance_mask.clone(),
+        clouds: instance_clouds(frame),
+        target_instances: target_instances.to_vec(),
+        table_height,
+    }
+}

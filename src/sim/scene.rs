@@ -1,0 +1,390 @@
+//! Scene generation: objects dropped in random poses over one fixed workspace footprint and
+//! simulated until at rest. Everything is derived from (scenario, seed): the same seed gives
+//! the same scene bit for bit (MuJoCo is deterministic on one thread).
+use super::mjcf::{self, Fragment};
+use super::scenario::Scenario;
+use super::world::{Layout, FINGER_MAX, READY_Q};
+use crate::math::Pose;
+use crate::objects::ObjectKind;
+use crate::rng;
+use anyhow::{bail, Result};
+use mujoco_rs::prelude::*;
+use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3};
+use rand::seq::SliceRandom;
+use rand::Rng;
+use serde::Serialize;
+use std::sync::Arc;
+use std::time::Instant;
+
+/// Centre of the drop footprint on the table (world x, y), metres.
+pub const FOOTPRINT_CENTRE: [f64; 2] = [0.5, 0.0];
+/// Half side of the square drop footprint, metres (0.3 m x 0.3 m).
+pub const FOOTPRINT_HALF: f64 = 0.15;
+/// Table top height (world z), metres.
+pub const TABLE_HEIGHT: f64 = 0.0;
+/// The table's extent in x and y (an object outside it, or below its top, fell off).
+pub const TABLE_X: (f64, f64) = (-0.1, 1.0);
+/// See [`TABLE_X`].
+pub const TABLE_Y: (f64, f64) = (-0.6, 0.6);
+
+/// Settling rules: simulate in chunks until every object is slower than the thresholds.
+#[derive(Clone, Copy, Debug, Serialize)]
+pub struct SettleConfig {
+    /// Linear speed threshold, m/s.
+    pub max_linear: f64,
+    /// Angular speed threshold, rad/s.
+    pub max_angular: f64,
+    /// Simulated time limit, seconds.
+    pub max_time: f64,
+    /// Minimum simulated time, seconds.
+    pub min_time: f64,
+    /// Re-drops allowed per object before the scene is accepted as it is.
+    pub max_redrops: usize,
+}
+
+impl Default for SettleConfig {
+    fn default() -> Self {
+        SettleConfig { max_linear: 0.005, max_angular: 0.05, max_time: 6.0, min_time: 0.4, max_redrops: 5 }
+    }
+}
+
+/// One object in a scene.
+#[derive(Clone, Debug, Serialize)]
+pub struct Instance {
+    /// Instance id (index in the scene's object list, body `obj{id}`).
+    pub id: usize,
+    /// Index of its kind in the scene's kind list.
+    pub kind: usize,
+    /// Kind name.
+    pub kind_name: String,
+}
+
+/// What settling did.
+#[derive(Clone, Debug, Default, Serialize)]
+pub struct SettleStats {
+    /// Steps simulated.
+    pub steps: usize,
+    /// Simulated seconds.
+    pub sim_time: f64,
+    /// Objects re-dropped after falling off the table.
+    pub redrops: usize,
+    /// True when every object met the speed thresholds.
+    pub at_rest: bool,
+    /// Largest object speed at the end, m/s.
+    pub final_max_speed: f64,
+    /// Wall-clock seconds to assemble and compile the model.
+    pub build_s: f64,
+    /// Wall-clock seconds to settle.
+    pub settle_s: f64,
+}
+
+/// A settled scene: its model, its settled state, and what is in it.
+pub struct Scene {
+    /// Scenario.
+    pub scenario: Scenario,
+    /// Scene seed.
+    pub seed: u64,
+    /// The object kinds of the set, in library order.
+    pub kinds: Vec<ObjectKind>,
+    /// The objects.
+    pub instances: Vec<Instance>,
+    /// Index of the target kind.
+    pub target_kind: usize,
+    /// All instances of the target kind.
+    pub target_instances: Vec<usize>,
+    /// The compiled model.
+    pub model: Arc<MjModel>,
+    /// Indices into the model.
+    pub layout: Layout,
+    /// Full settled qpos (arm at ready, fingers open, objects at rest).
+    pub settled_qpos: Vec<f64>,
+    /// Controls that hold the settled state.
+    pub settled_ctrl: Vec<f64>,
+    /// Rest pose of each object.
+    pub rest_poses: Vec<Pose>,
+    /// Settling statistics.
+    pub stats: SettleStats,
+    fragments: Vec<Fragment>,
+}
+
+/// A uniformly random rotation.
+fn random_rotation<R: Rng>(rng: &mut R) -> UnitQuaternion<f64> {
+    // Shoemake's method: uniform on SO(3).
+    let (u1, u2, u3): (f64, f64, f64) = (rng.gen(), rng.gen(), rng.gen());
+    let tau = std::f64::consts::TAU;
+    let (a, b) = ((1.0 - u1).sqrt(), u1.sqrt());
+    UnitQuaternion::from_quaternion(nalgebra::Quaternion::new(
+        b * (tau * u3).cos(),
+        a * (tau * u2).sin(),
+        a * (tau * u2).cos(),
+        b * (tau * u3).sin(),
+    ))
+}
+
+/// A drop position over the footprint whose bounding sphere clears the spheres placed so far.
+fn drop_position<R: Rng>(rng: &mut R, radius: f64, placed: &[([f64; 3], f64)]) -> [f64; 3] {
+    let h = FOOTPRINT_HALF - 0.5 * radius;
+    let x = FOOTPRINT_CENTRE[0] + rng.gen_range(-h..h);
+    let y = FOOTPRINT_CENTRE[1] + rng.gen_range(-h..h);
+    let mut z = TABLE_HEIGHT + radius + 0.005;
+    for (c, r) in placed {
+        let dxy = ((c[0] - x).powi(2) + (c[1] - y).powi(2)).sqrt();
+        let reach = r + radius + 0.004;
+        if dxy < reach {
+            z = z.max(c[2] + (reach * reach - dxy * dxy).sqrt());
+        }
+    }
+    [x, y, z]
+}
+
+impl Scene {
+    /// Builds and settles the scene of `scenario` with `seed` from the set's kinds.
+    pub fn build(scenario: Scenario, seed: u64, kinds: Vec<ObjectKind>, settle: &SettleConfig) -> Result<Scene> {
+        if kinds.is_empty() {
+            bail!("object set '{}' has no objects", scenario.object_set());
+        }
+        let t0 = Instant::now();
+        let scene_seed = rng::derive(rng::derive(seed, scenario.name()), "scene");
+        let mut rng = rng::stream(scene_seed);
+        let mut instances: Vec<Instance> = (0..scenario.copies())
+            .flat_map(|_| kinds.iter().enumerate())
+            .map(|(k, kind)| Instance { id: 0, kind: k, kind_name: kind.name.clone() })
+            .collect();
+        instances.shuffle(&mut rng);
+        for (i, inst) in instances.iter_mut().enumerate() {
+            inst.id = i;
+        }
+        let mut placed = Vec::new();
+        let mut initial = Vec::new();
+        for inst in &instances {
+            let r = kinds[inst.kind].bounding_radius();
+            let p = drop_position(&mut rng, r, &placed);
+            placed.push((p, r));
+            initial.push(Isometry3::from_parts(Translation3::new(p[0], p[1], p[2]), random_rotation(&mut rng)));
+        }
+        let fragments = mjcf::standard_fragments()?;
+        let xml = scene_xml(&fragments, &kinds, &instances, &initial, None);
+        let model = MjModel::from_xml_string(&xml).map_err(|e| anyhow::anyhow!("MuJoCo rejected the scene model: {e}"))?;
+        let layout = Layout::new(&model, instances.len())?;
+        let model = Arc::new(model);
+        let build_s = t0.elapsed().as_secs_f64();
+
+        let t1 = Instant::now();
+        let mut data = MjData::new(model.clone());
+        layout.set_arm_q(&mut data, &READY_Q);
+        layout.set_arm_ctrl(&mut data, &READY_Q);
+        data.qpos_mut()[layout.finger_qpos[0]] = FINGER_MAX;
+        data.qpos_mut()[layout.finger_qpos[1]] = FINGER_MAX;
+        layout.set_finger_ctrl(&mut data, FINGER_MAX);
+        let mut stats = settle_objects(&mut data, &layout, &kinds, &instances, settle, &mut rng)?;
+        stats.build_s = build_s;
+        stats.settle_s = t1.elapsed().as_secs_f64();
+
+        let target_seed = rng::derive(rng::derive(seed, scenario.name()), "target");
+        let mut trng = rng::stream(target_seed);
+        let present: Vec<usize> = {
+            let mut k: Vec<usize> = instances.iter().map(|i| i.kind).collect();
+            k.sort_unstable();
+            k.dedup();
+            k
+        };
+        let target_kind = *present.choose(&mut trng).expect("non-empty");
+        let target_instances = instances.iter().filter(|i| i.kind == target_kind).map(|i| i.id).collect();
+        let rest_poses = (0..instances.len()).map(|i| layout.object_pose(&data, i)).collect();
+        let settled_qpos = data.qpos().to_vec();
+        let settled_ctrl = data.ctrl().to_vec();
+        Ok(Scene {
+            scenario,
+            seed,
+            kinds,
+            instances,
+            target_kind,
+            target_instances,
+            layout,
+            settled_qpos,
+            settled_ctrl,
+            rest_poses,
+            stats,
+            model,
+            fragments,
+        })
+    }
+
+    /// A fresh MjData in the settled state (velocities zero, forward pass done).
+    pub fn settled_data(&self) -> MjData<Arc<MjModel>> {
+        let mut data = MjData::new(self.model.clone());
+        data.qpos_mut().copy_from_slice(&self.settled_qpos);
+        data.ctrl_mut().copy_from_slice(&self.settled_ctrl);
+        data.forward();
+        data
+    }
+
+    /// The scene as one self-contained MJCF document: objects placed at their rest poses (so
+    /// the model's initial state is the settled one) and a keyframe `settled` that also puts
+    /// the arm in its ready pose.
+    pub fn to_xml(&self) -> String {
+        let key = mjcf::keyframe("settled", &self.settled_qpos, &self.settled_ctrl);
+        scene_xml(&self.fragments, &self.kinds, &self.instances, &self.rest_poses, Some(&key))
+    }
+
+    /// Name of the target kind.
+    pub fn target_kind_name(&self) -> &str {
+        &self.kinds[self.target_kind].name
+    }
+}
+
+fn scene_xml(fragments: &[Fragment], kinds: &[ObjectKind], instances: &[Instance], poses: &[Pose], key: Option<&str>) -> String {
+    let used: Vec<&ObjectKind> = kinds.iter().collect();
+    let assets = mjcf::object_assets(&used);
+    let bodies: String = instances.iter().zip(poses).map(|(inst, p)| mjcf::object_body(inst.id, &kinds[inst.kind], p)).collect();
+    mjcf::assemble("clutterbench_scene", fragments, &assets, &bodies, key.unwrap_or(""))
+}
+
+/// Simulates until at rest, re-dropping objects that fall off the table.
+fn settle_objects<R: Rng>(
+    data: &mut MjData<Arc<MjModel>>,
+    layout: &Layout,
+    kinds: &[ObjectKind],
+    instances: &[Instance],
+    cfg: &SettleConfig,
+    rng: &mut R,
+) -> Result<SettleStats> {
+    let dt = data.model().opt().timestep;
+    let chunk = ((0.05 / dt).round() as usize).max(1);
+    let mut stats = SettleStats::default();
+    let mut redrops = vec![0usize; instances.len()];
+    loop {
+        for _ in 0..chunk {
+            data.step();
+        }
+        stats.steps += chunk;
+        stats.sim_time = data.time();
+        if data.qpos().iter().any(|v| !v.is_finite()) {
+            bail!("simulation diverged while settling (non-finite state)");
+        }
+        // Re-drop objects that left the table.
+        let mut redropped = false;
+        for (i, inst) in instances.iter().enumerate() {
+            let p = layout.object_pose(data, i).translation.vector;
+            let off = p.z < TABLE_HEIGHT - 0.03 || p.x < TABLE_X.0 || p.x > TABLE_X.1 || p.y < TABLE_Y.0 || p.y > TABLE_Y.1;
+            if off && redrops[i] < cfg.max_redrops {
+                redrops[i] += 1;
+                stats.redrops += 1;
+                let top = (0..instances.len()).map(|j| layout.object_pose(data, j).translation.vector.z).fold(TABLE_HEIGHT, f64::max);
+                let r = kinds[inst.kind].bounding_radius();
+                let h = FOOTPRINT_HALF - r;
+                let pos = Vector3::new(
+                    FOOTPRINT_CENTRE[0] + rng.gen_range(-h..h),
+                    FOOTPRINT_CENTRE[1] + rng.gen_range(-h..h),
+                    top + 2.0 * r + 0.02,
+                );
+                let q = random_rotation(rng);
+                let a = layout.object_qpos[i];
+                let qp = data.qpos_mut();
+                qp[a..a + 3].copy_from_slice(&[pos.x, pos.y, pos.z]);
+                qp[a + 3..a + 7].copy_from_slice(&[q.w, q.i, q.j, q.k]);
+                let d = layout.object_dof[i];
+                data.qvel_mut()[d..d + 6].fill(0.0);
+                redropped = true;
+            }
+        }
+        let max_speed = (0..instances.len()).map(|i| layout.object_speed(data, i)).fold((0.0f64, 0.0f64), |a, s| (a.0.max(s.0), a.1.max(s.1)));
+        stats.final_max_speed = max_speed.0;
+        let rest = max_speed.0 < cfg.max_linear && max_speed.1 < cfg.max_angular;
+        if !redropped && rest && stats.sim_time >= cfg.min_time {
+            stats.at_rest = true;
+            break;
+        }
+        if stats.sim_time >= cfg.max_time {
+            break;
+        }
+    }
+    // Settled means at rest: zero the residual velocities.
+    data.qvel_mut().fill(0.0);
+    data.forward();
+    Ok(stats)
+}
+
+/// Simple object kinds for tests that must not depend on the generated library.
+#[cfg(test)]
+pub(crate) mod test_kinds {
+    use crate::objects::{CollisionPart, CollisionShape, Material, ObjectKind, TriMesh};
+    use crate::math::Pose;
+
+    /// A box kind with the given half extents (wood-like density).
+    pub fn boxed(name: &str, h: [f64; 3], rgba: [f64; 4]) -> ObjectKind {
+        let mass = 600.0 * 8.0 * h[0] * h[1] * h[2];
+        let mut vertices = Vec::new();
+        for i in 0..8 {
+            vertices.push([if i & 1 == 0 { -h[0] } else { h[0] }, if i & 2 == 0 { -h[1] } else { h[1] }, if i & 4 == 0 { -h[2] } else { h[2] }]);
+        }
+        let faces = vec![[0, 2, 1], [1, 2, 3], [4, 5, 6], [5, 7, 6], [0, 1, 4], [1, 5, 4], [2, 6, 3], [3, 6, 7], [0, 4, 2], [2, 4, 6], [1, 3, 5], [3, 7, 5]];
+        ObjectKind {
+            name: name.into(),
+            set: "test".into(),
+            urdf_path: Default::default(),
+            mass,
+            com: [0.0; 3],
+            inertia: [
+                mass / 3.0 * (h[1] * h[1] + h[2] * h[2]),
+                mass / 3.0 * (h[0] * h[0] + h[2] * h[2]),
+                mass / 3.0 * (h[0] * h[0] + h[1] * h[1]),
+                0.0,
+                0.0,
+                0.0,
+            ],
+            material: Material { name: "wood".into(), friction: [0.6, 0.005, 0.0001] },
+            rgba,
+            visual: TriMesh { vertices, faces },
+            collision: vec![CollisionPart { origin: Pose::identity(), shape: CollisionShape::Box { half_extents: h } }],
+        }
+    }
+
+    /// Three block-like kinds.
+    pub fn three() -> Vec<ObjectKind> {
+        vec![
+            boxed("cube", [0.02, 0.02, 0.02], [0.9, 0.2, 0.2, 1.0]),
+            boxed("bar", [0.04, 0.015, 0.015], [0.2, 0.7, 0.2, 1.0]),
+            boxed("plate", [0.03, 0.025, 0.01], [0.2, 0.3, 0.9, 1.0]),
+        ]
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn render_a_settled_scene_for_inspection() {
+        let scene = Scene::build(Scenario::BlockDense, 3, test_kinds::three(), &SettleConfig::default()).unwrap();
+        eprintln!("stats {:?}", scene.stats);
+        let mut data = scene.settled_data();
+        let cfg = super::super::camera::CameraConfig::default();
+        let frame = super::super::camera::render(&mut data, &scene.layout, &cfg, &mut crate::rng::stream(0)).unwrap();
+        let dir = std::env::temp_dir().join("cb_scene_test");
+        std::fs::create_dir_all(&dir).unwrap();
+        crate::imaging::write_rgb(&dir.join("rgb.png"), 640, 480, &frame.rgb).unwrap();
+        crate::imaging::write_rgb(&dir.join("mask.png"), 640, 480, &crate::imaging::mask_colours(&frame.instance_mask)).unwrap();
+        std::fs::write(dir.join("scene.xml"), scene.to_xml()).unwrap();
+        // The table plane in front of the pile: depth along the optical axis must match geometry.
+        let k = frame.intrinsics;
+        let mut checked = 0;
+        for v in (0..k.height).step_by(37) {
+            for u in (0..k.width).step_by(41) {
+                let i = v * k.width + u;
+                if frame.geom[i] < 0 || frame.instance_mask[i] >= 0 || frame.depth[i] == 0.0 {
+                    continue;
+                }
+                let r = k.ray(u, v);
+                let z = frame.depth[i] as f64;
+                let p = frame.world_from_camera * nalgebra::Point3::new(r[0] * z, r[1] * z, z);
+                if p.x > 0.2 && p.x < 0.95 && p.y.abs() < 0.5 {
+                    if p.z.abs() < 1e-4 {
+                        checked += 1;
+                    }
+                }
+            }
+        }
+        assert!(checked > 10, "table pixels back-projected onto z = 0: {checked}");
+    }
+}
