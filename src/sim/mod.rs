@@ -3,6 +3,7 @@
 pub mod mjcf;
 pub mod world;
 pub mod camera;
+pub mod execute;
 pub mod ik;
 pub mod scenario;
 pub mod scene;

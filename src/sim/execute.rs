@@ -1,0 +1,363 @@
+//! Grasp execution with the simulated arm: IK from the ready pose, move to a pre-grasp pose
+//! 10 cm back along the approach axis, approach in a straight line, close with force, lift,
+//! hold; then judge the outcome from the physics alone.
+use super::ik::ArmIk;
+use super::world::{Layout, FINGER_MAX, READY_Q};
+use crate::math::Pose;
+use mujoco_rs::prelude::*;
+use mujoco_rs::wrappers::mj_model::traits::ModelType;
+use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3};
+use rand::Rng;
+use serde::{Deserialize, Serialize};
+use std::fmt;
+
+/// How a trial ended.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Outcome {
+    /// An instance of the target kind was lifted and held by both fingers.
+    Success,
+    /// A non-target object was lifted and held instead.
+    WrongObject,
+    /// Nothing was held at the end.
+    Empty,
+    /// No IK solution for the pre-grasp, approach, grasp or lift poses.
+    IkFailed,
+    /// A target was between both fingers after closing but was not held at the end.
+    Slipped,
+    /// The simulation became invalid (non-finite state or MuJoCo instability warning).
+    SimError,
+    /// The planner returned no candidate that IK could reach (set by the harness).
+    NoGrasp,
+}
+
+impl Outcome {
+    /// The CSV name.
+    pub fn name(self) -> &'static str {
+        match self {
+            Outcome::Success => "success",
+            Outcome::WrongObject => "wrong_object",
+            Outcome::Empty => "empty",
+            Outcome::IkFailed => "ik_failed",
+            Outcome::Slipped => "slipped",
+            Outcome::SimError => "sim_error",
+            Outcome::NoGrasp => "no_grasp",
+        }
+    }
+
+    /// Parses a CSV name.
+    pub fn parse(s: &str) -> Option<Outcome> {
+        [Outcome::Success, Outcome::WrongObject, Outcome::Empty, Outcome::IkFailed, Outcome::Slipped, Outcome::SimError, Outcome::NoGrasp]
+            .into_iter()
+            .find(|o| o.name() == s)
+    }
+}
+
+impl fmt::Display for Outcome {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+/// Phase durations and distances.
+#[derive(Clone, Copy, Debug, Serialize)]
+pub struct ExecConfig {
+    /// Pre-grasp stand-off along the approach axis, metres.
+    pub pregrasp_distance: f64,
+    /// Lift height commanded for the TCP, metres. Above the success threshold so that a
+    /// held object that sags a few millimetres in the fingers still clears it.
+    pub lift_height: f64,
+    /// Success threshold: target rise above its rest height, metres.
+    pub success_height: f64,
+    /// Extra opening beyond the planned width, metres (total).
+    pub open_margin: f64,
+    /// Seconds for ready -> pre-grasp (joint space).
+    pub t_move: f64,
+    /// Seconds for the straight-line approach.
+    pub t_approach: f64,
+    /// Seconds to close the fingers.
+    pub t_close: f64,
+    /// Seconds to lift.
+    pub t_lift: f64,
+    /// Seconds to hold before judging.
+    pub t_hold: f64,
+    /// Waypoints on each straight-line segment.
+    pub line_waypoints: usize,
+}
+
+impl Default for ExecConfig {
+    fn default() -> Self {
+        ExecConfig {
+            pregrasp_distance: 0.10,
+            lift_height: 0.20,
+            success_height: 0.15,
+            open_margin: 0.01,
+            t_move: 1.0,
+            t_approach: 0.6,
+            t_close: 0.5,
+            t_lift: 1.0,
+            t_hold: 0.5,
+            line_waypoints: 6,
+        }
+    }
+}
+
+/// The joint-space plan for one grasp.
+#[derive(Clone, Debug)]
+pub struct ArmPlan {
+    /// Pre-grasp configuration.
+    pub pregrasp: [f64; 7],
+    /// Approach waypoints, ending at the grasp configuration.
+    pub approach: Vec<[f64; 7]>,
+    /// Lift waypoints.
+    pub lift: Vec<[f64; 7]>,
+    /// The TCP pose planned (the grasp, or its 180-degree roll twin, whichever IK preferred).
+    pub tcp: Pose,
+}
+
+/// What happened in one execution.
+#[derive(Clone, Debug, Serialize)]
+pub struct Execution {
+    /// Outcome.
+    pub outcome: Outcome,
+    /// The instance held at the end (target or not), if any.
+    pub held_instance: Option<usize>,
+    /// Simulation steps taken.
+    pub steps: usize,
+}
+
+fn offset_along_approach(grasp: &Pose, d: f64) -> Pose {
+    let z = grasp.rotation * Vector3::z();
+    Isometry3::from_parts(Translation3::from(grasp.translation.vector - z * d), grasp.rotation)
+}
+
+fn max_joint_jump(a: &[f64; 7], b: &[f64; 7]) -> f64 {
+    a.iter().zip(b).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max)
+}
+
+/// Plans the arm motion for a grasp (TCP pose). A parallel gripper is symmetric under a
+/// half turn about its approach axis, so both rolls are tried and the one needing less
+/// motion from the ready pose is used. None when any pose is out of IK's reach.
+pub fn plan<R: Rng>(ik: &mut ArmIk, grasp: &Pose, cfg: &ExecConfig, rng: &mut R) -> Option<ArmPlan> {
+    let twin = Isometry3::from_parts(grasp.translation, grasp.rotation * UnitQuaternion::from_axis_angle(&Vector3::z_axis(), std::f64::consts::PI));
+    let mut best: Option<(f64, ArmPlan)> = None;
+    for tcp in [*grasp, twin] {
+        let Some(g) = ik.solve(&tcp, &READY_Q, rng) else { continue };
+        // Walk back from the grasp to the pre-grasp so the approach line is continuous.
+        let n = cfg.line_waypoints.max(1);
+        let mut back = vec![g.q];
+        let mut ok = true;
+        for k in 1..=n {
+            let p = offset_along_approach(&tcp, cfg.pregrasp_distance * k as f64 / n as f64);
+            match ik.solve(&p, back.last().unwrap(), rng) {
+                Some(s) if max_joint_jump(&s.q, back.last().unwrap()) < 0.6 => back.push(s.q),
+                _ => {
+                    ok = false;
+                    break;
+                }
+            }
+        }
+        if !ok {
+            continue;
+        }
+        let pregrasp = *back.last().unwrap();
+        let approach: Vec<[f64; 7]> = back.iter().rev().skip(1).copied().collect();
+        let mut lift = Vec::with_capacity(n);
+        let mut prev = g.q;
+        for k in 1..=n {
+            let mut p = tcp;
+            p.translation.vector.z += cfg.lift_height * k as f64 / n as f64;
+            match ik.solve(&p, &prev, rng) {
+                Some(s) if max_joint_jump(&s.q, &prev) < 0.6 => {
+                    prev = s.q;
+                    lift.push(s.q)
+                }
+                _ => {
+                    ok = false;
+                    break;
+                }
+            }
+        }
+        if !ok {
+            continue;
+        }
+        let cost = max_joint_jump(&pregrasp, &READY_Q);
+        if best.as_ref().map_or(true, |(c, _)| cost < *c) {
+            best = Some((cost, ArmPlan { pregrasp, approach, lift, tcp }));
+        }
+    }
+    best.map(|(_, p)| p)
+}
+
+/// Instances touching each finger pad now.
+fn finger_contacts<M: ModelType>(data: &MjData<M>, layout: &Layout) -> (Vec<usize>, Vec<usize>) {
+    let (mut left, mut right) = (Vec::new(), Vec::new());
+    for c in data.contact() {
+        let (g1, g2) = (c.geom1 as usize, c.geom2 as usize);
+        for (a, b) in [(g1, g2), (g2, g1)] {
+            let inst = layout.geom_instance[b];
+            if inst < 0 {
+                continue;
+            }
+            if a == layout.finger_geoms[0] {
+                left.push(inst as usize);
+            } else if a == layout.finger_geoms[1] {
+                right.push(inst as usize);
+            }
+        }
+    }
+    (left, right)
+}
+
+/// Instances in contact with both fingers.
+pub fn pinched<M: ModelType>(data: &MjData<M>, layout: &Layout) -> Vec<usize> {
+    let (l, r) = finger_contacts(data, layout);
+    let mut both: Vec<usize> = l.into_iter().filter(|i| r.contains(i)).collect();
+    both.sort_unstable();
+    both.dedup();
+    both
+}
+
+fn smoothstep(s: f64) -> f64 {
+    let s = s.clamp(0.0, 1.0);
+    s * s * (3.0 - 2.0 * s)
+}
+
+fn lerp(a: &[f64; 7], b: &[f64; 7], s: f64) -> [f64; 7] {
+    std::array::from_fn(|i| a[i] + (b[i] - a[i]) * s)
+}
+
+/// A piecewise-linear joint path through `points` (starting at `from`), timed uniformly.
+fn path_at(from: &[f64; 7], points: &[[f64; 7]], s: f64) -> [f64; 7] {
+    if points.is_empty() {
+        return *from;
+    }
+    let x = smoothstep(s) * points.len() as f64;
+    let k = (x.floor() as usize).min(points.len() - 1);
+    let a = if k == 0 { from } else { &points[k - 1] };
+    lerp(a, &points[k], x - k as f64)
+}
+
+/// True when MuJoCo flagged an instability or the state is non-finite.
+fn unstable<M: ModelType>(data: &MjData<M>) -> bool {
+    let w = data.warning();
+    w[MjtWarning::mjWARN_BADQACC as usize].number > 0 || data.qpos().iter().any(|v| !v.is_finite())
+}
+
+/// Runs `steps` steps with the arm target given by `target(s)` for s in [0, 1].
+fn run_phase<M: ModelType>(data: &mut MjData<M>, layout: &Layout, seconds: f64, steps: &mut usize, mut target: impl FnMut(f64) -> [f64; 7]) -> bool {
+    let dt = data.model().opt().timestep;
+    let n = (seconds / dt).round().max(1.0) as usize;
+    for k in 0..n {
+        let q = target((k + 1) as f64 / n as f64);
+        layout.set_arm_ctrl(data, &q);
+        data.step();
+        *steps += 1;
+        if k % 25 == 0 && unstable(data) {
+            return false;
+        }
+    }
+    !unstable(data)
+}
+
+/// Executes a planned grasp in `data` (which must be in the settled state, arm at ready).
+pub fn execute<M: ModelType>(
+    data: &mut MjData<M>,
+    layout: &Layout,
+    plan: &ArmPlan,
+    width: f64,
+    rest_heights: &[f64],
+    targets: &[usize],
+    cfg: &ExecConfig,
+) -> Execution {
+    let mut steps = 0;
+    let start = layout.arm_q(data);
+    let open = ((width + cfg.open_margin) / 2.0).min(FINGER_MAX);
+    layout.set_finger_ctrl(data, open);
+    let fail = |steps| Execution { outcome: Outcome::SimError, held_instance: None, steps };
+    if !run_phase(data, layout, cfg.t_move, &mut steps, |s| lerp(&start, &plan.pregrasp, smoothstep(s))) {
+        return fail(steps);
+    }
+    if !run_phase(data, layout, cfg.t_approach, &mut steps, |s| path_at(&plan.pregrasp, &plan.approach, s)) {
+        return fail(steps);
+    }
+    let grasp_q = *plan.approach.last().unwrap_or(&plan.pregrasp);
+    layout.set_finger_ctrl(data, 0.0);
+    if !run_phase(data, layout, cfg.t_close, &mut steps, |_| grasp_q) {
+        return fail(steps);
+    }
+    let pinched_after_close = pinched(data, layout);
+    if !run_phase(data, layout, cfg.t_lift, &mut steps, |s| path_at(&grasp_q, &plan.lift, s)) {
+        return fail(steps);
+    }
+    let top = *plan.lift.last().unwrap_or(&grasp_q);
+    if !run_phase(data, layout, cfg.t_hold, &mut steps, |_| top) {
+        return fail(steps);
+    }
+    let held: Vec<usize> = pinched(data, layout)
+        .into_iter()
+        .filter(|&i| layout.object_pose(data, i).translation.vector.z - rest_heights[i] >= cfg.success_height)
+        .collect();
+    let (outcome, held_instance) = if let Some(&t) = held.iter().find(|i| targets.contains(i)) {
+        (Outcome::Success, Some(t))
+    } else if let Some(&o) = held.first() {
+        (Outcome::WrongObject, Some(o))
+    } else if pinched_after_close.iter().any(|i| targets.contains(i)) {
+        (Outcome::Slipped, None)
+    } else {
+        (Outcome::Empty, None)
+    };
+    Execution { outcome, held_instance, steps }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::math::rotation_from_z_x;
+    use crate::sim::scene::{test_kinds, Scene, SettleConfig};
+    use crate::sim::scenario::Scenario;
+
+    fn top_down(p: Vector3<f64>, closing: Vector3<f64>) -> Pose {
+        // Approach straight down; fingers close along `closing` (the TCP's y axis).
+        let z = -Vector3::z();
+        let x = closing.cross(&z);
+        Isometry3::from_parts(Translation3::from(p), rotation_from_z_x(z, x))
+    }
+
+    #[test]
+    fn scripted_grasps_lift_miss_and_pick_the_wrong_object() {
+        // One lone cube: NovelSingle copies each kind once.
+        let kinds = vec![test_kinds::boxed("cube", [0.02, 0.02, 0.02], [0.9, 0.2, 0.2, 1.0]), test_kinds::boxed("bar", [0.04, 0.015, 0.015], [0.2, 0.7, 0.2, 1.0])];
+        let scene = Scene::build(Scenario::NovelSingle, 5, kinds, &SettleConfig::default()).unwrap();
+        let mut ik = ArmIk::new().unwrap();
+        let cfg = ExecConfig::default();
+        let rest: Vec<f64> = scene.rest_poses.iter().map(|p| p.translation.vector.z).collect();
+        let run = |ik: &mut ArmIk, inst: Option<usize>, targets: &[usize]| {
+            let mut data = scene.settled_data();
+            let (p, closing) = match inst {
+                Some(i) => {
+                    let pose = scene.rest_poses[i];
+                    // Close across the narrowest of the object's nearly horizontal local axes.
+                    let h = match &scene.kinds[scene.instances[i].kind].collision[0].shape {
+                        crate::objects::CollisionShape::Box { half_extents } => *half_extents,
+                        _ => unreachable!(),
+                    };
+                    let ax = [Vector3::x(), Vector3::y(), Vector3::z()].map(|a| pose.rotation * a);
+                    let k = (0..3).filter(|&k| ax[k].z.abs() < 0.7).min_by(|&a, &b| h[a].partial_cmp(&h[b]).unwrap()).unwrap();
+                    let closing = ax[k];
+                    (pose.translation.vector + Vector3::new(0.0, 0.0, 0.005), Vector3::new(closing.x, closing.y, 0.0).normalize())
+                }
+                None => (Vector3::new(0.5, 0.3, 0.1), Vector3::y()),
+            };
+            let pl = plan(ik, &top_down(p, closing), &cfg, &mut crate::rng::stream(1)).expect("reachable");
+            execute(&mut data, &scene.layout, &pl, 0.07, &rest, targets, &cfg)
+        };
+        let cube = scene.instances.iter().find(|i| i.kind_name == "cube").unwrap().id;
+        let bar = scene.instances.iter().find(|i| i.kind_name == "bar").unwrap().id;
+        assert_eq!(run(&mut ik, Some(cube), &[cube]).outcome, Outcome::Success);
+        assert_eq!(run(&mut ik, None, &[cube]).outcome, Outcome::Empty);
+        let wrong = run(&mut ik, Some(bar), &[cube]);
+        assert_eq!(wrong.outcome, Outcome::WrongObject);
+        assert_eq!(wrong.held_instance, Some(bar));
+    }
+}
