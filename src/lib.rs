@@ -8,10 +8,12 @@
 //!   ray-cast camera, grasp execution.
 //! - [`observation`]: what a planner sees (depth, masks, clouds, target ids).
 //! - [`rng`]: seed derivation, so every scene and trial is reproducible from integers.
+//! - [`report`]: success-rate statistics (Wilson, Clopper-Pearson, McNemar) and table exports.
 #![warn(missing_docs)]
 
 pub mod math;
 pub mod objects;
 pub mod observation;
+pub mod report;
 pub mod rng;
 pub mod sim;
