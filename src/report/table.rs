@@ -1,0 +1,324 @@
+//! The success table: one [`SummaryRow`] per (planner, scenario) cell, pivoted into a
+//! [`ResultTable`] with planners (methods) as rows and scenarios as columns, like the
+//! paper's tables.
+use serde::{Deserialize, Serialize};
+
+use super::stats::wilson_interval;
+use super::ReportError;
+
+/// Summary of one (planner, scenario) cell: `trials` trials (101 in the paper's protocol) and
+/// how many succeeded. Percentages are in `0..=100`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct SummaryRow {
+    /// Scenario name, e.g. `Block-Dense`.
+    pub scenario: String,
+    /// Planner (method) name, e.g. `G2N2`.
+    pub planner: String,
+    /// Number of trials run.
+    pub trials: u64,
+    /// Number of successful trials (target-kind instance lifted by 15 cm).
+    pub successes: u64,
+    /// Grasp accuracy `100 * successes / trials`; 0 when there are no trials.
+    pub success_pct: f64,
+    /// Lower bound of the 95% Wilson score interval, in percent.
+    pub ci95_low: f64,
+    /// Upper bound of the 95% Wilson score interval, in percent.
+    pub ci95_high: f64,
+    /// Mean planning time per trial in milliseconds (observation to chosen grasp).
+    pub mean_plan_ms: f64,
+}
+
+impl SummaryRow {
+    /// Builds a row from counts, filling in the success rate and its 95% Wilson interval.
+    pub fn from_counts(
+        scenario: impl Into<String>,
+        planner: impl Into<String>,
+        successes: u64,
+        trials: u64,
+        mean_plan_ms: f64,
+    ) -> Self {
+        let successes = successes.min(trials);
+        let (low, high) = wilson_interval(successes, trials, 0.95);
+        let success_pct = if trials == 0 {
+            0.0
+        } else {
+            100.0 * successes as f64 / trials as f64
+        };
+        SummaryRow {
+            scenario: scenario.into(),
+            planner: planner.into(),
+            trials,
+            successes,
+            success_pct,
+            ci95_low: 100.0 * low,
+            ci95_high: 100.0 * high,
+            mean_plan_ms,
+        }
+    }
+}
+
+/// The pivot of summary rows: rows are planners, columns are scenarios.
+///
+/// Planner and scenario order is the order given (first appearance in the rows, or an
+/// explicit order), never alphabetical, so the table reads like the paper's. A missing cell
+/// is shown as `-`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ResultTable {
+    planners: Vec<String>,
+    scenarios: Vec<String>,
+    /// Planner-major: cell (p, s) is `cells[p * scenarios.len() + s]`.
+    cells: Vec<Option<SummaryRow>>,
+}
+
+impl ResultTable {
+    /// Pivots rows, ordering planners and scenarios by their first appearance in `rows`.
+    ///
+    /// # Errors
+    /// [`ReportError::DuplicateCell`] when two rows share a (planner, scenario) pair.
+    pub fn from_rows(rows: impl IntoIterator<Item = SummaryRow>) -> Result<Self, ReportError> {
+        let rows: Vec<SummaryRow> = rows.into_iter().collect();
+        let mut planners: Vec<String> = Vec::new();
+        let mut scenarios: Vec<String> = Vec::new();
+        for row in &rows {
+            if !planners.contains(&row.planner) {
+                planners.push(row.planner.clone());
+            }
+            if !scenarios.contains(&row.scenario) {
+                scenarios.push(row.scenario.clone());
+            }
+        }
+        Self::with_order(planners, scenarios, rows)
+    }
+
+    /// Pivots rows into an explicit planner and scenario order. Planners or scenarios in the
+    /// order without any row get a row or column of `-`.
+    ///
+    /// # Errors
+    /// [`ReportError::DuplicateName`] when a name occurs twice in `planners` or in
+    /// `scenarios`; [`ReportError::UnknownPlanner`] / [`ReportError::UnknownScenario`] when a
+    /// row names one outside the order; [`ReportError::DuplicateCell`] when two rows share a
+    /// cell.
+    pub fn with_order(
+        planners: Vec<String>,
+        scenarios: Vec<String>,
+        rows: impl IntoIterator<Item = SummaryRow>,
+    ) -> Result<Self, ReportError> {
+        for names in [&planners, &scenarios] {
+            for (i, name) in names.iter().enumerate() {
+                if names[..i].contains(name) {
+                    return Err(ReportError::DuplicateName(name.clone()));
+                }
+            }
+        }
+        let mut cells = vec![None; planners.len() * scenarios.len()];
+        for row in rows {
+            let p = planners
+                .iter()
+                .position(|n| *n == row.planner)
+                .ok_or_else(|| ReportError::UnknownPlanner(row.planner.clone()))?;
+            let s = scenarios
+                .iter()
+                .position(|n| *n == row.scenario)
+                .ok_or_else(|| ReportError::UnknownScenario(row.scenario.clone()))?;
+            let cell: &mut Option<SummaryRow> = &mut cells[p * scenarios.len() + s];
+            if cell.is_some() {
+                return Err(ReportError::DuplicateCell {
+                    planner: row.planner,
+                    scenario: row.scenario,
+                });
+            }
+            *cell = Some(row);
+        }
+        Ok(ResultTable {
+            planners,
+            scenarios,
+            cells,
+        })
+    }
+
+    /// Planner (row) names, in table order.
+    pub fn planners(&self) -> &[String] {
+        &self.planners
+    }
+
+    /// Scenario (column) names, in table order.
+    pub fn scenarios(&self) -> &[String] {
+        &self.scenarios
+    }
+
+    /// The row of planner index `planner` in scenario column `scenario`, if it was measured.
+    /// Panics when an index is out of range.
+    pub fn cell(&self, planner: usize, scenario: usize) -> Option<&SummaryRow> {
+        assert!(planner < self.planners.len() && scenario < self.scenarios.len());
+        self.cells[planner * self.scenarios.len() + scenario].as_ref()
+    }
+
+    /// Every measured row, planner-major in table order (the order of the CSV export).
+    pub fn rows(&self) -> impl Iterator<Item = &SummaryRow> + '_ {
+        self.cells.iter().flatten()
+    }
+
+    /// Whether cell (planner, scenario) has the highest success rate of its scenario column
+    /// (ties: every tied cell is best). Rates are compared exactly on the counts, not on
+    /// rounded percentages. Cells without trials, and columns whose best rate is zero, have
+    /// no best cell.
+    pub fn is_best(&self, planner: usize, scenario: usize) -> bool {
+        let Some(row) = self.cell(planner, scenario) else {
+            return false;
+        };
+        if row.trials == 0 || row.successes == 0 {
+            return false;
+        }
+        // a/b >= c/d  <=>  a*d >= c*b for positive denominators; u128 cannot overflow.
+        let at_least = |x: &SummaryRow, y: &SummaryRow| {
+            x.successes as u128 * y.trials as u128 >= y.successes as u128 * x.trials as u128
+        };
+        (0..self.planners.len())
+            .filter_map(|p| self.cell(p, scenario))
+            .filter(|other| other.trials > 0)
+            .all(|other| at_least(row, other))
+    }
+
+    /// The text of a cell, `"success% [lo, hi]"` with one decimal (e.g. `49.5 [40.0, 59.1]`),
+    /// or `-` when the cell is missing or has no trials. Formats add their own bold marks.
+    pub fn cell_text(&self, planner: usize, scenario: usize) -> String {
+        match self.cell(planner, scenario) {
+            Some(row) if row.trials > 0 => format!(
+                "{:.1} [{:.1}, {:.1}]",
+                row.success_pct, row.ci95_low, row.ci95_high
+            ),
+            _ => MISSING.to_string(),
+        }
+    }
+}
+
+/// What a missing cell shows.
+pub const MISSING: &str = "-";
+
+#[cfg(test)]
+pub(crate) mod tests {
+    use super::*;
+
+    /// A small table used by every exporter's snapshot test: order deliberately not
+    /// alphabetical, one missing cell, one tie, names that need escaping.
+    pub(crate) fn sample_table() -> ResultTable {
+        let row = |scenario: &str, planner: &str, successes, trials, pct, lo, hi, ms| SummaryRow {
+            scenario: scenario.to_string(),
+            planner: planner.to_string(),
+            trials,
+            successes,
+            success_pct: pct,
+            ci95_low: lo,
+            ci95_high: hi,
+            mean_plan_ms: ms,
+        };
+        ResultTable::from_rows([
+            row("Block_Dense", "G2N2", 80, 100, 80.0, 71.1, 86.7, 120.5),
+            row("Novel-Single", "G2N2", 50, 100, 50.0, 40.4, 59.6, 98.0),
+            row("Block_Dense", "GSP+AS", 60, 100, 60.0, 50.2, 69.1, 40.25),
+            row(
+                "Novel-Single",
+                "6GN & 10% refine",
+                50,
+                100,
+                50.0,
+                40.4,
+                59.6,
+                300.0,
+            ),
+        ])
+        .unwrap()
+    }
+
+    #[test]
+    fn from_counts_fills_rate_and_wilson_interval() {
+        let row = SummaryRow::from_counts("Block-Dense", "G2N2", 81, 263, 12.0);
+        assert_eq!((row.successes, row.trials), (81, 263));
+        assert!((row.success_pct - 100.0 * 81.0 / 263.0).abs() < 1e-12);
+        // Newcombe (1998) Table II, Wilson: 0.2553 - 0.3662.
+        assert!((row.ci95_low - 25.53).abs() < 5e-3 && (row.ci95_high - 36.62).abs() < 5e-3);
+        let empty = SummaryRow::from_counts("s", "p", 0, 0, 0.0);
+        assert_eq!(
+            (empty.success_pct, empty.ci95_low, empty.ci95_high),
+            (0.0, 0.0, 100.0)
+        );
+    }
+
+    #[test]
+    fn pivot_keeps_given_order_and_marks_missing_cells() {
+        let t = sample_table();
+        assert_eq!(t.planners(), ["G2N2", "GSP+AS", "6GN & 10% refine"]);
+        assert_eq!(t.scenarios(), ["Block_Dense", "Novel-Single"]);
+        assert_eq!(t.cell_text(0, 0), "80.0 [71.1, 86.7]");
+        assert!(t.cell(1, 1).is_none());
+        assert_eq!(t.cell_text(1, 1), "-");
+        assert_eq!(t.cell_text(2, 0), "-");
+        let order: Vec<_> = t
+            .rows()
+            .map(|r| (r.planner.as_str(), r.scenario.as_str()))
+            .collect();
+        assert_eq!(
+            order,
+            [
+                ("G2N2", "Block_Dense"),
+                ("G2N2", "Novel-Single"),
+                ("GSP+AS", "Block_Dense"),
+                ("6GN & 10% refine", "Novel-Single"),
+            ]
+        );
+    }
+
+    #[test]
+    fn best_cell_per_column_with_ties() {
+        let t = sample_table();
+        assert!(t.is_best(0, 0) && !t.is_best(1, 0) && !t.is_best(2, 0));
+        assert!(t.is_best(0, 1) && t.is_best(2, 1) && !t.is_best(1, 1));
+    }
+
+    #[test]
+    fn best_compares_exact_rates_not_rounded_ones() {
+        // 667/1000 and 2/3 both print as 66.7; 667/1000 is higher.
+        let t = ResultTable::from_rows([
+            SummaryRow::from_counts("s", "a", 667, 1000, 1.0),
+            SummaryRow::from_counts("s", "b", 2, 3, 1.0),
+            SummaryRow::from_counts("s", "c", 0, 0, 1.0),
+        ])
+        .unwrap();
+        assert_eq!(
+            t.cell_text(0, 0).split(' ').next(),
+            t.cell_text(1, 0).split(' ').next()
+        );
+        assert!(t.is_best(0, 0) && !t.is_best(1, 0) && !t.is_best(2, 0));
+        // No best cell in a column of zeros.
+        let zeros =
+            ResultTable::from_rows([SummaryRow::from_counts("s", "a", 0, 101, 1.0)]).unwrap();
+        assert!(!zeros.is_best(0, 0));
+    }
+
+    #[test]
+    fn explicit_order_and_errors() {
+        let rows = || vec![SummaryRow::from_counts("B", "x", 1, 2, 0.0)];
+        let names = |v: &[&str]| v.iter().map(|s| s.to_string()).collect::<Vec<_>>();
+        let t = ResultTable::with_order(names(&["y", "x"]), names(&["A", "B"]), rows()).unwrap();
+        assert_eq!(t.cell_text(0, 0), "-");
+        assert!(t.cell(1, 1).is_some());
+        assert!(matches!(
+            ResultTable::with_order(names(&["y"]), names(&["B"]), rows()),
+            Err(ReportError::UnknownPlanner(p)) if p == "x"
+        ));
+        assert!(matches!(
+            ResultTable::with_order(names(&["x"]), names(&["A"]), rows()),
+            Err(ReportError::UnknownScenario(s)) if s == "B"
+        ));
+        assert!(matches!(
+            ResultTable::with_order(names(&["x", "x"]), names(&["B"]), rows()),
+            Err(ReportError::DuplicateName(n)) if n == "x"
+        ));
+        let mut twice = rows();
+        twice.extend(rows());
+        assert!(matches!(
+            ResultTable::from_rows(twice),
+            Err(ReportError::DuplicateCell { .. })
+        ));
+    }
+}
