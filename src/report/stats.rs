@@ -131,8 +131,12 @@ fn two_sided_z(confidence: f64) -> f64 {
 ///
 /// Preferred over the Wald interval for benchmark tables because it stays inside `[0, 1]`
 /// and keeps its coverage at 0 or 101 successes out of 101. `trials == 0` gives `(0, 1)`:
-/// nothing is known. `successes` above `trials` is clamped to `trials`.
+/// nothing is known. `successes` above `trials` is clamped to `trials`. `confidence` must lie
+/// in `(0, 1)`; outside it the bounds are NaN.
 pub fn wilson_interval(successes: u64, trials: u64, confidence: f64) -> (f64, f64) {
+    if !(confidence > 0.0 && confidence < 1.0) {
+        return (f64::NAN, f64::NAN);
+    }
     if trials == 0 {
         return (0.0, 1.0);
     }
@@ -160,7 +164,8 @@ pub fn wilson_interval(successes: u64, trials: u64, confidence: f64) -> (f64, f6
 /// Conservative: its coverage is at least `confidence` for every true rate, which the
 /// Wilson interval only achieves on average. The bounds solve `P(X >= x; n, lo) = a/2` and
 /// `P(X <= x; n, hi) = a/2` with `a = 1 - confidence`, found by bisection on the exact
-/// binomial tails. `trials == 0` gives `(0, 1)`.
+/// binomial tails. `trials == 0` gives `(0, 1)`; `successes` above `trials` is clamped.
+/// `confidence` must lie in `(0, 1]`.
 pub fn clopper_pearson_interval(successes: u64, trials: u64, confidence: f64) -> (f64, f64) {
     if trials == 0 {
         return (0.0, 1.0);
@@ -400,6 +405,10 @@ mod tests {
         assert_eq!(wilson_interval(7, 7, 0.95).1, 1.0);
         // More successes than trials is a caller bug; it is clamped, never out of [0, 1].
         assert_eq!(wilson_interval(9, 7, 0.95), wilson_interval(7, 7, 0.95));
+        for bad in [1.5, 1.0, 0.0, f64::NAN] {
+            let (lo, hi) = wilson_interval(3, 7, bad);
+            assert!(lo.is_nan() && hi.is_nan(), "confidence {bad}");
+        }
         // Higher confidence, wider interval.
         let (l90, h90) = wilson_interval(40, 101, 0.90);
         let (l99, h99) = wilson_interval(40, 101, 0.99);
