@@ -85,3 +85,13 @@ impl ObjectKind {
         self.visual.vertices.iter().map(|v| (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt()).fold(0.0, f64::max)
     }
 }
+
+/// The object library shipped with the crate.
+pub fn library_dir() -> PathBuf {
+    PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/objects"))
+}
+
+/// Loads every URDF object of a folder (stand-in until the generator lands).
+pub fn load_set(dir: &std::path::Path) -> anyhow::Result<Vec<ObjectKind>> {
+    anyhow::bail!("no object library at {} yet", dir.display())
+}

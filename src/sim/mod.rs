@@ -4,6 +4,7 @@ pub mod mjcf;
 pub mod world;
 pub mod camera;
 pub mod execute;
+pub mod export;
 pub mod ik;
 pub mod scenario;
 pub mod scene;

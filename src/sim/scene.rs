@@ -60,7 +60,7 @@ pub struct Instance {
 }
 
 /// What settling did.
-#[derive(Clone, Debug, Default, Serialize)]
+#[derive(Clone, Debug, Default, Serialize, PartialEq)]
 pub struct SettleStats {
     /// Steps simulated.
     pub steps: usize,
