@@ -28,6 +28,15 @@ impl ObjectArgs {
         self.objects.clone().unwrap_or_else(clutterbench::objects::library_dir)
     }
 
+    /// The set folder as recorded in run manifests: relative to the shipped library when it is
+    /// the shipped one, so a run folder resumes from any clone.
+    fn manifest_dir(&self, scenario: Scenario) -> PathBuf {
+        match &self.objects {
+            None => PathBuf::from("objects").join(scenario.object_set()),
+            Some(root) => std::path::absolute(root).unwrap_or_else(|_| root.clone()).join(scenario.object_set()),
+        }
+    }
+
     fn load(&self, scenario: Scenario) -> Result<Vec<clutterbench::objects::ObjectKind>> {
         let dir = self.root().join(scenario.object_set());
         Ok(clutterbench::objects::load_set(&dir).with_context(|| format!("loading the '{}' object set (--objects)", scenario.object_set()))?)
@@ -61,6 +70,36 @@ impl CameraArgs {
 
 #[derive(Subcommand, Debug)]
 pub enum Command {
+    /// List the planners, one line each.
+    Planners,
+    /// Run (or resume) N trials of one planner on one scenario into DIR.
+    Run {
+        /// Planner name (see `clutterbench planners`).
+        #[arg(long)]
+        planner: String,
+        /// Scenario name (see `clutterbench scenarios`).
+        #[arg(long)]
+        scenario: Scenario,
+        /// Number of trials (0..N); trial i's seed depends only on (--seed, scenario, i).
+        #[arg(long, default_value_t = 101)]
+        trials: u64,
+        /// Base seed S0.
+        #[arg(long, default_value_t = 1)]
+        seed: u64,
+        /// Output folder: trials.csv, summary.csv, run.json. Rerunning resumes.
+        #[arg(long)]
+        out: PathBuf,
+        /// Worker threads (trials in parallel). Never changes an outcome.
+        #[arg(long, default_value_t = 1)]
+        jobs: usize,
+        /// Candidates sampled per target instance.
+        #[arg(long, default_value_t = 100, value_parser = clap::value_parser!(u64).range(1..=100000))]
+        candidates: u64,
+        #[command(flatten)]
+        objects: ObjectArgs,
+        #[command(flatten)]
+        camera: CameraArgs,
+    },
     /// List the six scenarios with their object counts.
     Scenarios(ObjectArgs),
     /// Build, settle and render one scene; write scene.xml, rgb.png, depth.png, mask.png, scene.json.
@@ -83,6 +122,34 @@ pub enum Command {
 
 pub fn run(cli: Cli) -> Result<()> {
     match cli.command {
+        Command::Planners => {
+            for (name, what) in clutterbench::planner::PLANNERS {
+                println!("{name:<10} {what}");
+            }
+            Ok(())
+        }
+        Command::Run { planner, scenario, trials, seed, out, jobs, candidates, objects, camera } => {
+            let planner = clutterbench::planner::by_name(&planner)?;
+            let kinds = objects.load(scenario)?;
+            let req = clutterbench::harness::runner::RunRequest {
+                planner: planner.as_ref(),
+                scenario,
+                trials,
+                seed,
+                out: out.clone(),
+                jobs,
+                plan: clutterbench::planner::PlanConfig { candidates_per_instance: candidates as usize },
+                camera: camera.config(),
+                kinds: &kinds,
+                objects_dir: objects.manifest_dir(scenario),
+            };
+            let s = clutterbench::harness::runner::run(&req)?;
+            println!(
+                "{} on {}: {}/{} successes = {:.1}% (95% Wilson CI {:.1}-{:.1}), mean plan {:.0} ms; results in {}",
+                s.planner, s.scenario, s.successes, s.trials, s.success_pct, s.ci95_low, s.ci95_high, s.mean_plan_ms, out.display()
+            );
+            Ok(())
+        }
         Command::Scenarios(objects) => {
             println!("{:<14} {:<7} {:>7} {:>8}", "scenario", "set", "copies", "objects");
             for s in Scenario::ALL {

@@ -11,10 +11,12 @@
 //! - [`report`]: success-rate statistics (Wilson, Clopper-Pearson, McNemar) and table exports.
 #![warn(missing_docs)]
 
+pub mod harness;
 pub mod imaging;
 pub mod math;
 pub mod objects;
 pub mod observation;
+pub mod planner;
 pub mod report;
 pub mod rng;
 pub mod sim;

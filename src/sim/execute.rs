@@ -7,7 +7,6 @@ use crate::math::Pose;
 use mujoco_rs::prelude::*;
 use mujoco_rs::wrappers::mj_model::traits::ModelType;
 use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3};
-use rand::Rng;
 use serde::{Deserialize, Serialize};
 use std::fmt;
 
@@ -138,7 +137,10 @@ fn max_joint_jump(a: &[f64; 7], b: &[f64; 7]) -> f64 {
 /// Plans the arm motion for a grasp (TCP pose). A parallel gripper is symmetric under a
 /// half turn about its approach axis, so both rolls are tried and the one needing less
 /// motion from the ready pose is used. None when any pose is out of IK's reach.
-pub fn plan<R: Rng>(ik: &mut ArmIk, grasp: &Pose, cfg: &ExecConfig, rng: &mut R) -> Option<ArmPlan> {
+/// The plan is a function of the pose alone (IK restarts draw from a fixed-seed stream), so
+/// a privileged planner's rehearsal and the harness's execution move the arm identically.
+pub fn plan(ik: &mut ArmIk, grasp: &Pose, cfg: &ExecConfig) -> Option<ArmPlan> {
+    let rng = &mut crate::rng::stream(0x1c_5eed);
     let twin = Isometry3::from_parts(grasp.translation, grasp.rotation * UnitQuaternion::from_axis_angle(&Vector3::z_axis(), std::f64::consts::PI));
     let mut best: Option<(f64, ArmPlan)> = None;
     for tcp in [*grasp, twin] {
@@ -349,7 +351,7 @@ mod tests {
                 }
                 None => (Vector3::new(0.5, 0.3, 0.1), Vector3::y()),
             };
-            let pl = plan(ik, &top_down(p, closing), &cfg, &mut crate::rng::stream(1)).expect("reachable");
+            let pl = plan(ik, &top_down(p, closing), &cfg).expect("reachable");
             execute(&mut data, &scene.layout, &pl, 0.07, &rest, targets, &cfg)
         };
         let cube = scene.instances.iter().find(|i| i.kind_name == "cube").unwrap().id;

@@ -1,0 +1,97 @@
+//! One trial, start to finish. Stopping rules, in order:
+//! 1. build and settle the scene of (scenario, trial seed); draw the target kind;
+//! 2. render one observation; the planner returns candidates, best first;
+//! 3. the first candidate that IK can reach is executed; none reachable -> `no_grasp`;
+//! 4. the outcome comes from the physics at the end of the hold.
+use super::records::TrialRecord;
+use crate::math::{pos, quat_wxyz};
+use crate::objects::ObjectKind;
+use crate::planner::{PlanConfig, PlanInput, Planner, Privileged};
+use crate::rng;
+use crate::sim::camera::{self, CameraConfig};
+use crate::sim::execute::{self, ExecConfig, Outcome};
+use crate::sim::ik::ArmIk;
+use crate::sim::scenario::Scenario;
+use crate::sim::scene::{Scene, SettleConfig, TABLE_HEIGHT};
+use anyhow::{Context, Result};
+use std::time::Instant;
+
+/// Everything a trial needs besides its index; shared by all workers.
+pub struct TrialContext<'a> {
+    /// Scenario.
+    pub scenario: Scenario,
+    /// Base seed S0.
+    pub base_seed: u64,
+    /// The object set.
+    pub kinds: &'a [ObjectKind],
+    /// The planner.
+    pub planner: &'a dyn Planner,
+    /// Planner settings.
+    pub plan: PlanConfig,
+    /// Camera settings.
+    pub camera: CameraConfig,
+    /// Settling rules.
+    pub settle: SettleConfig,
+    /// Execution settings.
+    pub exec: ExecConfig,
+}
+
+/// Trial `index`'s seed: a function of (S0, scenario, index) alone, so every planner meets
+/// the same scenes and targets, whatever the number of jobs or the order of completion.
+pub fn trial_seed(base_seed: u64, scenario: Scenario, index: u64) -> u64 {
+    rng::derive_index(rng::derive(base_seed, scenario.name()), index)
+}
+
+/// Runs trial `index`.
+pub fn run_trial(ctx: &TrialContext<'_>, index: u64) -> Result<TrialRecord> {
+    let seed = trial_seed(ctx.base_seed, ctx.scenario, index);
+    let t0 = Instant::now();
+    let scene = Scene::build(ctx.scenario, seed, ctx.kinds.to_vec(), &ctx.settle).with_context(|| format!("building the scene of trial {index} (seed {seed})"))?;
+    let mut data = scene.settled_data();
+    let mut noise_rng = rng::stream(rng::derive(seed, "camera-noise"));
+    let frame = camera::render(&mut data, &scene.layout, &ctx.camera, &mut noise_rng)?;
+    let obs = camera::observation(&frame, &scene.target_instances, TABLE_HEIGHT);
+    let settle_ms = t0.elapsed().as_secs_f64() * 1e3;
+
+    let t1 = Instant::now();
+    let privileged = ctx.planner.privileged().then_some(Privileged { scene: &scene, exec: &ctx.exec });
+    let mut planner_rng = rng::stream(rng::derive(seed, "planner"));
+    let candidates = ctx
+        .planner
+        .plan(PlanInput { obs: &obs, config: ctx.plan, privileged }, &mut planner_rng)
+        .with_context(|| format!("planner '{}' failed on trial {index}", ctx.planner.name()))?;
+    let plan_ms = t1.elapsed().as_secs_f64() * 1e3;
+
+    let t2 = Instant::now();
+    let mut ik = ArmIk::new()?;
+    let mut rec = TrialRecord::new(ctx.scenario.name(), ctx.planner.name(), index, seed);
+    rec.target_kind = scene.target_kind_name().to_string();
+    rec.n_objects = scene.instances.len();
+    rec.n_target_instances = scene.target_instances.len();
+    rec.visible_targets = scene.target_instances.iter().filter(|&&i| obs.cloud(i).is_some()).count();
+    rec.candidates = candidates.len();
+    rec.settle_steps = scene.stats.steps;
+    rec.outcome = Outcome::NoGrasp.name().to_string();
+    let rest: Vec<f64> = scene.rest_poses.iter().map(|p| p.translation.vector.z).collect();
+    for c in &candidates {
+        rec.ik_tried += 1;
+        let Some(plan) = execute::plan(&mut ik, &c.pose, &ctx.exec) else { continue };
+        let e = execute::execute(&mut data, &scene.layout, &plan, c.width, &rest, &scene.target_instances, &ctx.exec);
+        let p = pos(&c.pose);
+        let q = quat_wxyz(&c.pose);
+        rec.chosen_instance = Some(c.instance);
+        rec.score = Some(c.score);
+        (rec.x, rec.y, rec.z) = (Some(p[0]), Some(p[1]), Some(p[2]));
+        (rec.qw, rec.qx, rec.qy, rec.qz) = (Some(q[0]), Some(q[1]), Some(q[2]), Some(q[3]));
+        rec.width = Some(c.width);
+        rec.outcome = e.outcome.name().to_string();
+        rec.success = (e.outcome == Outcome::Success) as u8;
+        rec.held_instance = e.held_instance;
+        rec.exec_steps = e.steps;
+        break;
+    }
+    rec.plan_ms = plan_ms;
+    rec.sim_ms = t2.elapsed().as_secs_f64() * 1e3;
+    rec.settle_ms = settle_ms;
+    Ok(rec)
+}

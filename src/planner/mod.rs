@@ -1,0 +1,101 @@
+//! The planner interface: every method, learned or not, is a [`Planner`].
+//!
+//! **Who drives it.** The harness builds and settles a scene, renders one [`Observation`],
+//! and calls [`Planner::plan`] once per trial with a seeded RNG. The planner returns grasp
+//! candidates, best first. The harness then executes the best-ranked candidate that IK can
+//! reach (the same rule for every planner); if none is reachable the trial's outcome is
+//! `no_grasp`.
+//!
+//! **What a planner may look at.** Only the observation: depth, intrinsics, camera pose,
+//! instance masks, per-instance world-frame clouds, the target instance ids and the known
+//! table height. Simulator state (object poses, meshes, contacts, the model) is off limits to
+//! every planner except `oracle`, which is privileged: it receives [`Privileged`] access and
+//! says so in its name and docs. The harness hands [`Privileged`] only to planners whose
+//! [`Planner::privileged`] returns true.
+use crate::math::Pose;
+use crate::observation::Observation;
+use anyhow::{bail, Result};
+use rand_chacha::ChaCha8Rng;
+
+mod oracle;
+mod random;
+pub mod sampling;
+
+pub use oracle::OraclePlanner;
+pub use random::RandomPlanner;
+
+/// One grasp candidate: a TCP pose in the world (+z = approach, +y = finger closing axis),
+/// the hand opening in metres, a score (higher is better), and the target instance it was
+/// sampled on.
+#[derive(Clone, Debug)]
+pub struct Candidate {
+    /// `world_from_tcp`.
+    pub pose: Pose,
+    /// Opening, metres (the hand opens at most 0.08).
+    pub width: f64,
+    /// Planner score; comparable within one planner only.
+    pub score: f64,
+    /// The target instance the candidate aims at.
+    pub instance: usize,
+}
+
+/// Settings the harness passes to every planner.
+#[derive(Clone, Copy, Debug)]
+pub struct PlanConfig {
+    /// Candidates sampled per target instance (the paper uses 100).
+    pub candidates_per_instance: usize,
+}
+
+impl Default for PlanConfig {
+    fn default() -> Self {
+        PlanConfig { candidates_per_instance: 100 }
+    }
+}
+
+/// Simulator access for privileged planners only.
+pub struct Privileged<'a> {
+    /// The settled scene (model and state).
+    pub scene: &'a crate::sim::scene::Scene,
+    /// How the harness will execute grasps.
+    pub exec: &'a crate::sim::execute::ExecConfig,
+}
+
+/// What a planner receives for one trial.
+pub struct PlanInput<'a> {
+    /// The observation.
+    pub obs: &'a Observation,
+    /// Settings.
+    pub config: PlanConfig,
+    /// Simulator access; `Some` only for privileged planners.
+    pub privileged: Option<Privileged<'a>>,
+}
+
+/// A grasp planner.
+pub trait Planner: Send + Sync {
+    /// The name used on the command line and in result files.
+    fn name(&self) -> &str;
+    /// True only for planners that read simulator state (the oracle).
+    fn privileged(&self) -> bool {
+        false
+    }
+    /// Candidates, best first (may be empty).
+    fn plan(&self, input: PlanInput<'_>, rng: &mut ChaCha8Rng) -> Result<Vec<Candidate>>;
+}
+
+/// Every planner: (name, one-line description).
+pub const PLANNERS: [(&str, &str); 2] = [
+    ("random", "floor: uniform random 6-DoF candidates on the target clouds, one picked at random"),
+    ("oracle", "ceiling (PRIVILEGED: simulates candidates in a copy of the scene) for the random sampler"),
+];
+
+/// Builds a planner by name.
+pub fn by_name(name: &str) -> Result<Box<dyn Planner>> {
+    Ok(match name {
+        "random" => Box::new(RandomPlanner),
+        "oracle" => Box::new(OraclePlanner::default()),
+        _ => bail!(
+            "unknown planner '{name}' (--planner); known: {}",
+            PLANNERS.iter().map(|p| p.0).collect::<Vec<_>>().join(", ")
+        ),
+    })
+}
