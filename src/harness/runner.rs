@@ -154,3 +154,68 @@ pub fn run(req: &RunRequest<'_>) -> Result<SummaryRow> {
     s.progress.finish();
     Ok(summarize(scenario, planner, &s.rows))
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::planner::by_name;
+    use crate::sim::scene::test_kinds;
+
+    fn request<'a>(planner: &'a dyn Planner, kinds: &'a [ObjectKind], out: &Path, trials: u64, jobs: usize) -> RunRequest<'a> {
+        RunRequest {
+            planner,
+            scenario: Scenario::BlockNormal,
+            trials,
+            seed: 7,
+            out: out.to_path_buf(),
+            jobs,
+            plan: PlanConfig { candidates_per_instance: 20 },
+            camera: CameraConfig { width: 160, height: 120, ..Default::default() },
+            kinds,
+            objects_dir: PathBuf::from("test"),
+        }
+    }
+
+    fn outcome_columns(dir: &Path) -> Vec<(u64, u64, String, String, Option<usize>)> {
+        let mut rows: Vec<_> = read_trials(&dir.join("trials.csv"))
+            .unwrap()
+            .into_iter()
+            .map(|r| (r.trial, r.seed, r.target_kind, r.outcome, r.chosen_instance))
+            .collect();
+        rows.sort_by_key(|r| r.0);
+        rows
+    }
+
+    #[test]
+    fn jobs_do_not_change_outcomes_and_runs_resume() {
+        let kinds = test_kinds::three();
+        let planner = by_name("random").unwrap();
+        let tmp = std::env::temp_dir().join(format!("cb_runner_{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&tmp);
+        let (a, b, c) = (tmp.join("a"), tmp.join("b"), tmp.join("c"));
+        let sa = run(&request(planner.as_ref(), &kinds, &a, 4, 1)).unwrap();
+        run(&request(planner.as_ref(), &kinds, &b, 4, 2)).unwrap();
+        assert_eq!(sa.trials, 4);
+        assert_eq!(outcome_columns(&a), outcome_columns(&b));
+        // Interrupted run: two trials, then a crash mid-row, then resume to four.
+        run(&request(planner.as_ref(), &kinds, &c, 2, 1)).unwrap();
+        let path = c.join("trials.csv");
+        let mut text = std::fs::read_to_string(&path).unwrap();
+        text.push_str("block-normal,random,9,123,cu");
+        std::fs::write(&path, text).unwrap();
+        let sc = run(&request(planner.as_ref(), &kinds, &c, 4, 2)).unwrap();
+        assert_eq!(sc.trials, 4);
+        assert_eq!(outcome_columns(&a), outcome_columns(&c));
+        // Rerunning a finished run adds nothing.
+        run(&request(planner.as_ref(), &kinds, &c, 4, 1)).unwrap();
+        assert_eq!(read_trials(&path).unwrap().len(), 4);
+        // Different arguments into the same folder are refused, naming the difference.
+        let mut other = request(planner.as_ref(), &kinds, &c, 4, 1);
+        other.seed = 8;
+        let err = run(&other).unwrap_err().to_string();
+        assert!(err.contains("seed"), "{err}");
+        let summary = std::fs::read_to_string(c.join("summary.csv")).unwrap();
+        assert!(summary.starts_with("scenario,planner,trials,successes,success_pct,ci95_low,ci95_high,mean_plan_ms\n"), "{summary}");
+        let _ = std::fs::remove_dir_all(&tmp);
+    }
+}

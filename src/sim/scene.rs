@@ -350,9 +350,49 @@ pub(crate) mod test_kinds {
     }
 }
 
+/// Loads a scene document and simulates it from its initial state (qpos0) and from its
+/// `settled` keyframe; returns the largest object displacement (m) and rotation (rad) over
+/// `seconds`. A settled scene must stay at rest in MuJoCo's own hands.
+pub fn drift_of_saved_scene(xml: &str, n_objects: usize, seconds: f64) -> Result<(f64, f64)> {
+    let model = MjModel::from_xml_string(xml).map_err(|e| anyhow::anyhow!("MuJoCo rejected scene.xml: {e}"))?;
+    let layout = Layout::new(&model, n_objects)?;
+    let mut worst: (f64, f64) = (0.0, 0.0);
+    for key in [None, Some(0usize)] {
+        let mut data = MjData::new(&model);
+        if let Some(k) = key {
+            data.reset_keyframe(k).map_err(|e| anyhow::anyhow!("{e}"))?;
+        }
+        data.forward();
+        let start: Vec<Pose> = (0..n_objects).map(|i| layout.object_pose(&data, i)).collect();
+        let steps = (seconds / model.opt().timestep).round() as usize;
+        for _ in 0..steps {
+            data.step();
+        }
+        for (i, s) in start.iter().enumerate() {
+            let now = layout.object_pose(&data, i);
+            worst.0 = worst.0.max((now.translation.vector - s.translation.vector).norm());
+            worst.1 = worst.1.max(now.rotation.angle_to(&s.rotation));
+        }
+    }
+    Ok(worst)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn saved_scene_stays_at_rest_and_rebuilds_identically() {
+        let a = Scene::build(Scenario::BlockDense, 11, test_kinds::three(), &SettleConfig::default()).unwrap();
+        let b = Scene::build(Scenario::BlockDense, 11, test_kinds::three(), &SettleConfig::default()).unwrap();
+        assert_eq!(a.settled_qpos, b.settled_qpos, "same seed, same settled state bit for bit");
+        assert_eq!(a.to_xml(), b.to_xml());
+        let c = Scene::build(Scenario::BlockDense, 12, test_kinds::three(), &SettleConfig::default()).unwrap();
+        assert_ne!(a.settled_qpos, c.settled_qpos);
+        let (d, r) = drift_of_saved_scene(&a.to_xml(), a.instances.len(), 1.0).unwrap();
+        eprintln!("drift {d} m, {r} rad");
+        assert!(d < 0.002 && r < 1f64.to_radians(), "settled objects moved {d} m / {r} rad in 1 s");
+    }
 
     #[test]
     fn render_a_settled_scene_for_inspection() {
