@@ -72,6 +72,21 @@ impl CameraArgs {
 pub enum Command {
     /// List the planners, one line each.
     Planners,
+    /// Collect every summary.csv under --runs into CSV, Markdown and LaTeX tables.
+    Table {
+        /// Folder searched (recursively) for summary.csv files.
+        #[arg(long)]
+        runs: PathBuf,
+        /// Output folder for NAME.csv, NAME.md, NAME.tex.
+        #[arg(long)]
+        out: PathBuf,
+        /// File stem of the tables.
+        #[arg(long, default_value = "results")]
+        name: String,
+        /// Row order of planners (comma separated); others follow.
+        #[arg(long, value_delimiter = ',')]
+        order: Vec<String>,
+    },
     /// Run (or resume) N trials of one planner on one scenario into DIR.
     Run {
         /// Planner name (see `clutterbench planners`).
@@ -122,6 +137,16 @@ pub enum Command {
 
 pub fn run(cli: Cli) -> Result<()> {
     match cli.command {
+        Command::Table { runs, out, name, order } => {
+            use clutterbench::harness::collect;
+            let files = collect::find_summaries(&runs)?;
+            let table = collect::table(collect::read_summaries(&files)?, &order)?;
+            std::fs::create_dir_all(&out).with_context(|| format!("creating {}", out.display()))?;
+            for p in clutterbench::report::write_all(&table, &out, &name)? {
+                println!("wrote {}", p.display());
+            }
+            Ok(())
+        }
         Command::Planners => {
             for (name, what) in clutterbench::planner::PLANNERS {
                 println!("{name:<10} {what}");

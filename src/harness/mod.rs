@@ -1,4 +1,5 @@
 //! The experiment harness: one trial, the parallel resumable runner, and its result files.
+pub mod collect;
 pub mod progress;
 pub mod records;
 pub mod runner;
