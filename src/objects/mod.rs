@@ -1,1 +1,25 @@
 //! The object library: generated meshes, URDF files, and their loader.
+//!
+//! - [`mesh`]: [`TriMesh`], mass properties, closedness and convexity checks.
+//! - [`shapes`]: closed-mesh generators (boxes, prisms, lathes, ellipsoids, tubes).
+//! - [`hull`]: 3D convex hull for the convex collision pieces.
+//! - [`obj`]: OBJ writer and reader.
+//! - [`catalog`]: the 15 kinds (7 blocks, 8 household objects).
+//! - [`generate`]: writes the catalogue as URDF + OBJ (`clutterbench gen-objects`).
+//! - [`load`]: reads URDF kinds ([`load_kind`], [`load_set`]).
+pub use error::ObjectError;
+pub use kind::{CollisionPart, CollisionShape, ObjectKind};
+pub use load::{library_dir, load_kind, load_set};
+pub use material::{Material, MATERIALS};
+pub use mesh::{MassProperties, TriMesh};
+
+pub mod catalog;
+mod error;
+pub mod generate;
+pub mod hull;
+mod kind;
+mod load;
+pub mod material;
+pub mod mesh;
+pub mod obj;
+pub mod shapes;
