@@ -2,6 +2,7 @@
 //! deterministic: fixed float formatting, fixed order, no timestamps.
 use super::catalog::{Geometry, KindSpec, MassSpec, KINDS};
 use super::error::ObjectError;
+use super::hull::convex_hull;
 use super::kind::{CollisionPart, CollisionShape};
 use super::obj::{to_obj_string, OBJ_DECIMALS};
 use crate::math::Pose;
@@ -32,14 +33,19 @@ fn io(path: &Path) -> impl FnOnce(std::io::Error) -> ObjectError + '_ {
     move |source| ObjectError::Io { path: path.to_path_buf(), source }
 }
 
-/// Formats a length with 6 decimals, never "-0.000000".
-fn f6(x: f64) -> String {
-    let s = format!("{x:.6}");
+/// Formats with `d` decimals, never a negative zero.
+fn fixed(x: f64, d: usize) -> String {
+    let s = format!("{x:.d$}");
     if s.trim_start_matches('-').chars().all(|c| c == '0' || c == '.') {
-        "0.000000".to_string()
+        format!("{:.d$}", 0.0)
     } else {
         s
     }
+}
+
+/// Formats a length with 6 decimals (micrometres).
+fn f6(x: f64) -> String {
+    fixed(x, 6)
 }
 
 fn fe(x: f64) -> String {
@@ -72,7 +78,8 @@ fn to_link_frame(mut g: Geometry) -> Geometry {
             CollisionShape::ConvexMesh(m) => {
                 let mut world = m.transformed(&(shift * p.origin));
                 world.round_to(OBJ_DECIMALS);
-                *m = world;
+                // Re-hull the rounded points: rounding can tilt sliver faces by microns.
+                *m = convex_hull(&world.vertices).expect("a rounded convex part stays full-dimensional");
                 p.origin = Pose::identity();
             }
             _ => {
@@ -131,7 +138,7 @@ fn write_kind(set_dir: &Path, spec: &KindSpec) -> Result<GeneratedKind, ObjectEr
     let _ = writeln!(x, "<robot name=\"{}\">", spec.name);
     let _ = writeln!(x, "  <link name=\"{}\">", spec.name);
     let _ = writeln!(x, "    <inertial>");
-    let _ = writeln!(x, "      <origin xyz=\"{:.9} {:.9} {:.9}\" rpy=\"0 0 0\"/>", mp.centroid[0], mp.centroid[1], mp.centroid[2]);
+    let _ = writeln!(x, "      <origin xyz=\"{} {} {}\" rpy=\"0 0 0\"/>", fixed(mp.centroid[0], 9), fixed(mp.centroid[1], 9), fixed(mp.centroid[2], 9));
     let _ = writeln!(x, "      <mass value=\"{mass:.9}\"/>");
     let _ = writeln!(
         x,
