@@ -72,6 +72,12 @@ impl CameraArgs {
 pub enum Command {
     /// List the planners, one line each.
     Planners,
+    /// Generate the object library (URDF + OBJ files) from the built-in catalogue.
+    GenObjects {
+        /// Output folder.
+        #[arg(long, default_value = "objects")]
+        out: PathBuf,
+    },
     /// Collect every summary.csv under --runs into CSV, Markdown and LaTeX tables.
     Table {
         /// Folder searched (recursively) for summary.csv files.
@@ -145,6 +151,11 @@ pub fn run(cli: Cli) -> Result<()> {
             for p in clutterbench::report::write_all(&table, &out, &name)? {
                 println!("wrote {}", p.display());
             }
+            Ok(())
+        }
+        Command::GenObjects { out } => {
+            let kinds = clutterbench::objects::generate::write_library(&out)?;
+            println!("wrote {} object kinds under {}", kinds.len(), out.display());
             Ok(())
         }
         Command::Planners => {
