@@ -37,6 +37,7 @@ impl Planner for OraclePlanner {
         let mut ik = ArmIk::new()?;
         let rest: Vec<f64> = scene.rest_poses.iter().map(|p| p.translation.vector.z).collect();
         let mut tried = 0;
+        let rehearsal = execute::ExecConfig { stop_when_hopeless: true, ..*sim.exec };
         for mut c in candidates {
             if tried >= self.budget {
                 break;
@@ -45,7 +46,7 @@ impl Planner for OraclePlanner {
             let Some(plan) = execute::plan(&mut ik, &c.pose, sim.exec) else { continue };
             tried += 1;
             let mut data = scene.settled_data();
-            let e = execute::execute(&mut data, &scene.layout, &plan, c.width, &rest, &scene.target_instances, sim.exec);
+            let e = execute::execute(&mut data, &scene.layout, &plan, c.width, &rest, &scene.target_instances, &rehearsal);
             if e.outcome == Outcome::Success {
                 c.score = 1.0;
                 return Ok(vec![c]);

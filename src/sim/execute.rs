@@ -82,6 +82,9 @@ pub struct ExecConfig {
     pub t_hold: f64,
     /// Waypoints on each straight-line segment.
     pub line_waypoints: usize,
+    /// Stop after closing when no target is between both fingers (the trial cannot succeed);
+    /// for rehearsals only: the outcome is then `empty` even if a non-target would be lifted.
+    pub stop_when_hopeless: bool,
 }
 
 impl Default for ExecConfig {
@@ -97,6 +100,7 @@ impl Default for ExecConfig {
             t_lift: 1.0,
             t_hold: 0.5,
             line_waypoints: 6,
+            stop_when_hopeless: false,
         }
     }
 }
@@ -289,6 +293,9 @@ pub fn execute<M: ModelType>(
         return fail(steps);
     }
     let pinched_after_close = pinched(data, layout);
+    if cfg.stop_when_hopeless && !pinched_after_close.iter().any(|i| targets.contains(i)) {
+        return Execution { outcome: Outcome::Empty, held_instance: None, steps };
+    }
     if !run_phase(data, layout, cfg.t_lift, &mut steps, |s| path_at(&grasp_q, &plan.lift, s)) {
         return fail(steps);
     }
