@@ -44,7 +44,7 @@ pub struct SettleConfig {
 
 impl Default for SettleConfig {
     fn default() -> Self {
-        SettleConfig { max_linear: 0.005, max_angular: 0.05, max_time: 6.0, min_time: 0.4, max_redrops: 5 }
+        SettleConfig { max_linear: 0.002, max_angular: 0.02, max_time: 6.0, min_time: 0.4, max_redrops: 5 }
     }
 }
 

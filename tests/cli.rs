@@ -1,0 +1,125 @@
+//! The command line, end to end, on tiny runs.
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+fn bin() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_clutterbench"))
+}
+
+fn temp_dir(tag: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("clutterbench-cli-{tag}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    d
+}
+
+fn ok(out: Output) -> String {
+    assert!(out.status.success(), "command failed: {}\n{}", String::from_utf8_lossy(&out.stdout), String::from_utf8_lossy(&out.stderr));
+    String::from_utf8(out.stdout).unwrap()
+}
+
+fn err(out: Output) -> String {
+    assert!(!out.status.success(), "command should have failed");
+    String::from_utf8(out.stderr).unwrap()
+}
+
+const HEADER: &str = "scenario,planner,trial,seed,target_kind,n_objects,n_target_instances,chosen_instance,success,outcome,score,x,y,z,qw,qx,qy,qz,width,plan_ms,sim_ms";
+const OUTCOMES: [&str; 7] = ["success", "wrong_object", "empty", "ik_failed", "slipped", "sim_error", "no_grasp"];
+
+/// (trial, seed, target_kind, n_objects, chosen_instance, success, outcome, x) per row, sorted by trial.
+fn outcome_columns(dir: &Path) -> Vec<Vec<String>> {
+    let mut rdr = csv::Reader::from_path(dir.join("trials.csv")).unwrap();
+    let headers = rdr.headers().unwrap().clone();
+    let idx: Vec<usize> = ["trial", "seed", "target_kind", "n_objects", "chosen_instance", "success", "outcome", "x", "qw", "width"]
+        .iter()
+        .map(|c| headers.iter().position(|h| h == *c).unwrap())
+        .collect();
+    let mut rows: Vec<Vec<String>> = rdr.records().map(|r| { let r = r.unwrap(); idx.iter().map(|&i| r[i].to_string()).collect() }).collect();
+    rows.sort_by_key(|r| r[0].parse::<u64>().unwrap());
+    rows
+}
+
+#[test]
+fn scenarios_lists_six_with_counts() {
+    let text = ok(bin().arg("scenarios").output().unwrap());
+    for (name, n) in [("block-normal", 14), ("block-medium", 21), ("block-dense", 35), ("novel-single", 8), ("novel-medium", 16), ("novel-dense", 24)] {
+        let line = text.lines().find(|l| l.starts_with(name)).unwrap_or_else(|| panic!("{name} missing:\n{text}"));
+        assert!(line.trim_end().ends_with(&n.to_string()), "{line}");
+    }
+}
+
+#[test]
+fn scene_writes_every_file_and_the_same_seed_gives_the_same_scene() {
+    let (a, b) = (temp_dir("scene-a"), temp_dir("scene-b"));
+    for d in [&a, &b] {
+        ok(bin().args(["scene", "--scenario", "block-dense", "--seed", "3", "--width", "160", "--height", "120", "--out"]).arg(d).output().unwrap());
+    }
+    for f in ["scene.xml", "rgb.png", "depth.png", "mask.png", "mask_vis.png", "scene.json"] {
+        assert!(a.join(f).exists(), "{f} missing");
+    }
+    let ja = std::fs::read_to_string(a.join("scene.json")).unwrap();
+    assert_eq!(ja, std::fs::read_to_string(b.join("scene.json")).unwrap(), "same seed, different scene.json");
+    assert_eq!(std::fs::read(a.join("depth.png")).unwrap(), std::fs::read(b.join("depth.png")).unwrap());
+    let v: serde_json::Value = serde_json::from_str(&ja).unwrap();
+    assert_eq!(v["objects"].as_array().unwrap().len(), 35);
+    let targets = v["target_instances"].as_array().unwrap();
+    assert_eq!(targets.len(), 5, "every instance of the target kind is a target");
+    assert_eq!(v["camera"]["intrinsics"]["width"], 160);
+    // scene.xml is a complete model that stays at rest under MuJoCo's own simulation.
+    let xml = std::fs::read_to_string(a.join("scene.xml")).unwrap();
+    let (d, r) = clutterbench::sim::scene::drift_of_saved_scene(&xml, 35, 1.0).unwrap();
+    assert!(d < 0.003 && r < 2f64.to_radians(), "settled scene drifted {d} m / {r} rad in 1 s");
+    // Another seed gives another scene.
+    let c = temp_dir("scene-c");
+    ok(bin().args(["scene", "--scenario", "block-dense", "--seed", "4", "--width", "160", "--height", "120", "--out"]).arg(&c).output().unwrap());
+    assert_ne!(ja, std::fs::read_to_string(c.join("scene.json")).unwrap());
+    for d in [a, b, c] {
+        let _ = std::fs::remove_dir_all(d);
+    }
+}
+
+#[test]
+fn tiny_runs_write_wellformed_csvs_and_repeat_exactly() {
+    let (a, b) = (temp_dir("run-a"), temp_dir("run-b"));
+    let args = |d: &Path, jobs: &str| {
+        let mut c = bin();
+        c.args(["run", "--planner", "random", "--scenario", "block-dense", "--trials", "3", "--seed", "1", "--candidates", "20", "--width", "160", "--height", "120", "--jobs", jobs, "--out"]).arg(d);
+        c
+    };
+    ok(args(&a, "1").output().unwrap());
+    ok(args(&b, "2").output().unwrap());
+    let trials = std::fs::read_to_string(a.join("trials.csv")).unwrap();
+    assert!(trials.starts_with(HEADER), "trials.csv header: {}", trials.lines().next().unwrap());
+    let rows = outcome_columns(&a);
+    assert_eq!(rows.len(), 3);
+    for r in &rows {
+        assert!(OUTCOMES.contains(&r[6].as_str()), "outcome {}", r[6]);
+        assert_eq!(r[5] == "1", r[6] == "success");
+        assert_eq!(r[3], "35");
+    }
+    assert_eq!(rows, outcome_columns(&b), "--jobs 1 and --jobs 2 differ");
+    let summary = std::fs::read_to_string(a.join("summary.csv")).unwrap();
+    let mut lines = summary.lines();
+    assert_eq!(lines.next().unwrap(), "scenario,planner,trials,successes,success_pct,ci95_low,ci95_high,mean_plan_ms");
+    assert!(lines.next().unwrap().starts_with("block-dense,random,3,"));
+    // The same command again resumes a finished run: nothing added.
+    ok(args(&a, "2").output().unwrap());
+    assert_eq!(outcome_columns(&a), rows);
+    // Different arguments into the same folder are refused, naming what differs.
+    let e = err(bin().args(["run", "--planner", "random", "--scenario", "block-dense", "--trials", "3", "--seed", "2", "--out"]).arg(&a).output().unwrap());
+    assert!(e.contains("seed") && e.contains("different arguments"), "{e}");
+    for d in [a, b] {
+        let _ = std::fs::remove_dir_all(d);
+    }
+}
+
+#[test]
+fn bad_input_names_what_to_fix() {
+    let e = err(bin().args(["run", "--planner", "nope", "--scenario", "block-dense", "--out", "/tmp/x"]).output().unwrap());
+    assert!(e.contains("--planner") && e.contains("random"), "{e}");
+    let e = err(bin().args(["scene", "--scenario", "block-huge", "--seed", "1", "--out", "/tmp/x"]).output().unwrap());
+    assert!(e.contains("--scenario") && e.contains("block-dense"), "{e}");
+    let e = err(bin().args(["scene", "--scenario", "block-dense", "--seed", "1", "--objects", "/nonexistent", "--out", "/tmp/x"]).output().unwrap());
+    assert!(e.contains("--objects") && e.contains("/nonexistent"), "{e}");
+    let planners = ok(bin().arg("planners").output().unwrap());
+    assert!(planners.contains("random") && planners.contains("oracle"));
+}
