@@ -402,8 +402,9 @@ mod tests {
                 CollisionShape::Cylinder { radius, length } => PI * radius * radius * length,
                 CollisionShape::Sphere { radius } => 4.0 / 3.0 * PI * radius.powi(3),
             }).sum();
+            eprintln!("{name}: collision / visual volume = {:.4}", c / v);
             assert!(g.collision.len() > 1);
-            assert!((c - v).abs() / v < 0.2, "{name}: visual {v} collision {c}");
+            assert!((c - v).abs() / v < 0.03, "{name}: visual {v} collision {c}");
         }
     }
 

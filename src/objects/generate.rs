@@ -2,6 +2,7 @@
 //! deterministic: fixed float formatting, fixed order, no timestamps.
 use super::catalog::{Geometry, KindSpec, MassSpec, KINDS};
 use super::error::ObjectError;
+use super::material::MATERIALS;
 use super::hull::convex_hull;
 use super::kind::{CollisionPart, CollisionShape};
 use super::obj::{to_obj_string, OBJ_DECIMALS};
@@ -226,5 +227,14 @@ fn readme(kinds: &[GeneratedKind]) -> String {
             k.spec.grasp_width * 1e3, k.spec.grasp_note, k.spec.description
         );
     }
+    let _ = writeln!(s, "\nFriction per material (MuJoCo sliding, torsional, rolling; `src/objects/material.rs`):\n");
+    let _ = writeln!(s, "| material | sliding | torsional | rolling |");
+    let _ = writeln!(s, "|---|---|---|---|");
+    for (name, f) in MATERIALS {
+        let _ = writeln!(s, "| {name} | {} | {} | {} |", f[0], f[1], f[2]);
+    }
+    let _ = writeln!(s, "\nCollision approximations: cylinders are exact primitives (visual: 32/48-gon); the arch's");
+    let _ = writeln!(s, "slabs dip at most 0.3 mm into the cut-out; the mug's 12 wall sectors are chords (up to 1.4 mm");
+    let _ = writeln!(s, "inside the outer wall, 1.2 mm into the cavity); banana and handle pieces are hulls of ring groups.");
     s
 }

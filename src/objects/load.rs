@@ -57,7 +57,7 @@ fn load_mesh(urdf: &Path, filename: &str, scale: Option<urdf_rs::Vec3>) -> Resul
     let full = mesh_path(urdf, filename)?;
     let mut m = read_obj(&full)?;
     if let Some(s) = scale {
-        if !finite(&s.0) || s.0.iter().any(|&x| x == 0.0) {
+        if !finite(&s.0) || s.0.contains(&0.0) {
             return Err(invalid(urdf, format!("mesh '{filename}': bad scale {:?}", s.0)));
         }
         m = m.scaled(s.0);
