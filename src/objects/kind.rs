@@ -67,11 +67,17 @@ impl CollisionPart {
         ([c.x - half[0], c.y - half[1], c.z - half[2]], [c.x + half[0], c.y + half[1], c.z + half[2]])
     }
 
-    /// An upper bound of the distance from the link origin to any point of the part.
+    /// The largest distance from the link origin to a point of the part (exact for boxes,
+    /// spheres and meshes; an upper bound for off-centre cylinders).
     pub fn max_distance(&self) -> f64 {
         let c = self.origin.translation.vector.norm();
         match &self.shape {
-            CollisionShape::Box { half_extents: h } => c + Vector3::new(h[0], h[1], h[2]).norm(),
+            CollisionShape::Box { half_extents: h } => (0..8)
+                .map(|i| {
+                    let s = |b: usize| if i >> b & 1 == 1 { 1.0 } else { -1.0 };
+                    Vector3::from(apply(&self.origin, [s(0) * h[0], s(1) * h[1], s(2) * h[2]])).norm()
+                })
+                .fold(0.0, f64::max),
             CollisionShape::Cylinder { radius, length } => c + (radius * radius + length * length / 4.0).sqrt(),
             CollisionShape::Sphere { radius } => c + radius,
             CollisionShape::ConvexMesh(m) => m
