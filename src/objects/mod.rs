@@ -6,7 +6,8 @@
 //! - [`obj`]: OBJ writer and reader.
 //! - [`catalog`]: the 15 kinds (7 blocks, 8 household objects).
 //! - [`generate`]: writes the catalogue as URDF + OBJ (`clutterbench gen-objects`).
-//! - [`load`]: reads URDF kinds ([`load_kind`], [`load_set`]).
+//! - `load`: reads URDF kinds ([`load_kind`], [`load_set`]); `kind`: [`ObjectKind`] and its
+//!   collision parts; `material`: the friction table; `error`: [`ObjectError`].
 pub use error::ObjectError;
 pub use kind::{CollisionPart, CollisionShape, ObjectKind};
 pub use load::{library_dir, load_kind, load_set};
