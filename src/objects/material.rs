@@ -7,9 +7,10 @@
 //! coefficients for the named surface pairs (wood on wood 0.3-0.6, cardboard 0.4-0.6,
 //! coated tin can 0.3-0.4, plastic / foam / glazed ceramic 0.4-0.8). Torsional and rolling
 //! values are MuJoCo-style small values (torsional in metres: a contact patch of a few mm).
-//! Rolling resistance (0.5 mm) is what stops a wooden cylinder or a can on a table within a
-//! few centimetres, as real ones do; with less, settled piles kept rolling apart for seconds.
-//! Object geoms use condim 6 so that torsional and rolling friction act at all.
+//! Rolling resistance (0.5 mm) is what stops a wooden cylinder or a can within a few
+//! centimetres, as real ones do; with less, settled piles kept rolling apart for seconds.
+//! MuJoCo applies torsional and rolling friction only on condim-6 contacts: the table (and
+//! any user scene that sets condim 6) uses them, object-object contacts are condim 3.
 use serde::{Deserialize, Serialize};
 
 /// A surface material: its URDF name and MuJoCo friction coefficients.

@@ -115,7 +115,7 @@ pub fn object_body(i: usize, kind: &ObjectKind, world_from_object: &Pose) -> Str
         let mesh_attr = mesh.map(|m| format!(" mesh=\"{m}\"")).unwrap_or_default();
         let _ = write!(
             out,
-            "\n      <geom name=\"obj{i}_g{k}\" type=\"{ty}\"{size_attr}{mesh_attr} pos=\"{}\" quat=\"{}\" friction=\"{}\" rgba=\"{rgba}\" condim=\"6\" contype=\"1\" conaffinity=\"3\" density=\"0\" group=\"0\"/>",
+            "\n      <geom name=\"obj{i}_g{k}\" type=\"{ty}\"{size_attr}{mesh_attr} pos=\"{}\" quat=\"{}\" friction=\"{}\" rgba=\"{rgba}\" contype=\"1\" conaffinity=\"3\" density=\"0\" group=\"0\"/>",
             nums(&pos(&part.origin)),
             nums(&quat_wxyz(&part.origin)),
             nums(&f)

@@ -27,7 +27,10 @@ pub const TABLE_X: (f64, f64) = (-0.1, 1.0);
 /// See [`TABLE_X`].
 pub const TABLE_Y: (f64, f64) = (-0.6, 0.6);
 
-/// Settling rules: simulate in chunks until every object is slower than the thresholds.
+/// Settling rules: simulate in 0.1 s windows until every object's mean speed over the last
+/// window is under the thresholds. Mean speed (displacement / window) rather than
+/// instantaneous velocity, because resting contacts vibrate at a few hundredths of a rad/s
+/// with no net motion.
 #[derive(Clone, Copy, Debug, Serialize)]
 pub struct SettleConfig {
     /// Linear speed threshold, m/s.
@@ -72,6 +75,8 @@ pub struct SettleStats {
     pub at_rest: bool,
     /// Largest object speed at the end, m/s.
     pub final_max_speed: f64,
+    /// Instances still above the speed thresholds when the time limit ended settling.
+    pub still_moving: Vec<usize>,
     /// Wall-clock seconds to assemble and compile the model.
     pub build_s: f64,
     /// Wall-clock seconds to settle.
@@ -250,7 +255,10 @@ fn settle_objects<R: Rng>(
     rng: &mut R,
 ) -> Result<SettleStats> {
     let dt = data.model().opt().timestep;
-    let chunk = ((0.05 / dt).round() as usize).max(1);
+    let window = 0.1;
+    let chunk = ((window / dt).round() as usize).max(1);
+    let mut last: Vec<Pose> = (0..instances.len()).map(|i| layout.object_pose(data, i)).collect();
+    let mut cold_restart_at: Option<f64> = None;
     let mut stats = SettleStats::default();
     let mut redrops = vec![0usize; instances.len()];
     loop {
@@ -288,14 +296,34 @@ fn settle_objects<R: Rng>(
                 redropped = true;
             }
         }
-        let max_speed = (0..instances.len()).map(|i| layout.object_speed(data, i)).fold((0.0f64, 0.0f64), |a, s| (a.0.max(s.0), a.1.max(s.1)));
+        let now: Vec<Pose> = (0..instances.len()).map(|i| layout.object_pose(data, i)).collect();
+        let speeds: Vec<(f64, f64)> = now
+            .iter()
+            .zip(&last)
+            .map(|(a, b)| ((a.translation.vector - b.translation.vector).norm() / window, a.rotation.angle_to(&b.rotation) / window))
+            .collect();
+        last = now;
+        let max_speed = speeds.iter().fold((0.0f64, 0.0f64), |a, s| (a.0.max(s.0), a.1.max(s.1)));
         stats.final_max_speed = max_speed.0;
         let rest = max_speed.0 < cfg.max_linear && max_speed.1 < cfg.max_angular;
         if !redropped && rest && stats.sim_time >= cfg.min_time {
-            stats.at_rest = true;
-            break;
+            if cold_restart_at.is_some_and(|t| stats.sim_time - t >= 0.3) {
+                stats.at_rest = true;
+                break;
+            }
+            if cold_restart_at.is_none() {
+                // Restart cold, as loading scene.xml will: zero velocities and the solver's
+                // warm start, then require rest again, so the saved state rests from a cold start.
+                data.qvel_mut().fill(0.0);
+                data.qacc_warmstart_mut().fill(0.0);
+                cold_restart_at = Some(stats.sim_time);
+                last = (0..instances.len()).map(|i| layout.object_pose(data, i)).collect();
+            }
         }
         if stats.sim_time >= cfg.max_time {
+            stats.still_moving = (0..instances.len())
+                .filter(|&i| speeds[i].0 >= cfg.max_linear || speeds[i].1 >= cfg.max_angular)
+                .collect();
             break;
         }
     }
