@@ -8,10 +8,15 @@
 //!   ray-cast camera, grasp execution.
 //! - [`observation`]: what a planner sees (depth, masks, clouds, target ids).
 //! - [`rng`]: seed derivation, so every scene and trial is reproducible from integers.
+//! - [`perception`]: grasp-frame voxel grids, grasp graphs, TSDF + mesh, parry collision
+//!   checks, clutteredness: planner-side geometry, no simulator.
+//! - [`grasp`]: `Grasp { pose, width }`, the hand geometry, grasp samplers.
 #![warn(missing_docs)]
 
+pub mod grasp;
 pub mod math;
 pub mod objects;
 pub mod observation;
+pub mod perception;
 pub mod rng;
 pub mod sim;

@@ -1,0 +1,273 @@
+//! Collision checks of the Franka hand against a scene mesh (parry), for the object-centric
+//! baselines (the paper used FCL). The hand is the geometry of `mjcf/panda.xml`
+//! ([`HandGeometry`]) with the fingers open at the candidate's width.
+//!
+//! A candidate collides when any of these holds:
+//! - **at the grasp**: a hand part touches a mesh triangle, or a part's centre lies inside the
+//!   (closed, oriented) mesh: a part wholly inside a closed mesh touches no triangle, so
+//!   triangle tests alone miss it;
+//! - **on the approach**: the same test at the pre-grasp (`approach_distance` back along the
+//!   TCP's -z), or a linear shape cast of each part from the pre-grasp to the grasp hits the
+//!   mesh (continuous, so nothing between the two poses is skipped);
+//! - **below the table**: a corner of a part lies below `table_height + table_clearance` at
+//!   either pose (the motion is a straight line, so its lowest point is at an end).
+//!
+//! parry3d 0.25 is f32 on nalgebra 0.34; the f64 -> f32 conversion lives only in this module.
+//! The mesh and its BVH are built once per scene ([`SceneCollider::new`]).
+use super::mesh::{MeshError, SceneMesh};
+use crate::grasp::hand::{HandGeometry, PartShape};
+use crate::grasp::Grasp;
+use crate::math::Pose;
+use nalgebra::{Isometry3, Point3, Translation3, UnitQuaternion, Vector3};
+use parry3d::query::{self, PointQuery, ShapeCastOptions};
+use parry3d::shape::{Cuboid, Cylinder, SharedShape, TriMesh};
+use serde::{Deserialize, Serialize};
+
+/// Settings of the collision check.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct CollisionConfig {
+    /// Length of the straight approach from the pre-grasp to the grasp, metres.
+    pub approach_distance: f64,
+    /// Height above the table top that the hand must stay above, metres.
+    pub table_clearance: f64,
+}
+
+impl Default for CollisionConfig {
+    fn default() -> Self {
+        CollisionConfig { approach_distance: 0.10, table_clearance: 0.0 }
+    }
+}
+
+/// The verdict of one check, split by cause.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub struct CollisionReport {
+    /// The hand at the grasp pose hits the mesh.
+    pub at_grasp: bool,
+    /// The hand hits the mesh at the pre-grasp or between it and the grasp.
+    pub on_approach: bool,
+    /// Part of the hand goes below the table top.
+    pub below_table: bool,
+}
+
+impl CollisionReport {
+    /// Whether the candidate collides at all.
+    pub fn any(&self) -> bool {
+        self.at_grasp || self.on_approach || self.below_table
+    }
+}
+
+/// The hand's parts as parry shapes in the TCP frame, at one opening.
+#[derive(Clone)]
+pub struct HandModel {
+    /// (`tcp_from_part`, shape) per part.
+    pub parts: Vec<(Isometry3<f32>, SharedShape)>,
+    /// Corners of each part's bounding box, TCP frame (for the table test).
+    pub corners: Vec<Point3<f64>>,
+}
+
+impl HandModel {
+    /// The hand with the fingers open at `width` (metres between the pads).
+    pub fn new(hand: &HandGeometry, width: f64) -> Self {
+        let mut parts = Vec::new();
+        let mut corners = Vec::new();
+        for (c, shape) in hand.parts_tcp(width) {
+            let t = Translation3::new(c.x as f32, c.y as f32, c.z as f32);
+            let (iso, s, half) = match shape {
+                PartShape::Box { half } => (
+                    Isometry3::from_parts(t, UnitQuaternion::identity()),
+                    SharedShape::new(Cuboid::new(half.cast::<f32>())),
+                    half,
+                ),
+                // parry's cylinder axis is y; the hand's is z.
+                PartShape::Cylinder { radius, half_height } => (
+                    Isometry3::from_parts(t, UnitQuaternion::from_axis_angle(&Vector3::x_axis(), std::f32::consts::FRAC_PI_2)),
+                    SharedShape::new(Cylinder::new(half_height as f32, radius as f32)),
+                    Vector3::new(radius, radius, half_height),
+                ),
+            };
+            for k in 0..8 {
+                let s = |b: usize| if k & b != 0 { 1.0 } else { -1.0 };
+                corners.push(Point3::from(c + Vector3::new(s(1) * half.x, s(2) * half.y, s(4) * half.z)));
+            }
+            parts.push((iso, s));
+        }
+        HandModel { parts, corners }
+    }
+}
+
+/// A scene mesh with its BVH, ready for many checks.
+pub struct SceneCollider {
+    /// The mesh (`None`: nothing to hit but the table).
+    pub mesh: Option<TriMesh>,
+    /// Height of the table top, world frame, metres.
+    pub table_height: f64,
+    /// Settings.
+    pub config: CollisionConfig,
+}
+
+fn to_f32(p: &Pose) -> Isometry3<f32> {
+    p.cast::<f32>()
+}
+
+impl SceneCollider {
+    /// A collider over a parry mesh (closed and `ORIENTED` for the containment test; an open
+    /// mesh still gives correct triangle tests but no containment).
+    pub fn new(mesh: Option<TriMesh>, table_height: f64, config: CollisionConfig) -> Self {
+        SceneCollider { mesh, table_height, config }
+    }
+
+    /// A collider over a reconstructed scene mesh; an empty mesh leaves only the table.
+    pub fn from_scene_mesh(mesh: &SceneMesh, table_height: f64, config: CollisionConfig) -> Result<Self, MeshError> {
+        let tri = match mesh.to_trimesh() {
+            Ok(t) => Some(t),
+            Err(MeshError::Empty) => None,
+            Err(e) => return Err(e),
+        };
+        Ok(Self::new(tri, table_height, config))
+    }
+
+    /// Checks one candidate (pose, approach and table).
+    pub fn check(&self, hand: &HandGeometry, grasp: &Grasp) -> CollisionReport {
+        let model = HandModel::new(hand, grasp.width);
+        let pre = grasp.pregrasp(self.config.approach_distance);
+        let floor = self.table_height + self.config.table_clearance;
+        let below = |pose: &Pose| model.corners.iter().any(|c| (pose * c).z < floor);
+        CollisionReport {
+            at_grasp: self.hand_collides_at(&model, &grasp.pose),
+            on_approach: self.hand_collides_at(&model, &pre)
+                || self.sweep_hits(&model, &pre, &(grasp.approach() * self.config.approach_distance)),
+            below_table: below(&grasp.pose) || below(&pre),
+        }
+    }
+
+    /// Whether a candidate collides (any cause).
+    pub fn collides(&self, hand: &HandGeometry, grasp: &Grasp) -> bool {
+        self.check(hand, grasp).any()
+    }
+
+    /// Whether the hand at `world_from_tcp` touches or lies inside the mesh.
+    pub fn hand_collides_at(&self, model: &HandModel, world_from_tcp: &Pose) -> bool {
+        let Some(mesh) = &self.mesh else { return false };
+        let w = to_f32(world_from_tcp);
+        let id = Isometry3::identity();
+        model.parts.iter().any(|(tcp_from_part, shape)| {
+            let world_from_part = w * tcp_from_part;
+            // Unsupported pairs count as collisions: better a lost candidate than a crash.
+            query::intersection_test(&world_from_part, shape.as_ref(), &id, mesh).unwrap_or(true)
+                || mesh.contains_point(&id, &Point3::from(world_from_part.translation.vector))
+        })
+    }
+
+    /// Whether the hand, moving in a straight line by `motion` (world) from `world_from_tcp`,
+    /// hits a mesh triangle on the way.
+    pub fn sweep_hits(&self, model: &HandModel, world_from_tcp: &Pose, motion: &Vector3<f64>) -> bool {
+        let Some(mesh) = &self.mesh else { return false };
+        let w = to_f32(world_from_tcp);
+        let vel = motion.cast::<f32>();
+        let opts = ShapeCastOptions { max_time_of_impact: 1.0, stop_at_penetration: true, ..Default::default() };
+        let id = Isometry3::identity();
+        model.parts.iter().any(|(tcp_from_part, shape)| {
+            query::cast_shapes(&(w * tcp_from_part), &vel, shape.as_ref(), &id, &Vector3::zeros(), mesh, opts)
+                .map(|hit| hit.is_some())
+                .unwrap_or(true)
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::grasp::fit::grasp_rotation;
+    use parry3d::shape::TriMeshFlags;
+
+    /// A closed, outward-wound box mesh.
+    fn box_mesh(centre: [f64; 3], half: [f64; 3]) -> TriMesh {
+        let (v, i) = Cuboid::new(Vector3::new(half[0] as f32, half[1] as f32, half[2] as f32)).to_trimesh();
+        let c = Vector3::new(centre[0] as f32, centre[1] as f32, centre[2] as f32);
+        let v = v.into_iter().map(|p| p + c).collect();
+        TriMesh::with_flags(v, i, TriMeshFlags::ORIENTED).unwrap()
+    }
+
+    fn top_grasp(tcp: [f64; 3], width: f64) -> Grasp {
+        Grasp {
+            pose: Pose::from_parts(Translation3::new(tcp[0], tcp[1], tcp[2]), grasp_rotation(&-Vector3::z(), 0.0)),
+            width,
+        }
+    }
+
+    #[test]
+    fn box_mesh_is_oriented_outward() {
+        let m = box_mesh([0.0; 3], [0.1, 0.1, 0.1]);
+        let id = Isometry3::identity();
+        assert!(m.contains_point(&id, &Point3::origin()));
+        assert!(!m.contains_point(&id, &Point3::new(0.2, 0.0, 0.0)));
+    }
+
+    #[test]
+    fn hand_vs_a_block_clear_and_overlapping() {
+        let hand = HandGeometry::default();
+        // A 4 cm block on the table at (0.5, 0, 0..0.04).
+        let c = SceneCollider::new(Some(box_mesh([0.5, 0.0, 0.02], [0.02; 3])), 0.0, CollisionConfig::default());
+        let open = top_grasp([0.5, 0.0, 0.02], 0.07);
+        assert_eq!(c.check(&hand, &open), CollisionReport::default(), "open hand around the block is clear");
+        let narrow = top_grasp([0.5, 0.0, 0.02], 0.03);
+        let r = c.check(&hand, &narrow);
+        assert!(r.at_grasp && r.on_approach, "3 cm opening on a 4 cm block: the fingers land on it");
+        // Roll 0 closes along world x: shifted 3 cm along it, one finger lands inside the block.
+        assert!((open.closing_axis() - Vector3::x()).norm() < 1e-12);
+        let beside = top_grasp([0.53, 0.0, 0.02], 0.07);
+        assert!(c.check(&hand, &beside).at_grasp, "shifted along the closing axis, a finger is inside the block");
+        // Shifted 3 cm across it, the open fingers straddle the block's side: still clear.
+        assert!(!c.check(&hand, &top_grasp([0.5, 0.03, 0.02], 0.07)).at_grasp);
+        let far = top_grasp([0.8, 0.0, 0.02], 0.02);
+        assert!(!c.collides(&hand, &far));
+    }
+
+    #[test]
+    fn a_hand_wholly_inside_a_closed_mesh_collides() {
+        let hand = HandGeometry::default();
+        let c = SceneCollider::new(Some(box_mesh([0.5, 0.0, 0.3], [0.3; 3])), -1.0, CollisionConfig::default());
+        let g = top_grasp([0.5, 0.0, 0.3], 0.08);
+        let model = HandModel::new(&hand, g.width);
+        // No part touches a triangle, yet every part is inside.
+        let id = Isometry3::identity();
+        let mesh = c.mesh.as_ref().unwrap();
+        let w = to_f32(&g.pose);
+        assert!(model.parts.iter().all(|(p, s)| !query::intersection_test(&(w * p), s.as_ref(), &id, mesh).unwrap()));
+        assert!(c.check(&hand, &g).at_grasp);
+    }
+
+    #[test]
+    fn sweep_detects_an_obstacle_on_the_approach_path_only() {
+        let hand = HandGeometry::default();
+        // A 1 cm cube that the palm passes through between the pre-grasp and the grasp, but
+        // which neither end pose touches (the gap between the fingers at the pre-grasp,
+        // above the mount at the grasp).
+        let c = SceneCollider::new(Some(box_mesh([0.5, 0.0, 0.145], [0.005; 3])), 0.0, CollisionConfig::default());
+        let g = top_grasp([0.5, 0.0, 0.02], 0.07);
+        let model = HandModel::new(&hand, g.width);
+        assert!(!c.hand_collides_at(&model, &g.pose));
+        assert!(!c.hand_collides_at(&model, &g.pregrasp(0.1)));
+        let r = c.check(&hand, &g);
+        assert_eq!(r, CollisionReport { at_grasp: false, on_approach: true, below_table: false });
+        // Moved aside, out of the swept volume: clear.
+        let c2 = SceneCollider::new(Some(box_mesh([0.5, 0.2, 0.145], [0.005; 3])), 0.0, CollisionConfig::default());
+        assert!(!c2.collides(&hand, &g));
+    }
+
+    #[test]
+    fn table_plane() {
+        let hand = HandGeometry::default();
+        let c = SceneCollider::new(None, 0.0, CollisionConfig::default());
+        assert!(!c.collides(&hand, &top_grasp([0.5, 0.0, 0.02], 0.05)));
+        // Fingertips reach 9 mm beyond the TCP.
+        assert!(c.check(&hand, &top_grasp([0.5, 0.0, 0.005], 0.05)).below_table);
+        // Side grasp low over the table: the palm (0.1 m half-length along y) dips below.
+        let side = Grasp {
+            pose: Pose::from_parts(Translation3::new(0.5, 0.0, 0.03), grasp_rotation(&Vector3::x(), std::f64::consts::FRAC_PI_2)),
+            width: 0.05,
+        };
+        let r = c.check(&hand, &side);
+        assert!(r.below_table, "{r:?}");
+    }
+}

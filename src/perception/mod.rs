@@ -1,0 +1,27 @@
+//! Perception and geometry: everything a planner computes from an [`Observation`] without the
+//! simulator.
+//!
+//! - [`cloud`]: the observation's instance clouds with bounds, computed once per scene.
+//! - [`voxel`]: 32^3 occupancy grids over a 0.2 m cube (index layout, frames, inverse).
+//! - [`graph`]: grasp graphs per candidate and a flat batch of them for the network.
+//! - [`tsdf`]: depth fusion into a truncated signed distance field over the workspace.
+//! - [`mesh`]: the TSDF's isosurface as a closed, outward-wound triangle mesh.
+//! - [`collision`]: the Franka hand against a scene mesh (parry): pose, approach, table.
+//! - [`clutter`]: the clutteredness count of GSP+AS.
+//!
+//! [`Observation`]: crate::observation::Observation
+pub mod cloud;
+pub mod clutter;
+pub mod collision;
+pub mod graph;
+pub mod mesh;
+pub mod tsdf;
+pub mod voxel;
+
+pub use cloud::{ObjectCloud, SceneClouds};
+pub use clutter::{clutteredness, least_cluttered, ClutterConfig, Clutteredness};
+pub use collision::{CollisionConfig, CollisionReport, HandModel, SceneCollider};
+pub use graph::{GraphBatch, GraspGraph};
+pub use mesh::{MeshError, SceneMesh};
+pub use tsdf::{Tsdf, TsdfConfig};
+pub use voxel::{OccupancyGrid, CUBE_SIZE, GRID_N, GRID_VOXELS, VOXEL_SIZE};
