@@ -1,7 +1,28 @@
-//! The observation's instance clouds with per-instance bounds, computed once per scene so that
-//! per-candidate work (grasp graphs, clutteredness) can skip far objects cheaply.
-use crate::observation::{InstanceCloud, Observation};
-use nalgebra::Point3;
+//! Instance clouds: back-projection of a masked depth image, and per-instance bounds computed
+//! once per scene so that per-candidate work (grasp graphs, clutteredness) skips far objects.
+use crate::math::Pose;
+use crate::observation::{InstanceCloud, Intrinsics, Observation, NO_INSTANCE};
+use nalgebra::{Point3, Vector3};
+
+/// Back-projects a z-depth image (metres, 0 = no return) with its instance mask into one
+/// world-frame cloud per instance (sorted by id; pixels without return or instance skipped).
+pub fn back_project(intr: &Intrinsics, world_from_camera: &Pose, depth: &[f32], mask: &[i32]) -> Vec<InstanceCloud> {
+    assert_eq!(depth.len(), intr.width * intr.height);
+    assert_eq!(mask.len(), depth.len());
+    let mut by_id: std::collections::BTreeMap<usize, Vec<Point3<f64>>> = Default::default();
+    for v in 0..intr.height {
+        for u in 0..intr.width {
+            let k = v * intr.width + u;
+            let (d, m) = (depth[k] as f64, mask[k]);
+            if d <= 0.0 || m == NO_INSTANCE || m < 0 {
+                continue;
+            }
+            let p = Point3::from(Vector3::from(intr.ray(u, v)) * d);
+            by_id.entry(m as usize).or_default().push(world_from_camera * p);
+        }
+    }
+    by_id.into_iter().map(|(instance, points)| InstanceCloud { instance, points }).collect()
+}
 
 /// One instance's cloud (borrowed) and its bounds.
 #[derive(Clone, Debug)]
@@ -59,5 +80,31 @@ impl<'a> SceneClouds<'a> {
             .binary_search_by_key(&instance, |o| o.instance)
             .ok()
             .map(|i| &self.objects[i])
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::perception::tsdf::{look_at, render_spheres};
+
+    #[test]
+    fn back_projected_points_lie_on_the_rendered_spheres() {
+        let intr = Intrinsics { width: 160, height: 120, fx: 154.0, fy: 154.0, cx: 80.0, cy: 60.0 };
+        let cam = look_at(Point3::new(1.05, 0.0, 0.62), Point3::new(0.5, 0.0, 0.0));
+        let spheres = [(Point3::new(0.5, 0.0, 0.03), 0.03), (Point3::new(0.45, 0.08, 0.025), 0.025)];
+        let (depth, mask) = render_spheres(&intr, &cam, &spheres, Some(0.0));
+        let clouds = back_project(&intr, &cam, &depth, &mask);
+        assert_eq!(clouds.iter().map(|c| c.instance).collect::<Vec<_>>(), vec![0, 1]);
+        for c in &clouds {
+            let (centre, r) = spheres[c.instance];
+            assert!(c.points.len() > 20);
+            for p in &c.points {
+                assert!(((p - centre).norm() - r).abs() < 1e-5);
+            }
+        }
+        let sc = SceneClouds::from_clouds(&clouds);
+        assert!(sc.get(1).unwrap().radius <= 0.025 * 2.0);
+        assert!(sc.get(2).is_none());
     }
 }

@@ -270,4 +270,31 @@ mod tests {
         let r = c.check(&hand, &side);
         assert!(r.below_table, "{r:?}");
     }
+
+    #[test]
+    fn hand_against_a_reconstructed_scene() {
+        use crate::observation::Intrinsics;
+        use crate::perception::mesh::SceneMesh;
+        use crate::perception::tsdf::{look_at, render_spheres, Tsdf, TsdfConfig};
+        let hand = HandGeometry::default();
+        let intr = Intrinsics { width: 640, height: 480, fx: 616.0, fy: 616.0, cx: 320.0, cy: 240.0 };
+        let cam = look_at(Point3::new(1.05, 0.0, 0.62), Point3::new(0.5, 0.0, 0.0));
+        let spheres = [(Point3::new(0.5, 0.0, 0.03), 0.03), (Point3::new(0.5, 0.12, 0.03), 0.03)];
+        let (depth, _) = render_spheres(&intr, &cam, &spheres, Some(0.0));
+        let tsdf = Tsdf::fuse(&intr, &cam, &depth, TsdfConfig::over_table(0.5, 0.0, 0.0));
+        let c = SceneCollider::from_scene_mesh(&SceneMesh::from_tsdf(&tsdf), 0.0, CollisionConfig::default()).unwrap();
+        let top = |x: f64, y: f64, z: f64, roll: f64, width: f64| Grasp {
+            pose: Pose::from_parts(Translation3::new(x, y, z), grasp_rotation(&-Vector3::z(), roll)),
+            width,
+        };
+        let half_pi = std::f64::consts::FRAC_PI_2;
+        // Open around the first sphere, closing along world y (fingers beside it, not behind).
+        assert!(!c.collides(&hand, &top(0.5, 0.0, 0.03, half_pi, 0.075)));
+        // Too narrow: the fingers land in the sphere.
+        assert!(c.check(&hand, &top(0.5, 0.0, 0.03, half_pi, 0.03)).at_grasp);
+        // Open wide between the two spheres along y: a finger lands in the second one.
+        assert!(c.check(&hand, &top(0.5, 0.06, 0.03, half_pi, 0.08)).at_grasp);
+        // Free space.
+        assert!(!c.collides(&hand, &top(0.5, -0.12, 0.05, 0.0, 0.08)));
+    }
 }

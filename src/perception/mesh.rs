@@ -105,7 +105,7 @@ mod tests {
         let (c, r) = (Point3::new(0.5, 0.02, 0.06), 0.05);
         let cam = look_at(Point3::new(0.9, 0.05, 0.55), Point3::new(0.5, 0.0, 0.0));
         let intr = Intrinsics { width: 640, height: 480, fx: 616.0, fy: 616.0, cx: 320.0, cy: 240.0 };
-        let depth = render_spheres(&intr, &cam, &[(c, r)], Some(0.0));
+        let (depth, _) = render_spheres(&intr, &cam, &[(c, r)], Some(0.0));
         let cfg = TsdfConfig { occluded_depth: f64::INFINITY, ..TsdfConfig::over_table(0.5, 0.0, 0.0) };
         let tsdf = Tsdf::fuse(&intr, &cam, &depth, cfg);
         let mesh = SceneMesh::from_tsdf(&tsdf);

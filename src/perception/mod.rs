@@ -1,7 +1,7 @@
 //! Perception and geometry: everything a planner computes from an [`Observation`] without the
 //! simulator.
 //!
-//! - [`cloud`]: the observation's instance clouds with bounds, computed once per scene.
+//! - [`cloud`]: back-projection of masked depth, and instance clouds with bounds (once per scene).
 //! - [`voxel`]: 32^3 occupancy grids over a 0.2 m cube (index layout, frames, inverse).
 //! - [`graph`]: grasp graphs per candidate and a flat batch of them for the network.
 //! - [`tsdf`]: depth fusion into a truncated signed distance field over the workspace.
@@ -18,7 +18,7 @@ pub mod mesh;
 pub mod tsdf;
 pub mod voxel;
 
-pub use cloud::{ObjectCloud, SceneClouds};
+pub use cloud::{back_project, ObjectCloud, SceneClouds};
 pub use clutter::{clutteredness, least_cluttered, ClutterConfig, Clutteredness};
 pub use collision::{CollisionConfig, CollisionReport, HandModel, SceneCollider};
 pub use graph::{GraphBatch, GraspGraph};

@@ -15,7 +15,7 @@
 //!
 //! Layout: `values[i + nx * (j + ny * k)]`, x fastest, voxel (i, j, k) centred at
 //! `lo + (i + 1/2, j + 1/2, k + 1/2) * voxel`.
-use crate::observation::{Intrinsics, Observation};
+use crate::observation::{Intrinsics, Observation, NO_INSTANCE};
 use crate::math::Pose;
 use nalgebra::{Point3, Vector3};
 use rayon::prelude::*;
@@ -134,14 +134,16 @@ impl Tsdf {
 }
 
 /// Test support: an analytic z-depth image of spheres (and an optional horizontal plane)
-/// seen by a pinhole camera. Used by unit tests and the perception benchmark.
+/// seen by a pinhole camera, with the instance mask (sphere index; the plane is
+/// [`NO_INSTANCE`]). Used by unit tests and the perception benchmark.
 pub fn render_spheres(
     intr: &Intrinsics,
     world_from_camera: &Pose,
     spheres: &[(Point3<f64>, f64)],
     plane_z: Option<f64>,
-) -> Vec<f32> {
+) -> (Vec<f32>, Vec<i32>) {
     let mut depth = vec![0.0f32; intr.width * intr.height];
+    let mut mask = vec![NO_INSTANCE; intr.width * intr.height];
     let o = Point3::from(world_from_camera.translation.vector);
     for v in 0..intr.height {
         for u in 0..intr.width {
@@ -149,7 +151,8 @@ pub fn render_spheres(
             let dir = world_from_camera.rotation * rc;
             // Ray o + s * dir: s is the z-depth because rc.z = 1.
             let mut best = f64::INFINITY;
-            for (c, r) in spheres {
+            let mut hit = NO_INSTANCE;
+            for (n, (c, r)) in spheres.iter().enumerate() {
                 let oc = o - c;
                 let a = dir.norm_squared();
                 let b = oc.dot(&dir);
@@ -158,6 +161,7 @@ pub fn render_spheres(
                     let s = (-b - disc.sqrt()) / a;
                     if s > 0.0 && s < best {
                         best = s;
+                        hit = n as i32;
                     }
                 }
             }
@@ -166,15 +170,17 @@ pub fn render_spheres(
                     let s = (z - o.z) / dir.z;
                     if s > 0.0 && s < best {
                         best = s;
+                        hit = NO_INSTANCE;
                     }
                 }
             }
             if best.is_finite() {
                 depth[v * intr.width + u] = best as f32;
+                mask[v * intr.width + u] = hit;
             }
         }
     }
-    depth
+    (depth, mask)
 }
 
 /// Test support: the OpenCV camera pose at `eye` looking at `target`, with world +z towards
@@ -216,7 +222,7 @@ mod tests {
         let c = Point3::new(0.5, 0.0, 0.05);
         let cam = look_at(Point3::new(0.5, 0.0, 0.6), c);
         let intr = vga();
-        let depth = render_spheres(&intr, &cam, &[(c, 0.05)], Some(0.0));
+        let (depth, _) = render_spheres(&intr, &cam, &[(c, 0.05)], Some(0.0));
         let cfg = TsdfConfig::over_table(0.5, 0.0, 0.0);
         let t = Tsdf::fuse(&intr, &cam, &depth, cfg);
         let value_at = |p: Point3<f64>| {
