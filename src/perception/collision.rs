@@ -6,12 +6,17 @@
 //! - **at the grasp**: a hand part touches a mesh triangle, or a part's centre lies inside the
 //!   (closed, oriented) mesh: a part wholly inside a closed mesh touches no triangle, so
 //!   triangle tests alone miss it;
-//! - **on the approach**: the same test at the pre-grasp (`approach_distance` back along the
-//!   TCP's -z), or a linear shape cast of each part from the pre-grasp to the grasp hits the
-//!   mesh (continuous, so nothing between the two poses is skipped);
+//! - **on the approach**: the same test for the volume the hand sweeps moving in a straight
+//!   line from the pre-grasp (`approach_distance` back along the TCP's -z) to the grasp.
+//!   Every part is a box or a z-axis cylinder aligned with the TCP frame and the motion is
+//!   along the TCP's z, so each part's swept volume is exactly the same part lengthened by
+//!   the approach distance: one exact test per part, no pose sampling;
 //! - **below the table**: a corner of a part lies below `table_height + table_clearance` at
 //!   either pose (the motion is a straight line, so its lowest point is at an end).
 //!
+//! Why not parry's shape casts: on a reconstructed mesh `cast_shapes` (cuboid vs TriMesh)
+//! reported a converged hit at toi 0.96 where the finger was 2.7 mm from every triangle; the
+//! lengthened parts give the exact answer with one intersection test each.
 //! parry3d 0.25 is f32 on nalgebra 0.34; the f64 -> f32 conversion lives only in this module.
 //! The mesh and its BVH are built once per scene ([`SceneCollider::new`]).
 use super::mesh::{MeshError, SceneMesh};
@@ -19,7 +24,7 @@ use crate::grasp::hand::{HandGeometry, PartShape};
 use crate::grasp::Grasp;
 use crate::math::Pose;
 use nalgebra::{Isometry3, Point3, Translation3, UnitQuaternion, Vector3};
-use parry3d::query::{self, PointQuery, ShapeCastOptions};
+use parry3d::query::{self, PointQuery};
 use parry3d::shape::{Cuboid, Cylinder, SharedShape, TriMesh};
 use serde::{Deserialize, Serialize};
 
@@ -43,7 +48,8 @@ impl Default for CollisionConfig {
 pub struct CollisionReport {
     /// The hand at the grasp pose hits the mesh.
     pub at_grasp: bool,
-    /// The hand hits the mesh at the pre-grasp or between it and the grasp.
+    /// The volume the hand sweeps from the pre-grasp to the grasp (both included) hits the
+    /// mesh; implied by `at_grasp`.
     pub on_approach: bool,
     /// Part of the hand goes below the table top.
     pub below_table: bool,
@@ -56,21 +62,45 @@ impl CollisionReport {
     }
 }
 
-/// The hand's parts as parry shapes in the TCP frame, at one opening.
+/// The hand's parts as parry shapes in the TCP frame, at one opening, and the volume they
+/// sweep over the approach.
 #[derive(Clone)]
 pub struct HandModel {
     /// (`tcp_from_part`, shape) per part.
     pub parts: Vec<(Isometry3<f32>, SharedShape)>,
+    /// The same parts lengthened backwards (towards TCP -z) by the approach distance: the
+    /// volume swept from the pre-grasp to the grasp.
+    pub swept: Vec<(Isometry3<f32>, SharedShape)>,
     /// Corners of each part's bounding box, TCP frame (for the table test).
     pub corners: Vec<Point3<f64>>,
 }
 
 impl HandModel {
-    /// The hand with the fingers open at `width` (metres between the pads).
-    pub fn new(hand: &HandGeometry, width: f64) -> Self {
+    /// The hand with the fingers open at `width` (metres between the pads), approached over
+    /// `approach_distance` metres.
+    pub fn new(hand: &HandGeometry, width: f64, approach_distance: f64) -> Self {
+        let parts_tcp = hand.parts_tcp(width);
+        let (parts, corners) = Self::shapes(&parts_tcp);
+        let lengthened: Vec<_> = parts_tcp
+            .iter()
+            .map(|(c, shape)| {
+                let d = 0.5 * approach_distance;
+                let c = c - Vector3::new(0.0, 0.0, d);
+                let shape = match *shape {
+                    PartShape::Box { half } => PartShape::Box { half: half + Vector3::new(0.0, 0.0, d) },
+                    PartShape::Cylinder { radius, half_height } => PartShape::Cylinder { radius, half_height: half_height + d },
+                };
+                (c, shape)
+            })
+            .collect();
+        let (swept, _) = Self::shapes(&lengthened);
+        HandModel { parts, swept, corners }
+    }
+
+    fn shapes(parts_tcp: &[(Vector3<f64>, PartShape)]) -> (Vec<(Isometry3<f32>, SharedShape)>, Vec<Point3<f64>>) {
         let mut parts = Vec::new();
         let mut corners = Vec::new();
-        for (c, shape) in hand.parts_tcp(width) {
+        for &(c, shape) in parts_tcp {
             let t = Translation3::new(c.x as f32, c.y as f32, c.z as f32);
             let (iso, s, half) = match shape {
                 PartShape::Box { half } => (
@@ -91,7 +121,7 @@ impl HandModel {
             }
             parts.push((iso, s));
         }
-        HandModel { parts, corners }
+        (parts, corners)
     }
 }
 
@@ -126,50 +156,44 @@ impl SceneCollider {
         Ok(Self::new(tri, table_height, config))
     }
 
-    /// Checks one candidate (pose, approach and table).
+    /// Checks one candidate (pose, approach and table), every cause.
     pub fn check(&self, hand: &HandGeometry, grasp: &Grasp) -> CollisionReport {
-        let model = HandModel::new(hand, grasp.width);
-        let pre = grasp.pregrasp(self.config.approach_distance);
-        let floor = self.table_height + self.config.table_clearance;
-        let below = |pose: &Pose| model.corners.iter().any(|c| (pose * c).z < floor);
+        let model = HandModel::new(hand, grasp.width, self.config.approach_distance);
         CollisionReport {
-            at_grasp: self.hand_collides_at(&model, &grasp.pose),
-            on_approach: self.hand_collides_at(&model, &pre)
-                || self.sweep_hits(&model, &pre, &(grasp.approach() * self.config.approach_distance)),
-            below_table: below(&grasp.pose) || below(&pre),
+            at_grasp: self.parts_collide(&model.parts, &grasp.pose),
+            on_approach: self.parts_collide(&model.swept, &grasp.pose),
+            below_table: self.below_table(&model, grasp),
         }
     }
 
-    /// Whether a candidate collides (any cause).
+    /// Whether a candidate collides (any cause); stops at the first that holds. The swept
+    /// volume contains the grasp pose, so one test covers both.
     pub fn collides(&self, hand: &HandGeometry, grasp: &Grasp) -> bool {
-        self.check(hand, grasp).any()
+        let model = HandModel::new(hand, grasp.width, self.config.approach_distance);
+        self.below_table(&model, grasp) || self.parts_collide(&model.swept, &grasp.pose)
+    }
+
+    fn below_table(&self, model: &HandModel, grasp: &Grasp) -> bool {
+        let floor = self.table_height + self.config.table_clearance;
+        let pre = grasp.pregrasp(self.config.approach_distance);
+        let below = |pose: &Pose| model.corners.iter().any(|c| (pose * c).z < floor);
+        below(&grasp.pose) || below(&pre)
     }
 
     /// Whether the hand at `world_from_tcp` touches or lies inside the mesh.
     pub fn hand_collides_at(&self, model: &HandModel, world_from_tcp: &Pose) -> bool {
+        self.parts_collide(&model.parts, world_from_tcp)
+    }
+
+    fn parts_collide(&self, parts: &[(Isometry3<f32>, SharedShape)], world_from_tcp: &Pose) -> bool {
         let Some(mesh) = &self.mesh else { return false };
         let w = to_f32(world_from_tcp);
         let id = Isometry3::identity();
-        model.parts.iter().any(|(tcp_from_part, shape)| {
+        parts.iter().any(|(tcp_from_part, shape)| {
             let world_from_part = w * tcp_from_part;
             // Unsupported pairs count as collisions: better a lost candidate than a crash.
             query::intersection_test(&world_from_part, shape.as_ref(), &id, mesh).unwrap_or(true)
                 || mesh.contains_point(&id, &Point3::from(world_from_part.translation.vector))
-        })
-    }
-
-    /// Whether the hand, moving in a straight line by `motion` (world) from `world_from_tcp`,
-    /// hits a mesh triangle on the way.
-    pub fn sweep_hits(&self, model: &HandModel, world_from_tcp: &Pose, motion: &Vector3<f64>) -> bool {
-        let Some(mesh) = &self.mesh else { return false };
-        let w = to_f32(world_from_tcp);
-        let vel = motion.cast::<f32>();
-        let opts = ShapeCastOptions { max_time_of_impact: 1.0, stop_at_penetration: true, ..Default::default() };
-        let id = Isometry3::identity();
-        model.parts.iter().any(|(tcp_from_part, shape)| {
-            query::cast_shapes(&(w * tcp_from_part), &vel, shape.as_ref(), &id, &Vector3::zeros(), mesh, opts)
-                .map(|hit| hit.is_some())
-                .unwrap_or(true)
         })
     }
 }
@@ -228,13 +252,16 @@ mod tests {
         let hand = HandGeometry::default();
         let c = SceneCollider::new(Some(box_mesh([0.5, 0.0, 0.3], [0.3; 3])), -1.0, CollisionConfig::default());
         let g = top_grasp([0.5, 0.0, 0.3], 0.08);
-        let model = HandModel::new(&hand, g.width);
+        let model = HandModel::new(&hand, g.width, 0.1);
         // No part touches a triangle, yet every part is inside.
         let id = Isometry3::identity();
         let mesh = c.mesh.as_ref().unwrap();
         let w = to_f32(&g.pose);
         assert!(model.parts.iter().all(|(p, s)| !query::intersection_test(&(w * p), s.as_ref(), &id, mesh).unwrap()));
-        assert!(c.check(&hand, &g).at_grasp);
+        assert!(model.swept.iter().all(|(p, s)| !query::intersection_test(&(w * p), s.as_ref(), &id, mesh).unwrap()));
+        let r = c.check(&hand, &g);
+        assert!(r.at_grasp && r.on_approach);
+        assert!(c.collides(&hand, &g));
     }
 
     #[test]
@@ -245,11 +272,13 @@ mod tests {
         // above the mount at the grasp).
         let c = SceneCollider::new(Some(box_mesh([0.5, 0.0, 0.145], [0.005; 3])), 0.0, CollisionConfig::default());
         let g = top_grasp([0.5, 0.0, 0.02], 0.07);
-        let model = HandModel::new(&hand, g.width);
+        let model = HandModel::new(&hand, g.width, 0.1);
         assert!(!c.hand_collides_at(&model, &g.pose));
         assert!(!c.hand_collides_at(&model, &g.pregrasp(0.1)));
         let r = c.check(&hand, &g);
         assert_eq!(r, CollisionReport { at_grasp: false, on_approach: true, below_table: false });
+        assert!((0..=50).any(|k| c.hand_collides_at(&model, &g.pregrasp(0.1 * (1.0 - k as f64 / 50.0)))), "a pose on the way hits");
+        assert!(c.collides(&hand, &g));
         // Moved aside, out of the swept volume: clear.
         let c2 = SceneCollider::new(Some(box_mesh([0.5, 0.2, 0.145], [0.005; 3])), 0.0, CollisionConfig::default());
         assert!(!c2.collides(&hand, &g));
@@ -296,5 +325,38 @@ mod tests {
         assert!(c.check(&hand, &top(0.5, 0.06, 0.03, half_pi, 0.08)).at_grasp);
         // Free space.
         assert!(!c.collides(&hand, &top(0.5, -0.12, 0.05, 0.0, 0.08)));
+    }
+
+    #[test]
+    fn swept_volume_agrees_with_dense_pose_sampling() {
+        use crate::grasp::{UniformSampler, UniformSamplerConfig};
+        use crate::observation::Intrinsics;
+        use crate::perception::mesh::SceneMesh;
+        use crate::perception::tsdf::{look_at, render_spheres, Tsdf, TsdfConfig};
+        let hand = HandGeometry::default();
+        let intr = Intrinsics { width: 320, height: 240, fx: 308.0, fy: 308.0, cx: 160.0, cy: 120.0 };
+        let cam = look_at(Point3::new(1.05, 0.0, 0.62), Point3::new(0.5, 0.0, 0.0));
+        let spheres = [(Point3::new(0.5, 0.0, 0.03), 0.03), (Point3::new(0.5, 0.08, 0.025), 0.025), (Point3::new(0.44, -0.05, 0.03), 0.03)];
+        let (depth, mask) = render_spheres(&intr, &cam, &spheres, Some(0.0));
+        let clouds = crate::perception::cloud::back_project(&intr, &cam, &depth, &mask);
+        let tsdf = Tsdf::fuse(&intr, &cam, &depth, TsdfConfig::over_table(0.5, 0.0, 0.0));
+        let c = SceneCollider::from_scene_mesh(&SceneMesh::from_tsdf(&tsdf), 0.0, CollisionConfig::default()).unwrap();
+        let s = UniformSampler::new(UniformSamplerConfig { k: 200, ..Default::default() }, hand.clone());
+        let (mut n, mut hits, mut only_swept) = (0, 0, 0);
+        for g in s.sample_cloud(&clouds[0].points, Point3::new(1.05, 0.0, 0.62), 4) {
+            let model = HandModel::new(&hand, g.width, 0.1);
+            // Poses every 2 mm from the pre-grasp to the grasp.
+            let sampled = (0..=50).any(|k| c.hand_collides_at(&model, &g.pregrasp(0.1 * (1.0 - k as f64 / 50.0))));
+            let r = c.check(&hand, &g);
+            assert!(!sampled || r.on_approach, "a sampled pose hits but the swept volume does not: {g:?}");
+            assert!(!r.at_grasp || r.on_approach);
+            assert_eq!(c.collides(&hand, &g), r.any());
+            only_swept += (r.on_approach && !sampled) as usize;
+            n += 1;
+            hits += r.on_approach as usize;
+        }
+        assert!(hits > 0 && hits < n, "both verdicts occur ({hits}/{n})");
+        // Hits between the 2 mm samples only: rare.
+        assert!(only_swept * 50 <= n, "{only_swept} of {n}");
     }
 }

@@ -48,9 +48,21 @@ impl GraphBatch {
         GraphBatch { graph_nodes: vec![0], graph_edges: vec![0], ..Default::default() }
     }
 
-    /// Builds the graphs of `(candidate, target instance)` pairs, in order.
+    /// Builds the graphs of `(candidate, target instance)` pairs, in order. The grid buffer
+    /// is reserved up front from a bound on the node count (objects whose bounding sphere
+    /// reaches the cube), so voxels are written once and never moved by a reallocation.
+    /// Memory: 32 KiB per node; split very large candidate sets into several batches.
     pub fn build(clouds: &SceneClouds, candidates: &[(Grasp, usize)]) -> Self {
         let mut b = Self::new();
+        let reach = 0.5 * CUBE_SIZE * 3f64.sqrt();
+        let bound: usize = candidates
+            .iter()
+            .map(|(g, t)| {
+                let tcp = g.position();
+                1 + clouds.objects.iter().filter(|o| o.instance != *t && (o.centre - tcp).norm() <= o.radius + reach).count()
+            })
+            .sum();
+        b.grids.reserve_exact(bound * GRID_VOXELS);
         for (g, t) in candidates {
             b.push(clouds, g, *t);
         }

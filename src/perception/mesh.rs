@@ -87,7 +87,8 @@ impl SceneMesh {
         TriMesh::with_flags(
             self.vertices.clone(),
             self.triangles.clone(),
-            TriMeshFlags::ORIENTED | TriMeshFlags::MERGE_DUPLICATE_VERTICES | TriMeshFlags::DELETE_DEGENERATE_TRIANGLES,
+            // Surface nets already shares vertices: no merging pass needed.
+            TriMeshFlags::ORIENTED,
         )
         .map_err(MeshError::Parry)
     }
