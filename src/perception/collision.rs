@@ -189,7 +189,8 @@ impl SceneCollider {
         let Some(mesh) = &self.mesh else { return false };
         let w = to_f32(world_from_tcp);
         let id = Isometry3::identity();
-        parts.iter().any(|(tcp_from_part, shape)| {
+        // Fingers first (they come last in the list): they hit most often, and `any` stops there.
+        parts.iter().rev().any(|(tcp_from_part, shape)| {
             let world_from_part = w * tcp_from_part;
             // Unsupported pairs count as collisions: better a lost candidate than a crash.
             query::intersection_test(&world_from_part, shape.as_ref(), &id, mesh).unwrap_or(true)

@@ -54,12 +54,11 @@ impl GraphBatch {
     /// Memory: 32 KiB per node; split very large candidate sets into several batches.
     pub fn build(clouds: &SceneClouds, candidates: &[(Grasp, usize)]) -> Self {
         let mut b = Self::new();
-        let reach = 0.5 * CUBE_SIZE * 3f64.sqrt();
         let bound: usize = candidates
             .iter()
             .map(|(g, t)| {
-                let tcp = g.position();
-                1 + clouds.objects.iter().filter(|o| o.instance != *t && (o.centre - tcp).norm() <= o.radius + reach).count()
+                let f = GridFromWorld::new(&g.pose);
+                1 + clouds.objects.iter().filter(|o| o.instance != *t && sphere_meets_cube(&f.apply(&o.centre), o.radius)).count()
             })
             .sum();
         b.grids.reserve_exact(bound * GRID_VOXELS);
@@ -102,9 +101,7 @@ impl GraphBatch {
     /// Appends the grasp graph of `grasp`, sampled on instance `target`; returns its index.
     pub fn push(&mut self, clouds: &SceneClouds, grasp: &Grasp, target: usize) -> usize {
         let g = self.len();
-        let tcp = grasp.position();
         let grasp_from_world = GridFromWorld::new(&grasp.pose);
-        let reach = 0.5 * CUBE_SIZE * 3f64.sqrt();
         let first_node = self.num_nodes();
         // Target first, then the others by instance id (clouds are sorted).
         let order = clouds
@@ -114,7 +111,7 @@ impl GraphBatch {
         let mut target_seen = false;
         for obj in order {
             let is_target = obj.instance == target;
-            if (obj.centre - tcp).norm() > obj.radius + reach && !is_target {
+            if !is_target && !sphere_meets_cube(&grasp_from_world.apply(&obj.centre), obj.radius) {
                 continue;
             }
             let start = self.grids.len();
@@ -168,6 +165,14 @@ impl GraphBatch {
         self.graph_edges.push(self.num_edges());
         g
     }
+}
+
+/// Whether a ball (centre in the grasp frame) reaches the grasp cube: a cheap, exact bound
+/// for skipping objects that cannot have points in it.
+fn sphere_meets_cube(c: &nalgebra::Point3<f64>, radius: f64) -> bool {
+    let h = 0.5 * CUBE_SIZE;
+    let d = Vector3::new((c.x.abs() - h).max(0.0), (c.y.abs() - h).max(0.0), (c.z.abs() - h).max(0.0));
+    d.norm_squared() <= radius * radius
 }
 
 /// A view of one graph inside a [`GraphBatch`].

@@ -24,9 +24,11 @@ const HALF: f64 = 0.5 * CUBE_SIZE;
 /// The voxel holding a grid-frame point, or `None` outside the cube (faces at +0.1 excluded).
 #[inline]
 pub fn voxel_of(p: &Point3<f64>) -> Option<[usize; 3]> {
+    const INV: f64 = GRID_N as f64 / CUBE_SIZE;
+    // In range the scaled coordinate is >= 0, so truncation equals floor.
     let f = |c: f64| {
-        let i = ((c + HALF) / VOXEL_SIZE).floor();
-        (i >= 0.0 && i < GRID_N as f64).then_some(i as usize)
+        let t = (c + HALF) * INV;
+        (t >= 0.0 && t < GRID_N as f64).then_some(t as usize)
     };
     Some([f(p.x)?, f(p.y)?, f(p.z)?])
 }
