@@ -1,16 +1,22 @@
-//! Perception micro-benchmark on a synthetic 640x480 view of a dense pile (no simulator):
+//! Perception micro-benchmark on synthetic 640x480 views of sphere piles (no simulator):
 //! grasp-graph construction per candidate, TSDF fusion + surface nets + parry BVH for one
-//! view, one hand collision test, the samplers and the clutteredness count.
+//! view, one hand collision test, the samplers and the clutteredness count; then, per scene
+//! density, how often the reconstructed-mesh collision verdict agrees with the exact scene's
+//! and which share of each sampler's candidates is collision-free in the exact scene.
 //!
 //! Run: `cargo run --release --example perception_speed` (RAYON_NUM_THREADS=1 for one core).
-use clutterbench::grasp::{HandGeometry, NormalSampler, NormalSamplerConfig, UniformSampler, UniformSamplerConfig};
+use clutterbench::grasp::{
+    Grasp, HandGeometry, NormalSampler, NormalSamplerConfig, UniformSampler, UniformSamplerConfig,
+};
 use clutterbench::observation::{Intrinsics, Observation};
 use clutterbench::perception::tsdf::{look_at, render_spheres};
+use clutterbench::perception::voxel::{linear_index, voxel_centre, voxel_from_index};
 use clutterbench::perception::{
     back_project, clutteredness, ClutterConfig, CollisionConfig, GraphBatch, OccupancyGrid, SceneClouds, SceneCollider,
-    SceneMesh, Tsdf, TsdfConfig,
+    SceneMesh, Tsdf, TsdfConfig, GRID_VOXELS,
 };
 use nalgebra::Point3;
+use parry3d::shape::{Ball, TriMesh, TriMeshFlags};
 use rand::Rng;
 use std::time::Instant;
 
@@ -27,13 +33,13 @@ fn median<T>(reps: usize, mut f: impl FnMut() -> T) -> (f64, T) {
     (times[reps / 2], last.unwrap())
 }
 
-fn main() {
-    // A dense pile stand-in: up to 24 non-overlapping spheres of 2-3.5 cm radius resting on
-    // the table over 0.3 x 0.3 m (rejection sampled, fixed seed).
-    let mut rng = clutterbench::rng::stream(7);
+/// Up to `n` non-overlapping spheres of 2-3.5 cm radius resting on the table over
+/// 0.3 x 0.3 m around (0.5, 0), rejection sampled from `seed`.
+fn pile(n: usize, seed: u64) -> Vec<(Point3<f64>, f64)> {
+    let mut rng = clutterbench::rng::stream(seed);
     let mut spheres: Vec<(Point3<f64>, f64)> = Vec::new();
     for _ in 0..5000 {
-        if spheres.len() == 24 {
+        if spheres.len() == n {
             break;
         }
         let r = rng.gen_range(0.02..0.035);
@@ -42,24 +48,68 @@ fn main() {
             spheres.push((c, r));
         }
     }
+    spheres
+}
+
+/// The observation of a pile from the workspace camera of `mjcf/camera.xml`.
+fn observe(spheres: &[(Point3<f64>, f64)]) -> Observation {
     let intr = Intrinsics { width: 640, height: 480, fx: 616.0, fy: 616.0, cx: 320.0, cy: 240.0 };
     let cam = look_at(Point3::new(1.05, 0.0, 0.62), Point3::new(0.5, 0.0, 0.0));
-    let (depth, mask) = render_spheres(&intr, &cam, &spheres, Some(0.0));
-    let (t_bp, clouds) = median(5, || back_project(&intr, &cam, &depth, &mask));
-    let obs = Observation {
+    let (depth, mask) = render_spheres(&intr, &cam, spheres, Some(0.0));
+    let clouds = back_project(&intr, &cam, &depth, &mask);
+    Observation {
         intrinsics: intr,
         world_from_camera: cam,
-        depth: depth.clone(),
-        instance_mask: mask.clone(),
+        depth,
+        instance_mask: mask,
         clouds,
         target_instances: vec![0, 1, 2],
         table_height: 0.0,
-    };
+    }
+}
+
+/// The exact scene as one closed parry mesh.
+fn exact_collider(spheres: &[(Point3<f64>, f64)]) -> SceneCollider {
+    let (mut v, mut idx) = (Vec::new(), Vec::new());
+    for (c, r) in spheres {
+        let (bv, bi) = Ball::new(*r as f32).to_trimesh(40, 20);
+        let o = v.len() as u32;
+        v.extend(bv.into_iter().map(|p| p + c.coords.cast::<f32>()));
+        idx.extend(bi.into_iter().map(|t| [t[0] + o, t[1] + o, t[2] + o]));
+    }
+    let truth = TriMesh::with_flags(v, idx, TriMeshFlags::ORIENTED).unwrap();
+    SceneCollider::new(Some(truth), 0.0, CollisionConfig::default())
+}
+
+/// The TSDF settings of the quality section; `OCCLUDED_DEPTH=<metres>` overrides how far
+/// behind a seen surface occluded space counts as solid (`inf` for all of it).
+fn tsdf_config() -> TsdfConfig {
+    let mut cfg = TsdfConfig::over_table(0.5, 0.0, 0.0);
+    if let Ok(v) = std::env::var("OCCLUDED_DEPTH") {
+        cfg.occluded_depth = v.parse().expect("OCCLUDED_DEPTH must be a number of metres or inf");
+    }
+    cfg
+}
+
+fn reconstructed_collider(obs: &Observation) -> SceneCollider {
+    let tsdf = Tsdf::from_observation(obs, tsdf_config());
+    SceneCollider::from_scene_mesh(&SceneMesh::from_tsdf(&tsdf), 0.0, CollisionConfig::default()).unwrap()
+}
+
+fn timings() {
+    let spheres = pile(24, 7);
+    let obs = observe(&spheres);
+    let intr = obs.intrinsics;
+    let (t_bp, _) = median(5, || back_project(&intr, &obs.world_from_camera, &obs.depth, &obs.instance_mask));
     let n_points: usize = obs.clouds.iter().map(|c| c.points.len()).sum();
-    println!("scene: {} visible instances, {} points, 640x480", obs.clouds.len(), n_points);
-    println!("rayon threads: {}", rayon::current_num_threads());
-    println!("{:<52} {:>12}", "step", "time");
-    println!("{:<52} {:>9.2} ms", "back-project depth + mask to clouds", t_bp * 1e3);
+    println!(
+        "timing scene: {} visible spheres, {} points, 640x480; rayon threads: {}",
+        obs.clouds.len(),
+        n_points,
+        rayon::current_num_threads()
+    );
+    println!("{:<56} {:>12}", "step", "median");
+    println!("{:<56} {:>9.2} ms", "back-project depth + mask to clouds", t_bp * 1e3);
 
     let hand = HandGeometry::default();
     let sc = SceneClouds::from_observation(&obs);
@@ -71,19 +121,26 @@ fn main() {
             .flat_map(|&t| uniform.sample(&obs, t, 1 + t as u64).grasps.into_iter().map(move |g| (g, t)))
             .collect::<Vec<_>>()
     });
-    println!("{:<52} {:>9.1} us", "uniform sampler, per candidate", t_us / cands.len() as f64 * 1e6);
-
+    println!("{:<56} {:>9.1} us", "uniform sampler, per candidate", t_us / cands.len() as f64 * 1e6);
     let grid = OccupancyGrid::object_centred(sc.get(targets[0]).unwrap().points).unwrap();
     let normal = NormalSampler::new(NormalSamplerConfig::default(), hand.clone());
     let (t_ns, ns) = median(5, || normal.sample(&grid, targets[0], 3));
-    println!("{:<52} {:>9.1} us", "normal sampler (partial grid), per candidate", t_ns / ns.grasps.len().max(1) as f64 * 1e6);
+    println!(
+        "{:<56} {:>9.1} us",
+        "normal sampler (partial grid), per candidate",
+        t_ns / ns.grasps.len().max(1) as f64 * 1e6
+    );
 
     let (t_sc, _) = median(9, || SceneClouds::from_observation(&obs).objects.len());
-    println!("{:<52} {:>9.2} ms", "scene cloud bounds (once per scene)", t_sc * 1e3);
+    println!("{:<56} {:>9.2} ms", "scene cloud bounds (once per scene)", t_sc * 1e3);
     let (t_g, batch) = median(5, || GraphBatch::build(&sc, &cands));
     println!(
-        "{:<52} {:>9.1} us",
-        format!("grasp graph, per candidate ({} cands, {:.1} nodes avg)", cands.len(), batch.num_nodes() as f64 / batch.len() as f64),
+        "{:<56} {:>9.1} us",
+        format!(
+            "grasp graph, per candidate ({} cands, {:.1} nodes avg)",
+            cands.len(),
+            batch.num_nodes() as f64 / batch.len() as f64
+        ),
         t_g / cands.len() as f64 * 1e6
     );
 
@@ -92,67 +149,99 @@ fn main() {
     let (t_tsdf, tsdf) = median(5, || Tsdf::from_observation(&obs, cfg));
     let (t_mesh, mesh) = median(5, || SceneMesh::from_tsdf(&tsdf));
     let (t_bvh, tri) = median(5, || mesh.to_trimesh().unwrap());
-    println!("{:<52} {:>9.2} ms", format!("TSDF fusion ({}x{}x{} voxels, 3 mm)", d[0], d[1], d[2]), t_tsdf * 1e3);
-    println!("{:<52} {:>9.2} ms", format!("surface nets ({} triangles)", mesh.triangles.len()), t_mesh * 1e3);
-    println!("{:<52} {:>9.2} ms", "parry TriMesh + BVH + pseudo-normals", t_bvh * 1e3);
-    println!("{:<52} {:>9.2} ms", "TSDF + mesh + TriMesh, one view", (t_tsdf + t_mesh + t_bvh) * 1e3);
+    println!("{:<56} {:>9.2} ms", format!("TSDF fusion ({}x{}x{} voxels, 3 mm)", d[0], d[1], d[2]), t_tsdf * 1e3);
+    println!("{:<56} {:>9.2} ms", format!("surface nets ({} triangles)", mesh.triangles.len()), t_mesh * 1e3);
+    println!("{:<56} {:>9.2} ms", "parry TriMesh + BVH + pseudo-normals", t_bvh * 1e3);
+    println!("{:<56} {:>9.2} ms", "TSDF + mesh + TriMesh, one view", (t_tsdf + t_mesh + t_bvh) * 1e3);
 
     let collider = SceneCollider::new(Some(tri), 0.0, CollisionConfig::default());
-    let exact;
     let (t_c, hits) = median(5, || cands.iter().filter(|(g, _)| collider.collides(&hand, g)).count());
     println!(
-        "{:<52} {:>9.1} us",
-        format!("collision test, per candidate ({}/{} collide)", hits, cands.len()),
+        "{:<56} {:>9.1} us",
+        format!("collision test `collides`, per candidate ({hits}/{} hit)", cands.len()),
         t_c / cands.len() as f64 * 1e6
     );
-    {
-        let (t_check, reports) = median(5, || cands.iter().map(|(g, _)| collider.check(&hand, g)).collect::<Vec<_>>());
-        let count = |f: fn(&clutterbench::perception::CollisionReport) -> bool| reports.iter().filter(|r| f(r)).count();
-        println!(
-            "{:<52} {:>9.1} us",
-            format!(
-                "  full report (at grasp {}, approach {}, table {})",
-                count(|r| r.at_grasp),
-                count(|r| r.on_approach),
-                count(|r| r.below_table)
-            ),
-            t_check / cands.len() as f64 * 1e6
-        );
-        // Agreement with the exact scene (sphere meshes at their true poses): the stand-in for
-        // the MuJoCo agreement figure, which needs the simulator.
-        let (mut v, mut idx) = (Vec::new(), Vec::new());
-        for (c, r) in &spheres {
-            let (bv, bi) = parry3d::shape::Ball::new(*r as f32).to_trimesh(40, 20);
-            let o = v.len() as u32;
-            v.extend(bv.into_iter().map(|p| p + c.coords.cast::<f32>()));
-            idx.extend(bi.into_iter().map(|t| [t[0] + o, t[1] + o, t[2] + o]));
-        }
-        let truth = parry3d::shape::TriMesh::with_flags(v, idx, parry3d::shape::TriMeshFlags::ORIENTED).unwrap();
-        exact = SceneCollider::new(Some(truth), 0.0, CollisionConfig::default());
-        let verdicts: Vec<(bool, bool)> = cands.iter().map(|(g, _)| (exact.collides(&hand, g), collider.collides(&hand, g))).collect();
-        let agree = verdicts.iter().filter(|(a, b)| a == b).count();
-        let missed = verdicts.iter().filter(|(a, b)| *a && !*b).count();
-        let extra = verdicts.iter().filter(|(a, b)| !*a && *b).count();
-        println!(
-            "  reconstructed vs exact scene: agree {agree}/{} ({:.1}%), missed collisions {missed}, spurious {extra}",
-            cands.len(),
-            100.0 * agree as f64 / cands.len() as f64
-        );
-    }
-    {
-        // Sample quality without the simulator: share of collision-free candidates (exact scene).
-        let mut free_u = 0;
-        let mut free_n = 0;
-        let mut n_n = 0;
-        for &t in &targets {
-            free_u += uniform.sample(&obs, t, 1 + t as u64).grasps.iter().filter(|g| !exact.collides(&hand, g)).count();
-            let grid = OccupancyGrid::object_centred(sc.get(t).unwrap().points).unwrap();
-            let gs = normal.sample(&grid, t, 3 + t as u64).grasps;
-            n_n += gs.len();
-            free_n += gs.iter().filter(|g| !exact.collides(&hand, g)).count();
-        }
-        println!("  collision-free vs exact scene: uniform {free_u}/{}, normal-constrained (partial grid) {free_n}/{n_n}", cands.len());
-    }
+    let (t_check, _) = median(5, || cands.iter().map(|(g, _)| collider.check(&hand, g)).collect::<Vec<_>>());
+    println!(
+        "{:<56} {:>9.1} us",
+        "collision report `check` (every cause), per candidate",
+        t_check / cands.len() as f64 * 1e6
+    );
     let (t_cl, _) = median(9, || clutteredness(&sc, &targets, 0.0, &ClutterConfig::default()));
-    println!("{:<52} {:>9.2} ms", format!("clutteredness of {} targets", targets.len()), t_cl * 1e3);
+    println!("{:<56} {:>9.2} ms", format!("clutteredness of {} targets", targets.len()), t_cl * 1e3);
+}
+
+/// The true complete shape of sphere `i` in the object-centred grid of its partial cloud:
+/// what a perfect shape-completion network would output.
+fn complete_grid(partial: &OccupancyGrid, centre: Point3<f64>, r: f64) -> OccupancyGrid {
+    let mut g = OccupancyGrid::empty(partial.world_from_grid);
+    for i in 0..GRID_VOXELS {
+        let v = voxel_from_index(i);
+        if (partial.world_from_grid * voxel_centre(v) - centre).norm() <= r {
+            g.cells[linear_index(v)] = 1;
+        }
+    }
+    g
+}
+
+fn quality(n: usize, seeds: std::ops::Range<u64>) {
+    let hand = HandGeometry::default();
+    let uniform = UniformSampler::new(UniformSamplerConfig::default(), hand.clone());
+    let normal = NormalSampler::new(NormalSamplerConfig { table_height: Some(0.0), ..Default::default() }, hand.clone());
+    let (mut agree, mut total, mut missed, mut spurious) = (0, 0, 0, 0);
+    let (mut agree_up, mut total_up) = (0, 0);
+    let (mut free_u, mut n_u, mut free_p, mut n_p, mut free_c, mut n_c) = (0, 0, 0, 0, 0, 0);
+    for seed in seeds.clone() {
+        let spheres = pile(n, seed);
+        let obs = observe(&spheres);
+        let exact = exact_collider(&spheres);
+        let rec = reconstructed_collider(&obs);
+        let sc = SceneClouds::from_observation(&obs);
+        for t in obs.target_instances.iter().copied().filter(|t| sc.get(*t).is_some()) {
+            let us = uniform.sample(&obs, t, seed * 100 + t as u64).grasps;
+            let partial = OccupancyGrid::object_centred(sc.get(t).unwrap().points).unwrap();
+            let ps = normal.sample(&partial, t, seed * 100 + t as u64).grasps;
+            let (c, r) = spheres[t];
+            let cs = normal.sample(&complete_grid(&partial, c, r), t, seed * 100 + t as u64).grasps;
+            let mut tally = |gs: &[Grasp], free: &mut usize, n: &mut usize| {
+                for g in gs {
+                    let (e, m) = (exact.check(&hand, g), rec.check(&hand, g));
+                    total += 1;
+                    agree += (e.any() == m.any()) as usize;
+                    missed += (e.any() && !m.any()) as usize;
+                    spurious += (!e.any() && m.any()) as usize;
+                    if !e.below_table {
+                        total_up += 1;
+                        agree_up += (e.any() == m.any()) as usize;
+                    }
+                    *free += !e.any() as usize;
+                    *n += 1;
+                }
+            };
+            tally(&us, &mut free_u, &mut n_u);
+            tally(&ps, &mut free_p, &mut n_p);
+            tally(&cs, &mut free_c, &mut n_c);
+        }
+    }
+    let pct = |a: usize, b: usize| 100.0 * a as f64 / b.max(1) as f64;
+    println!(
+        "{n:>2} spheres, scenes {seeds:?}: reconstructed vs exact verdicts agree {:.1}% of {total} ({:.1}% of {total_up} above the table); missed {missed}, spurious {spurious}",
+        pct(agree, total),
+        pct(agree_up, total_up)
+    );
+    println!(
+        "   collision-free in the exact scene: uniform {:.1}% ({free_u}/{n_u}); normal-constrained, table filter on: partial grid {:.1}% ({free_p}/{n_p}), complete grid {:.1}% ({free_c}/{n_c})",
+        pct(free_u, n_u),
+        pct(free_p, n_p),
+        pct(free_c, n_c)
+    );
+}
+
+fn main() {
+    timings();
+    println!();
+    println!("quality (occluded space solid for {} m behind seen surfaces):", tsdf_config().occluded_depth);
+    for n in [8, 16, 24] {
+        quality(n, 1..4);
+    }
 }

@@ -56,13 +56,24 @@ pub fn opening_for<'a>(
     (w <= fit.max_width).then_some(w)
 }
 
+/// Whether the hand stays above the table top (`table_height`, world z) at the grasp and at
+/// the pre-grasp `approach_distance` back (the straight motion's lowest point is at an end).
+pub fn clears_table(hand: &HandGeometry, grasp: &super::Grasp, table_height: f64, approach_distance: f64) -> bool {
+    let pre = grasp.pregrasp(approach_distance);
+    hand.corners_tcp(grasp.width).iter().all(|c| (grasp.pose * c).z >= table_height && (pre * c).z >= table_height)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
 
     #[test]
     fn grasp_rotation_is_right_handed_with_the_given_approach() {
-        for (a, roll) in [(Vector3::new(0.0, 0.0, -1.0), 0.3), (Vector3::new(1.0, 0.0, 0.0), 2.0), (Vector3::new(0.3, -0.2, -0.9), -1.0)] {
+        for (a, roll) in [
+            (Vector3::new(0.0, 0.0, -1.0), 0.3),
+            (Vector3::new(1.0, 0.0, 0.0), 2.0),
+            (Vector3::new(0.3, -0.2, -0.9), -1.0),
+        ] {
             let r = grasp_rotation(&a, roll);
             let m = r.to_rotation_matrix();
             assert!((m.matrix().column(2) - a.normalize()).norm() < 1e-12);

@@ -125,6 +125,23 @@ impl HandGeometry {
         out
     }
 
+    /// The corners of every part's bounding box in the TCP frame at opening `width` (8 per
+    /// part): the hand's lowest point in any pose is among them.
+    pub fn corners_tcp(&self, width: f64) -> Vec<nalgebra::Point3<f64>> {
+        let mut out = Vec::new();
+        for (c, shape) in self.parts_tcp(width) {
+            let half = match shape {
+                PartShape::Box { half } => half,
+                PartShape::Cylinder { radius, half_height } => Vector3::new(radius, radius, half_height),
+            };
+            for k in 0..8 {
+                let s = |b: usize| if k & b != 0 { 1.0 } else { -1.0 };
+                out.push(nalgebra::Point3::from(c + Vector3::new(s(1) * half.x, s(2) * half.y, s(4) * half.z)));
+            }
+        }
+        out
+    }
+
     /// The z range [min, max] of the finger pads in the TCP frame: the slab that holds an object.
     pub fn pad_z_range_tcp(&self) -> (f64, f64) {
         let f = &self.fingers[0];
@@ -202,9 +219,7 @@ impl HandGeometry {
 }
 
 fn floats(n: roxmltree::Node, attr: &str) -> Result<Vec<f64>, HandError> {
-    let s = n
-        .attribute(attr)
-        .ok_or_else(|| HandError::Missing(format!("<{}> lacks {attr}", n.tag_name().name())))?;
+    let s = n.attribute(attr).ok_or_else(|| HandError::Missing(format!("<{}> lacks {attr}", n.tag_name().name())))?;
     s.split_whitespace()
         .map(|t| t.parse::<f64>().map_err(|_| HandError::Missing(format!("bad number {t:?} in {attr}"))))
         .collect()
@@ -249,19 +264,12 @@ fn geom_type(doc: &roxmltree::Document, g: roxmltree::Node) -> String {
     if let Some(t) = g.attribute("type") {
         return t.to_string();
     }
-    let class = g
-        .attribute("class")
-        .or_else(|| g.ancestors().find_map(|a| a.attribute("childclass")));
-    let mut cls = class.and_then(|c| {
-        doc.descendants().find(|n| n.has_tag_name("default") && n.attribute("class") == Some(c))
-    });
+    let class = g.attribute("class").or_else(|| g.ancestors().find_map(|a| a.attribute("childclass")));
+    let mut cls =
+        class.and_then(|c| doc.descendants().find(|n| n.has_tag_name("default") && n.attribute("class") == Some(c)));
     // Walk up the default tree until a geom default names a type.
     while let Some(d) = cls {
-        if let Some(t) = d
-            .children()
-            .find(|n| n.has_tag_name("geom"))
-            .and_then(|n| n.attribute("type"))
-        {
+        if let Some(t) = d.children().find(|n| n.has_tag_name("geom")).and_then(|n| n.attribute("type")) {
             return t.to_string();
         }
         cls = d.parent().filter(|p| p.has_tag_name("default"));

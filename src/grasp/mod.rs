@@ -17,13 +17,16 @@ pub mod hand;
 pub mod sampler_normal;
 pub mod sampler_uniform;
 
-pub use fit::{grasp_rotation, opening_for, WidthFit};
+pub use fit::{clears_table, grasp_rotation, opening_for, WidthFit};
 pub use hand::{HandBox, HandGeometry};
 pub use sampler_normal::{NormalSampler, NormalSamplerConfig};
 pub use sampler_uniform::{Hemisphere, UniformSampler, UniformSamplerConfig};
 
 /// Largest opening of the Franka hand (2 x 40 mm stroke), metres.
 pub const MAX_WIDTH: f64 = 0.08;
+
+/// Default length of the straight approach from the pre-grasp to the grasp, metres.
+pub const APPROACH_DISTANCE: f64 = 0.10;
 
 /// One grasp candidate. (Not serde: nalgebra's serde feature is off; log poses with
 /// [`crate::math::pos`] and [`crate::math::quat_wxyz`].)

@@ -12,12 +12,15 @@
 //! `depth`, and the opening from the grid's occupied voxels between the pads.
 //!
 //! Removed as implausible (and redrawn, up to `max_attempts` in all): approaches with an
-//! upward component larger than `max_upward` (the hand would come from under the object) and
-//! samples where nothing lies between the pads or the object is wider than the hand opens.
-use super::fit::{grasp_rotation, opening_for, WidthFit};
+//! upward component larger than `max_upward` (the hand would come from under the object),
+//! samples where nothing lies between the pads or the object is wider than the hand opens,
+//! and, when `table_height` is set, samples whose hand dips below the table top at the grasp
+//! or the pre-grasp ([`clears_table`]; the table is a known fixture, and the graph network
+//! has no node for it).
+use super::fit::{clears_table, grasp_rotation, opening_for, WidthFit};
 use super::hand::HandGeometry;
 use super::sampler_uniform::orthonormal_pair;
-use super::{Candidates, Grasp};
+use super::{Candidates, Grasp, APPROACH_DISTANCE};
 use crate::math::Pose;
 use crate::perception::voxel::{voxel_centre, voxel_from_index, OccupancyGrid, VOXEL_SIZE};
 use crate::rng;
@@ -40,6 +43,8 @@ pub struct NormalSamplerConfig {
     pub fit: WidthFit,
     /// Draws before giving up (fewer than `k` candidates come back then).
     pub max_attempts: usize,
+    /// Table top height (world z); `None` keeps samples that go through the table.
+    pub table_height: Option<f64>,
 }
 
 impl Default for NormalSamplerConfig {
@@ -51,6 +56,7 @@ impl Default for NormalSamplerConfig {
             depth: (0.0, 0.03),
             fit: WidthFit::default(),
             max_attempts: 10_000,
+            table_height: None,
         }
     }
 }
@@ -155,7 +161,13 @@ impl NormalSampler {
             local.clear();
             local.extend(occupied.iter().map(|q| tcp_from_world * q));
             let Some(width) = opening_for(&local, &self.hand, &fit) else { continue };
-            out.push(NormalSample { grasp: Grasp { pose, width }, point: s, normal: n });
+            let grasp = Grasp { pose, width };
+            if let Some(h) = cfg.table_height {
+                if !clears_table(&self.hand, &grasp, h, APPROACH_DISTANCE) {
+                    continue;
+                }
+            }
+            out.push(NormalSample { grasp, point: s, normal: n });
         }
         out
     }
@@ -211,10 +223,32 @@ mod tests {
             assert!(s.grasp.width <= 0.08 && s.grasp.width > 0.0);
             // The TCP is within the box grown by the depth range.
             let d = s.grasp.position() - centre;
-            assert!(d.x.abs() <= 0.025 + 0.03 + 1e-9 && d.y.abs() <= 0.01875 + 0.03 + 1e-9 && d.z.abs() <= 0.025 + 0.03 + 1e-9);
+            assert!(
+                d.x.abs() <= 0.025 + 0.03 + 1e-9
+                    && d.y.abs() <= 0.01875 + 0.03 + 1e-9
+                    && d.z.abs() <= 0.025 + 0.03 + 1e-9
+            );
             // Closing axis orthogonal to the approach.
             assert!(s.grasp.closing_axis().dot(&s.grasp.approach()).abs() < 1e-12);
         }
+    }
+
+    #[test]
+    fn table_filter_keeps_the_hand_above_the_table() {
+        // The box grid sits 7.5 cm above the table top at z = 0 (its bottom at z = 0.075).
+        let g = box_grid();
+        let cfg = NormalSamplerConfig { table_height: Some(0.07), ..Default::default() };
+        let hand = HandGeometry::default();
+        let got = NormalSampler::new(cfg, hand.clone()).sample_with_normals(&g, 2);
+        assert!(!got.is_empty());
+        for s in &got {
+            assert!(clears_table(&hand, &s.grasp, 0.07, APPROACH_DISTANCE));
+        }
+        let all = NormalSampler::new(NormalSamplerConfig::default(), hand.clone()).sample_with_normals(&g, 2);
+        assert!(
+            all.iter().any(|s| !clears_table(&hand, &s.grasp, 0.07, APPROACH_DISTANCE)),
+            "the filter removes something"
+        );
     }
 
     #[test]

@@ -6,10 +6,12 @@
 //! [0, 2 pi) about the approach; the TCP at p + a * delta with delta uniform in `depth`
 //! (p ends up between the pads, `delta` deep); the opening from the cloud's extent across the
 //! closing axis ([`opening_for`]) and `max_width` where that finds nothing or too much (this
-//! sampler keeps every sample: judging them is the scorer's and collision check's job).
-use super::fit::{grasp_rotation, opening_for, WidthFit};
+//! sampler keeps such samples: judging them is the scorer's and collision check's job).
+//! With `table_height` set, samples whose hand dips below the table top are redrawn
+//! (up to 100 k draws); off by default, as in GSP.
+use super::fit::{clears_table, grasp_rotation, opening_for, WidthFit};
 use super::hand::HandGeometry;
-use super::{Candidates, Grasp};
+use super::{Candidates, Grasp, APPROACH_DISTANCE};
 use crate::math::Pose;
 use crate::observation::Observation;
 use crate::rng;
@@ -39,11 +41,19 @@ pub struct UniformSamplerConfig {
     pub depth: (f64, f64),
     /// Opening rule.
     pub fit: WidthFit,
+    /// Table top height (world z); `None` keeps samples that go through the table.
+    pub table_height: Option<f64>,
 }
 
 impl Default for UniformSamplerConfig {
     fn default() -> Self {
-        UniformSamplerConfig { k: 100, hemisphere: Hemisphere::TableNormal, depth: (0.0, 0.03), fit: WidthFit::default() }
+        UniformSamplerConfig {
+            k: 100,
+            hemisphere: Hemisphere::TableNormal,
+            depth: (0.0, 0.03),
+            fit: WidthFit::default(),
+            table_height: None,
+        }
     }
 }
 
@@ -78,8 +88,12 @@ impl UniformSampler {
         let mut rng = rng::stream(seed);
         let cfg = &self.config;
         let mut local = Vec::with_capacity(points.len());
-        (0..cfg.k)
-            .map(|_| {
+        let mut out = Vec::with_capacity(cfg.k);
+        for _ in 0..cfg.k * 100 {
+            if out.len() == cfg.k {
+                break;
+            }
+            let g = {
                 let p = points[rng.gen_range(0..points.len())];
                 let axis = match cfg.hemisphere {
                     Hemisphere::TableNormal => Vector3::z(),
@@ -96,8 +110,15 @@ impl UniformSampler {
                 local.extend(points.iter().map(|q| tcp_from_world * q));
                 let width = opening_for(&local, &self.hand, &cfg.fit).unwrap_or(cfg.fit.max_width);
                 Grasp { pose, width }
-            })
-            .collect()
+            };
+            if let Some(h) = cfg.table_height {
+                if !clears_table(&self.hand, &g, h, APPROACH_DISTANCE) {
+                    continue;
+                }
+            }
+            out.push(g);
+        }
+        out
     }
 }
 
@@ -160,6 +181,15 @@ mod tests {
             // The hand sits on the camera's side of the grasp point.
             assert!(g.approach().dot(&(cam - g.position())) <= 1e-9, "approach from the camera side");
         }
+    }
+
+    #[test]
+    fn table_filter() {
+        let hand = HandGeometry::default();
+        let cfg = UniformSamplerConfig { table_height: Some(0.0), ..Default::default() };
+        let got = UniformSampler::new(cfg, hand.clone()).sample_cloud(&block(), Point3::new(1.05, 0.0, 0.62), 8);
+        assert_eq!(got.len(), 100);
+        assert!(got.iter().all(|g| clears_table(&hand, g, 0.0, APPROACH_DISTANCE)));
     }
 
     #[test]

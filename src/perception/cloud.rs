@@ -76,10 +76,7 @@ impl<'a> SceneClouds<'a> {
 
     /// The cloud of one instance, if visible.
     pub fn get(&self, instance: usize) -> Option<&ObjectCloud<'a>> {
-        self.objects
-            .binary_search_by_key(&instance, |o| o.instance)
-            .ok()
-            .map(|i| &self.objects[i])
+        self.objects.binary_search_by_key(&instance, |o| o.instance).ok().map(|i| &self.objects[i])
     }
 }
 

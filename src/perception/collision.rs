@@ -39,7 +39,7 @@ pub struct CollisionConfig {
 
 impl Default for CollisionConfig {
     fn default() -> Self {
-        CollisionConfig { approach_distance: 0.10, table_clearance: 0.0 }
+        CollisionConfig { approach_distance: crate::grasp::APPROACH_DISTANCE, table_clearance: 0.0 }
     }
 }
 
@@ -62,16 +62,20 @@ impl CollisionReport {
     }
 }
 
+/// One hand part for parry: `tcp_from_part` and its shape.
+pub type Part = (Isometry3<f32>, SharedShape);
+
 /// The hand's parts as parry shapes in the TCP frame, at one opening, and the volume they
 /// sweep over the approach.
 #[derive(Clone)]
 pub struct HandModel {
     /// (`tcp_from_part`, shape) per part.
-    pub parts: Vec<(Isometry3<f32>, SharedShape)>,
+    pub parts: Vec<Part>,
     /// The same parts lengthened backwards (towards TCP -z) by the approach distance: the
     /// volume swept from the pre-grasp to the grasp.
-    pub swept: Vec<(Isometry3<f32>, SharedShape)>,
-    /// Corners of each part's bounding box, TCP frame (for the table test).
+    pub swept: Vec<Part>,
+    /// Corners of each part's bounding box, TCP frame (for the table test;
+    /// [`HandGeometry::corners_tcp`]).
     pub corners: Vec<Point3<f64>>,
 }
 
@@ -80,7 +84,7 @@ impl HandModel {
     /// `approach_distance` metres.
     pub fn new(hand: &HandGeometry, width: f64, approach_distance: f64) -> Self {
         let parts_tcp = hand.parts_tcp(width);
-        let (parts, corners) = Self::shapes(&parts_tcp);
+        let parts = Self::shapes(&parts_tcp);
         let lengthened: Vec<_> = parts_tcp
             .iter()
             .map(|(c, shape)| {
@@ -88,40 +92,38 @@ impl HandModel {
                 let c = c - Vector3::new(0.0, 0.0, d);
                 let shape = match *shape {
                     PartShape::Box { half } => PartShape::Box { half: half + Vector3::new(0.0, 0.0, d) },
-                    PartShape::Cylinder { radius, half_height } => PartShape::Cylinder { radius, half_height: half_height + d },
+                    PartShape::Cylinder { radius, half_height } => {
+                        PartShape::Cylinder { radius, half_height: half_height + d }
+                    }
                 };
                 (c, shape)
             })
             .collect();
-        let (swept, _) = Self::shapes(&lengthened);
-        HandModel { parts, swept, corners }
+        let swept = Self::shapes(&lengthened);
+        HandModel { parts, swept, corners: hand.corners_tcp(width) }
     }
 
-    fn shapes(parts_tcp: &[(Vector3<f64>, PartShape)]) -> (Vec<(Isometry3<f32>, SharedShape)>, Vec<Point3<f64>>) {
+    fn shapes(parts_tcp: &[(Vector3<f64>, PartShape)]) -> Vec<Part> {
         let mut parts = Vec::new();
-        let mut corners = Vec::new();
         for &(c, shape) in parts_tcp {
             let t = Translation3::new(c.x as f32, c.y as f32, c.z as f32);
-            let (iso, s, half) = match shape {
+            let (iso, s) = match shape {
                 PartShape::Box { half } => (
                     Isometry3::from_parts(t, UnitQuaternion::identity()),
                     SharedShape::new(Cuboid::new(half.cast::<f32>())),
-                    half,
                 ),
                 // parry's cylinder axis is y; the hand's is z.
                 PartShape::Cylinder { radius, half_height } => (
-                    Isometry3::from_parts(t, UnitQuaternion::from_axis_angle(&Vector3::x_axis(), std::f32::consts::FRAC_PI_2)),
+                    Isometry3::from_parts(
+                        t,
+                        UnitQuaternion::from_axis_angle(&Vector3::x_axis(), std::f32::consts::FRAC_PI_2),
+                    ),
                     SharedShape::new(Cylinder::new(half_height as f32, radius as f32)),
-                    Vector3::new(radius, radius, half_height),
                 ),
             };
-            for k in 0..8 {
-                let s = |b: usize| if k & b != 0 { 1.0 } else { -1.0 };
-                corners.push(Point3::from(c + Vector3::new(s(1) * half.x, s(2) * half.y, s(4) * half.z)));
-            }
             parts.push((iso, s));
         }
-        (parts, corners)
+        parts
     }
 }
 
@@ -185,7 +187,7 @@ impl SceneCollider {
         self.parts_collide(&model.parts, world_from_tcp)
     }
 
-    fn parts_collide(&self, parts: &[(Isometry3<f32>, SharedShape)], world_from_tcp: &Pose) -> bool {
+    fn parts_collide(&self, parts: &[Part], world_from_tcp: &Pose) -> bool {
         let Some(mesh) = &self.mesh else { return false };
         let w = to_f32(world_from_tcp);
         let id = Isometry3::identity();
@@ -278,7 +280,10 @@ mod tests {
         assert!(!c.hand_collides_at(&model, &g.pregrasp(0.1)));
         let r = c.check(&hand, &g);
         assert_eq!(r, CollisionReport { at_grasp: false, on_approach: true, below_table: false });
-        assert!((0..=50).any(|k| c.hand_collides_at(&model, &g.pregrasp(0.1 * (1.0 - k as f64 / 50.0)))), "a pose on the way hits");
+        assert!(
+            (0..=50).any(|k| c.hand_collides_at(&model, &g.pregrasp(0.1 * (1.0 - k as f64 / 50.0)))),
+            "a pose on the way hits"
+        );
         assert!(c.collides(&hand, &g));
         // Moved aside, out of the swept volume: clear.
         let c2 = SceneCollider::new(Some(box_mesh([0.5, 0.2, 0.145], [0.005; 3])), 0.0, CollisionConfig::default());
@@ -294,7 +299,10 @@ mod tests {
         assert!(c.check(&hand, &top_grasp([0.5, 0.0, 0.005], 0.05)).below_table);
         // Side grasp low over the table: the palm (0.1 m half-length along y) dips below.
         let side = Grasp {
-            pose: Pose::from_parts(Translation3::new(0.5, 0.0, 0.03), grasp_rotation(&Vector3::x(), std::f64::consts::FRAC_PI_2)),
+            pose: Pose::from_parts(
+                Translation3::new(0.5, 0.0, 0.03),
+                grasp_rotation(&Vector3::x(), std::f64::consts::FRAC_PI_2),
+            ),
             width: 0.05,
         };
         let r = c.check(&hand, &side);
@@ -337,7 +345,11 @@ mod tests {
         let hand = HandGeometry::default();
         let intr = Intrinsics { width: 320, height: 240, fx: 308.0, fy: 308.0, cx: 160.0, cy: 120.0 };
         let cam = look_at(Point3::new(1.05, 0.0, 0.62), Point3::new(0.5, 0.0, 0.0));
-        let spheres = [(Point3::new(0.5, 0.0, 0.03), 0.03), (Point3::new(0.5, 0.08, 0.025), 0.025), (Point3::new(0.44, -0.05, 0.03), 0.03)];
+        let spheres = [
+            (Point3::new(0.5, 0.0, 0.03), 0.03),
+            (Point3::new(0.5, 0.08, 0.025), 0.025),
+            (Point3::new(0.44, -0.05, 0.03), 0.03),
+        ];
         let (depth, mask) = render_spheres(&intr, &cam, &spheres, Some(0.0));
         let clouds = crate::perception::cloud::back_project(&intr, &cam, &depth, &mask);
         let tsdf = Tsdf::fuse(&intr, &cam, &depth, TsdfConfig::over_table(0.5, 0.0, 0.0));

@@ -58,7 +58,11 @@ impl GraphBatch {
             .iter()
             .map(|(g, t)| {
                 let f = GridFromWorld::new(&g.pose);
-                1 + clouds.objects.iter().filter(|o| o.instance != *t && sphere_meets_cube(&f.apply(&o.centre), o.radius)).count()
+                1 + clouds
+                    .objects
+                    .iter()
+                    .filter(|o| o.instance != *t && sphere_meets_cube(&f.apply(&o.centre), o.radius))
+                    .count()
             })
             .sum();
         b.grids.reserve_exact(bound * GRID_VOXELS);
@@ -104,10 +108,7 @@ impl GraphBatch {
         let grasp_from_world = GridFromWorld::new(&grasp.pose);
         let first_node = self.num_nodes();
         // Target first, then the others by instance id (clouds are sorted).
-        let order = clouds
-            .get(target)
-            .into_iter()
-            .chain(clouds.objects.iter().filter(|o| o.instance != target));
+        let order = clouds.get(target).into_iter().chain(clouds.objects.iter().filter(|o| o.instance != target));
         let mut target_seen = false;
         for obj in order {
             let is_target = obj.instance == target;
@@ -140,7 +141,7 @@ impl GraphBatch {
         }
         if !target_seen {
             // The target is not visible at all: an empty node 0 keeps the layout uniform.
-            self.grids.splice(first_node * GRID_VOXELS..first_node * GRID_VOXELS, std::iter::repeat(0).take(GRID_VOXELS));
+            self.grids.splice(first_node * GRID_VOXELS..first_node * GRID_VOXELS, std::iter::repeat_n(0, GRID_VOXELS));
             self.centres.insert(first_node, [0.0; 3]);
             self.node_instance.insert(first_node, target);
             self.node_points.insert(first_node, 0);
@@ -245,7 +246,8 @@ mod tests {
     }
 
     fn grasp_at(p: [f64; 3], roll: f64) -> Grasp {
-        let pose = Pose::from_parts(Translation3::new(p[0], p[1], p[2]), grasp_rotation(&Vector3::new(0.1, 0.2, -1.0), roll));
+        let pose =
+            Pose::from_parts(Translation3::new(p[0], p[1], p[2]), grasp_rotation(&Vector3::new(0.1, 0.2, -1.0), roll));
         Grasp { pose, width: 0.06 }
     }
 
@@ -292,7 +294,13 @@ mod tests {
             let cloud = clouds.iter().find(|c| c.instance == gr.instance(i)).unwrap();
             let g = crate::perception::voxel::OccupancyGrid::from_world_points(grasp.pose, &cloud.points);
             let diff = gr.grid(i).iter().zip(&g.cells).filter(|(a, b)| a != b).count();
-            assert_eq!(diff, 0, "node {i}: {diff} voxels differ ({} vs {} occupied)", gr.grid(i).iter().filter(|&&c| c != 0).count(), g.count());
+            assert_eq!(
+                diff,
+                0,
+                "node {i}: {diff} voxels differ ({} vs {} occupied)",
+                gr.grid(i).iter().filter(|&&c| c != 0).count(),
+                g.count()
+            );
         }
     }
 

@@ -97,8 +97,8 @@ impl SceneMesh {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::perception::tsdf::{look_at, render_spheres, TsdfConfig};
     use crate::observation::Intrinsics;
+    use crate::perception::tsdf::{look_at, render_spheres, TsdfConfig};
     use parry3d::query::PointQuery;
 
     #[test]

@@ -15,8 +15,8 @@
 //!
 //! Layout: `values[i + nx * (j + ny * k)]`, x fastest, voxel (i, j, k) centred at
 //! `lo + (i + 1/2, j + 1/2, k + 1/2) * voxel`.
-use crate::observation::{Intrinsics, Observation, NO_INSTANCE};
 use crate::math::Pose;
+use crate::observation::{Intrinsics, Observation, NO_INSTANCE};
 use nalgebra::{Point3, Vector3};
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};

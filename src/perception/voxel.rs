@@ -154,12 +154,7 @@ impl OccupancyGrid {
 
     /// Occupied voxel centres in the grid frame (the inverse of voxelization, up to h/2).
     pub fn points_grid(&self) -> Vec<Point3<f64>> {
-        self.cells
-            .iter()
-            .enumerate()
-            .filter(|(_, &c)| c != 0)
-            .map(|(i, _)| voxel_centre(voxel_from_index(i)))
-            .collect()
+        self.cells.iter().enumerate().filter(|(_, &c)| c != 0).map(|(i, _)| voxel_centre(voxel_from_index(i))).collect()
     }
 
     /// Occupied voxel centres in the world frame.
