@@ -9,13 +9,20 @@
 //! - [`observation`]: what a planner sees (depth, masks, clouds, target ids).
 //! - [`rng`]: seed derivation, so every scene and trial is reproducible from integers.
 //! - [`report`]: success-rate statistics (Wilson, Clopper-Pearson, McNemar) and table exports.
+//! - [`perception`]: grasp-frame voxel grids, grasp graphs, TSDF + mesh, parry collision
+//!   checks, clutteredness: planner-side geometry, no simulator.
+//! - [`grasp`]: `Grasp { pose, width }`, the hand geometry, grasp samplers.
+//! - [`planner`]: the `Planner` trait and every planner.
+//! - [`harness`]: trials, the resumable parallel runner, result files.
 #![warn(missing_docs)]
 
+pub mod grasp;
 pub mod harness;
 pub mod imaging;
 pub mod math;
 pub mod objects;
 pub mod observation;
+pub mod perception;
 pub mod planner;
 pub mod report;
 pub mod rng;
