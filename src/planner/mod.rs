@@ -84,8 +84,8 @@ pub trait Planner: Send + Sync {
 
 /// Every planner: (name, one-line description).
 pub const PLANNERS: [(&str, &str); 2] = [
-    ("random", "floor: uniform random 6-DoF candidates on the target clouds, one picked at random"),
-    ("oracle", "ceiling (PRIVILEGED: simulates candidates in a copy of the scene) for the random sampler"),
+    ("random", "floor: uniform (GSP-sampler) 6-DoF candidates on the target clouds, one picked at random"),
+    ("oracle", "ceiling for the uniform sampler (PRIVILEGED: rehearses candidates in a copy of the simulation)"),
 ];
 
 /// Builds a planner by name.

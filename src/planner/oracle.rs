@@ -2,7 +2,7 @@
 //! of the simulation (same settled state, same execution as the harness) and returns the
 //! first that succeeds. Its success rate bounds what any scorer could reach with the same
 //! candidates and execution, so it measures the sampler and the physics, not a planner.
-use super::sampling::random_candidates;
+use super::sampling::uniform_candidates;
 use super::{Candidate, PlanInput, Planner};
 use crate::sim::execute::{self, Outcome};
 use crate::sim::ik::ArmIk;
@@ -33,7 +33,7 @@ impl Planner for OraclePlanner {
     fn plan(&self, input: PlanInput<'_>, rng: &mut ChaCha8Rng) -> Result<Vec<Candidate>> {
         let sim = input.privileged.ok_or_else(|| anyhow!("oracle needs privileged simulator access"))?;
         let scene = sim.scene;
-        let candidates = random_candidates(input.obs, input.config.candidates_per_instance, rng);
+        let candidates = uniform_candidates(input.obs, input.config.candidates_per_instance, rng);
         let mut ik = ArmIk::new()?;
         let rest: Vec<f64> = scene.rest_poses.iter().map(|p| p.translation.vector.z).collect();
         let mut tried = 0;

@@ -1,6 +1,8 @@
-//! `random`: the floor. Uniform random 6-DoF candidates on the target instances' clouds;
-//! their random scores make the executed one a uniformly random pick among the reachable.
-use super::sampling::{random_candidates, sort_best_first};
+//! `random`: the floor. Uniform random 6-DoF candidates on the target instances' clouds
+//! (the GSP sampler: random point, approach from the upper hemisphere, random roll, fitted
+//! opening); their random scores make the executed one a uniformly random pick among the
+//! reachable ones.
+use super::sampling::{uniform_candidates, sort_best_first};
 use super::{Candidate, PlanInput, Planner};
 use anyhow::Result;
 use rand_chacha::ChaCha8Rng;
@@ -14,7 +16,7 @@ impl Planner for RandomPlanner {
     }
 
     fn plan(&self, input: PlanInput<'_>, rng: &mut ChaCha8Rng) -> Result<Vec<Candidate>> {
-        let mut c = random_candidates(input.obs, input.config.candidates_per_instance, rng);
+        let mut c = uniform_candidates(input.obs, input.config.candidates_per_instance, rng);
         sort_best_first(&mut c);
         Ok(c)
     }
