@@ -26,5 +26,6 @@ for p in $PLANNERS; do
   done
 done
 
-echo "== tables (results/tables/)"
+echo "== tables (results/tables/, results/bench/trial_breakdown.md)"
 "$BIN" table --runs results/runs --out results/tables --name baselines --order "$(echo $PLANNERS | tr ' ' ,)"
+python3 benchmarks/trial_breakdown.py

@@ -79,7 +79,7 @@ fn scene_writes_every_file_and_the_same_seed_gives_the_same_scene() {
 
 #[test]
 fn tiny_runs_write_wellformed_csvs_and_repeat_exactly() {
-    let (a, b) = (temp_dir("run-a"), temp_dir("run-b"));
+    let (a, b, c) = (temp_dir("run-a"), temp_dir("run-b"), temp_dir("run-c"));
     let args = |d: &Path, jobs: &str| {
         let mut c = bin();
         c.args(["run", "--planner", "random", "--scenario", "block-dense", "--trials", "3", "--seed", "1", "--candidates", "20", "--width", "160", "--height", "120", "--jobs", jobs, "--out"]).arg(d);
@@ -87,6 +87,7 @@ fn tiny_runs_write_wellformed_csvs_and_repeat_exactly() {
     };
     ok(args(&a, "1").output().unwrap());
     ok(args(&b, "2").output().unwrap());
+    ok(args(&c, "1").output().unwrap());
     let trials = std::fs::read_to_string(a.join("trials.csv")).unwrap();
     assert!(trials.starts_with(HEADER), "trials.csv header: {}", trials.lines().next().unwrap());
     let rows = outcome_columns(&a);
@@ -96,6 +97,7 @@ fn tiny_runs_write_wellformed_csvs_and_repeat_exactly() {
         assert_eq!(r[5] == "1", r[6] == "success");
         assert_eq!(r[3], "35");
     }
+    assert_eq!(rows, outcome_columns(&c), "the same command twice gives different outcomes");
     assert_eq!(rows, outcome_columns(&b), "--jobs 1 and --jobs 2 differ");
     let summary = std::fs::read_to_string(a.join("summary.csv")).unwrap();
     let mut lines = summary.lines();
@@ -107,7 +109,7 @@ fn tiny_runs_write_wellformed_csvs_and_repeat_exactly() {
     // Different arguments into the same folder are refused, naming what differs.
     let e = err(bin().args(["run", "--planner", "random", "--scenario", "block-dense", "--trials", "3", "--seed", "2", "--out"]).arg(&a).output().unwrap());
     assert!(e.contains("seed") && e.contains("different arguments"), "{e}");
-    for d in [a, b] {
+    for d in [a, b, c] {
         let _ = std::fs::remove_dir_all(d);
     }
 }

@@ -3,11 +3,11 @@
 //! colours for people to look at, an optional depth-noise model, and back-projection.
 use super::world::Layout;
 use crate::math::{pose_from_pos_mat, Pose};
-use crate::observation::{InstanceCloud, Intrinsics, Observation, NO_INSTANCE};
+use crate::observation::{Intrinsics, Observation, NO_INSTANCE};
 use anyhow::{anyhow, Result};
 use mujoco_rs::prelude::*;
 use mujoco_rs::wrappers::mj_model::traits::ModelType;
-use nalgebra::{Matrix3, Point3, Vector3};
+use nalgebra::{Matrix3, Vector3};
 use rand::Rng;
 use rand_distr::{Distribution, Normal};
 use serde::Serialize;
@@ -173,25 +173,6 @@ pub fn apply_noise<R: Rng>(depth: &mut [f32], width: usize, height: usize, noise
     }
 }
 
-/// Back-projects masked pixels into per-instance world-frame clouds (sorted by instance).
-pub fn instance_clouds(frame: &Frame) -> Vec<InstanceCloud> {
-    let k = &frame.intrinsics;
-    let mut by_instance: std::collections::BTreeMap<usize, Vec<Point3<f64>>> = Default::default();
-    for v in 0..k.height {
-        for u in 0..k.width {
-            let i = v * k.width + u;
-            let (z, id) = (frame.depth[i] as f64, frame.instance_mask[i]);
-            if z <= 0.0 || id < 0 {
-                continue;
-            }
-            let r = k.ray(u, v);
-            let p = frame.world_from_camera * Point3::new(r[0] * z, r[1] * z, z);
-            by_instance.entry(id as usize).or_default().push(p);
-        }
-    }
-    by_instance.into_iter().map(|(instance, points)| InstanceCloud { instance, points }).collect()
-}
-
 /// The planner's view of a frame.
 pub fn observation(frame: &Frame, target_instances: &[usize], table_height: f64) -> Observation {
     Observation {
@@ -199,7 +180,7 @@ pub fn observation(frame: &Frame, target_instances: &[usize], table_height: f64)
         world_from_camera: frame.world_from_camera,
         depth: frame.depth.clone(),
         instance_mask: frame.instance_mask.clone(),
-        clouds: instance_clouds(frame),
+        clouds: crate::perception::back_project(&frame.intrinsics, &frame.world_from_camera, &frame.depth, &frame.instance_mask),
         target_instances: target_instances.to_vec(),
         table_height,
     }
