@@ -72,6 +72,50 @@ impl CameraArgs {
 pub enum Command {
     /// List the planners, one line each.
     Planners,
+    /// Execute every sampler's candidates in simulation on a few scenes: the fraction that
+    /// succeeds per sampler (candidates.csv, summary.csv).
+    SampleQuality {
+        /// Scenario name.
+        #[arg(long, default_value = "block-dense")]
+        scenario: Scenario,
+        /// Number of scenes.
+        #[arg(long, default_value_t = 5)]
+        scenes: usize,
+        /// Base seed.
+        #[arg(long, default_value_t = 1)]
+        seed: u64,
+        /// Candidates per target instance and sampler.
+        #[arg(long, default_value_t = 10, value_parser = clap::value_parser!(u64).range(1..=10000))]
+        candidates: u64,
+        /// Worker threads.
+        #[arg(long, default_value_t = 1)]
+        jobs: usize,
+        /// Output folder.
+        #[arg(long)]
+        out: PathBuf,
+        #[command(flatten)]
+        objects: ObjectArgs,
+    },
+    /// One scene's candidates from every sampler with collision flags: candidates.csv,
+    /// candidates.png (over the RGB image), grid_slices.png, plus the scene files.
+    Inspect {
+        /// Scenario name.
+        #[arg(long)]
+        scenario: Scenario,
+        /// Scene seed.
+        #[arg(long)]
+        seed: u64,
+        /// Output folder.
+        #[arg(long)]
+        out: PathBuf,
+        /// Candidates per target instance and sampler.
+        #[arg(long, default_value_t = 20, value_parser = clap::value_parser!(u64).range(1..=10000))]
+        candidates: u64,
+        #[command(flatten)]
+        objects: ObjectArgs,
+        #[command(flatten)]
+        camera: CameraArgs,
+    },
     /// Generate the object library (URDF + OBJ files) from the built-in catalogue.
     GenObjects {
         /// Output folder.
@@ -156,6 +200,16 @@ pub fn run(cli: Cli) -> Result<()> {
         Command::GenObjects { out } => {
             let kinds = clutterbench::objects::generate::write_library(&out)?;
             println!("wrote {} object kinds under {}", kinds.len(), out.display());
+            Ok(())
+        }
+        Command::Inspect { scenario, seed, out, candidates, objects, camera } => {
+            let scene = Scene::build(scenario, seed, objects.load(scenario)?, &SettleConfig::default())?;
+            let n = clutterbench::harness::inspect::inspect(&scene, &camera.config(), candidates as usize, &out)?;
+            println!("{n} candidates on the {} '{}' targets; wrote {}", scene.target_instances.len(), scene.target_kind_name(), out.display());
+            Ok(())
+        }
+        Command::SampleQuality { scenario, scenes, seed, candidates, jobs, out, objects } => {
+            clutterbench::harness::sample_quality::run(scenario, &objects.load(scenario)?, scenes, seed, candidates as usize, jobs, &out)?;
             Ok(())
         }
         Command::Planners => {

@@ -53,3 +53,43 @@ pub fn mask_colours(mask: &[i32]) -> Vec<u8> {
         })
         .collect()
 }
+
+/// Draws a line segment into an RGB8 image (clipped at the borders).
+pub fn draw_line(rgb: &mut [u8], width: usize, height: usize, a: (f64, f64), b: (f64, f64), colour: [u8; 3]) {
+    let n = ((b.0 - a.0).abs().max((b.1 - a.1).abs()).ceil() as usize).clamp(1, 4 * (width + height));
+    for k in 0..=n {
+        let t = k as f64 / n as f64;
+        let (x, y) = (a.0 + (b.0 - a.0) * t, a.1 + (b.1 - a.1) * t);
+        if x >= 0.0 && y >= 0.0 && (x as usize) < width && (y as usize) < height {
+            let i = 3 * (y as usize * width + x as usize);
+            rgb[i..i + 3].copy_from_slice(&colour);
+        }
+    }
+}
+
+/// Tiles the 32 slices (along the grid's z) of up to a few label grids into one RGB image:
+/// 8 slices per row, each voxel `scale` pixels, label k > 0 in colour k (mask colours).
+pub fn grid_slices(labels: &[u8], n: usize, scale: usize) -> (usize, usize, Vec<u8>) {
+    let cols = 8;
+    let rows = n.div_ceil(cols);
+    let gap = 2;
+    let (w, h) = (cols * (n * scale + gap), rows * (n * scale + gap));
+    let mut img = vec![30u8; 3 * w * h];
+    for z in 0..n {
+        let (ox, oy) = ((z % cols) * (n * scale + gap), (z / cols) * (n * scale + gap));
+        for x in 0..n {
+            for y in 0..n {
+                let l = labels[(x * n + y) * n + z];
+                let c = if l == 0 { [0u8, 0, 0] } else if l == 1 { [255, 255, 255] } else { let v = mask_colours(&[l as i32]); [v[0], v[1], v[2]] };
+                for dy in 0..scale {
+                    for dx in 0..scale {
+                        // Image x = grid x, image y = grid y.
+                        let i = 3 * ((oy + y * scale + dy) * w + ox + x * scale + dx);
+                        img[i..i + 3].copy_from_slice(&c);
+                    }
+                }
+            }
+        }
+    }
+    (w, h, img)
+}

@@ -5,6 +5,7 @@ pub mod world;
 pub mod camera;
 pub mod execute;
 pub mod export;
+pub mod ground_truth;
 pub mod hand_probe;
 pub mod ik;
 pub mod scenario;

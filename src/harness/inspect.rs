@@ -1,0 +1,103 @@
+//! `clutterbench inspect`: one scene's candidates from every sampler with their collision
+//! flags, as a CSV and as pictures a person can check (candidates over the RGB image, one
+//! grasp-frame voxel grid as slices).
+use crate::grasp::{Grasp, HandGeometry, NormalSampler, NormalSamplerConfig, UniformSampler, UniformSamplerConfig};
+use crate::imaging;
+use crate::math::{pos, quat_wxyz};
+use crate::observation::Observation;
+use crate::perception::{CollisionConfig, GraphBatch, OccupancyGrid, SceneClouds, SceneCollider, SceneMesh, Tsdf, TsdfConfig};
+use crate::rng;
+use crate::sim::camera::{self, CameraConfig};
+use crate::sim::ground_truth::complete_grid;
+use crate::sim::hand_probe::HandProbe;
+use crate::sim::scene::{Scene, TABLE_HEIGHT};
+use anyhow::{Context, Result};
+use std::fmt::Write as _;
+use std::path::Path;
+
+/// Which sampler produced a candidate.
+pub const SAMPLERS: [&str; 3] = ["uniform", "normal_partial", "normal_truth"];
+
+/// Candidates of every sampler on every visible target instance: (sampler, instance, grasp).
+/// `normal_partial` samples on the observed (partial) object-centred grid; `normal_truth`
+/// on the complete ground-truth grid (privileged: an upper bound for shape completion).
+pub fn sample_all(scene: &Scene, obs: &Observation, k: usize, seed: u64) -> Vec<(&'static str, usize, Grasp)> {
+    let hand = HandGeometry::default();
+    let uniform = UniformSampler::new(UniformSamplerConfig { k, ..Default::default() }, hand.clone());
+    let normal = NormalSampler::new(NormalSamplerConfig { k, table_height: Some(obs.table_height), ..Default::default() }, hand);
+    let mut out = Vec::new();
+    for &inst in &obs.target_instances {
+        let Some(cloud) = obs.cloud(inst) else { continue };
+        let s = rng::derive_index(seed, inst as u64);
+        out.extend(uniform.sample(obs, inst, rng::derive(s, "uniform")).grasps.into_iter().map(|g| (SAMPLERS[0], inst, g)));
+        if let Some(partial) = OccupancyGrid::object_centred(&cloud.points) {
+            let truth = complete_grid(scene, inst, partial.world_from_grid);
+            out.extend(normal.sample(&partial, inst, rng::derive(s, "normal")).grasps.into_iter().map(|g| (SAMPLERS[1], inst, g)));
+            out.extend(normal.sample(&truth, inst, rng::derive(s, "normal")).grasps.into_iter().map(|g| (SAMPLERS[2], inst, g)));
+        }
+    }
+    out
+}
+
+/// Writes the inspection folder for one scene; returns the number of candidates.
+pub fn inspect(scene: &Scene, cam: &CameraConfig, k: usize, dir: &Path) -> Result<usize> {
+    crate::sim::export::write_scene_dir(scene, cam, dir)?;
+    let mut data = scene.settled_data();
+    let mut noise_rng = rng::stream(rng::derive(scene.seed, "camera-noise"));
+    let frame = camera::render(&mut data, &scene.layout, cam, &mut noise_rng)?;
+    let obs = camera::observation(&frame, &scene.target_instances, TABLE_HEIGHT);
+    let candidates = sample_all(scene, &obs, k, rng::derive(scene.seed, "inspect"));
+    let hand = HandGeometry::default();
+    let cfg = CollisionConfig::default();
+    let tsdf = Tsdf::from_observation(&obs, TsdfConfig::over_table(crate::sim::scene::FOOTPRINT_CENTRE[0], crate::sim::scene::FOOTPRINT_CENTRE[1], TABLE_HEIGHT));
+    let recon = SceneCollider::from_scene_mesh(&SceneMesh::from_tsdf(&tsdf), TABLE_HEIGHT, cfg)?;
+    let probe = HandProbe::new(scene)?;
+    let mut csv = String::from("sampler,instance,index,x,y,z,qw,qx,qy,qz,width,recon_at_grasp,recon_on_approach,below_table,mujoco_at_grasp\n");
+    let mut img = frame.rgb.clone();
+    let (w, h) = (frame.intrinsics.width, frame.intrinsics.height);
+    let camera_from_world = frame.world_from_camera.inverse();
+    let project = |p: nalgebra::Point3<f64>| frame.intrinsics.project(camera_from_world.transform_point(&p).coords.into());
+    for (index, (sampler, inst, g)) in candidates.iter().enumerate() {
+        let r = recon.check(&hand, g);
+        let mj = probe.check(&g.pose, g.width);
+        let (p, q) = (pos(&g.pose), quat_wxyz(&g.pose));
+        let _ = writeln!(
+            csv,
+            "{sampler},{inst},{index},{:.5},{:.5},{:.5},{:.5},{:.5},{:.5},{:.5},{:.4},{},{},{},{}",
+            p[0], p[1], p[2], q[0], q[1], q[2], q[3], g.width, r.at_grasp as u8, r.on_approach as u8, r.below_table as u8, mj.objects as u8
+        );
+        // Approach line (5 cm back from the TCP) and the closing axis at the TCP (darker);
+        // green = free for the reconstructed-mesh check, red = collides.
+        if *sampler == SAMPLERS[0] || *sampler == SAMPLERS[1] {
+            let colour = if r.any() { [230, 40, 40] } else { [40, 230, 60] };
+            let tcp = g.position();
+            let pre = nalgebra::Point3::from(g.pregrasp(0.05).translation.vector);
+            let half = g.closing_axis() * (g.width / 2.0);
+            if let (Some(a), Some(b)) = (project(pre), project(tcp)) {
+                imaging::draw_line(&mut img, w, h, a, b, colour);
+            }
+            if let (Some(a), Some(b)) = (project(tcp - half), project(tcp + half)) {
+                imaging::draw_line(&mut img, w, h, a, b, colour.map(|c| c / 2));
+            }
+        }
+    }
+    std::fs::write(dir.join("candidates.csv"), csv).with_context(|| format!("writing {}", dir.join("candidates.csv").display()))?;
+    imaging::write_rgb(&dir.join("candidates.png"), w, h, &img)?;
+    // The first uniform candidate's grasp graph: one labelled grid, target = 1, others 2, 3...
+    if let Some((_, inst, g)) = candidates.iter().find(|c| c.0 == SAMPLERS[0]) {
+        let clouds = SceneClouds::from_observation(&obs);
+        let batch = GraphBatch::build(&clouds, &[(*g, *inst)]);
+        let graph = batch.graph(0);
+        let mut labels = vec![0u8; crate::perception::GRID_VOXELS];
+        for node in 0..graph.num_nodes() {
+            for (l, &c) in labels.iter_mut().zip(graph.grid(node)) {
+                if c != 0 && *l == 0 {
+                    *l = (node + 1).min(255) as u8;
+                }
+            }
+        }
+        let (gw, gh, slices) = imaging::grid_slices(&labels, crate::perception::GRID_N, 4);
+        imaging::write_rgb(&dir.join("grid_slices.png"), gw, gh, &slices)?;
+    }
+    Ok(candidates.len())
+}
