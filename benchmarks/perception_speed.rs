@@ -4,7 +4,7 @@
 //! density, how often the reconstructed-mesh collision verdict agrees with the exact scene's
 //! and which share of each sampler's candidates is collision-free in the exact scene.
 //!
-//! Run: `cargo run --release --example perception_speed` (RAYON_NUM_THREADS=1 for one core).
+//! Run: `cargo bench --bench perception_speed` (RAYON_NUM_THREADS=1 for one core).
 use clutterbench::grasp::{
     Grasp, HandGeometry, NormalSampler, NormalSamplerConfig, UniformSampler, UniformSamplerConfig,
 };

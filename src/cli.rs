@@ -1,5 +1,11 @@
-//! Command-line interface: clap derive types and dispatch. No logic lives here.
-use clap::{Parser, Subcommand};
+//! Command-line interface: clap derive types and dispatch. No logic lives here beyond
+//! turning arguments into library calls.
+use anyhow::{Context, Result};
+use clap::{Args, Parser, Subcommand};
+use clutterbench::sim::camera::{CameraConfig, DepthNoise};
+use clutterbench::sim::scenario::Scenario;
+use clutterbench::sim::scene::{Scene, SettleConfig};
+use std::path::PathBuf;
 
 /// Benchmark harness for target-driven 6-DoF grasping in dense clutter (MuJoCo).
 #[derive(Parser, Debug)]
@@ -9,16 +15,201 @@ pub struct Cli {
     pub command: Command,
 }
 
-#[derive(Subcommand, Debug)]
-pub enum Command {
-    /// List the six scenarios with their object counts.
-    Scenarios,
+/// Where objects come from.
+#[derive(Args, Debug, Clone)]
+pub struct ObjectArgs {
+    /// Object library root holding blocks/ and novel/ folders of URDF files.
+    #[arg(long, value_name = "DIR")]
+    pub objects: Option<PathBuf>,
 }
 
-pub fn run(cli: Cli) -> anyhow::Result<()> {
+impl ObjectArgs {
+    fn root(&self) -> PathBuf {
+        self.objects.clone().unwrap_or_else(clutterbench::objects::library_dir)
+    }
+
+    /// The set folder as recorded in run manifests: relative to the shipped library when it is
+    /// the shipped one, so a run folder resumes from any clone.
+    fn manifest_dir(&self, scenario: Scenario) -> PathBuf {
+        match &self.objects {
+            None => PathBuf::from("objects").join(scenario.object_set()),
+            Some(root) => std::path::absolute(root).unwrap_or_else(|_| root.clone()).join(scenario.object_set()),
+        }
+    }
+
+    fn load(&self, scenario: Scenario) -> Result<Vec<clutterbench::objects::ObjectKind>> {
+        let dir = self.root().join(scenario.object_set());
+        Ok(clutterbench::objects::load_set(&dir).with_context(|| format!("loading the '{}' object set (--objects)", scenario.object_set()))?)
+    }
+}
+
+/// Camera flags.
+#[derive(Args, Debug, Clone)]
+pub struct CameraArgs {
+    /// Image width in pixels.
+    #[arg(long, default_value_t = 640, value_parser = clap::value_parser!(u32).range(16..=4096))]
+    pub width: u32,
+    /// Image height in pixels.
+    #[arg(long, default_value_t = 480, value_parser = clap::value_parser!(u32).range(16..=4096))]
+    pub height: u32,
+    /// Add depth noise (Gaussian growing with z^2, plus dropout at depth edges).
+    #[arg(long)]
+    pub noise: bool,
+}
+
+impl CameraArgs {
+    fn config(&self) -> CameraConfig {
+        CameraConfig {
+            width: self.width as usize,
+            height: self.height as usize,
+            noise: self.noise.then(DepthNoise::default),
+            ..CameraConfig::default()
+        }
+    }
+}
+
+#[derive(Subcommand, Debug)]
+pub enum Command {
+    /// List the planners, one line each.
+    Planners,
+    /// Generate the object library (URDF + OBJ files) from the built-in catalogue.
+    GenObjects {
+        /// Output folder.
+        #[arg(long, default_value = "objects")]
+        out: PathBuf,
+    },
+    /// Collect every summary.csv under --runs into CSV, Markdown and LaTeX tables.
+    Table {
+        /// Folder searched (recursively) for summary.csv files.
+        #[arg(long)]
+        runs: PathBuf,
+        /// Output folder for NAME.csv, NAME.md, NAME.tex.
+        #[arg(long)]
+        out: PathBuf,
+        /// File stem of the tables.
+        #[arg(long, default_value = "results")]
+        name: String,
+        /// Row order of planners (comma separated); others follow.
+        #[arg(long, value_delimiter = ',')]
+        order: Vec<String>,
+    },
+    /// Run (or resume) N trials of one planner on one scenario into DIR.
+    Run {
+        /// Planner name (see `clutterbench planners`).
+        #[arg(long)]
+        planner: String,
+        /// Scenario name (see `clutterbench scenarios`).
+        #[arg(long)]
+        scenario: Scenario,
+        /// Number of trials (0..N); trial i's seed depends only on (--seed, scenario, i).
+        #[arg(long, default_value_t = 101)]
+        trials: u64,
+        /// Base seed S0.
+        #[arg(long, default_value_t = 1)]
+        seed: u64,
+        /// Output folder: trials.csv, summary.csv, run.json. Rerunning resumes.
+        #[arg(long)]
+        out: PathBuf,
+        /// Worker threads (trials in parallel). Never changes an outcome.
+        #[arg(long, default_value_t = 1)]
+        jobs: usize,
+        /// Candidates sampled per target instance.
+        #[arg(long, default_value_t = 100, value_parser = clap::value_parser!(u64).range(1..=100000))]
+        candidates: u64,
+        #[command(flatten)]
+        objects: ObjectArgs,
+        #[command(flatten)]
+        camera: CameraArgs,
+    },
+    /// List the six scenarios with their object counts.
+    Scenarios(ObjectArgs),
+    /// Build, settle and render one scene; write scene.xml, rgb.png, depth.png, mask.png, scene.json.
+    Scene {
+        /// Scenario name (see `clutterbench scenarios`).
+        #[arg(long)]
+        scenario: Scenario,
+        /// Scene seed.
+        #[arg(long)]
+        seed: u64,
+        /// Output folder (created if missing).
+        #[arg(long)]
+        out: PathBuf,
+        #[command(flatten)]
+        objects: ObjectArgs,
+        #[command(flatten)]
+        camera: CameraArgs,
+    },
+}
+
+pub fn run(cli: Cli) -> Result<()> {
     match cli.command {
-        Command::Scenarios => {
-            println!("(scenarios not yet built)");
+        Command::Table { runs, out, name, order } => {
+            use clutterbench::harness::collect;
+            let files = collect::find_summaries(&runs)?;
+            let table = collect::table(collect::read_summaries(&files)?, &order)?;
+            std::fs::create_dir_all(&out).with_context(|| format!("creating {}", out.display()))?;
+            for p in clutterbench::report::write_all(&table, &out, &name)? {
+                println!("wrote {}", p.display());
+            }
+            Ok(())
+        }
+        Command::GenObjects { out } => {
+            let kinds = clutterbench::objects::generate::write_library(&out)?;
+            println!("wrote {} object kinds under {}", kinds.len(), out.display());
+            Ok(())
+        }
+        Command::Planners => {
+            for (name, what) in clutterbench::planner::PLANNERS {
+                println!("{name:<10} {what}");
+            }
+            Ok(())
+        }
+        Command::Run { planner, scenario, trials, seed, out, jobs, candidates, objects, camera } => {
+            let planner = clutterbench::planner::by_name(&planner)?;
+            let kinds = objects.load(scenario)?;
+            let req = clutterbench::harness::runner::RunRequest {
+                planner: planner.as_ref(),
+                scenario,
+                trials,
+                seed,
+                out: out.clone(),
+                jobs,
+                plan: clutterbench::planner::PlanConfig { candidates_per_instance: candidates as usize },
+                camera: camera.config(),
+                kinds: &kinds,
+                objects_dir: objects.manifest_dir(scenario),
+            };
+            let s = clutterbench::harness::runner::run(&req)?;
+            println!(
+                "{} on {}: {}/{} successes = {:.1}% (95% Wilson CI {:.1}-{:.1}), mean plan {:.0} ms; results in {}",
+                s.planner, s.scenario, s.successes, s.trials, s.success_pct, s.ci95_low, s.ci95_high, s.mean_plan_ms, out.display()
+            );
+            Ok(())
+        }
+        Command::Scenarios(objects) => {
+            println!("{:<14} {:<7} {:>7} {:>8}", "scenario", "set", "copies", "objects");
+            for s in Scenario::ALL {
+                let n = objects.load(s)?.len();
+                println!("{:<14} {:<7} {:>7} {:>8}", s.name(), s.object_set(), s.copies(), n * s.copies());
+            }
+            Ok(())
+        }
+        Command::Scene { scenario, seed, out, objects, camera } => {
+            let kinds = objects.load(scenario)?;
+            let scene = Scene::build(scenario, seed, kinds, &SettleConfig::default())?;
+            let rec = clutterbench::sim::export::write_scene_dir(&scene, &camera.config(), &out)?;
+            eprintln!(
+                "{}: {} objects, target '{}' ({} instances), settled in {:.2} s simulated ({} re-drops), build {:.3} s + settle {:.3} s wall; wrote {}",
+                scenario,
+                rec.objects.len(),
+                rec.target_kind,
+                rec.target_instances.len(),
+                scene.stats.sim_time,
+                scene.stats.redrops,
+                scene.stats.build_s,
+                scene.stats.settle_s,
+                out.display()
+            );
             Ok(())
         }
     }

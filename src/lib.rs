@@ -11,12 +11,17 @@
 //! - [`perception`]: grasp-frame voxel grids, grasp graphs, TSDF + mesh, parry collision
 //!   checks, clutteredness: planner-side geometry, no simulator.
 //! - [`grasp`]: `Grasp { pose, width }`, the hand geometry, grasp samplers.
+//! - [`report`]: success-rate statistics (Wilson, Clopper-Pearson, McNemar) and table exports.
 #![warn(missing_docs)]
 
 pub mod grasp;
+pub mod harness;
+pub mod imaging;
 pub mod math;
 pub mod objects;
 pub mod observation;
 pub mod perception;
+pub mod planner;
+pub mod report;
 pub mod rng;
 pub mod sim;
