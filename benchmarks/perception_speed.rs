@@ -8,15 +8,15 @@
 use clutterbench::grasp::{
     Grasp, HandGeometry, NormalSampler, NormalSamplerConfig, UniformSampler, UniformSamplerConfig,
 };
+use clutterbench::math::Pose;
 use clutterbench::observation::{Intrinsics, Observation};
 use clutterbench::perception::tsdf::{look_at, render_spheres};
 use clutterbench::perception::voxel::{linear_index, voxel_centre, voxel_from_index};
 use clutterbench::perception::{
-    back_project, clutteredness, ClutterConfig, CollisionConfig, GraphBatch, OccupancyGrid, SceneClouds, SceneCollider,
-    SceneMesh, Tsdf, TsdfConfig, GRID_VOXELS,
+    back_project, clutteredness, ClutterConfig, CollisionConfig, ExactScene, GraphBatch, OccupancyGrid, Primitive,
+    SceneClouds, SceneCollider, SceneMesh, Tsdf, TsdfConfig, GRID_VOXELS,
 };
-use nalgebra::Point3;
-use parry3d::shape::{Ball, TriMesh, TriMeshFlags};
+use nalgebra::{Point3, Translation3, UnitQuaternion};
 use rand::Rng;
 use std::time::Instant;
 
@@ -68,17 +68,16 @@ fn observe(spheres: &[(Point3<f64>, f64)]) -> Observation {
     }
 }
 
-/// The exact scene as one closed parry mesh.
+/// The exact scene: the spheres as parry balls.
 fn exact_collider(spheres: &[(Point3<f64>, f64)]) -> SceneCollider {
-    let (mut v, mut idx) = (Vec::new(), Vec::new());
+    let mut scene = ExactScene::new();
     for (c, r) in spheres {
-        let (bv, bi) = Ball::new(*r as f32).to_trimesh(40, 20);
-        let o = v.len() as u32;
-        v.extend(bv.into_iter().map(|p| p + c.coords.cast::<f32>()));
-        idx.extend(bi.into_iter().map(|t| [t[0] + o, t[1] + o, t[2] + o]));
+        scene.push(
+            Pose::from_parts(Translation3::from(c.coords), UnitQuaternion::identity()),
+            Primitive::Sphere { radius: *r },
+        );
     }
-    let truth = TriMesh::with_flags(v, idx, TriMeshFlags::ORIENTED).unwrap();
-    SceneCollider::new(Some(truth), 0.0, CollisionConfig::default())
+    scene.collider(0.0, CollisionConfig::default()).unwrap()
 }
 
 /// The TSDF settings of the quality section; `OCCLUDED_DEPTH=<metres>` overrides how far
@@ -187,7 +186,8 @@ fn complete_grid(partial: &OccupancyGrid, centre: Point3<f64>, r: f64) -> Occupa
 fn quality(n: usize, seeds: std::ops::Range<u64>) {
     let hand = HandGeometry::default();
     let uniform = UniformSampler::new(UniformSamplerConfig::default(), hand.clone());
-    let normal = NormalSampler::new(NormalSamplerConfig { table_height: Some(0.0), ..Default::default() }, hand.clone());
+    let normal =
+        NormalSampler::new(NormalSamplerConfig { table_height: Some(0.0), ..Default::default() }, hand.clone());
     let (mut agree, mut total, mut missed, mut spurious) = (0, 0, 0, 0);
     let (mut agree_up, mut total_up) = (0, 0);
     let (mut free_u, mut n_u, mut free_p, mut n_p, mut free_c, mut n_c) = (0, 0, 0, 0, 0, 0);

@@ -24,7 +24,7 @@ use crate::grasp::hand::{HandGeometry, PartShape};
 use crate::grasp::Grasp;
 use crate::math::Pose;
 use nalgebra::{Isometry3, Point3, Translation3, UnitQuaternion, Vector3};
-use parry3d::query::{self, PointQuery};
+use parry3d::query;
 use parry3d::shape::{Cuboid, Cylinder, SharedShape, TriMesh};
 use serde::{Deserialize, Serialize};
 
@@ -127,17 +127,19 @@ impl HandModel {
     }
 }
 
-/// A scene mesh with its BVH, ready for many checks.
+/// A scene shape (a mesh with its BVH, or a compound of exact object shapes), ready for many
+/// checks.
 pub struct SceneCollider {
-    /// The mesh (`None`: nothing to hit but the table).
-    pub mesh: Option<TriMesh>,
+    /// The scene (`None`: nothing to hit but the table).
+    pub scene: Option<SharedShape>,
     /// Height of the table top, world frame, metres.
     pub table_height: f64,
     /// Settings.
     pub config: CollisionConfig,
 }
 
-fn to_f32(p: &Pose) -> Isometry3<f32> {
+/// A pose in parry's precision: the one f64 -> f32 conversion point.
+pub(crate) fn to_parry(p: &Pose) -> Isometry3<f32> {
     p.cast::<f32>()
 }
 
@@ -145,7 +147,12 @@ impl SceneCollider {
     /// A collider over a parry mesh (closed and `ORIENTED` for the containment test; an open
     /// mesh still gives correct triangle tests but no containment).
     pub fn new(mesh: Option<TriMesh>, table_height: f64, config: CollisionConfig) -> Self {
-        SceneCollider { mesh, table_height, config }
+        Self::from_shape(mesh.map(SharedShape::new), table_height, config)
+    }
+
+    /// A collider over any parry shape (e.g. the compound of [`super::exact::ExactScene`]).
+    pub fn from_shape(scene: Option<SharedShape>, table_height: f64, config: CollisionConfig) -> Self {
+        SceneCollider { scene, table_height, config }
     }
 
     /// A collider over a reconstructed scene mesh; an empty mesh leaves only the table.
@@ -188,15 +195,16 @@ impl SceneCollider {
     }
 
     fn parts_collide(&self, parts: &[Part], world_from_tcp: &Pose) -> bool {
-        let Some(mesh) = &self.mesh else { return false };
-        let w = to_f32(world_from_tcp);
+        let Some(scene) = &self.scene else { return false };
+        let scene = scene.as_ref();
+        let w = to_parry(world_from_tcp);
         let id = Isometry3::identity();
         // Fingers first (they come last in the list): they hit most often, and `any` stops there.
         parts.iter().rev().any(|(tcp_from_part, shape)| {
             let world_from_part = w * tcp_from_part;
             // Unsupported pairs count as collisions: better a lost candidate than a crash.
-            query::intersection_test(&world_from_part, shape.as_ref(), &id, mesh).unwrap_or(true)
-                || mesh.contains_point(&id, &Point3::from(world_from_part.translation.vector))
+            query::intersection_test(&world_from_part, shape.as_ref(), &id, scene).unwrap_or(true)
+                || scene.contains_point(&id, &Point3::from(world_from_part.translation.vector))
         })
     }
 }
@@ -205,6 +213,7 @@ impl SceneCollider {
 mod tests {
     use super::*;
     use crate::grasp::fit::grasp_rotation;
+    use parry3d::query::PointQuery;
     use parry3d::shape::TriMeshFlags;
 
     /// A closed, outward-wound box mesh.
@@ -258,8 +267,8 @@ mod tests {
         let model = HandModel::new(&hand, g.width, 0.1);
         // No part touches a triangle, yet every part is inside.
         let id = Isometry3::identity();
-        let mesh = c.mesh.as_ref().unwrap();
-        let w = to_f32(&g.pose);
+        let mesh = c.scene.as_ref().unwrap().as_ref();
+        let w = to_parry(&g.pose);
         assert!(model.parts.iter().all(|(p, s)| !query::intersection_test(&(w * p), s.as_ref(), &id, mesh).unwrap()));
         assert!(model.swept.iter().all(|(p, s)| !query::intersection_test(&(w * p), s.as_ref(), &id, mesh).unwrap()));
         let r = c.check(&hand, &g);

@@ -7,12 +7,14 @@
 //! - [`tsdf`]: depth fusion into a truncated signed distance field over the workspace.
 //! - [`mesh`]: the TSDF's isosurface as a closed, outward-wound triangle mesh.
 //! - [`collision`]: the Franka hand against a scene mesh (parry): pose, approach, table.
+//! - [`exact`]: the exact scene from known primitives (ground truth; MuJoCo's twin).
 //! - [`clutter`]: the clutteredness count of GSP+AS.
 //!
 //! [`Observation`]: crate::observation::Observation
 pub mod cloud;
 pub mod clutter;
 pub mod collision;
+pub mod exact;
 pub mod graph;
 pub mod mesh;
 pub mod tsdf;
@@ -21,6 +23,7 @@ pub mod voxel;
 pub use cloud::{back_project, ObjectCloud, SceneClouds};
 pub use clutter::{clutteredness, least_cluttered, ClutterConfig, Clutteredness};
 pub use collision::{CollisionConfig, CollisionReport, HandModel, SceneCollider};
+pub use exact::{ExactScene, Primitive};
 pub use graph::{GraphBatch, GraspGraph};
 pub use mesh::{MeshError, SceneMesh};
 pub use tsdf::{Tsdf, TsdfConfig};
