@@ -9,6 +9,7 @@
 //! - [`collision`]: the Franka hand against a scene mesh (parry): pose, approach, table.
 //! - [`exact`]: the exact scene from known primitives (ground truth; MuJoCo's twin).
 //! - [`clutter`]: the clutteredness count of GSP+AS.
+//! - [`overlay`]: pictures for people: hand outlines over the image, grid slices.
 //!
 //! [`Observation`]: crate::observation::Observation
 pub mod cloud;
@@ -17,6 +18,7 @@ pub mod collision;
 pub mod exact;
 pub mod graph;
 pub mod mesh;
+pub mod overlay;
 pub mod tsdf;
 pub mod voxel;
 
