@@ -8,10 +8,12 @@
 //!   ray-cast camera, grasp execution.
 //! - [`observation`]: what a planner sees (depth, masks, clouds, target ids).
 //! - [`rng`]: seed derivation, so every scene and trial is reproducible from integers.
+//! - [`report`]: success-rate statistics (Wilson, Clopper-Pearson, McNemar) and table exports.
 //! - [`perception`]: grasp-frame voxel grids, grasp graphs, TSDF + mesh, parry collision
 //!   checks, clutteredness: planner-side geometry, no simulator.
 //! - [`grasp`]: `Grasp { pose, width }`, the hand geometry, grasp samplers.
-//! - [`report`]: success-rate statistics (Wilson, Clopper-Pearson, McNemar) and table exports.
+//! - [`planner`]: the `Planner` trait and every planner.
+//! - [`harness`]: trials, the resumable parallel runner, result files.
 #![warn(missing_docs)]
 
 pub mod grasp;
