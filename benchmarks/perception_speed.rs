@@ -4,7 +4,8 @@
 //! density, how often the reconstructed-mesh collision verdict agrees with the exact scene's
 //! and which share of each sampler's candidates is collision-free in the exact scene.
 //!
-//! Run: `cargo bench --bench perception_speed` (RAYON_NUM_THREADS=1 for one core).
+//! Run: `cargo bench --bench perception_speed` (RAYON_NUM_THREADS=1 for one core). Writes
+//! results/bench/perception_speed.csv (timings) and results/bench/perception_quality.csv.
 use clutterbench::grasp::{
     Grasp, HandGeometry, NormalSampler, NormalSamplerConfig, UniformSampler, UniformSamplerConfig,
 };
@@ -19,6 +20,18 @@ use clutterbench::perception::{
 use nalgebra::{Point3, Translation3, UnitQuaternion};
 use rand::Rng;
 use std::time::Instant;
+
+/// Printed lines that also become rows of results/bench/perception_speed.csv.
+#[derive(Default)]
+struct Rows(Vec<String>);
+
+impl Rows {
+    /// Prints and records one timing: `value` in `unit` (ms or us).
+    fn time(&mut self, step: &str, value: f64, unit: &str) {
+        println!("{step:<56} {value:>9.2} {unit}");
+        self.0.push(format!("{},{value:.3},{unit}", step.replace(',', ";")));
+    }
+}
 
 /// Median wall time of `reps` runs of `f`, seconds.
 fn median<T>(reps: usize, mut f: impl FnMut() -> T) -> (f64, T) {
@@ -95,7 +108,7 @@ fn reconstructed_collider(obs: &Observation) -> SceneCollider {
     SceneCollider::from_scene_mesh(&SceneMesh::from_tsdf(&tsdf), 0.0, CollisionConfig::default()).unwrap()
 }
 
-fn timings() {
+fn timings(rows: &mut Rows) {
     let spheres = pile(24, 7);
     let obs = observe(&spheres);
     let intr = obs.intrinsics;
@@ -108,7 +121,7 @@ fn timings() {
         rayon::current_num_threads()
     );
     println!("{:<56} {:>12}", "step", "median");
-    println!("{:<56} {:>9.2} ms", "back-project depth + mask to clouds", t_bp * 1e3);
+    rows.time("back-project depth + mask to clouds", t_bp * 1e3, "ms");
 
     let hand = HandGeometry::default();
     let sc = SceneClouds::from_observation(&obs);
@@ -120,27 +133,23 @@ fn timings() {
             .flat_map(|&t| uniform.sample(&obs, t, 1 + t as u64).grasps.into_iter().map(move |g| (g, t)))
             .collect::<Vec<_>>()
     });
-    println!("{:<56} {:>9.1} us", "uniform sampler, per candidate", t_us / cands.len() as f64 * 1e6);
+    rows.time("uniform sampler, per candidate", t_us / cands.len() as f64 * 1e6, "us");
     let grid = OccupancyGrid::object_centred(sc.get(targets[0]).unwrap().points).unwrap();
     let normal = NormalSampler::new(NormalSamplerConfig::default(), hand.clone());
     let (t_ns, ns) = median(5, || normal.sample(&grid, targets[0], 3));
-    println!(
-        "{:<56} {:>9.1} us",
-        "normal sampler (partial grid), per candidate",
-        t_ns / ns.grasps.len().max(1) as f64 * 1e6
-    );
+    rows.time("normal sampler (partial grid), per candidate", t_ns / ns.grasps.len().max(1) as f64 * 1e6, "us");
 
     let (t_sc, _) = median(9, || SceneClouds::from_observation(&obs).objects.len());
-    println!("{:<56} {:>9.2} ms", "scene cloud bounds (once per scene)", t_sc * 1e3);
+    rows.time("scene cloud bounds (once per scene)", t_sc * 1e3, "ms");
     let (t_g, batch) = median(5, || GraphBatch::build(&sc, &cands));
-    println!(
-        "{:<56} {:>9.1} us",
-        format!(
+    rows.time(
+        &format!(
             "grasp graph, per candidate ({} cands, {:.1} nodes avg)",
             cands.len(),
             batch.num_nodes() as f64 / batch.len() as f64
         ),
-        t_g / cands.len() as f64 * 1e6
+        t_g / cands.len() as f64 * 1e6,
+        "us",
     );
 
     let cfg = TsdfConfig::over_table(0.5, 0.0, 0.0);
@@ -148,26 +157,22 @@ fn timings() {
     let (t_tsdf, tsdf) = median(5, || Tsdf::from_observation(&obs, cfg));
     let (t_mesh, mesh) = median(5, || SceneMesh::from_tsdf(&tsdf));
     let (t_bvh, tri) = median(5, || mesh.to_trimesh().unwrap());
-    println!("{:<56} {:>9.2} ms", format!("TSDF fusion ({}x{}x{} voxels, 3 mm)", d[0], d[1], d[2]), t_tsdf * 1e3);
-    println!("{:<56} {:>9.2} ms", format!("surface nets ({} triangles)", mesh.triangles.len()), t_mesh * 1e3);
-    println!("{:<56} {:>9.2} ms", "parry TriMesh + BVH + pseudo-normals", t_bvh * 1e3);
-    println!("{:<56} {:>9.2} ms", "TSDF + mesh + TriMesh, one view", (t_tsdf + t_mesh + t_bvh) * 1e3);
+    rows.time(&format!("TSDF fusion ({}x{}x{} voxels, 3 mm)", d[0], d[1], d[2]), t_tsdf * 1e3, "ms");
+    rows.time(&format!("surface nets ({} triangles)", mesh.triangles.len()), t_mesh * 1e3, "ms");
+    rows.time("parry TriMesh + BVH + pseudo-normals", t_bvh * 1e3, "ms");
+    rows.time("TSDF + mesh + TriMesh, one view", (t_tsdf + t_mesh + t_bvh) * 1e3, "ms");
 
     let collider = SceneCollider::new(Some(tri), 0.0, CollisionConfig::default());
     let (t_c, hits) = median(5, || cands.iter().filter(|(g, _)| collider.collides(&hand, g)).count());
-    println!(
-        "{:<56} {:>9.1} us",
-        format!("collision test `collides`, per candidate ({hits}/{} hit)", cands.len()),
-        t_c / cands.len() as f64 * 1e6
+    rows.time(
+        &format!("collision test `collides`, per candidate ({hits}/{} hit)", cands.len()),
+        t_c / cands.len() as f64 * 1e6,
+        "us",
     );
     let (t_check, _) = median(5, || cands.iter().map(|(g, _)| collider.check(&hand, g)).collect::<Vec<_>>());
-    println!(
-        "{:<56} {:>9.1} us",
-        "collision report `check` (every cause), per candidate",
-        t_check / cands.len() as f64 * 1e6
-    );
+    rows.time("collision report `check` (every cause), per candidate", t_check / cands.len() as f64 * 1e6, "us");
     let (t_cl, _) = median(9, || clutteredness(&sc, &targets, 0.0, &ClutterConfig::default()));
-    println!("{:<56} {:>9.2} ms", format!("clutteredness of {} targets", targets.len()), t_cl * 1e3);
+    rows.time(&format!("clutteredness of {} targets", targets.len()), t_cl * 1e3, "ms");
 }
 
 /// The true complete shape of sphere `i` in the object-centred grid of its partial cloud:
@@ -183,7 +188,7 @@ fn complete_grid(partial: &OccupancyGrid, centre: Point3<f64>, r: f64) -> Occupa
     g
 }
 
-fn quality(n: usize, seeds: std::ops::Range<u64>) {
+fn quality(n: usize, seeds: std::ops::Range<u64>, csv: &mut Vec<String>) {
     let hand = HandGeometry::default();
     let uniform = UniformSampler::new(UniformSamplerConfig::default(), hand.clone());
     let normal =
@@ -235,13 +240,43 @@ fn quality(n: usize, seeds: std::ops::Range<u64>) {
         pct(free_p, n_p),
         pct(free_c, n_c)
     );
+    csv.push(format!(
+        "{n},{},{},{total},{:.2},{:.2},{missed},{spurious},{:.2},{:.2},{:.2}",
+        seeds.start,
+        seeds.end - 1,
+        pct(agree, total),
+        pct(agree_up, total_up),
+        pct(free_u, n_u),
+        pct(free_p, n_p),
+        pct(free_c, n_c)
+    ));
 }
 
-fn main() {
-    timings();
+fn main() -> std::io::Result<()> {
+    let mut rows = Rows::default();
+    timings(&mut rows);
     println!();
-    println!("quality (occluded space solid for {} m behind seen surfaces):", tsdf_config().occluded_depth);
+    let occluded = tsdf_config().occluded_depth;
+    println!("quality (occluded space solid for {occluded} m behind seen surfaces):");
+    let mut quality_rows = Vec::new();
     for n in [8, 16, 24] {
-        quality(n, 1..4);
+        quality(n, 1..4, &mut quality_rows);
     }
+    let out = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("results/bench");
+    std::fs::create_dir_all(&out)?;
+    let threads = rayon::current_num_threads();
+    let mut csv = String::from("step,value,unit,rayon_threads\n");
+    for r in &rows.0 {
+        csv += &format!("{r},{threads}\n");
+    }
+    std::fs::write(out.join("perception_speed.csv"), csv)?;
+    let mut q = String::from(
+        "spheres,first_seed,last_seed,candidates,agree_pct,agree_above_table_pct,missed,spurious,free_uniform_pct,free_normal_partial_pct,free_normal_complete_pct,occluded_depth_m\n",
+    );
+    for r in &quality_rows {
+        q += &format!("{r},{occluded}\n");
+    }
+    std::fs::write(out.join("perception_quality.csv"), q)?;
+    println!("wrote results/bench/perception_speed.csv and perception_quality.csv");
+    Ok(())
 }

@@ -14,6 +14,9 @@ PLANNERS="random oracle"
 echo "== simulator speed (results/bench/sim_speed.csv)"
 cargo bench --bench sim_speed
 
+echo "== perception speed and collision-check quality (results/bench/perception_*.csv)"
+cargo bench --bench perception_speed
+
 echo "== one scene per scenario (results/scenes/)"
 for s in $SCENARIOS; do
   "$BIN" scene --scenario "$s" --seed 1 --out "results/scenes/$s"
