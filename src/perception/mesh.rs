@@ -132,4 +132,25 @@ mod tests {
         assert!(tri.contains_point(&id, &Point3::new(0.5, 0.02, 0.06)));
         assert!(!tri.contains_point(&id, &Point3::new(0.5, 0.02, 0.2)));
     }
+
+    #[test]
+    fn scattered_dropouts_leave_the_mesh_intact() {
+        let (c, r) = (Point3::new(0.5, 0.0, 0.04), 0.04);
+        let cam = look_at(Point3::new(1.05, 0.0, 0.62), Point3::new(0.5, 0.0, 0.0));
+        let intr = Intrinsics { width: 640, height: 480, fx: 616.0, fy: 616.0, cx: 320.0, cy: 240.0 };
+        let (mut depth, _) = render_spheres(&intr, &cam, &[(c, r)], Some(0.0));
+        let cfg = TsdfConfig::over_table(0.5, 0.0, 0.0);
+        let clean = SceneMesh::from_tsdf(&Tsdf::fuse(&intr, &cam, &depth, cfg)).signed_volume();
+        // Drop every 7th pixel (no two neighbours in a row are both dropped).
+        for (k, d) in depth.iter_mut().enumerate() {
+            if k % 7 == 0 {
+                *d = 0.0;
+            }
+        }
+        let holed = SceneMesh::from_tsdf(&Tsdf::fuse(&intr, &cam, &depth, cfg));
+        let v = holed.signed_volume();
+        assert!((v - clean).abs() < 0.02 * clean, "volume {v} vs {clean}");
+        let tri = holed.to_trimesh().unwrap();
+        assert!(tri.contains_point(&parry3d::math::Isometry::identity(), &Point3::new(0.5, 0.0, 0.04)));
+    }
 }

@@ -11,7 +11,11 @@
 //!   objects' backs so that the mesh is **closed** (a hand part wholly inside an object is then
 //!   caught by a point-containment test) while not walling off the space behind every object;
 //!   `f64::INFINITY` gives the fully conservative reading;
-//! - outside the image, behind the camera or on pixels without a return: +1 (free).
+//! - outside the image, behind the camera or on pixels without a return: +1 (free). A pixel
+//!   without a return (sensor dropout, mostly at depth edges) first borrows the nearest depth
+//!   among its 8 neighbours ([`fill_dropouts`]): the conservative choice (it grows the
+//!   foreground by a pixel) and it keeps single dropped pixels from boring free tunnels
+//!   through objects.
 //!
 //! Layout: `values[i + nx * (j + ny * k)]`, x fastest, voxel (i, j, k) centred at
 //! `lo + (i + 1/2, j + 1/2, k + 1/2) * voxel`.
@@ -88,6 +92,7 @@ impl Tsdf {
         let lo = Vector3::from(config.lo);
         let trunc = config.truncation;
         let occl = config.occluded_depth;
+        let depth = fill_dropouts(depth, intr.width, intr.height);
         let mut values = vec![1.0f32; nx * ny * nz];
         values.par_chunks_mut(nx * ny).enumerate().for_each(|(k, slab)| {
             for j in 0..ny {
@@ -131,6 +136,36 @@ impl Tsdf {
         let h = self.config.voxel;
         Point3::from(Vector3::from(self.config.lo) + Vector3::new(i as f64 + 0.5, j as f64 + 0.5, k as f64 + 0.5) * h)
     }
+}
+
+/// The depth image with every pixel that has no return (0) but a neighbour that has one set
+/// to the nearest (smallest) depth among its 8 neighbours; pixels with no valid neighbour stay 0.
+pub fn fill_dropouts(depth: &[f32], width: usize, height: usize) -> Vec<f32> {
+    let mut out = depth.to_vec();
+    for v in 0..height {
+        for u in 0..width {
+            if depth[v * width + u] > 0.0 {
+                continue;
+            }
+            let mut best = f32::INFINITY;
+            for dv in -1i64..=1 {
+                for du in -1i64..=1 {
+                    let (x, y) = (u as i64 + du, v as i64 + dv);
+                    if x < 0 || y < 0 || x >= width as i64 || y >= height as i64 {
+                        continue;
+                    }
+                    let d = depth[y as usize * width + x as usize];
+                    if d > 0.0 && d < best {
+                        best = d;
+                    }
+                }
+            }
+            if best.is_finite() {
+                out[v * width + u] = best;
+            }
+        }
+    }
+    out
 }
 
 /// Test support: an analytic z-depth image of spheres (and an optional horizontal plane)
@@ -215,6 +250,17 @@ mod tests {
         // World up appears towards the image top (-y).
         let up = cam.inverse() * Point3::new(0.5, 0.0, 0.1);
         assert!(up.y < 0.0);
+    }
+
+    #[test]
+    fn dropouts_borrow_the_nearest_neighbour() {
+        let d = vec![0.5, 0.0, 0.7, 0.6, 0.0, 0.0, 0.0, 0.0, 0.0];
+        let f = fill_dropouts(&d, 3, 3);
+        assert_eq!(f[1], 0.5);
+        assert_eq!(f[4], 0.5);
+        assert_eq!(f[5], 0.7);
+        assert_eq!(f[8], 0.0, "no valid neighbour: stays without a return");
+        assert_eq!(f[0], 0.5);
     }
 
     #[test]
