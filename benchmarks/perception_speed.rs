@@ -11,7 +11,7 @@ use clutterbench::grasp::{
 };
 use clutterbench::math::Pose;
 use clutterbench::observation::{Intrinsics, Observation};
-use clutterbench::perception::tsdf::{look_at, render_spheres};
+use clutterbench::perception::synthetic::{look_at, render_spheres};
 use clutterbench::perception::voxel::{linear_index, voxel_centre, voxel_from_index};
 use clutterbench::perception::{
     back_project, clutteredness, ClutterConfig, CollisionConfig, ExactScene, GraphBatch, OccupancyGrid, Primitive,

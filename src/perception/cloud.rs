@@ -83,7 +83,7 @@ impl<'a> SceneClouds<'a> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::perception::tsdf::{look_at, render_spheres};
+    use crate::perception::synthetic::{look_at, render_spheres};
 
     #[test]
     fn back_projected_points_lie_on_the_rendered_spheres() {

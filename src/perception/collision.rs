@@ -322,7 +322,8 @@ mod tests {
     fn hand_against_a_reconstructed_scene() {
         use crate::observation::Intrinsics;
         use crate::perception::mesh::SceneMesh;
-        use crate::perception::tsdf::{look_at, render_spheres, Tsdf, TsdfConfig};
+        use crate::perception::synthetic::{look_at, render_spheres};
+        use crate::perception::tsdf::{Tsdf, TsdfConfig};
         let hand = HandGeometry::default();
         let intr = Intrinsics { width: 640, height: 480, fx: 616.0, fy: 616.0, cx: 320.0, cy: 240.0 };
         let cam = look_at(Point3::new(1.05, 0.0, 0.62), Point3::new(0.5, 0.0, 0.0));
@@ -350,7 +351,8 @@ mod tests {
         use crate::grasp::{UniformSampler, UniformSamplerConfig};
         use crate::observation::Intrinsics;
         use crate::perception::mesh::SceneMesh;
-        use crate::perception::tsdf::{look_at, render_spheres, Tsdf, TsdfConfig};
+        use crate::perception::synthetic::{look_at, render_spheres};
+        use crate::perception::tsdf::{Tsdf, TsdfConfig};
         let hand = HandGeometry::default();
         let intr = Intrinsics { width: 320, height: 240, fx: 308.0, fy: 308.0, cx: 160.0, cy: 120.0 };
         let cam = look_at(Point3::new(1.05, 0.0, 0.62), Point3::new(0.5, 0.0, 0.0));

@@ -103,6 +103,8 @@ impl GraphBatch {
     }
 
     /// Appends the grasp graph of `grasp`, sampled on instance `target`; returns its index.
+    /// (Pushing one by one may grow the grid buffer, which moves it; [`Self::build`] reserves
+    /// the exact bound first.)
     pub fn push(&mut self, clouds: &SceneClouds, grasp: &Grasp, target: usize) -> usize {
         let g = self.len();
         let grasp_from_world = GridFromWorld::new(&grasp.pose);

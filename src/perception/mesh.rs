@@ -98,7 +98,8 @@ impl SceneMesh {
 mod tests {
     use super::*;
     use crate::observation::Intrinsics;
-    use crate::perception::tsdf::{look_at, render_spheres, TsdfConfig};
+    use crate::perception::synthetic::{look_at, render_spheres};
+    use crate::perception::tsdf::TsdfConfig;
     use parry3d::query::PointQuery;
 
     #[test]

@@ -10,6 +10,7 @@
 //! - [`exact`]: the exact scene from known primitives (ground truth; MuJoCo's twin).
 //! - [`clutter`]: the clutteredness count of GSP+AS.
 //! - [`overlay`]: pictures for people: hand outlines over the image, grid slices.
+//! - [`synthetic`]: analytic sphere views (depth + masks) for tests and benchmarks.
 //!
 //! [`Observation`]: crate::observation::Observation
 pub mod cloud;
@@ -19,6 +20,7 @@ pub mod exact;
 pub mod graph;
 pub mod mesh;
 pub mod overlay;
+pub mod synthetic;
 pub mod tsdf;
 pub mod voxel;
 

@@ -110,7 +110,7 @@ mod tests {
     use crate::observation::InstanceCloud;
     use crate::perception::cloud::SceneClouds;
     use crate::perception::graph::GraphBatch;
-    use crate::perception::tsdf::look_at;
+    use crate::perception::synthetic::look_at;
     use nalgebra::Translation3;
 
     #[test]
