@@ -1,10 +1,11 @@
 //! `clutterbench inspect`: one scene's candidates from every sampler with their collision
 //! flags, as a CSV and as pictures a person can check (candidates over the RGB image, one
-//! grasp-frame voxel grid as slices).
+//! candidate's hand outline, its grasp-frame voxel grids as slices).
 use crate::grasp::{Grasp, HandGeometry, NormalSampler, NormalSamplerConfig, UniformSampler, UniformSamplerConfig};
 use crate::imaging;
 use crate::math::{pos, quat_wxyz};
 use crate::observation::Observation;
+use crate::perception::overlay;
 use crate::perception::{CollisionConfig, GraphBatch, OccupancyGrid, SceneClouds, SceneCollider, SceneMesh, Tsdf, TsdfConfig};
 use crate::rng;
 use crate::sim::camera::{self, CameraConfig};
@@ -66,37 +67,32 @@ pub fn inspect(scene: &Scene, cam: &CameraConfig, k: usize, dir: &Path) -> Resul
             "{sampler},{inst},{index},{:.5},{:.5},{:.5},{:.5},{:.5},{:.5},{:.5},{:.4},{},{},{},{}",
             p[0], p[1], p[2], q[0], q[1], q[2], q[3], g.width, r.at_grasp as u8, r.on_approach as u8, r.below_table as u8, mj.objects as u8
         );
-        // Approach line (5 cm back from the TCP) and the closing axis at the TCP (darker);
-        // green = free for the reconstructed-mesh check, red = collides.
+        // The uniform and partial-grid candidates as approach lines (5 cm back from the TCP) and
+        // closing axes; green = free for the reconstructed-mesh check, red = collides.
         if *sampler == SAMPLERS[0] || *sampler == SAMPLERS[1] {
             let colour = if r.any() { [230, 40, 40] } else { [40, 230, 60] };
             let tcp = g.position();
             let pre = nalgebra::Point3::from(g.pregrasp(0.05).translation.vector);
             let half = g.closing_axis() * (g.width / 2.0);
             if let (Some(a), Some(b)) = (project(pre), project(tcp)) {
-                imaging::draw_line(&mut img, w, h, a, b, colour);
+                overlay::draw_segments(&mut img, w, h, &[(a, b)], colour);
             }
             if let (Some(a), Some(b)) = (project(tcp - half), project(tcp + half)) {
-                imaging::draw_line(&mut img, w, h, a, b, colour.map(|c| c / 2));
+                overlay::draw_segments(&mut img, w, h, &[(a, b)], colour.map(|c| c / 2));
             }
         }
     }
     std::fs::write(dir.join("candidates.csv"), csv).with_context(|| format!("writing {}", dir.join("candidates.csv").display()))?;
     imaging::write_rgb(&dir.join("candidates.png"), w, h, &img)?;
-    // The first uniform candidate's grasp graph: one labelled grid, target = 1, others 2, 3...
+    // The first uniform candidate: its hand outline in its own picture, and its grasp graph's
+    // grids as slices (target red).
     if let Some((_, inst, g)) = candidates.iter().find(|c| c.0 == SAMPLERS[0]) {
+        let mut one = frame.rgb.clone();
+        overlay::draw_segments(&mut one, w, h, &overlay::hand_outline(&frame.intrinsics, &frame.world_from_camera, &hand, g), [255, 255, 0]);
+        imaging::write_rgb(&dir.join("candidate0_hand.png"), w, h, &one)?;
         let clouds = SceneClouds::from_observation(&obs);
         let batch = GraphBatch::build(&clouds, &[(*g, *inst)]);
-        let graph = batch.graph(0);
-        let mut labels = vec![0u8; crate::perception::GRID_VOXELS];
-        for node in 0..graph.num_nodes() {
-            for (l, &c) in labels.iter_mut().zip(graph.grid(node)) {
-                if c != 0 && *l == 0 {
-                    *l = (node + 1).min(255) as u8;
-                }
-            }
-        }
-        let (gw, gh, slices) = imaging::grid_slices(&labels, crate::perception::GRID_N, 4);
+        let (gw, gh, slices) = overlay::graph_slices(&batch.graph(0), 4);
         imaging::write_rgb(&dir.join("grid_slices.png"), gw, gh, &slices)?;
     }
     Ok(candidates.len())
