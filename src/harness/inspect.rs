@@ -15,6 +15,7 @@ use crate::sim::scene::{Scene, TABLE_HEIGHT};
 use anyhow::{Context, Result};
 use std::fmt::Write as _;
 use std::path::Path;
+use std::time::Instant;
 
 /// Which sampler produced a candidate.
 pub const SAMPLERS: [&str; 3] = ["uniform", "normal_partial", "normal_truth"];
@@ -50,8 +51,25 @@ pub fn inspect(scene: &Scene, cam: &CameraConfig, k: usize, dir: &Path) -> Resul
     let candidates = sample_all(scene, &obs, k, rng::derive(scene.seed, "inspect"));
     let hand = HandGeometry::default();
     let cfg = CollisionConfig::default();
+    let t = Instant::now();
     let tsdf = Tsdf::from_observation(&obs, TsdfConfig::over_table(crate::sim::scene::FOOTPRINT_CENTRE[0], crate::sim::scene::FOOTPRINT_CENTRE[1], TABLE_HEIGHT));
     let recon = SceneCollider::from_scene_mesh(&SceneMesh::from_tsdf(&tsdf), TABLE_HEIGHT, cfg)?;
+    let reconstruct_ms = t.elapsed().as_secs_f64() * 1e3;
+    let t = Instant::now();
+    let free = candidates.iter().filter(|(_, _, g)| !recon.collides(&hand, g)).count();
+    let collide_us = t.elapsed().as_secs_f64() * 1e6 / candidates.len().max(1) as f64;
+    let clouds = SceneClouds::from_observation(&obs);
+    let t = Instant::now();
+    let pairs: Vec<(Grasp, usize)> = candidates.iter().map(|(_, i, g)| (*g, *i)).collect();
+    let all_graphs = GraphBatch::build(&clouds, &pairs);
+    let graph_us = t.elapsed().as_secs_f64() * 1e6 / candidates.len().max(1) as f64;
+    eprintln!(
+        "timing: TSDF + surface nets + parry mesh {reconstruct_ms:.1} ms; collision test {collide_us:.0} us/candidate ({free} of {} free); \
+         grasp graph {graph_us:.0} us/candidate ({:.1} nodes on average)",
+        candidates.len(),
+        all_graphs.num_nodes() as f64 / all_graphs.len().max(1) as f64
+    );
+    drop(all_graphs);
     let probe = HandProbe::new(scene)?;
     let mut csv = String::from("sampler,instance,index,x,y,z,qw,qx,qy,qz,width,recon_at_grasp,recon_on_approach,below_table,mujoco_at_grasp\n");
     let mut img = frame.rgb.clone();
@@ -90,7 +108,6 @@ pub fn inspect(scene: &Scene, cam: &CameraConfig, k: usize, dir: &Path) -> Resul
         let mut one = frame.rgb.clone();
         overlay::draw_segments(&mut one, w, h, &overlay::hand_outline(&frame.intrinsics, &frame.world_from_camera, &hand, g), [255, 255, 0]);
         imaging::write_rgb(&dir.join("candidate0_hand.png"), w, h, &one)?;
-        let clouds = SceneClouds::from_observation(&obs);
         let batch = GraphBatch::build(&clouds, &[(*g, *inst)]);
         let (gw, gh, slices) = overlay::graph_slices(&batch.graph(0), 4);
         imaging::write_rgb(&dir.join("grid_slices.png"), gw, gh, &slices)?;
