@@ -68,6 +68,30 @@ impl CameraArgs {
     }
 }
 
+/// One scene: which, from which seed, written where.
+#[derive(Args, Debug, Clone)]
+pub struct SceneArgs {
+    /// Scenario name (see `clutterbench scenarios`).
+    #[arg(long)]
+    pub scenario: Scenario,
+    /// Scene seed.
+    #[arg(long)]
+    pub seed: u64,
+    /// Output folder (created if missing).
+    #[arg(long)]
+    pub out: PathBuf,
+    #[command(flatten)]
+    pub objects: ObjectArgs,
+    #[command(flatten)]
+    pub camera: CameraArgs,
+}
+
+impl SceneArgs {
+    fn build(&self) -> Result<Scene> {
+        Scene::build(self.scenario, self.seed, self.objects.load(self.scenario)?, &SettleConfig::default())
+    }
+}
+
 #[derive(Subcommand, Debug)]
 pub enum Command {
     /// List the planners, one line each.
@@ -99,22 +123,11 @@ pub enum Command {
     /// One scene's candidates from every sampler with collision flags: candidates.csv,
     /// candidates.png (over the RGB image), grid_slices.png, plus the scene files.
     Inspect {
-        /// Scenario name.
-        #[arg(long)]
-        scenario: Scenario,
-        /// Scene seed.
-        #[arg(long)]
-        seed: u64,
-        /// Output folder.
-        #[arg(long)]
-        out: PathBuf,
+        #[command(flatten)]
+        scene: SceneArgs,
         /// Candidates per target instance and sampler.
         #[arg(long, default_value_t = 20, value_parser = clap::value_parser!(u64).range(1..=10000))]
         candidates: u64,
-        #[command(flatten)]
-        objects: ObjectArgs,
-        #[command(flatten)]
-        camera: CameraArgs,
     },
     /// Generate the object library (URDF + OBJ files) from the built-in catalogue.
     GenObjects {
@@ -168,21 +181,7 @@ pub enum Command {
     /// List the six scenarios with their object counts.
     Scenarios(ObjectArgs),
     /// Build, settle and render one scene; write scene.xml, rgb.png, depth.png, mask.png, scene.json.
-    Scene {
-        /// Scenario name (see `clutterbench scenarios`).
-        #[arg(long)]
-        scenario: Scenario,
-        /// Scene seed.
-        #[arg(long)]
-        seed: u64,
-        /// Output folder (created if missing).
-        #[arg(long)]
-        out: PathBuf,
-        #[command(flatten)]
-        objects: ObjectArgs,
-        #[command(flatten)]
-        camera: CameraArgs,
-    },
+    Scene(SceneArgs),
 }
 
 pub fn run(cli: Cli) -> Result<()> {
@@ -202,10 +201,10 @@ pub fn run(cli: Cli) -> Result<()> {
             println!("wrote {} object kinds under {}", kinds.len(), out.display());
             Ok(())
         }
-        Command::Inspect { scenario, seed, out, candidates, objects, camera } => {
-            let scene = Scene::build(scenario, seed, objects.load(scenario)?, &SettleConfig::default())?;
-            let n = clutterbench::harness::inspect::inspect(&scene, &camera.config(), candidates as usize, &out)?;
-            println!("{n} candidates on the {} '{}' targets; wrote {}", scene.target_instances.len(), scene.target_kind_name(), out.display());
+        Command::Inspect { scene: args, candidates } => {
+            let scene = args.build()?;
+            let n = clutterbench::harness::inspect::inspect(&scene, &args.camera.config(), candidates as usize, &args.out)?;
+            println!("{n} candidates on the {} '{}' targets; wrote {}", scene.target_instances.len(), scene.target_kind_name(), args.out.display());
             Ok(())
         }
         Command::SampleQuality { scenario, scenes, seed, candidates, jobs, out, objects } => {
@@ -248,10 +247,10 @@ pub fn run(cli: Cli) -> Result<()> {
             }
             Ok(())
         }
-        Command::Scene { scenario, seed, out, objects, camera } => {
-            let kinds = objects.load(scenario)?;
-            let scene = Scene::build(scenario, seed, kinds, &SettleConfig::default())?;
-            let rec = clutterbench::sim::export::write_scene_dir(&scene, &camera.config(), &out)?;
+        Command::Scene(args) => {
+            let scene = args.build()?;
+            let (scenario, out) = (args.scenario, &args.out);
+            let rec = clutterbench::sim::export::write_scene_dir(&scene, &args.camera.config(), out)?;
             eprintln!(
                 "{}: {} objects, target '{}' ({} instances), settled in {:.2} s simulated ({} re-drops), build {:.3} s + settle {:.3} s wall; wrote {}",
                 scenario,
