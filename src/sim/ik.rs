@@ -186,6 +186,7 @@ mod tests {
                 solved += 1;
             }
         }
+        eprintln!("IK solved {solved}/{n} workspace poses");
         assert!(solved >= n * 8 / 10, "IK solved only {solved}/{n} reachable workspace poses");
     }
 
