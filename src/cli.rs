@@ -13,6 +13,15 @@ pub struct Cli {
 pub enum Command {
     /// List the six scenarios with their object counts.
     Scenarios,
+    /// Write a random G2N2, graph batches and our outputs for benchmarks/torch_parity.py.
+    NnParityDump {
+        /// Output folder.
+        #[arg(long)]
+        out: std::path::PathBuf,
+        /// Seed of the weights and graphs.
+        #[arg(long, default_value_t = 0)]
+        seed: u64,
+    },
 }
 
 pub fn run(cli: Cli) -> anyhow::Result<()> {
@@ -21,5 +30,6 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
             println!("(scenarios not yet built)");
             Ok(())
         }
+        Command::NnParityDump { out, seed } => clutterbench::nn::parity::dump(&out, seed),
     }
 }

@@ -8,6 +8,7 @@
 //!   ray-cast camera, grasp execution.
 //! - [`observation`]: what a planner sees (depth, masks, clouds, target ids).
 //! - [`rng`]: seed derivation, so every scene and trial is reproducible from integers.
+//! - [`nn`]: the networks (candle): 3D convolutions, autoencoder, shape completion, GSP, G2N2.
 #![warn(missing_docs)]
 
 pub mod math;
@@ -15,3 +16,4 @@ pub mod objects;
 pub mod observation;
 pub mod rng;
 pub mod sim;
+pub mod nn;

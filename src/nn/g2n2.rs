@@ -1,0 +1,206 @@
+//! G2N2, the grasp graph neural network (Lou, Yang, Choi, ICRA 2022, Sec. III-C).
+//!
+//! Edge MLP phi_e(4 -> 128 -> 128) on e_ji = (d, |d|); three GENConv layers (DeeperGCN,
+//! Li et al. 2020) to H = 512 with ReLU between them; global mean pooling; output MLP
+//! phi_o(512 -> 256 -> 1) giving the success logit.
+//!
+//! One GENConv layer, as torch_geometric's `GENConv(aggr='softmax', learn_t=True, norm=None,
+//! bias=True, edge_dim=128)` with a per-channel temperature (`aggr_kwargs={'channels': H}`):
+//! `m_ji = ReLU(lin_src(x_j) + lin_edge(y_ji)) + eps`,
+//! `a_i = sum_j softmax_j(t * m_ji) * m_ji` (per channel),
+//! `x_i' = MLP(a_i + lin_dst(x_i))`, MLP = Linear(H,2H)-ReLU-Linear(2H,H).
+//! `lin_src`/`lin_dst`/`lin_edge` exist only where the widths differ. Weight names follow
+//! PyG's state dict, so the parity script loads our safetensors as they are.
+use super::graph::{GraphBatch, GraphScorer};
+use super::layers::{linear, Mlp};
+use candle_core::{Module, Result, Tensor};
+use candle_nn::{Init, Linear, VarBuilder};
+use serde::{Deserialize, Serialize};
+
+/// How messages are aggregated. Both give the same numbers (tested); `Index` was faster here
+/// (see benchmarks/nn_speed.rs).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+pub enum Aggregation {
+    /// Messages per edge, `index_add` onto destinations (PyG's way).
+    #[default]
+    Index,
+    /// Graphs padded to `[G, Nmax, Nmax, H]` with an adjacency mask, reductions over one axis.
+    Dense,
+}
+
+/// G2N2 sizes.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct G2N2Config {
+    /// Node feature width D (the encoder's output).
+    pub node_dim: usize,
+    /// Edge feature width C.
+    pub edge_dim: usize,
+    /// GENConv width H.
+    pub hidden: usize,
+    /// Number of GENConv layers.
+    pub layers: usize,
+    /// Hidden width of the output MLP.
+    pub head_hidden: usize,
+    /// The message offset eps.
+    pub eps: f64,
+    /// Message aggregation implementation.
+    pub aggregation: Aggregation,
+}
+
+impl Default for G2N2Config {
+    fn default() -> Self {
+        Self { node_dim: 128, edge_dim: 128, hidden: 512, layers: 3, head_hidden: 256, eps: 1e-7, aggregation: Aggregation::Index }
+    }
+}
+
+/// One GENConv layer with the softmax aggregator.
+#[derive(Debug, Clone)]
+pub struct GenConv {
+    lin_src: Option<Linear>,
+    lin_dst: Option<Linear>,
+    lin_edge: Option<Linear>,
+    t: Tensor,
+    mlp: Mlp,
+    eps: f64,
+}
+
+impl GenConv {
+    /// `in_dim -> out_dim`, edge features of width `edge_dim`; temperature initialised to 1.
+    pub fn new(vb: VarBuilder, in_dim: usize, out_dim: usize, edge_dim: usize, eps: f64) -> Result<Self> {
+        let opt = |name: &str, i: usize| -> Result<Option<Linear>> {
+            if i != out_dim {
+                Ok(Some(linear(vb.pp(name), i, out_dim)?))
+            } else {
+                Ok(None)
+            }
+        };
+        Ok(Self {
+            lin_src: opt("lin_src", in_dim)?,
+            lin_dst: opt("lin_dst", in_dim)?,
+            lin_edge: opt("lin_edge", edge_dim)?,
+            t: vb.pp("aggr_module").get_with_hints(out_dim, "t", Init::Const(1.0))?,
+            mlp: Mlp::new(vb.pp("mlp"), &[out_dim, 2 * out_dim, out_dim])?,
+            eps,
+        })
+    }
+
+    /// `x` `[N, in]`, edge features `y` `[E, edge_dim]` -> `[N, out]`.
+    pub fn forward(&self, x: &Tensor, y: &Tensor, b: &GraphBatch, mode: Aggregation) -> Result<Tensor> {
+        let apply = |l: &Option<Linear>, t: &Tensor| match l {
+            Some(l) => l.forward(t),
+            None => Ok(t.clone()),
+        };
+        let xs = apply(&self.lin_src, x)?;
+        let ye = apply(&self.lin_edge, y)?;
+        let agg = match mode {
+            Aggregation::Index => {
+                let m = (xs.index_select(&b.src, 0)?.add(&ye)?.relu()? + self.eps)?;
+                softmax_aggregate_index(&m, &self.t, b)?
+            }
+            Aggregation::Dense => self.softmax_aggregate_dense(&xs, &ye, b)?,
+        };
+        self.mlp.forward(&(agg + apply(&self.lin_dst, x)?)?)
+    }
+
+    fn softmax_aggregate_dense(&self, xs: &Tensor, ye: &Tensor, b: &GraphBatch) -> Result<Tensor> {
+        let (g, nm, h) = (b.num_graphs, b.max_nodes, xs.dim(1)?);
+        let (dt, dev) = (xs.dtype(), xs.device());
+        let xp = Tensor::zeros((g * nm, h), dt, dev)?.index_add(&b.node_slot, xs, 0)?.reshape((g, 1, nm, h))?;
+        let ed = Tensor::zeros((g * nm * nm, h), dt, dev)?.index_add(&b.pair_slot, ye, 0)?.reshape((g, nm, nm, h))?;
+        let m = (xp.broadcast_add(&ed)?.relu()? + self.eps)?;
+        let a = m.broadcast_mul(&self.t.reshape((1, 1, 1, h))?)?.broadcast_add(&b.pair_neg)?;
+        let amax = a.max_keepdim(2)?.detach();
+        let ex = a.broadcast_sub(&amax)?.exp()?.broadcast_mul(&b.pair_mask)?;
+        let den = (ex.sum(2)? + 1e-16)?;
+        let num = (ex * m)?.sum(2)?;
+        (num / den)?.reshape((g * nm, h))?.index_select(&b.node_slot, 0)
+    }
+}
+
+/// `sum_j softmax_j(t * m_ji) * m_ji` per destination node and channel, with the per-node
+/// maximum (outside the graph, as in PyG) subtracted before `exp`.
+pub fn softmax_aggregate_index(m: &Tensor, t: &Tensor, b: &GraphBatch) -> Result<Tensor> {
+    let (n, h) = (b.num_nodes(), m.dim(1)?);
+    let a = m.broadcast_mul(&t.unsqueeze(0)?)?;
+    let amax = group_max(&a, &b.edges, n)?;
+    let ex = (a - amax.index_select(&b.dst, 0)?)?.exp()?;
+    let zeros = Tensor::zeros((n, h), m.dtype(), m.device())?;
+    let den = (zeros.index_add(&b.dst, &ex, 0)? + 1e-16)?;
+    let num = zeros.index_add(&b.dst, &(ex * m)?, 0)?;
+    num / den
+}
+
+/// Per-destination maximum of edge rows, a constant (no gradient); 0 for nodes without edges.
+fn group_max(a: &Tensor, edges: &[(u32, u32)], n: usize) -> Result<Tensor> {
+    let h = a.dim(1)?;
+    let v = a.detach().to_dtype(candle_core::DType::F32)?.flatten_all()?.to_vec1::<f32>()?;
+    let mut out = vec![f32::NEG_INFINITY; n * h];
+    for (e, &(_, d)) in edges.iter().enumerate() {
+        let row = &v[e * h..(e + 1) * h];
+        let dst = &mut out[d as usize * h..(d as usize + 1) * h];
+        for (o, &x) in dst.iter_mut().zip(row) {
+            if x > *o {
+                *o = x;
+            }
+        }
+    }
+    for o in out.iter_mut() {
+        if !o.is_finite() {
+            *o = 0.0;
+        }
+    }
+    Tensor::from_vec(out, (n, h), a.device())?.to_dtype(a.dtype())
+}
+
+/// Weights: `edge_mlp.lins.{0,1}`, `convs.{l}.*`, `head.lins.{0,1}`.
+#[derive(Debug, Clone)]
+pub struct G2N2 {
+    edge_mlp: Mlp,
+    convs: Vec<GenConv>,
+    head: Mlp,
+    cfg: G2N2Config,
+}
+
+impl G2N2 {
+    /// Builds (or loads, depending on `vb`) all weights.
+    pub fn new(vb: VarBuilder, cfg: &G2N2Config) -> Result<Self> {
+        let convs = (0..cfg.layers)
+            .map(|l| {
+                let i = if l == 0 { cfg.node_dim } else { cfg.hidden };
+                GenConv::new(vb.pp(format!("convs.{l}")), i, cfg.hidden, cfg.edge_dim, cfg.eps)
+            })
+            .collect::<Result<_>>()?;
+        Ok(Self {
+            edge_mlp: Mlp::new(vb.pp("edge_mlp"), &[4, cfg.edge_dim, cfg.edge_dim])?,
+            convs,
+            head: Mlp::new(vb.pp("head"), &[cfg.hidden, cfg.head_hidden, 1])?,
+            cfg: cfg.clone(),
+        })
+    }
+
+    /// The same network with another aggregation implementation (weights shared).
+    pub fn with_aggregation(&self, aggregation: Aggregation) -> Self {
+        let mut s = self.clone();
+        s.cfg.aggregation = aggregation;
+        s
+    }
+
+    /// The configuration.
+    pub fn config(&self) -> &G2N2Config {
+        &self.cfg
+    }
+}
+
+impl GraphScorer for G2N2 {
+    fn logits(&self, b: &GraphBatch) -> Result<Tensor> {
+        let y = self.edge_mlp.forward(&b.edge_attr)?;
+        let mut h = b.x.clone();
+        for (l, conv) in self.convs.iter().enumerate() {
+            if l > 0 {
+                h = h.relu()?;
+            }
+            h = conv.forward(&h, &y, b, self.cfg.aggregation)?;
+        }
+        self.head.forward(&b.mean_pool(&h)?)?.squeeze(1)
+    }
+}

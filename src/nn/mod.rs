@@ -1,0 +1,60 @@
+//! The networks, on candle (CPU): 3D convolution building blocks, the voxel autoencoder
+//! (node encoder phi_v), the shape-completion network, GSP, G2N2 and its ablations.
+//!
+//! # Using a trained scorer (what the planners call)
+//! ```no_run
+//! use clutterbench::nn::{checkpoint, GraphBatch, GraphScorer, SparseEncoder, SparseGrid, G2N2, VoxelAutoencoder};
+//! # fn main() -> anyhow::Result<()> {
+//! let dev = candle_core::Device::Cpu;
+//! let (ae, _, _) = checkpoint::load::<VoxelAutoencoder>("runs/ae.safetensors".as_ref(), &dev)?;
+//! let (g2n2, _, _) = checkpoint::load::<G2N2>("runs/g2n2.safetensors".as_ref(), &dev)?;
+//! let encoder = SparseEncoder::new(&ae.encoder)?;          // once
+//! // Per planning step: one grid and one centre per node, graphs stacked, target node first.
+//! let grids: Vec<SparseGrid> = vec![SparseGrid::default(); 12];
+//! let centres = vec![[0.0f32; 3]; 12];
+//! let batch = GraphBatch::fully_connected(encoder.encode(&grids)?, centres, &[6, 6])?;
+//! let p: Vec<f32> = g2n2.score_graphs(&batch)?;          // P(success) per candidate graph
+//! # Ok(()) }
+//! ```
+//! - Every network: a serde config struct (`Default` = the paper's sizes) and
+//!   `Network::new(vb: VarBuilder, &cfg)`; weight names mirror the struct tree (and PyTorch /
+//!   PyG's state-dict names).
+//! - [`GraphBatch`]: node features `[N, 128]`, node centres, graph of each node, directed edge
+//!   list; [`GraphBatch::fully_connected`] builds the paper's complete graphs.
+//! - [`GraphScorer`] (`logits`, `score_graphs`): [`G2N2`], [`NoMsg`], [`Fcn`], [`Gcn`].
+//! - [`Gsp::score`] for the object-centric baseline; [`ShapeCompletion::forward`] for the sampler.
+//! - [`SparseEncoder`]: the fast forward-only phi_v on [`SparseGrid`]s (equal to the dense
+//!   `ConvTrunk` forward); training uses the dense, differentiable path.
+//! - [`checkpoint`]: `save` / `load` safetensors with a JSON sidecar (config, provenance).
+//! - [`ops3d::bce_with_logits`]: the stable BCE used by every loss.
+//!
+//! Files: [`ops3d`] (conv3d, pooling, unpooling, transposed conv), [`layers`] (shared trunk),
+//! one file per network, [`graph`] (batch type), [`sparse`], [`checkpoint`], [`parity`].
+
+pub mod autoencoder;
+pub mod checkpoint;
+pub mod fcn;
+pub mod g2n2;
+pub mod gcn;
+pub mod graph;
+pub mod gsp;
+pub mod layers;
+pub mod nomsg;
+pub mod ops3d;
+pub mod parity;
+pub mod shape_completion;
+pub mod sparse;
+#[cfg(test)]
+mod tests;
+
+pub use autoencoder::{AutoencoderConfig, VoxelAutoencoder};
+pub use checkpoint::{Network, Provenance, Sidecar, WeightsError};
+pub use fcn::{Fcn, FcnConfig};
+pub use g2n2::{Aggregation, G2N2Config, GenConv, G2N2};
+pub use gcn::{Gcn, GcnConfig};
+pub use graph::{GraphBatch, GraphScorer};
+pub use gsp::{Gsp, GspConfig};
+pub use layers::ConvTrunk;
+pub use nomsg::{NoMsg, NoMsgConfig};
+pub use shape_completion::{ShapeCompletion, ShapeCompletionConfig};
+pub use sparse::{SparseEncoder, SparseGrid};
