@@ -3,15 +3,15 @@
 //!
 //! candle 0.11 has none of these. Each is built from differentiable candle ops, so autograd
 //! works without custom backward passes:
-//! - [`conv3d`]: a sum over depth taps of `conv2d` (depth folded into the batch);
+//! - [`conv3d`]: im2col by `index_select`, then one matmul;
 //! - [`max_pool3d_2`]: argmax indices computed outside the graph (first maximum in scan order,
 //!   like PyTorch), values taken with `gather`, whose backward routes the gradient to exactly
 //!   one input per window;
 //! - [`max_unpool3d_2`]: `index_add` of the values at those indices into a flat zero tensor
 //!   (candle 0.11's `scatter_add` backward fails when the index tensor is smaller than the
 //!   destination, so it is not used);
-//! - [`conv_transpose3d`]: `conv3d` of the zero-padded input with the flipped, transposed
-//!   kernel (stride 1).
+//! - [`conv_transpose3d`]: one matmul for every voxel's contribution, then col2im by
+//!   `index_add` (stride 1).
 //!
 //! The unit tests check values against naive loops and gradients against finite differences.
 use candle_core::{DType, Result, Tensor};
@@ -19,56 +19,107 @@ use candle_core::{DType, Result, Tensor};
 /// 3D convolution, stride 1, dilation 1, zero `padding` on every side.
 ///
 /// `x`: `[B, Ci, D, H, W]`, `w`: `[Co, Ci, kd, kh, kw]`, `b`: `[Co]`. Output
-/// `[B, Co, D + 2p - kd + 1, ...]`.
+/// `[B, Co, D + 2p - kd + 1, ...]`. im2col by `index_select` on the channel-last input, then one
+/// matmul; the backward is `index_add` + matmuls (candle's conv2d backward goes through its slow
+/// direct-loop conv_transpose2d, even for inputs that need no gradient).
 pub fn conv3d(x: &Tensor, w: &Tensor, b: Option<&Tensor>, padding: usize) -> Result<Tensor> {
     let x = pad3d(x, padding)?;
     let (bsz, ci, d, h, wd) = x.dims5()?;
-    let (co, ci_w, kd, _kh, _kw) = w.dims5()?;
+    let (co, ci_w, kd, kh, kw) = w.dims5()?;
     if ci != ci_w {
         candle_core::bail!("conv3d: input has {ci} channels, kernel expects {ci_w}");
     }
-    if kd > d {
-        candle_core::bail!("conv3d: kernel depth {kd} exceeds padded input depth {d}");
+    if kd > d || kh > h || kw > wd {
+        candle_core::bail!("conv3d: kernel {kd}x{kh}x{kw} exceeds padded input {d}x{h}x{wd}");
     }
-    let od = d - kd + 1;
-    // Depth next to the batch so that a depth window folds into the conv2d batch.
-    let xp = x.permute((0, 2, 1, 3, 4))?.contiguous()?;
-    let mut acc: Option<Tensor> = None;
-    for a in 0..kd {
-        let xa = xp.narrow(1, a, od)?.reshape((bsz * od, ci, h, wd))?;
-        let wa = w.narrow(2, a, 1)?.squeeze(2)?.contiguous()?;
-        let ya = xa.conv2d(&wa, 0, 1, 1, 1)?;
-        acc = Some(match acc {
-            None => ya,
-            Some(s) => (s + ya)?,
-        });
+    let (od, oh, ow) = (d - kd + 1, h - kh + 1, wd - kw + 1);
+    let taps = kd * kh * kw;
+    let mut idx = Vec::with_capacity(od * oh * ow * taps);
+    for z in 0..od {
+        for y in 0..oh {
+            for xx in 0..ow {
+                for a in 0..kd {
+                    for bb in 0..kh {
+                        for c in 0..kw {
+                            idx.push((((z + a) * h + y + bb) * wd + xx + c) as u32);
+                        }
+                    }
+                }
+            }
+        }
     }
-    let y = acc.expect("kd >= 1");
-    let (_, _, oh, ow) = y.dims4()?;
-    let y = y.reshape((bsz, od, co, oh, ow))?.permute((0, 2, 1, 3, 4))?;
-    match b {
-        Some(b) => y.broadcast_add(&b.reshape((1, co, 1, 1, 1))?),
-        None => Ok(y),
-    }
+    let idx = Tensor::from_vec(idx, od * oh * ow * taps, x.device())?;
+    let p = od * oh * ow;
+    // [B, S, Ci] -> [B, P * taps, Ci] -> [B * P, taps * Ci]
+    let xl = x.reshape((bsz, ci, d * h * wd))?.transpose(1, 2)?.contiguous()?;
+    let cols = xl.index_select(&idx, 1)?.reshape((bsz * p, taps * ci))?;
+    // W[co, ci, tap] -> [tap * ci, co]
+    let wm = w.reshape((co, ci, taps))?.permute((2, 1, 0))?.reshape((taps * ci, co))?;
+    let y = cols.matmul(&wm)?.reshape((bsz, p, co))?.transpose(1, 2)?;
+    let y = match b {
+        Some(b) => y.broadcast_add(&b.reshape((1, co, 1))?)?,
+        None => y,
+    };
+    y.reshape((bsz, co, od, oh, ow))
 }
 
 /// Transposed 3D convolution, stride 1, no output padding, removing `padding` voxels on every
 /// side of the full output (PyTorch's `ConvTranspose3d(stride=1, padding=p)`).
 ///
 /// `x`: `[B, Ci, D, H, W]`, `w`: `[Ci, Co, kd, kh, kw]` (PyTorch's layout), `b`: `[Co]`.
-/// Output `[B, Co, D + kd - 1 - 2p, ...]`.
+/// Output `[B, Co, D + kd - 1 - 2p, ...]`. One matmul gives every input voxel's kernel-shaped
+/// contribution, `index_add` (col2im) sums them into place.
 pub fn conv_transpose3d(
     x: &Tensor,
     w: &Tensor,
     b: Option<&Tensor>,
     padding: usize,
 ) -> Result<Tensor> {
-    let (_, _, kd, kh, kw) = w.dims5()?;
-    if kd != kh || kd != kw || padding + 1 > kd {
-        candle_core::bail!("conv_transpose3d: cubic kernels with padding < k only");
+    let (bsz, ci, d, h, wd) = x.dims5()?;
+    let (ci_w, co, kd, kh, kw) = w.dims5()?;
+    if ci != ci_w {
+        candle_core::bail!("conv_transpose3d: input has {ci} channels, kernel expects {ci_w}");
     }
-    let flipped = flip(&flip(&flip(w, 2)?, 3)?, 4)?.transpose(0, 1)?.contiguous()?;
-    conv3d(x, &flipped, b, kd - 1 - padding)
+    let (fd, fh, fw) = (d + kd - 1, h + kh - 1, wd + kw - 1);
+    if 2 * padding >= fd.min(fh).min(fw) {
+        candle_core::bail!("conv_transpose3d: padding {padding} leaves no output");
+    }
+    let taps = kd * kh * kw;
+    let mut idx = Vec::with_capacity(d * h * wd * taps);
+    for z in 0..d {
+        for y in 0..h {
+            for xx in 0..wd {
+                for a in 0..kd {
+                    for bb in 0..kh {
+                        for c in 0..kw {
+                            idx.push((((z + a) * fh + y + bb) * fw + xx + c) as u32);
+                        }
+                    }
+                }
+            }
+        }
+    }
+    let idx = Tensor::from_vec(idx, d * h * wd * taps, x.device())?;
+    let s = d * h * wd;
+    let xl = x.reshape((bsz, ci, s))?.transpose(1, 2)?.contiguous()?.reshape((bsz * s, ci))?;
+    // W[ci, co, tap] -> [ci, tap * co]
+    let wm = w.reshape((ci, co, taps))?.transpose(1, 2)?.reshape((ci, taps * co))?;
+    let contrib = xl.matmul(&wm)?.reshape((bsz, s * taps, co))?;
+    let full = Tensor::zeros((bsz, fd * fh * fw, co), x.dtype(), x.device())?
+        .index_add(&idx, &contrib, 1)?
+        .transpose(1, 2)?
+        .reshape((bsz, co, fd, fh, fw))?;
+    let y = if padding > 0 {
+        full.narrow(2, padding, fd - 2 * padding)?
+            .narrow(3, padding, fh - 2 * padding)?
+            .narrow(4, padding, fw - 2 * padding)?
+    } else {
+        full
+    };
+    match b {
+        Some(b) => y.broadcast_add(&b.reshape((1, co, 1, 1, 1))?),
+        None => Ok(y),
+    }
 }
 
 /// Max pooling result: the values and, per window, the flat index (within each `[D, H, W]`
@@ -144,12 +195,6 @@ pub fn pad3d(x: &Tensor, p: usize) -> Result<Tensor> {
         return Ok(x.clone());
     }
     x.pad_with_zeros(2, p, p)?.pad_with_zeros(3, p, p)?.pad_with_zeros(4, p, p)
-}
-
-fn flip(x: &Tensor, dim: usize) -> Result<Tensor> {
-    let n = x.dim(dim)?;
-    let rev: Vec<u32> = (0..n as u32).rev().collect();
-    x.index_select(&Tensor::new(rev.as_slice(), x.device())?, dim)
 }
 
 fn argmax_windows<T: PartialOrd + Copy>(v: &[T], planes: usize, d: usize, h: usize, w: usize) -> Vec<u32> {

@@ -78,7 +78,10 @@ fn overfit(vm: &VarMap, lr: f64, max_steps: usize, loss: &dyn Fn() -> Result<Ten
     drop(data);
     opt.step(&grads).unwrap();
     let mut best = first;
+    let t0 = std::time::Instant::now();
+    let mut steps = 0;
     for _ in 0..max_steps {
+        steps += 1;
         let l = loss().unwrap();
         best = best.min(l.to_scalar::<f32>().unwrap());
         if best < first / 10.0 {
@@ -86,6 +89,7 @@ fn overfit(vm: &VarMap, lr: f64, max_steps: usize, loss: &dyn Fn() -> Result<Ten
         }
         opt.backward_step(&l).unwrap();
     }
+    eprintln!("{steps} steps, {:.2} s", t0.elapsed().as_secs_f64());
     assert!(best < first / 10.0, "loss fell only from {first} to {best}");
     (first, best)
 }
