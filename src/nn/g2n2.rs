@@ -10,7 +10,7 @@
 //! `a_i = sum_j softmax_j(t * m_ji) * m_ji` (per channel),
 //! `x_i' = MLP(a_i + lin_dst(x_i))`, MLP = Linear(H,2H)-ReLU-Linear(2H,H).
 //! `lin_src`/`lin_dst`/`lin_edge` exist only where the widths differ. Weight names follow
-//! PyG's state dict, so the parity script loads our safetensors as they are.
+//! PyG's state dict (the parity script maps `mlp.lins.{0,1}` to PyG's `mlp.{0,3}`).
 use super::graph::{GraphBatch, GraphScorer};
 use super::layers::{linear, Mlp};
 use candle_core::{Module, Result, Tensor};

@@ -19,12 +19,19 @@ pub fn dump(out: &Path, seed: u64) -> anyhow::Result<()> {
     let varmap = VarMap::new();
     let cfg = G2N2Config::default();
     let net = G2N2::new(VarBuilder::from_varmap(&varmap, DType::F32, &dev), &cfg)?;
-    // Temperatures away from 1 so that the per-channel softmax is exercised.
+    // Temperatures away from 1 so that the per-channel softmax is exercised, and weights
+    // scaled to He-uniform (x sqrt 6) so that the logits vary by O(1) between graphs (with
+    // PyTorch's default bounds they shrink layer by layer to a near-constant output).
     let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
-    for (name, var) in varmap.data().lock().unwrap().iter() {
+    let mut names: Vec<String> = varmap.data().lock().unwrap().keys().cloned().collect();
+    names.sort();
+    for name in names {
+        let var = varmap.data().lock().unwrap()[&name].clone();
         if name.ends_with("aggr_module.t") {
             let t: Vec<f32> = (0..var.elem_count()).map(|_| rng.gen_range(0.2..3.0)).collect();
             var.set(&Tensor::from_vec(t, var.dims(), &dev)?)?;
+        } else if name.ends_with(".weight") {
+            var.set(&(var.as_tensor() * 6f64.sqrt())?)?;
         }
     }
     let prov = Provenance { command: "clutterbench nn-parity-dump".into(), seed, ..Default::default() };

@@ -8,8 +8,9 @@
 //!   pool the raw sums, then one ELU on 14^3 cells.
 //! - Cells no occupied voxel reached hold the constant `ELU(b1)`. Writing the conv2 input as
 //!   that constant plus a delta that is non-zero only on reached cells, conv2 = a per-channel
-//!   constant (precomputed) + the scatter of `delta * W2` from reached cells: one
-//!   `[reached, 32] x [32, 27 * 32]` matmul, then adds.
+//!   constant (precomputed) + `W2_tap^T delta` summed over the reached cells of each window.
+//! - Each grid runs start to end in one rayon task with cache-resident scratch; the kernels are
+//!   built for AVX2 + FMA as well and picked at run time (the crate targets baseline x86-64).
 //! - ELU, maxpool and the FC layer are then as in the dense path.
 use super::layers::{ConvTrunk, FEATURES, GRID, TRUNK_CHANNELS as C, TRUNK_FLAT};
 use candle_core::{Device, Module, Result, Tensor};
@@ -64,158 +65,184 @@ fn elu(x: f32) -> f32 {
 /// The encoder's weights rearranged for the sparse path.
 #[derive(Debug, Clone)]
 pub struct SparseEncoder {
-    /// `[125 taps][32]`.
-    w1: Vec<f32>,
-    b1: Vec<f32>,
-    base1: Vec<f32>,
-    /// `[32 ci, 27 taps * 32 co]`.
-    w2: Tensor,
-    const2: Vec<f32>,
+    /// `[125 taps][32 co]`, taps reversed along x.
+    w1: Vec<[f32; C]>,
+    b1: [f32; C],
+    base1: [f32; C],
+    /// `[27 taps][32 ci][32 co]`.
+    w2: Vec<[[f32; C]; C]>,
+    const2: [f32; C],
     fc: candle_nn::Linear,
-    /// Grids per matmul chunk.
+    /// Grids per FC matmul (bounds memory).
     pub chunk: usize,
+}
+
+/// Per-thread scratch: conv1 sums, reached flags, conv2 input deltas and reached cells.
+struct Scratch {
+    by_z: Vec<Vec<u16>>,
+    acc1: Vec<[f32; C]>,
+    touched: Vec<bool>,
+    delta: Vec<[f32; C]>,
+    active: Vec<bool>,
+    out2: Vec<[f32; C]>,
+}
+
+impl Scratch {
+    fn new() -> Self {
+        Self {
+            by_z: vec![Vec::new(); GRID],
+            acc1: vec![[0.0; C]; 2 * O1 * O1],
+            touched: vec![false; 2 * O1 * O1],
+            delta: vec![[0.0; C]; P1 * P1 * P1],
+            active: vec![false; P1 * P1 * P1],
+            out2: vec![[0.0; C]; O2 * O2 * O2],
+        }
+    }
 }
 
 impl SparseEncoder {
     /// Rearranges the weights of a trained trunk (copies; later training does not show here).
     pub fn new(trunk: &ConvTrunk) -> Result<Self> {
-        let w1 = trunk.conv1.weight().squeeze(1)?.flatten_from(1)?.t()?.contiguous()?; // [125, 32]
-        let w1: Vec<f32> = w1.flatten_all()?.to_vec1()?;
-        let b1: Vec<f32> = trunk.conv1.bias().to_vec1()?;
-        let base1: Vec<f32> = b1.iter().map(|&b| elu(b)).collect();
-        // W2[co, ci, tap] -> [ci, tap, co]
-        let w2 = trunk.conv2.weight().flatten_from(2)?.permute((1, 2, 0))?.contiguous()?;
-        let w2v: Vec<f32> = w2.flatten_all()?.to_vec1()?;
-        let b2: Vec<f32> = trunk.conv2.bias().to_vec1()?;
-        let mut const2 = b2.clone();
-        for ci in 0..C {
-            for tap in 0..27 {
+        let w1v: Vec<f32> = trunk.conv1.weight().squeeze(1)?.flatten_from(1)?.t()?.contiguous()?.flatten_all()?.to_vec1()?; // [125, 32]
+        // Taps reversed along x: w1[(a * 5 + b) * 5 + 4 - c].
+        let mut w1 = vec![[0f32; C]; 125];
+        for (t, ch) in w1v.chunks(C).enumerate() {
+            w1[t - t % 5 + 4 - t % 5].copy_from_slice(ch);
+        }
+        let b1: [f32; C] = trunk.conv1.bias().to_vec1::<f32>()?.try_into().expect("32 channels");
+        let base1 = b1.map(elu);
+        // W2[co, ci, tap] -> [tap, ci, co]
+        let w2v: Vec<f32> = trunk.conv2.weight().flatten_from(2)?.permute((2, 1, 0))?.contiguous()?.flatten_all()?.to_vec1()?;
+        let mut w2 = vec![[[0f32; C]; C]; 27];
+        for (t, wt) in w2.iter_mut().enumerate() {
+            for (ci, row) in wt.iter_mut().enumerate() {
+                row.copy_from_slice(&w2v[(t * C + ci) * C..(t * C + ci + 1) * C]);
+            }
+        }
+        let mut const2: [f32; C] = trunk.conv2.bias().to_vec1::<f32>()?.try_into().expect("32 channels");
+        for wt in &w2 {
+            for (ci, row) in wt.iter().enumerate() {
                 for co in 0..C {
-                    const2[co] += w2v[(ci * 27 + tap) * C + co] * base1[ci];
+                    const2[co] += row[co] * base1[ci];
                 }
             }
         }
-        Ok(Self {
-            w1,
-            b1,
-            base1,
-            w2: w2.reshape((C, 27 * C))?,
-            const2,
-            fc: trunk.fc.clone(),
-            chunk: 64,
-        })
+        Ok(Self { w1, b1, base1, w2, const2, fc: trunk.fc.clone(), chunk: 256 })
     }
 
     /// Features `[B, 128]` of binary grids.
     pub fn encode(&self, grids: &[SparseGrid]) -> Result<Tensor> {
-        let dev = self.w2.device().clone();
+        let dev = self.fc.weight().device().clone();
         let mut out = Vec::new();
         for chunk in grids.chunks(self.chunk.max(1)) {
-            // conv1 + pool1 per grid: reached cells and their deltas.
-            let stage1: Vec<(Vec<u16>, Vec<f32>)> = chunk
-                .par_iter()
-                .map_init(|| (vec![0f32; O1 * O1 * O1 * C], vec![false; O1 * O1 * O1]), |buf, g| self.conv1_pool(g, buf))
-                .collect();
-            let rows: usize = stage1.iter().map(|s| s.0.len()).sum();
-            let mut deltas = Vec::with_capacity(rows * C);
-            for s in &stage1 {
-                deltas.extend_from_slice(&s.1);
-            }
-            let contrib: Vec<f32> = if rows > 0 {
-                Tensor::from_vec(deltas, (rows, C), &dev)?.matmul(&self.w2)?.flatten_all()?.to_vec1()?
-            } else {
-                Vec::new()
-            };
-            let mut offsets = Vec::with_capacity(stage1.len());
-            let mut o = 0;
-            for s in &stage1 {
-                offsets.push(o);
-                o += s.0.len() * 27 * C;
-            }
-            let feats: Vec<Vec<f32>> = stage1
-                .par_iter()
-                .zip(offsets.par_iter())
-                .map(|(s, &off)| self.conv2_pool(&s.0, &contrib[off..off + s.0.len() * 27 * C]))
-                .collect();
-            let flat: Vec<f32> = feats.into_iter().flatten().collect();
-            out.push(Tensor::from_vec(flat, (chunk.len(), TRUNK_FLAT), &dev)?);
+            let mut flat = vec![0f32; chunk.len() * TRUNK_FLAT];
+            flat.par_chunks_mut(TRUNK_FLAT)
+                .zip(chunk.par_iter())
+                .for_each_init(Scratch::new, |s, (feat, g)| self.encode_one(g, s, feat));
+            out.push(self.fc.forward(&Tensor::from_vec(flat, (chunk.len(), TRUNK_FLAT), &dev)?)?);
         }
         if out.is_empty() {
             return Tensor::zeros((0, FEATURES), candle_core::DType::F32, &dev);
         }
-        self.fc.forward(&Tensor::cat(&out, 0)?)
+        Tensor::cat(&out, 0)
     }
 
-    fn conv1_pool(&self, g: &SparseGrid, (acc, touched): &mut (Vec<f32>, Vec<bool>)) -> (Vec<u16>, Vec<f32>) {
-        acc.fill(0.0);
-        touched.fill(false);
+    /// Runtime dispatch to an AVX2 + FMA build of the kernel where the CPU has it.
+    fn encode_one(&self, g: &SparseGrid, s: &mut Scratch, feat: &mut [f32]) {
+        #[cfg(target_arch = "x86_64")]
+        {
+            if is_x86_feature_detected!("avx2") && is_x86_feature_detected!("fma") {
+                // SAFETY: the features were just detected.
+                unsafe { self.encode_one_fma(g, s, feat) };
+                return;
+            }
+        }
+        self.encode_one_generic::<false>(g, s, feat)
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2,fma")]
+    unsafe fn encode_one_fma(&self, g: &SparseGrid, s: &mut Scratch, feat: &mut [f32]) {
+        self.encode_one_generic::<true>(g, s, feat)
+    }
+
+    #[inline(always)]
+    fn encode_one_generic<const FMA: bool>(&self, g: &SparseGrid, s: &mut Scratch, feat: &mut [f32]) {
+        // conv1 + pool1, one slab of two output z-planes at a time (200 kB, cache-resident):
+        // scatter kernel copies from occupied voxels (pre-bias sums), pool the raw sums, then
+        // bias + ELU; keep the delta from ELU(b1) of reached cells.
+        for b in s.by_z.iter_mut() {
+            b.clear();
+        }
         for &v in &g.occupied {
             let v = v as usize;
-            let (z, y, x) = (v / (GRID * GRID), (v / GRID) % GRID, v % GRID);
-            for a in z.saturating_sub(O1 - 1)..=z.min(4) {
-                for b in y.saturating_sub(O1 - 1)..=y.min(4) {
-                    for c in x.saturating_sub(O1 - 1)..=x.min(4) {
-                        let o = ((z - a) * O1 + (y - b)) * O1 + (x - c);
-                        let t = (a * 5 + b) * 5 + c;
-                        touched[o] = true;
-                        let dst: &mut [f32] = &mut acc[o * C..o * C + C];
-                        let src = &self.w1[t * C..t * C + C];
-                        for k in 0..C {
-                            dst[k] += src[k];
+            s.by_z[v / (GRID * GRID)].push(((v / GRID) % GRID) as u16 * GRID as u16 + (v % GRID) as u16);
+        }
+        for pz in 0..P1 {
+            s.acc1.fill([0.0; C]);
+            s.touched.fill(false);
+            for dz in 0..2 {
+                let oz = 2 * pz + dz;
+                for a in 0..5 {
+                    for &yx in &s.by_z[oz + a] {
+                        let (y, x) = ((yx as usize) / GRID, (yx as usize) % GRID);
+                        // Output columns x-4..=x (clipped); taps stored reversed in x so that
+                        // both runs are contiguous.
+                        let (lo, hi) = (x.saturating_sub(4), x.min(O1 - 1));
+                        for bt in y.saturating_sub(O1 - 1)..=y.min(4) {
+                            let row = (dz * O1 + (y - bt)) * O1;
+                            let k0 = (a * 5 + bt) * 5 + 4 + lo - x;
+                            let dst = &mut s.acc1[row + lo..=row + hi];
+                            for (d, w) in dst.iter_mut().zip(&self.w1[k0..]) {
+                                add(d, w);
+                            }
+                            s.touched[row + lo..=row + hi].fill(true);
                         }
                     }
                 }
             }
-        }
-        let mut cells = Vec::new();
-        let mut deltas = Vec::new();
-        for pz in 0..P1 {
             for py in 0..P1 {
                 for px in 0..P1 {
-                    let kids = (0..8).map(|k| (((2 * pz + (k >> 2)) * O1 + 2 * py + ((k >> 1) & 1)) * O1) + 2 * px + (k & 1));
-                    if !kids.clone().any(|o| touched[o]) {
-                        continue;
-                    }
+                    let cell = (pz * P1 + py) * P1 + px;
                     let mut m = [f32::NEG_INFINITY; C];
-                    for o in kids {
-                        for k in 0..C {
-                            m[k] = m[k].max(acc[o * C + k]);
-                        }
+                    let mut any = false;
+                    for k in 0..8 {
+                        let o = (((k >> 2) * O1 + 2 * py + ((k >> 1) & 1)) * O1) + 2 * px + (k & 1);
+                        any |= s.touched[o];
+                        max_into(&mut m, &s.acc1[o]);
                     }
-                    cells.push(((pz * P1 + py) * P1 + px) as u16);
-                    for k in 0..C {
-                        deltas.push(elu(m[k] + self.b1[k]) - self.base1[k]);
+                    s.active[cell] = any;
+                    if any {
+                        for k in 0..C {
+                            s.delta[cell][k] = elu(m[k] + self.b1[k]) - self.base1[k];
+                        }
                     }
                 }
             }
         }
-        (cells, deltas)
-    }
-
-    fn conv2_pool(&self, cells: &[u16], contrib: &[f32]) -> Vec<f32> {
-        let mut out2 = vec![0f32; O2 * O2 * O2 * C];
-        for o in 0..O2 * O2 * O2 {
-            out2[o * C..o * C + C].copy_from_slice(&self.const2);
-        }
-        for (r, &p) in cells.iter().enumerate() {
-            let p = p as usize;
-            let (pz, py, px) = (p / (P1 * P1), (p / P1) % P1, p % P1);
-            for a in pz.saturating_sub(O2 - 1)..=pz.min(2) {
-                for b in py.saturating_sub(O2 - 1)..=py.min(2) {
-                    for c in px.saturating_sub(O2 - 1)..=px.min(2) {
-                        let o = ((pz - a) * O2 + (py - b)) * O2 + (px - c);
-                        let t = (a * 3 + b) * 3 + c;
-                        let src = &contrib[(r * 27 + t) * C..(r * 27 + t) * C + C];
-                        let dst = &mut out2[o * C..o * C + C];
-                        for k in 0..C {
-                            dst[k] += src[k];
+        // conv2 = constant + contributions of reached cells in each window.
+        for oz in 0..O2 {
+            for oy in 0..O2 {
+                for ox in 0..O2 {
+                    // Two accumulators: twice the independent FMA chains in flight.
+                    let mut acc = self.const2;
+                    let mut acc_odd = [0f32; C];
+                    for a in 0..3 {
+                        for b in 0..3 {
+                            for c in 0..3 {
+                                let p = ((oz + a) * P1 + oy + b) * P1 + ox + c;
+                                if s.active[p] {
+                                    matvec_acc::<FMA>(&mut acc, &mut acc_odd, &s.delta[p], &self.w2[(a * 3 + b) * 3 + c]);
+                                }
+                            }
                         }
                     }
+                    add(&mut acc, &acc_odd);
+                    s.out2[(oz * O2 + oy) * O2 + ox] = acc;
                 }
             }
         }
         // ELU then 2x2x2 max pool, written channel-first like the dense flatten.
-        let mut feat = vec![0f32; TRUNK_FLAT];
         for z in 0..P2 {
             for y in 0..P2 {
                 for x in 0..P2 {
@@ -223,9 +250,7 @@ impl SparseEncoder {
                     let mut m = [f32::NEG_INFINITY; C];
                     for k in 0..8 {
                         let o = ((2 * z + (k >> 2)) * O2 + 2 * y + ((k >> 1) & 1)) * O2 + 2 * x + (k & 1);
-                        for ch in 0..C {
-                            m[ch] = m[ch].max(out2[o * C + ch]);
-                        }
+                        max_into(&mut m, &s.out2[o]);
                     }
                     for ch in 0..C {
                         feat[ch * P2 * P2 * P2 + cell] = elu(m[ch]);
@@ -233,7 +258,38 @@ impl SparseEncoder {
                 }
             }
         }
-        feat
+    }
+}
+
+#[inline(always)]
+fn add(dst: &mut [f32; C], src: &[f32; C]) {
+    for k in 0..C {
+        dst[k] += src[k];
+    }
+}
+
+#[inline(always)]
+fn max_into(dst: &mut [f32; C], src: &[f32; C]) {
+    for k in 0..C {
+        dst[k] = dst[k].max(src[k]);
+    }
+}
+
+/// `even + odd += W^T x` for a 32x32 block `w[ci][co]`, even input channels into `even`.
+#[inline(always)]
+fn matvec_acc<const FMA: bool>(even: &mut [f32; C], odd: &mut [f32; C], x: &[f32; C], w: &[[f32; C]; C]) {
+    for ci in (0..C).step_by(2) {
+        let (x0, x1) = (x[ci], x[ci + 1]);
+        let (r0, r1) = (&w[ci], &w[ci + 1]);
+        for co in 0..C {
+            if FMA {
+                even[co] = x0.mul_add(r0[co], even[co]);
+                odd[co] = x1.mul_add(r1[co], odd[co]);
+            } else {
+                even[co] += x0 * r0[co];
+                odd[co] += x1 * r1[co];
+            }
+        }
     }
 }
 
