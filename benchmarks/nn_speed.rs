@@ -39,11 +39,13 @@ fn main() -> anyhow::Result<()> {
     let occ = grids.iter().map(|g| g.occupied.len()).sum::<usize>() as f64 / (n * 32768) as f64;
     println!("grids: {n}, mean occupancy {:.2} %", 100.0 * occ);
 
-    // Dense (the differentiable training path), batches of 25.
+    // Dense (the differentiable training path), batches of 25, on the first 200 grids at most
+    // (it is slow); outputs detached so that the autograd graph does not keep every batch alive.
+    let nd = n.min(200);
     let (dense, t_dense) = secs(|| -> anyhow::Result<Tensor> {
         let mut out = Vec::new();
-        for c in grids.chunks(25) {
-            out.push(trunk.forward(&SparseGrid::batch_tensor(c, &dev)?)?);
+        for c in grids[..nd].chunks(25) {
+            out.push(trunk.forward(&SparseGrid::batch_tensor(c, &dev)?)?.detach());
         }
         Ok(Tensor::cat(&out, 0)?)
     });
@@ -59,8 +61,9 @@ fn main() -> anyhow::Result<()> {
         t_sparse = t_sparse.min(t);
     }
     let cpu_sparse = (cpu_secs() - c0) / 3.0;
-    let diff = (dense - sparse.unwrap())?.abs()?.max_all()?.to_scalar::<f32>()?;
-    println!("encode dense : {t_dense:.3} s  ({:.0} grids/s)", n as f64 / t_dense);
+    let diff = (dense - sparse.unwrap().narrow(0, 0, nd)?)?.abs()?.max_all()?.to_scalar::<f32>()?;
+    let t_dense = t_dense * n as f64 / nd as f64;
+    println!("encode dense : {t_dense:.3} s  ({:.0} grids/s; timed on {nd} grids, scaled)", n as f64 / t_dense);
     println!("encode sparse: {t_sparse:.3} s  ({:.0} grids/s), best of 3", n as f64 / t_sparse);
     println!(
         "encode sparse CPU time: {cpu_sparse:.3} CPU-s per {n} grids ({:.0} grids per CPU-second; load average {})",

@@ -2,15 +2,18 @@
 //! dense [`ConvTrunk`] forward (tested to 1e-4), several times the throughput.
 //!
 //! Why it is exact:
-//! - conv1 on a binary grid is a sum of kernel copies scattered from the occupied voxels; an
-//!   output no occupied voxel reaches is exactly 0 before the bias.
+//! - conv1 on a binary grid only depends on which voxels are occupied: per kernel row (a, b)
+//!   and output voxel, the 5-voxel x-window is a 5-bit pattern, and the row's contribution is a
+//!   precomputed table entry (one 32-wide add instead of up to five). An output no occupied
+//!   voxel reaches is exactly 0 before the bias.
 //! - ELU is monotone and the bias is per channel, so `maxpool(ELU(c + b)) = ELU(maxpool(c) + b)`:
 //!   pool the raw sums, then one ELU on 14^3 cells.
 //! - Cells no occupied voxel reached hold the constant `ELU(b1)`. Writing the conv2 input as
 //!   that constant plus a delta that is non-zero only on reached cells, conv2 = a per-channel
 //!   constant (precomputed) + `W2_tap^T delta` summed over the reached cells of each window.
 //! - Each grid runs start to end in one rayon task with cache-resident scratch; the kernels are
-//!   built for AVX2 + FMA as well and picked at run time (the crate targets baseline x86-64).
+//!   built for AVX2 + FMA as well and picked at run time (the crate targets baseline x86-64;
+//!   an AVX-512 build measured no faster here).
 //! - ELU, maxpool and the FC layer are then as in the dense path.
 use super::layers::{ConvTrunk, FEATURES, GRID, TRUNK_CHANNELS as C, TRUNK_FLAT};
 use candle_core::{Device, Module, Result, Tensor};
@@ -65,8 +68,8 @@ fn elu(x: f32) -> f32 {
 /// The encoder's weights rearranged for the sparse path.
 #[derive(Debug, Clone)]
 pub struct SparseEncoder {
-    /// `[125 taps][32 co]`, taps reversed along x.
-    w1: Vec<[f32; C]>,
+    /// `[25 (a, b) kernel rows][32 x-window patterns][32 co]`: conv1 row sums.
+    t1: Vec<[f32; C]>,
     b1: [f32; C],
     base1: [f32; C],
     /// `[27 taps][32 ci][32 co]`.
@@ -79,7 +82,7 @@ pub struct SparseEncoder {
 
 /// Per-thread scratch: conv1 sums, reached flags, conv2 input deltas and reached cells.
 struct Scratch {
-    by_z: Vec<Vec<u16>>,
+    rows: Vec<u32>,
     acc1: Vec<[f32; C]>,
     touched: Vec<bool>,
     delta: Vec<[f32; C]>,
@@ -90,7 +93,7 @@ struct Scratch {
 impl Scratch {
     fn new() -> Self {
         Self {
-            by_z: vec![Vec::new(); GRID],
+            rows: vec![0; GRID * GRID],
             acc1: vec![[0.0; C]; 2 * O1 * O1],
             touched: vec![false; 2 * O1 * O1],
             delta: vec![[0.0; C]; P1 * P1 * P1],
@@ -104,10 +107,19 @@ impl SparseEncoder {
     /// Rearranges the weights of a trained trunk (copies; later training does not show here).
     pub fn new(trunk: &ConvTrunk) -> Result<Self> {
         let w1v: Vec<f32> = trunk.conv1.weight().squeeze(1)?.flatten_from(1)?.t()?.contiguous()?.flatten_all()?.to_vec1()?; // [125, 32]
-        // Taps reversed along x: w1[(a * 5 + b) * 5 + 4 - c].
-        let mut w1 = vec![[0f32; C]; 125];
-        for (t, ch) in w1v.chunks(C).enumerate() {
-            w1[t - t % 5 + 4 - t % 5].copy_from_slice(ch);
+        // t1[(a * 5 + b) * 32 + pattern] = sum of w1[a, b, c] over the set bits c of pattern.
+        let mut t1 = vec![[0f32; C]; 25 * 32];
+        for ab in 0..25 {
+            for pat in 0..32usize {
+                for c in 0..5 {
+                    if pat >> c & 1 == 1 {
+                        let w = &w1v[(ab * 5 + c) * C..(ab * 5 + c + 1) * C];
+                        for k in 0..C {
+                            t1[ab * 32 + pat][k] += w[k];
+                        }
+                    }
+                }
+            }
         }
         let b1: [f32; C] = trunk.conv1.bias().to_vec1::<f32>()?.try_into().expect("32 channels");
         let base1 = b1.map(elu);
@@ -127,7 +139,7 @@ impl SparseEncoder {
                 }
             }
         }
-        Ok(Self { w1, b1, base1, w2, const2, fc: trunk.fc.clone(), chunk: 256 })
+        Ok(Self { t1, b1, base1, w2, const2, fc: trunk.fc.clone(), chunk: 256 })
     }
 
     /// Features `[B, 128]` of binary grids.
@@ -171,32 +183,35 @@ impl SparseEncoder {
         // conv1 + pool1, one slab of two output z-planes at a time (200 kB, cache-resident):
         // scatter kernel copies from occupied voxels (pre-bias sums), pool the raw sums, then
         // bias + ELU; keep the delta from ELU(b1) of reached cells.
-        for b in s.by_z.iter_mut() {
-            b.clear();
-        }
+        // Occupancy as one 32-bit mask per (z, y) row of x.
+        s.rows.fill(0);
         for &v in &g.occupied {
             let v = v as usize;
-            s.by_z[v / (GRID * GRID)].push(((v / GRID) % GRID) as u16 * GRID as u16 + (v % GRID) as u16);
+            s.rows[v / GRID] |= 1 << (v % GRID);
         }
         for pz in 0..P1 {
             s.acc1.fill([0.0; C]);
             s.touched.fill(false);
             for dz in 0..2 {
                 let oz = 2 * pz + dz;
-                for a in 0..5 {
-                    for &yx in &s.by_z[oz + a] {
-                        let (y, x) = ((yx as usize) / GRID, (yx as usize) % GRID);
-                        // Output columns x-4..=x (clipped); taps stored reversed in x so that
-                        // both runs are contiguous.
-                        let (lo, hi) = (x.saturating_sub(4), x.min(O1 - 1));
-                        for bt in y.saturating_sub(O1 - 1)..=y.min(4) {
-                            let row = (dz * O1 + (y - bt)) * O1;
-                            let k0 = (a * 5 + bt) * 5 + 4 + lo - x;
-                            let dst = &mut s.acc1[row + lo..=row + hi];
-                            for (d, w) in dst.iter_mut().zip(&self.w1[k0..]) {
-                                add(d, w);
+                for oy in 0..O1 {
+                    let row = (dz * O1 + oy) * O1;
+                    for a in 0..5 {
+                        for bt in 0..5 {
+                            let m = s.rows[(oz + a) * GRID + oy + bt];
+                            if m == 0 {
+                                continue;
                             }
-                            s.touched[row + lo..=row + hi].fill(true);
+                            // Outputs whose 5-voxel x-window holds an occupied voxel; each adds
+                            // the precomputed sum of the kernel row over that window pattern.
+                            let mut reach = (m | m >> 1 | m >> 2 | m >> 3 | m >> 4) & ((1 << O1) - 1);
+                            let table = &self.t1[(a * 5 + bt) * 32..(a * 5 + bt + 1) * 32];
+                            while reach != 0 {
+                                let ox = reach.trailing_zeros() as usize;
+                                reach &= reach - 1;
+                                add(&mut s.acc1[row + ox], &table[((m >> ox) & 31) as usize]);
+                                s.touched[row + ox] = true;
+                            }
                         }
                     }
                 }
@@ -204,15 +219,14 @@ impl SparseEncoder {
             for py in 0..P1 {
                 for px in 0..P1 {
                     let cell = (pz * P1 + py) * P1 + px;
-                    let mut m = [f32::NEG_INFINITY; C];
-                    let mut any = false;
-                    for k in 0..8 {
-                        let o = (((k >> 2) * O1 + 2 * py + ((k >> 1) & 1)) * O1) + 2 * px + (k & 1);
-                        any |= s.touched[o];
-                        max_into(&mut m, &s.acc1[o]);
-                    }
+                    let kid = |k: usize| (((k >> 2) * O1 + 2 * py + ((k >> 1) & 1)) * O1) + 2 * px + (k & 1);
+                    let any = (0..8).any(|k| s.touched[kid(k)]);
                     s.active[cell] = any;
                     if any {
+                        let mut m = [f32::NEG_INFINITY; C];
+                        for k in 0..8 {
+                            max_into(&mut m, &s.acc1[kid(k)]);
+                        }
                         for k in 0..C {
                             s.delta[cell][k] = elu(m[k] + self.b1[k]) - self.base1[k];
                         }
