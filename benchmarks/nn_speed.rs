@@ -27,12 +27,34 @@ fn cpu_secs() -> f64 {
     tv(u.ru_utime) + tv(u.ru_stime)
 }
 
+fn print_parameter_counts() -> anyhow::Result<()> {
+    use clutterbench::nn::*;
+    let count = |f: &dyn Fn(VarBuilder) -> candle_core::Result<()>| -> anyhow::Result<usize> {
+        let vm = VarMap::new();
+        f(VarBuilder::from_varmap(&vm, DType::F32, &Device::Cpu))?;
+        Ok(checkpoint::parameter_count(&vm))
+    };
+    println!(
+        "parameters: encoder {}, autoencoder {}, shape completion {}, gsp {}, g2n2 {}, nomsg {}, fcn {}, gcn {}",
+        count(&|vb| ConvTrunk::new(vb).map(drop))?,
+        count(&|vb| VoxelAutoencoder::new(vb, &AutoencoderConfig::default()).map(drop))?,
+        count(&|vb| ShapeCompletion::new(vb, &ShapeCompletionConfig::default()).map(drop))?,
+        count(&|vb| Gsp::new(vb, &GspConfig::default()).map(drop))?,
+        count(&|vb| G2N2::new(vb, &G2N2Config::default()).map(drop))?,
+        count(&|vb| NoMsg::new(vb, &NoMsgConfig::default()).map(drop))?,
+        count(&|vb| Fcn::new(vb, &FcnConfig::default()).map(drop))?,
+        count(&|vb| Gcn::new(vb, &GcnConfig::default()).map(drop))?,
+    );
+    Ok(())
+}
+
 fn main() -> anyhow::Result<()> {
     let args: Vec<String> = std::env::args().collect();
     let n: usize = args.get(1).map(|s| s.parse()).transpose()?.unwrap_or(1000);
     let fill: f64 = args.get(2).map(|s| s.parse()).transpose()?.unwrap_or(0.03);
     let dev = Device::Cpu;
     println!("threads: {}", rayon::current_num_threads());
+    print_parameter_counts()?;
     let vm = VarMap::new();
     let trunk = ConvTrunk::new(VarBuilder::from_varmap(&vm, DType::F32, &dev))?;
     let grids = random_grids(n, fill, 1);

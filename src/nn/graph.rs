@@ -56,6 +56,16 @@ impl GraphBatch {
         Self::new(x, centres, graph_of_node, nodes_per_graph.len(), edges)
     }
 
+    /// Fully connected graphs straight from node occupancy grids, encoded by the sparse phi_v.
+    pub fn from_grids(
+        encoder: &super::sparse::SparseEncoder,
+        grids: &[super::sparse::SparseGrid],
+        centres: Vec<[f32; 3]>,
+        nodes_per_graph: &[usize],
+    ) -> Result<Self> {
+        Self::fully_connected(encoder.encode(grids)?, centres, nodes_per_graph)
+    }
+
     /// Arbitrary edges. Fails when the pieces disagree in size or an index is out of range.
     pub fn new(
         x: Tensor,

@@ -12,7 +12,7 @@
 //! // Per planning step: one grid and one centre per node, graphs stacked, target node first.
 //! let grids: Vec<SparseGrid> = vec![SparseGrid::default(); 12];
 //! let centres = vec![[0.0f32; 3]; 12];
-//! let batch = GraphBatch::fully_connected(encoder.encode(&grids)?, centres, &[6, 6])?;
+//! let batch = GraphBatch::from_grids(&encoder, &grids, centres, &[6, 6])?;
 //! let p: Vec<f32> = g2n2.score_graphs(&batch)?;          // P(success) per candidate graph
 //! # Ok(()) }
 //! ```
@@ -27,6 +27,21 @@
 //!   `ConvTrunk` forward); training uses the dense, differentiable path.
 //! - [`checkpoint`]: `save` / `load` safetensors with a JSON sidecar (config, provenance).
 //! - [`ops3d::bce_with_logits`]: the stable BCE used by every loss.
+//!
+//! # Choices where the paper is silent (write-up for the README)
+//! - Edge attribute of edge j -> i: `(c_i - c_j, |c_i - c_j|)`, grasp frame, metres.
+//! - phi_e = Linear(4,128)-ReLU-Linear(128,128); phi_o = Linear(512,256)-ReLU-Linear(256,1);
+//!   GENConv update MLP = Linear(H,2H)-ReLU-Linear(2H,H) without normalisation (PyG's default
+//!   is batch norm; without it the scorer's output for one candidate does not depend on the
+//!   rest of the batch). ReLU between GENConv layers, none after the last (pooling follows).
+//! - Softmax temperature per channel, initialised to 1 (PyG's `learn_t` default is a scalar).
+//! - Autoencoder decoder: nearest upsampling, not unpooling with the encoder's indices (they
+//!   would leak voxel layout past the bottleneck). Shape completion uses unpooling as given.
+//! - GSP head: ReLU-FC(128,64)-ReLU-FC(64,1) on the trunk's 128 features.
+//! - FCN: 8 node slots (target first) of `[x, centre, present]`, FC 1056-512-512-512.
+//! - GCN: `[x, centre]` node input (GCN has no edge features), symmetric normalisation with
+//!   self loops.
+//! - The target is the first node of each graph.
 //!
 //! Files: [`ops3d`] (conv3d, pooling, unpooling, transposed conv), [`layers`] (shared trunk),
 //! one file per network, [`graph`] (batch type), [`sparse`], [`checkpoint`], [`parity`].
