@@ -33,6 +33,9 @@ pub fn conv3d(x: &Tensor, w: &Tensor, b: Option<&Tensor>, padding: usize) -> Res
         candle_core::bail!("conv3d: kernel {kd}x{kh}x{kw} exceeds padded input {d}x{h}x{wd}");
     }
     let (od, oh, ow) = (d - kd + 1, h - kh + 1, wd - kw + 1);
+    if ci <= 4 {
+        return conv3d_rows(&x, w, b);
+    }
     let taps = kd * kh * kw;
     let mut idx = Vec::with_capacity(od * oh * ow * taps);
     for z in 0..od {
@@ -61,6 +64,43 @@ pub fn conv3d(x: &Tensor, w: &Tensor, b: Option<&Tensor>, padding: usize) -> Res
         None => y,
     };
     y.reshape((bsz, co, od, oh, ow))
+}
+
+/// conv3d for few input channels (the first layer): im2col copies whole output rows along x
+/// (`index_select` of `ow`-long runs from the `kw` x-shifted copies of the input), then one
+/// batched matmul per (sample, output plane). The channel-last im2col above would copy single
+/// floats here, which dominated the dense encoder's time.
+fn conv3d_rows(x: &Tensor, w: &Tensor, b: Option<&Tensor>) -> Result<Tensor> {
+    let (bsz, ci, d, h, wd) = x.dims5()?;
+    let (co, _, kd, kh, kw) = w.dims5()?;
+    let (od, oh, ow) = (d - kd + 1, h - kh + 1, wd - kw + 1);
+    let k = ci * kd * kh * kw;
+    // [B, Ci, D, H, kw, ow]: shifted[..., c, ox] = x[..., ox + c]
+    let shifted = Tensor::stack(&(0..kw).map(|c| x.narrow(4, c, ow)).collect::<Result<Vec<_>>>()?, 4)?;
+    let shifted = shifted.reshape((bsz, ci * d * h * kw, ow))?;
+    // Rows (oz, [ci, a, b, c], oy) of length ow.
+    let mut idx = Vec::with_capacity(od * k * oh);
+    for z in 0..od {
+        for c_in in 0..ci {
+            for a in 0..kd {
+                for bb in 0..kh {
+                    for c in 0..kw {
+                        for y in 0..oh {
+                            idx.push((((c_in * d + z + a) * h + y + bb) * kw + c) as u32);
+                        }
+                    }
+                }
+            }
+        }
+    }
+    let idx = Tensor::from_vec(idx, od * k * oh, x.device())?;
+    let cols = shifted.index_select(&idx, 1)?.reshape((bsz * od, k, oh * ow))?;
+    let y = w.reshape((co, k))?.broadcast_matmul(&cols)?; // [B * od, Co, oh * ow]
+    let y = y.reshape((bsz, od, co, oh, ow))?.permute((0, 2, 1, 3, 4))?;
+    match b {
+        Some(b) => y.broadcast_add(&b.reshape((1, co, 1, 1, 1))?),
+        None => Ok(y),
+    }
 }
 
 /// Transposed 3D convolution, stride 1, no output padding, removing `padding` voxels on every
@@ -365,9 +405,10 @@ mod tests {
 
     #[test]
     fn conv3d_matches_naive_values_and_gradients() {
-        for &(p, k) in &[(0usize, 3usize), (1, 3), (0, 2)] {
-            let xs = [2, 3, 5, 6, 4];
-            let ws = [4, 3, k, k, k];
+        // Three input channels take the row path, five the channel-last path.
+        for &(p, k, ci) in &[(0usize, 3usize, 3usize), (1, 3, 3), (0, 2, 3), (0, 3, 5), (1, 2, 5)] {
+            let xs = [2, ci, 5, 6, 4];
+            let ws = [4, ci, k, k, k];
             let xv = rand_vec(xs.iter().product(), 1);
             let wv = rand_vec(ws.iter().product(), 2);
             let bv = rand_vec(4, 3);
