@@ -13,7 +13,7 @@
 //! PyG's state dict (the parity script maps `mlp.lins.{0,1}` to PyG's `mlp.{0,3}`).
 use super::graph::{GraphBatch, GraphScorer};
 use super::layers::{linear, Mlp};
-use candle_core::{Module, Result, Tensor};
+use candle_core::{CpuStorage, CustomOp2, Layout, Module, Result, Shape, Tensor};
 use candle_nn::{Init, Linear, VarBuilder};
 use serde::{Deserialize, Serialize};
 
@@ -117,9 +117,122 @@ impl GenConv {
     }
 }
 
-/// `sum_j softmax_j(t * m_ji) * m_ji` per destination node and channel, with the per-node
-/// maximum (outside the graph, as in PyG) subtracted before `exp`.
+/// `sum_j softmax_j(t * m_ji) * m_ji` per destination node and channel: one fused candle
+/// `CustomOp2` on `(m [E, H], t [H])` with its own backward,
+/// `d out / d m_j = w_j (1 + t (m_j - out))`, `d out / d t = sum_j w_j m_j^2 - out^2`.
+/// (The same thing composed from candle ops took ~10 passes over `[E, H]`; it is kept as the
+/// test reference.)
 pub fn softmax_aggregate_index(m: &Tensor, t: &Tensor, b: &GraphBatch) -> Result<Tensor> {
+    let op = SoftmaxAggregate { csr: b.in_edges.clone(), n: b.num_nodes() };
+    m.contiguous()?.apply_op2(&t.contiguous()?, op)
+}
+
+struct SoftmaxAggregate {
+    csr: std::sync::Arc<(Vec<u32>, Vec<u32>)>,
+    n: usize,
+}
+
+fn f32_slice<'a>(s: &'a CpuStorage, l: &Layout) -> Result<&'a [f32]> {
+    match (s, l.contiguous_offsets()) {
+        (CpuStorage::F32(v), Some((a, b))) => Ok(&v[a..b]),
+        _ => candle_core::bail!("softmax aggregation: contiguous f32 tensors only"),
+    }
+}
+
+impl SoftmaxAggregate {
+    /// Per-channel maximum of `t * m` and the softmax denominator over node `i`'s edges.
+    fn stats(&self, i: usize, m: &[f32], t: &[f32], h: usize) -> (Vec<f32>, Vec<f32>) {
+        let (off, ids) = (&self.csr.0, &self.csr.1);
+        let edges = &ids[off[i] as usize..off[i + 1] as usize];
+        let mut mx = vec![f32::NEG_INFINITY; h];
+        for &e in edges {
+            let row = &m[e as usize * h..(e as usize + 1) * h];
+            for k in 0..h {
+                mx[k] = mx[k].max(t[k] * row[k]);
+            }
+        }
+        let mut den = vec![1e-16f32; h];
+        for &e in edges {
+            let row = &m[e as usize * h..(e as usize + 1) * h];
+            for k in 0..h {
+                den[k] += (t[k] * row[k] - mx[k]).exp();
+            }
+        }
+        (mx, den)
+    }
+}
+
+impl CustomOp2 for SoftmaxAggregate {
+    fn name(&self) -> &'static str {
+        "softmax-aggregate"
+    }
+
+    fn cpu_fwd(&self, s1: &CpuStorage, l1: &Layout, s2: &CpuStorage, l2: &Layout) -> Result<(CpuStorage, Shape)> {
+        use rayon::prelude::*;
+        let (m, t) = (f32_slice(s1, l1)?, f32_slice(s2, l2)?);
+        let h = t.len();
+        let mut out = vec![0f32; self.n * h];
+        let (off, ids) = (&self.csr.0, &self.csr.1);
+        out.par_chunks_mut(h).enumerate().for_each(|(i, o)| {
+            let edges = &ids[off[i] as usize..off[i + 1] as usize];
+            if edges.is_empty() {
+                return;
+            }
+            let (mx, den) = self.stats(i, m, t, h);
+            for &e in edges {
+                let row = &m[e as usize * h..(e as usize + 1) * h];
+                for k in 0..h {
+                    o[k] += (t[k] * row[k] - mx[k]).exp() * row[k];
+                }
+            }
+            for k in 0..h {
+                o[k] /= den[k];
+            }
+        });
+        Ok((CpuStorage::F32(out), Shape::from((self.n, h))))
+    }
+
+    fn bwd(&self, m: &Tensor, t: &Tensor, res: &Tensor, grad: &Tensor) -> Result<(Option<Tensor>, Option<Tensor>)> {
+        let h = t.dim(0)?;
+        let mv: Vec<f32> = m.flatten_all()?.to_vec1()?;
+        let tv: Vec<f32> = t.to_vec1()?;
+        let out: Vec<f32> = res.flatten_all()?.to_vec1()?;
+        let g: Vec<f32> = grad.contiguous()?.flatten_all()?.to_vec1()?;
+        let mut gm = vec![0f32; mv.len()];
+        let mut gt = vec![0f32; h];
+        let (off, ids) = (&self.csr.0, &self.csr.1);
+        let mut s2 = vec![0f32; h];
+        for i in 0..self.n {
+            let edges = &ids[off[i] as usize..off[i + 1] as usize];
+            if edges.is_empty() {
+                continue;
+            }
+            let (mx, den) = self.stats(i, &mv, &tv, h);
+            let (gi, oi) = (&g[i * h..(i + 1) * h], &out[i * h..(i + 1) * h]);
+            s2.fill(0.0);
+            for &e in edges {
+                let e = e as usize;
+                let row = &mv[e * h..(e + 1) * h];
+                let grow = &mut gm[e * h..(e + 1) * h];
+                for k in 0..h {
+                    let w = (tv[k] * row[k] - mx[k]).exp() / den[k];
+                    grow[k] = gi[k] * w * (1.0 + tv[k] * (row[k] - oi[k]));
+                    s2[k] += w * row[k] * row[k];
+                }
+            }
+            for k in 0..h {
+                gt[k] += gi[k] * (s2[k] - oi[k] * oi[k]);
+            }
+        }
+        let dev = m.device();
+        Ok((Some(Tensor::from_vec(gm, m.dims(), dev)?), Some(Tensor::from_vec(gt, h, dev)?)))
+    }
+}
+
+/// The composed-ops version of [`softmax_aggregate_index`] (PyG's recipe: per-node maximum
+/// outside the graph, `exp`, two `index_add`s), the reference in tests.
+#[cfg(test)]
+pub(crate) fn softmax_aggregate_reference(m: &Tensor, t: &Tensor, b: &GraphBatch) -> Result<Tensor> {
     let (n, h) = (b.num_nodes(), m.dim(1)?);
     let a = m.broadcast_mul(&t.unsqueeze(0)?)?;
     let amax = group_max(&a, &b.edges, n)?;
@@ -131,6 +244,7 @@ pub fn softmax_aggregate_index(m: &Tensor, t: &Tensor, b: &GraphBatch) -> Result
 }
 
 /// Per-destination maximum of edge rows, a constant (no gradient); 0 for nodes without edges.
+#[cfg(test)]
 fn group_max(a: &Tensor, edges: &[(u32, u32)], n: usize) -> Result<Tensor> {
     let h = a.dim(1)?;
     let v = a.detach().to_dtype(candle_core::DType::F32)?.flatten_all()?.to_vec1::<f32>()?;

@@ -28,6 +28,8 @@ pub struct GraphBatch {
     pub(crate) graph: Tensor,
     pub(crate) node_counts: Tensor,
     pub(crate) local: Vec<u32>,
+    /// Incoming edges per node, CSR: offsets `[N + 1]` and edge ids grouped by destination.
+    pub(crate) in_edges: std::sync::Arc<(Vec<u32>, Vec<u32>)>,
     pub(crate) node_slot: Tensor,
     pub(crate) pair_slot: Tensor,
     pub(crate) pair_mask: Tensor,
@@ -112,6 +114,19 @@ impl GraphBatch {
         for &p in &pair_slot {
             mask[p as usize] = 1.0;
         }
+        let mut offsets = vec![0u32; n + 1];
+        for &(_, d) in &edges {
+            offsets[d as usize + 1] += 1;
+        }
+        for i in 0..n {
+            offsets[i + 1] += offsets[i];
+        }
+        let mut fill = offsets.clone();
+        let mut ids = vec![0u32; edges.len()];
+        for (e, &(_, d)) in edges.iter().enumerate() {
+            ids[fill[d as usize] as usize] = e as u32;
+            fill[d as usize] += 1;
+        }
         let neg: Vec<f32> = mask.iter().map(|&m| if m > 0.0 { 0.0 } else { -1e30 }).collect();
         let shape4 = (num_graphs, max_nodes, max_nodes, 1);
         Ok(Self {
@@ -126,6 +141,7 @@ impl GraphBatch {
             pair_mask: Tensor::from_vec(mask, shape4, &dev)?.to_dtype(x.dtype())?,
             pair_neg: Tensor::from_vec(neg, shape4, &dev)?.to_dtype(x.dtype())?,
             local,
+            in_edges: std::sync::Arc::new((offsets, ids)),
             x,
             centres,
             graph_of_node,

@@ -62,6 +62,25 @@ fn index_and_dense_aggregation_agree_on_mixed_graphs() {
     }
 }
 
+#[test]
+fn fused_softmax_aggregation_matches_composed_ops_values_and_gradients() {
+    use candle_core::Var;
+    let b = GraphBatch::random(&[1, 4, 3, 7], 8, 21, &dev()).unwrap();
+    let e = b.edges.len();
+    let m0 = (Tensor::rand(0f32, 3.0, (e, 6), &dev()).unwrap() + 1e-7).unwrap();
+    let m = Var::from_tensor(&m0).unwrap();
+    let t = Var::from_tensor(&Tensor::new(&[0.5f32, 1.0, 2.0, -1.0, 3.0, 0.1], &dev()).unwrap()).unwrap();
+    let r = Tensor::rand(-1f32, 1.0, (b.num_nodes(), 6), &dev()).unwrap();
+    let fused = g2n2::softmax_aggregate_index(m.as_tensor(), t.as_tensor(), &b).unwrap();
+    let reference = g2n2::softmax_aggregate_reference(m.as_tensor(), t.as_tensor(), &b).unwrap();
+    let max_diff = |a: &Tensor, c: &Tensor| (a - c).unwrap().abs().unwrap().max_all().unwrap().to_scalar::<f32>().unwrap();
+    assert!(max_diff(&fused, &reference) < 1e-5);
+    let gf = (fused * &r).unwrap().sum_all().unwrap().backward().unwrap();
+    let gr = (reference * &r).unwrap().sum_all().unwrap().backward().unwrap();
+    assert!(max_diff(gf.get(&m).unwrap(), gr.get(&m).unwrap()) < 1e-5);
+    assert!(max_diff(gf.get(&t).unwrap(), gr.get(&t).unwrap()) < 1e-4);
+}
+
 /// Adam on `loss` until it is 10x below its first value; also checks that the first backward
 /// pass reaches every parameter. Returns (first, best).
 fn overfit(vm: &VarMap, lr: f64, max_steps: usize, loss: &dyn Fn() -> Result<Tensor>) -> (f32, f32) {
