@@ -33,6 +33,9 @@ pub struct SparseGrid {
 
 impl SparseGrid {
     /// From a dense `[32^3]` grid; voxels above 0.5 are occupied.
+    ///
+    /// # Panics
+    /// When `v` is not 32^3 long (a programming error, not a data error).
     pub fn from_dense(v: &[f32]) -> Self {
         assert_eq!(v.len(), GRID * GRID * GRID, "SparseGrid::from_dense: not a 32^3 grid");
         Self { occupied: v.iter().enumerate().filter(|(_, &x)| x > 0.5).map(|(i, _)| i as u32).collect() }
