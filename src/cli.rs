@@ -96,6 +96,15 @@ impl SceneArgs {
 pub enum Command {
     /// List the planners, one line each.
     Planners,
+    /// Write a random G2N2, graph batches and our outputs for benchmarks/torch_parity.py.
+    NnParityDump {
+        /// Output folder.
+        #[arg(long)]
+        out: PathBuf,
+        /// Seed of the weights and graphs.
+        #[arg(long, default_value_t = 0)]
+        seed: u64,
+    },
     /// Execute every sampler's candidates in simulation on a few scenes: the fraction that
     /// succeeds per sampler (candidates.csv, summary.csv).
     SampleQuality {
@@ -211,6 +220,7 @@ pub fn run(cli: Cli) -> Result<()> {
             clutterbench::harness::sample_quality::run(scenario, &objects.load(scenario)?, scenes, seed, candidates as usize, jobs, &out)?;
             Ok(())
         }
+        Command::NnParityDump { out, seed } => clutterbench::nn::parity::dump(&out, seed),
         Command::Planners => {
             for (name, what) in clutterbench::planner::PLANNERS {
                 println!("{name:<10} {what}");

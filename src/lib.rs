@@ -14,12 +14,14 @@
 //! - [`grasp`]: `Grasp { pose, width }`, the hand geometry, grasp samplers.
 //! - [`planner`]: the `Planner` trait and every planner.
 //! - [`harness`]: trials, the resumable parallel runner, result files.
+//! - [`nn`]: the networks (candle): 3D convolutions, autoencoder, shape completion, GSP, G2N2.
 #![warn(missing_docs)]
 
 pub mod grasp;
 pub mod harness;
 pub mod imaging;
 pub mod math;
+pub mod nn;
 pub mod objects;
 pub mod observation;
 pub mod perception;
