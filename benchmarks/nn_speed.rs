@@ -1,7 +1,7 @@
 //! Speed of the networks on this machine: dense vs sparse node encoding (grids/s) and the
 //! G2N2 forward for 100 candidate graphs of 6 nodes (index vs dense aggregation, ablations).
 //!
-//! `cargo run --release --example nn_speed [-- GRIDS FILL]` (defaults: 1000 grids, 3 % occupied).
+//! `cargo bench --bench nn_speed [-- GRIDS FILL]` (defaults: 1000 grids, 3 % occupied).
 use candle_core::{DType, Device, Module, Tensor};
 use candle_nn::{VarBuilder, VarMap};
 use clutterbench::nn::sparse::random_grids;
