@@ -49,7 +49,8 @@ fn print_parameter_counts() -> anyhow::Result<()> {
 }
 
 fn main() -> anyhow::Result<()> {
-    let args: Vec<String> = std::env::args().collect();
+    // `cargo bench` passes `--bench`; positional arguments are the grid count and fill.
+    let args: Vec<String> = std::env::args().filter(|a| !a.starts_with("--")).collect();
     let n: usize = args.get(1).map(|s| s.parse()).transpose()?.unwrap_or(1000);
     let fill: f64 = args.get(2).map(|s| s.parse()).transpose()?.unwrap_or(0.03);
     let dev = Device::Cpu;

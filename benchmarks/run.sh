@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # `make bench`: the main job. Measures simulator speed, renders one scene per scenario, runs
 # every planner suite on the six scenarios, and writes the result tables. Every figure under
-# results/ comes from this script. Resumable: finished trials in results/runs are kept.
+# results/ comes from this script. Resumable: finished trials in results/runs and a finished
+# sample-quality study are kept; delete a folder under results/ to recompute it.
 #   TRIALS (default 20) and JOBS (default: all cores) may be set to change the run size.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -11,8 +12,9 @@ JOBS="${JOBS:-$(nproc)}"
 SCENARIOS="block-normal block-medium block-dense novel-single novel-medium novel-dense"
 PLANNERS="random oracle"
 
-echo "== simulator speed (results/bench/sim_speed.csv)"
+echo "== simulator, perception and network speed (results/bench/)"
 cargo bench --bench sim_speed
+cargo bench --bench nn_speed | tee results/bench/nn_speed.txt
 
 echo "== perception speed and collision-check quality (results/bench/perception_*.csv)"
 cargo bench --bench perception_speed
@@ -28,6 +30,11 @@ for p in $PLANNERS; do
     "$BIN" run --planner "$p" --scenario "$s" --trials "$TRIALS" --seed 1 --jobs "$JOBS" --out "results/runs/$p/$s"
   done
 done
+
+echo "== candidates and collision flags of one scene (results/inspect/), sample quality (results/sample_quality/)"
+"$BIN" inspect --scenario block-dense --seed 1 --out results/inspect/block-dense
+[ -f results/sample_quality/block-dense/summary.csv ] ||
+  "$BIN" sample-quality --scenario block-dense --scenes 5 --seed 1 --candidates 10 --jobs "$JOBS" --out results/sample_quality/block-dense
 
 echo "== tables (results/tables/, results/bench/trial_breakdown.md)"
 "$BIN" table --runs results/runs --out results/tables --name baselines --order "$(echo $PLANNERS | tr ' ' ,)"
