@@ -81,21 +81,12 @@ pub struct Sidecar {
     pub network: String,
     /// The network's config as JSON.
     pub config: serde_json::Value,
-    /// Training examples used.
-    pub training_examples: usize,
-    /// Epochs trained.
-    pub epochs: usize,
-    /// Validation metrics by name (e.g. `accuracy`, `loss`).
-    pub validation: BTreeMap<String, f64>,
-    /// Seed of the training run.
-    pub seed: u64,
-    /// Command line that produced the weights.
-    pub command: String,
-    /// `git rev-parse HEAD` of the code that trained them.
-    pub git_commit: String,
+    /// How the weights were trained (flattened into the sidecar's top level).
+    #[serde(flatten)]
+    pub provenance: Provenance,
 }
 
-/// Provenance of a training run, everything in a [`Sidecar`] but the network and config.
+/// Provenance of a training run: everything in a [`Sidecar`] but the network and config.
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
 pub struct Provenance {
     /// Training examples used.
@@ -154,12 +145,7 @@ pub fn save<N: Network>(varmap: &VarMap, cfg: &N::Config, prov: &Provenance, pat
     let side = Sidecar {
         network: N::NAME.into(),
         config: serde_json::to_value(cfg).map_err(|e| WeightsError::Sidecar { path: sidecar_path(path), reason: e.to_string() })?,
-        training_examples: prov.training_examples,
-        epochs: prov.epochs,
-        validation: prov.validation.clone(),
-        seed: prov.seed,
-        command: prov.command.clone(),
-        git_commit: prov.git_commit.clone(),
+        provenance: prov.clone(),
     };
     let sp = sidecar_path(path);
     let text = serde_json::to_string_pretty(&side).expect("sidecar serialises");

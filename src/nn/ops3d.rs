@@ -16,6 +16,31 @@
 //! The unit tests check values against naive loops and gradients against finite differences.
 use candle_core::{DType, Result, Tensor};
 
+/// For every position of an `out` grid and every tap of a `kernel`, the flat index of the
+/// input voxel under that tap, in a volume of rows `h` and columns `w` (depth unbounded):
+/// the gather table shared by conv3d (over the input) and conv_transpose3d (over its
+/// zero-padded output). Length `out volume * kernel volume`, position-major.
+fn window_indices(out: (usize, usize, usize), (h, w): (usize, usize), k: (usize, usize, usize), dev: &candle_core::Device) -> Result<Tensor> {
+    let (od, oh, ow) = out;
+    let (kd, kh, kw) = k;
+    let mut idx = Vec::with_capacity(od * oh * ow * kd * kh * kw);
+    for z in 0..od {
+        for y in 0..oh {
+            for x in 0..ow {
+                for a in 0..kd {
+                    for b in 0..kh {
+                        for c in 0..kw {
+                            idx.push((((z + a) * h + y + b) * w + x + c) as u32);
+                        }
+                    }
+                }
+            }
+        }
+    }
+    let n = idx.len();
+    Tensor::from_vec(idx, n, dev)
+}
+
 /// 3D convolution, stride 1, dilation 1, zero `padding` on every side.
 ///
 /// `x`: `[B, Ci, D, H, W]`, `w`: `[Co, Ci, kd, kh, kw]`, `b`: `[Co]`. Output
@@ -37,21 +62,7 @@ pub fn conv3d(x: &Tensor, w: &Tensor, b: Option<&Tensor>, padding: usize) -> Res
         return conv3d_rows(&x, w, b);
     }
     let taps = kd * kh * kw;
-    let mut idx = Vec::with_capacity(od * oh * ow * taps);
-    for z in 0..od {
-        for y in 0..oh {
-            for xx in 0..ow {
-                for a in 0..kd {
-                    for bb in 0..kh {
-                        for c in 0..kw {
-                            idx.push((((z + a) * h + y + bb) * wd + xx + c) as u32);
-                        }
-                    }
-                }
-            }
-        }
-    }
-    let idx = Tensor::from_vec(idx, od * oh * ow * taps, x.device())?;
+    let idx = window_indices((od, oh, ow), (h, wd), (kd, kh, kw), x.device())?;
     let p = od * oh * ow;
     // [B, S, Ci] -> [B, P * taps, Ci] -> [B * P, taps * Ci]
     let xl = x.reshape((bsz, ci, d * h * wd))?.transpose(1, 2)?.contiguous()?;
@@ -125,21 +136,7 @@ pub fn conv_transpose3d(
         candle_core::bail!("conv_transpose3d: padding {padding} leaves no output");
     }
     let taps = kd * kh * kw;
-    let mut idx = Vec::with_capacity(d * h * wd * taps);
-    for z in 0..d {
-        for y in 0..h {
-            for xx in 0..wd {
-                for a in 0..kd {
-                    for bb in 0..kh {
-                        for c in 0..kw {
-                            idx.push((((z + a) * fh + y + bb) * fw + xx + c) as u32);
-                        }
-                    }
-                }
-            }
-        }
-    }
-    let idx = Tensor::from_vec(idx, d * h * wd * taps, x.device())?;
+    let idx = window_indices((d, h, wd), (fh, fw), (kd, kh, kw), x.device())?;
     let s = d * h * wd;
     let xl = x.reshape((bsz, ci, s))?.transpose(1, 2)?.contiguous()?.reshape((bsz * s, ci))?;
     // W[ci, co, tap] -> [ci, tap * co]

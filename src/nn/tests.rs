@@ -196,7 +196,7 @@ fn save_then_load_gives_identical_outputs() {
         let path = dir.join(format!("{}.safetensors", N::NAME));
         checkpoint::save::<N>(&vm, &cfg, prov, &path).unwrap();
         let (loaded, vm2, side) = checkpoint::load::<N>(&path, &Device::Cpu).unwrap();
-        assert_eq!(side.seed, 9);
+        assert_eq!(side.provenance.seed, 9);
         assert_eq!(checkpoint::parameter_count(&vm), checkpoint::parameter_count(&vm2));
         let a: Vec<f32> = net.logits(b).unwrap().to_vec1().unwrap();
         let c: Vec<f32> = loaded.logits(b).unwrap().to_vec1().unwrap();
