@@ -49,11 +49,6 @@ pub fn rotation_from_z_x(z: Vector3<f64>, x_hint: Vector3<f64>) -> UnitQuaternio
     UnitQuaternion::from_rotation_matrix(&Rotation3::from_matrix_unchecked(m))
 }
 
-/// Angle in radians between two rotations.
-pub fn rotation_angle(a: &UnitQuaternion<f64>, b: &UnitQuaternion<f64>) -> f64 {
-    a.angle_to(b)
-}
-
 /// Transforms a point with a pose.
 pub fn apply(pose: &Pose, p: [f64; 3]) -> [f64; 3] {
     let q = pose * Point3::new(p[0], p[1], p[2]);
@@ -98,6 +93,6 @@ mod tests {
             }
         }
         let b = pose_from_pos_mat([0.0; 3], row);
-        assert!(rotation_angle(&a.rotation, &b.rotation) < 1e-6);
+        assert!(a.rotation.angle_to(&b.rotation) < 1e-6);
     }
 }

@@ -73,7 +73,7 @@ pub struct SettleStats {
     pub redrops: usize,
     /// True when every object met the speed thresholds.
     pub at_rest: bool,
-    /// Largest object speed at the end, m/s.
+    /// Largest mean object speed over the last settling window, m/s.
     pub final_max_speed: f64,
     /// Instances still above the speed thresholds when the time limit ended settling.
     pub still_moving: Vec<usize>,

@@ -171,11 +171,4 @@ impl Layout {
         let q = &data.qpos()[a..a + 7];
         crate::math::pose_from_pos_quat([q[0], q[1], q[2]], [q[3], q[4], q[5], q[6]])
     }
-
-    /// Linear and angular speed of object instance `i`.
-    pub fn object_speed<M: ModelType>(&self, data: &MjData<M>, i: usize) -> (f64, f64) {
-        let a = self.object_dof[i];
-        let v = &data.qvel()[a..a + 6];
-        ((v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt(), (v[3] * v[3] + v[4] * v[4] + v[5] * v[5]).sqrt())
-    }
 }
