@@ -1,5 +1,6 @@
 //! Scripted grasps with the real arm on real library blocks: a top-down grasp on a lone block
-//! lifts it, a grasp in empty air is `empty`, a grasp on a non-target is `wrong_object`.
+//! lifts it, a grasp in empty air is `empty`, a grasp on a non-target is `wrong_object`, and a
+//! pose out of reach is `ik_failed`.
 use clutterbench::math::rotation_from_z_x;
 use clutterbench::objects::{library_dir, load_set};
 use clutterbench::sim::execute::{execute, plan, ExecConfig, Outcome};
@@ -42,4 +43,9 @@ fn scripted_top_down_grasps_on_library_blocks() {
     let e = attempt(yp.translation.vector, closing, &[cube]);
     assert_eq!(e.outcome, Outcome::WrongObject, "{e:?}");
     assert_eq!(e.held_instance, Some(cyl));
+    // Out of the arm's reach: ik_failed, and the simulation is not stepped.
+    let far = Isometry3::from_parts(Translation3::new(1.6, 0.0, 0.1), rotation_from_z_x(-Vector3::z(), Vector3::x()));
+    let mut data = scene.settled_data();
+    let e = clutterbench::sim::execute::attempt(&mut data, &scene.layout, &mut ik, &far, 0.07, &rest, &[cube], &cfg);
+    assert_eq!((e.outcome, e.steps), (Outcome::IkFailed, 0), "{e:?}");
 }

@@ -27,7 +27,7 @@ pub struct SampleOutcome {
     pub instance: usize,
     /// IK reached the pre-grasp, approach and lift.
     pub reachable: bool,
-    /// Outcome of the rehearsal (`no_grasp` when unreachable).
+    /// Outcome of the rehearsal (`ik_failed` when unreachable).
     pub outcome: Outcome,
 }
 
@@ -51,14 +51,9 @@ pub fn run(scenario: Scenario, kinds: &[ObjectKind], scenes: usize, seed: u64, k
                 .map_init(
                     || ArmIk::new().expect("mjcf/panda.xml loads"),
                     |ik, (sampler, inst, g)| {
-                        let (reachable, outcome) = match execute::plan(ik, &g.pose, &exec) {
-                            None => (false, Outcome::NoGrasp),
-                            Some(plan) => {
-                                let mut d = scene.settled_data();
-                                (true, execute::execute(&mut d, &scene.layout, &plan, g.width, &rest, &scene.target_instances, &exec).outcome)
-                            }
-                        };
-                        SampleOutcome { scene: s, sampler, instance: *inst, reachable, outcome }
+                        let mut d = scene.settled_data();
+                        let outcome = execute::attempt(&mut d, &scene.layout, ik, &g.pose, g.width, &rest, &scene.target_instances, &exec).outcome;
+                        SampleOutcome { scene: s, sampler, instance: *inst, reachable: outcome != Outcome::IkFailed, outcome }
                     },
                 )
                 .collect()
