@@ -96,6 +96,14 @@ impl SceneArgs {
 pub enum Command {
     /// List the planners, one line each.
     Planners,
+    /// Paired comparison of two run folders (same scenario and --seed): success counts on
+    /// the shared trials and the exact McNemar p-value.
+    Compare {
+        /// First run folder (holding trials.csv).
+        a: PathBuf,
+        /// Second run folder.
+        b: PathBuf,
+    },
     /// Write a random G2N2, graph batches and our outputs for benchmarks/torch_parity.py.
     NnParityDump {
         /// Output folder.
@@ -221,6 +229,25 @@ pub fn run(cli: Cli) -> Result<()> {
             Ok(())
         }
         Command::NnParityDump { out, seed } => clutterbench::nn::parity::dump(&out, seed),
+        Command::Compare { a, b } => {
+            let c = clutterbench::harness::compare::compare_dirs(&a, &b).with_context(|| format!("comparing {} with {}", a.display(), b.display()))?;
+            println!(
+                "{} vs {} on {} paired trials: {} vs {} successes; only {} {}, only {} {}, both {}, neither {}; exact McNemar p = {}",
+                c.planner_a,
+                c.planner_b,
+                c.paired,
+                c.both + c.only_a,
+                c.both + c.only_b,
+                c.planner_a,
+                c.only_a,
+                c.planner_b,
+                c.only_b,
+                c.both,
+                c.neither,
+                if c.p_value >= 1e-4 { format!("{:.4}", c.p_value) } else { format!("{:.2e}", c.p_value) }
+            );
+            Ok(())
+        }
         Command::Planners => {
             for (name, what) in clutterbench::planner::PLANNERS {
                 println!("{name:<10} {what}");

@@ -103,6 +103,9 @@ fn tiny_runs_write_wellformed_csvs_and_repeat_exactly() {
     let mut lines = summary.lines();
     assert_eq!(lines.next().unwrap(), "scenario,planner,trials,successes,success_pct,ci95_low,ci95_high,mean_plan_ms");
     assert!(lines.next().unwrap().starts_with("block-dense,random,3,"));
+    // A paired comparison of two identical runs: every trial paired, nothing discordant.
+    let cmp = ok(bin().arg("compare").arg(&a).arg(&b).output().unwrap());
+    assert!(cmp.contains("on 3 paired trials") && cmp.contains("p = 1.0000"), "{cmp}");
     // The same command again resumes a finished run: nothing added.
     ok(args(&a, "2").output().unwrap());
     assert_eq!(outcome_columns(&a), rows);

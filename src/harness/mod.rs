@@ -1,5 +1,6 @@
 //! The experiment harness: one trial, the parallel resumable runner, and its result files.
 pub mod collect;
+pub mod compare;
 pub mod inspect;
 pub mod progress;
 pub mod records;
