@@ -67,18 +67,8 @@ impl HandProbe {
         let fr = model.name_to_id(MjtObjBase::mjOBJ_JOINT, "finger_right").ok_or_else(|| anyhow!("probe lacks finger_right"))?;
         let finger_qpos = [model.jnt_qposadr()[fl] as usize, model.jnt_qposadr()[fr] as usize];
         let probe_body = model.name_to_id(MjtObjBase::mjOBJ_BODY, "probe").expect("probe body");
-        let parent = model.body_parentid().to_vec();
-        let under_probe = |mut b: usize| loop {
-            if b == probe_body {
-                break true;
-            }
-            if b == 0 {
-                break false;
-            }
-            b = parent[b] as usize;
-        };
         let names: Vec<String> = (0..model.ffi().ngeom as usize).map(|g| model.id_to_name(MjtObjBase::mjOBJ_GEOM, g).unwrap_or("").to_string()).collect();
-        let hand_geoms = model.geom_bodyid().iter().map(|&b| under_probe(b as usize)).collect();
+        let hand_geoms = model.geom_bodyid().iter().map(|&b| super::world::descends_from(model.body_parentid(), b as usize, probe_body)).collect();
         let object_geoms = names.iter().map(|n| n.starts_with("obj")).collect();
         let table_geom = model.name_to_id(MjtObjBase::mjOBJ_GEOM, "table").ok_or_else(|| anyhow!("probe lacks the table"))?;
         Ok(HandProbe { model: Box::new(model), finger_qpos, hand_geoms, object_geoms, table_geom })

@@ -126,11 +126,15 @@ fn random_rotation<R: Rng>(rng: &mut R) -> UnitQuaternion<f64> {
     ))
 }
 
+/// A uniform (x, y) over the footprint shrunk by `margin` on every side.
+fn footprint_xy<R: Rng>(rng: &mut R, margin: f64) -> [f64; 2] {
+    let h = FOOTPRINT_HALF - margin;
+    [FOOTPRINT_CENTRE[0] + rng.gen_range(-h..h), FOOTPRINT_CENTRE[1] + rng.gen_range(-h..h)]
+}
+
 /// A drop position over the footprint whose bounding sphere clears the spheres placed so far.
 fn drop_position<R: Rng>(rng: &mut R, radius: f64, placed: &[([f64; 3], f64)]) -> [f64; 3] {
-    let h = FOOTPRINT_HALF - 0.5 * radius;
-    let x = FOOTPRINT_CENTRE[0] + rng.gen_range(-h..h);
-    let y = FOOTPRINT_CENTRE[1] + rng.gen_range(-h..h);
+    let [x, y] = footprint_xy(rng, 0.5 * radius);
     let mut z = TABLE_HEIGHT + radius + 0.005;
     for (c, r) in placed {
         let dxy = ((c[0] - x).powi(2) + (c[1] - y).powi(2)).sqrt();
@@ -280,12 +284,8 @@ fn settle_objects<R: Rng>(
                 stats.redrops += 1;
                 let top = (0..instances.len()).map(|j| layout.object_pose(data, j).translation.vector.z).fold(TABLE_HEIGHT, f64::max);
                 let r = kinds[inst.kind].bounding_radius();
-                let h = FOOTPRINT_HALF - r;
-                let pos = Vector3::new(
-                    FOOTPRINT_CENTRE[0] + rng.gen_range(-h..h),
-                    FOOTPRINT_CENTRE[1] + rng.gen_range(-h..h),
-                    top + 2.0 * r + 0.02,
-                );
+                let [x, y] = footprint_xy(rng, r);
+                let pos = Vector3::new(x, y, top + 2.0 * r + 0.02);
                 let q = random_rotation(rng);
                 let a = layout.object_qpos[i];
                 let qp = data.qpos_mut();

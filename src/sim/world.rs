@@ -53,6 +53,19 @@ pub struct Layout {
     pub camera: Option<usize>,
 }
 
+/// True when `root` is `body` or one of its ancestors (`parent` = the model's body_parentid).
+pub fn descends_from(parent: &[i32], mut body: usize, root: usize) -> bool {
+    loop {
+        if body == root {
+            return true;
+        }
+        if body == 0 {
+            return false;
+        }
+        body = parent[body] as usize;
+    }
+}
+
 fn id(model: &MjModel, ty: MjtObjBase, name: &str) -> Result<usize> {
     model.name_to_id(ty, name).ok_or_else(|| anyhow!("model has no {ty:?} named '{name}'"))
 }
@@ -85,17 +98,7 @@ impl Layout {
         let nbody = model.ffi().nbody as usize;
         let parent = model.body_parentid();
         // A body is a robot body when panda_link0 is among its ancestors.
-        let is_robot_body: Vec<bool> = (0..nbody)
-            .map(|mut b| loop {
-                if b == robot_root {
-                    break true;
-                }
-                if b == 0 {
-                    break false;
-                }
-                b = parent[b] as usize;
-            })
-            .collect();
+        let is_robot_body: Vec<bool> = (0..nbody).map(|b| descends_from(parent, b, robot_root)).collect();
         let mut object_body = Vec::with_capacity(n_objects);
         let mut object_qpos = Vec::with_capacity(n_objects);
         let mut object_dof = Vec::with_capacity(n_objects);
