@@ -1,45 +1,20 @@
 //! `clutterbench inspect`: one scene's candidates from every sampler with their collision
 //! flags, as a CSV and as pictures a person can check (candidates over the RGB image, one
 //! candidate's hand outline, its grasp-frame voxel grids as slices).
-use crate::grasp::{Grasp, HandGeometry, NormalSampler, NormalSamplerConfig, UniformSampler, UniformSamplerConfig};
+use crate::grasp::{Grasp, HandGeometry};
+use crate::planner::sampling::{sample_all, SamplerKind};
 use crate::imaging;
 use crate::math::{pos, quat_wxyz};
-use crate::observation::Observation;
 use crate::perception::overlay;
-use crate::perception::{CollisionConfig, GraphBatch, OccupancyGrid, SceneClouds, SceneCollider, SceneMesh, Tsdf, TsdfConfig};
+use crate::perception::{CollisionConfig, GraphBatch, SceneClouds, SceneCollider, SceneMesh, Tsdf, TsdfConfig};
 use crate::rng;
 use crate::sim::camera::{self, CameraConfig};
-use crate::sim::ground_truth::complete_grid;
 use crate::sim::hand_probe::HandProbe;
 use crate::sim::scene::{Scene, TABLE_HEIGHT};
 use anyhow::{Context, Result};
 use std::fmt::Write as _;
 use std::path::Path;
 use std::time::Instant;
-
-/// Which sampler produced a candidate.
-pub const SAMPLERS: [&str; 3] = ["uniform", "normal_partial", "normal_truth"];
-
-/// Candidates of every sampler on every visible target instance: (sampler, instance, grasp).
-/// `normal_partial` samples on the observed (partial) object-centred grid; `normal_truth`
-/// on the complete ground-truth grid (privileged: an upper bound for shape completion).
-pub fn sample_all(scene: &Scene, obs: &Observation, k: usize, seed: u64) -> Vec<(&'static str, usize, Grasp)> {
-    let hand = HandGeometry::default();
-    let uniform = UniformSampler::new(UniformSamplerConfig { k, ..Default::default() }, hand.clone());
-    let normal = NormalSampler::new(NormalSamplerConfig { k, table_height: Some(obs.table_height), ..Default::default() }, hand);
-    let mut out = Vec::new();
-    for &inst in &obs.target_instances {
-        let Some(cloud) = obs.cloud(inst) else { continue };
-        let s = rng::derive_index(seed, inst as u64);
-        out.extend(uniform.sample(obs, inst, rng::derive(s, "uniform")).grasps.into_iter().map(|g| (SAMPLERS[0], inst, g)));
-        if let Some(partial) = OccupancyGrid::object_centred(&cloud.points) {
-            let truth = complete_grid(scene, inst, partial.world_from_grid);
-            out.extend(normal.sample(&partial, inst, rng::derive(s, "normal")).grasps.into_iter().map(|g| (SAMPLERS[1], inst, g)));
-            out.extend(normal.sample(&truth, inst, rng::derive(s, "normal")).grasps.into_iter().map(|g| (SAMPLERS[2], inst, g)));
-        }
-    }
-    out
-}
 
 /// Writes the inspection folder for one scene; returns the number of candidates.
 pub fn inspect(scene: &Scene, cam: &CameraConfig, k: usize, dir: &Path) -> Result<usize> {
@@ -48,7 +23,7 @@ pub fn inspect(scene: &Scene, cam: &CameraConfig, k: usize, dir: &Path) -> Resul
     let mut noise_rng = rng::stream(rng::derive(scene.seed, "camera-noise"));
     let frame = camera::render(&mut data, &scene.layout, cam, &mut noise_rng)?;
     let obs = camera::observation(&frame, &scene.target_instances, TABLE_HEIGHT);
-    let candidates = sample_all(scene, &obs, k, rng::derive(scene.seed, "inspect"));
+    let candidates = sample_all(&SamplerKind::ALL, &obs, Some(scene), k, rng::derive(scene.seed, "inspect"));
     let hand = HandGeometry::default();
     let cfg = CollisionConfig::default();
     let t = Instant::now();
@@ -82,12 +57,13 @@ pub fn inspect(scene: &Scene, cam: &CameraConfig, k: usize, dir: &Path) -> Resul
         let (p, q) = (pos(&g.pose), quat_wxyz(&g.pose));
         let _ = writeln!(
             csv,
-            "{sampler},{inst},{index},{:.5},{:.5},{:.5},{:.5},{:.5},{:.5},{:.5},{:.4},{},{},{},{}",
+            "{},{inst},{index},{:.5},{:.5},{:.5},{:.5},{:.5},{:.5},{:.5},{:.4},{},{},{},{}",
+            sampler.name(),
             p[0], p[1], p[2], q[0], q[1], q[2], q[3], g.width, r.at_grasp as u8, r.on_approach as u8, r.below_table as u8, mj.objects as u8
         );
         // The uniform and partial-grid candidates as approach lines (5 cm back from the TCP) and
         // closing axes; green = free for the reconstructed-mesh check, red = collides.
-        if *sampler == SAMPLERS[0] || *sampler == SAMPLERS[1] {
+        if !sampler.privileged() {
             let colour = if r.any() { [230, 40, 40] } else { [40, 230, 60] };
             let tcp = g.position();
             let pre = nalgebra::Point3::from(g.pregrasp(0.05).translation.vector);
@@ -104,7 +80,7 @@ pub fn inspect(scene: &Scene, cam: &CameraConfig, k: usize, dir: &Path) -> Resul
     imaging::write_rgb(&dir.join("candidates.png"), w, h, &img)?;
     // The first uniform candidate: its hand outline in its own picture, and its grasp graph's
     // grids as slices (target red).
-    if let Some((_, inst, g)) = candidates.iter().find(|c| c.0 == SAMPLERS[0]) {
+    if let Some((_, inst, g)) = candidates.iter().find(|c| c.0 == SamplerKind::Uniform) {
         let mut one = frame.rgb.clone();
         overlay::draw_segments(&mut one, w, h, &overlay::hand_outline(&frame.intrinsics, &frame.world_from_camera, &hand, g), [255, 255, 0]);
         imaging::write_rgb(&dir.join("candidate0_hand.png"), w, h, &one)?;

@@ -2,13 +2,13 @@
 //! in the simulation (oracle-style rehearsal from the settled state), on a few scenes. This is
 //! the figure the paper's normal-constrained, shape-completion-assisted sampler is meant to
 //! raise. Writes candidates.csv (one row per candidate) and summary.csv (per sampler).
-use super::inspect::{sample_all, SAMPLERS};
 use crate::objects::ObjectKind;
+use crate::planner::sampling::{sample_all, SamplerKind};
 use crate::report::table::SummaryRow;
 use crate::rng;
 use crate::sim::camera::{self, CameraConfig};
-use crate::sim::execute::{self, ExecConfig, Outcome};
-use crate::sim::ik::ArmIk;
+use crate::sim::execute::{ExecConfig, Outcome};
+use crate::sim::rehearsal::Rehearsal;
 use crate::sim::scenario::Scenario;
 use crate::sim::scene::{Scene, SettleConfig, TABLE_HEIGHT};
 use anyhow::{anyhow, Context, Result};
@@ -21,8 +21,8 @@ use std::path::Path;
 pub struct SampleOutcome {
     /// Scene index.
     pub scene: usize,
-    /// Sampler name.
-    pub sampler: &'static str,
+    /// Sampler.
+    pub sampler: SamplerKind,
     /// Target instance.
     pub instance: usize,
     /// IK reached the pre-grasp, approach and lift.
@@ -43,17 +43,15 @@ pub fn run(scenario: Scenario, kinds: &[ObjectKind], scenes: usize, seed: u64, k
         let mut data = scene.settled_data();
         let frame = camera::render(&mut data, &scene.layout, &CameraConfig::default(), &mut rng::stream(0))?;
         let obs = camera::observation(&frame, &scene.target_instances, TABLE_HEIGHT);
-        let candidates = sample_all(&scene, &obs, k, scene_seed);
-        let rest: Vec<f64> = scene.rest_poses.iter().map(|p| p.translation.vector.z).collect();
+        let candidates = sample_all(&SamplerKind::ALL, &obs, Some(&scene), k, scene_seed);
         let results: Vec<SampleOutcome> = pool.install(|| {
             candidates
                 .par_iter()
                 .map_init(
-                    || ArmIk::new().expect("mjcf/panda.xml loads"),
-                    |ik, (sampler, inst, g)| {
-                        let mut d = scene.settled_data();
-                        let outcome = execute::attempt(&mut d, &scene.layout, ik, &g.pose, g.width, &rest, &scene.target_instances, &exec).outcome;
-                        SampleOutcome { scene: s, sampler, instance: *inst, reachable: outcome != Outcome::IkFailed, outcome }
+                    || Rehearsal::new(&scene, exec).expect("mjcf/panda.xml loads"),
+                    |rehearsal, (sampler, inst, g)| {
+                        let outcome = rehearsal.attempt(&g.pose, g.width).outcome;
+                        SampleOutcome { scene: s, sampler: *sampler, instance: *inst, reachable: outcome != Outcome::IkFailed, outcome }
                     },
                 )
                 .collect()
@@ -63,18 +61,18 @@ pub fn run(scenario: Scenario, kinds: &[ObjectKind], scenes: usize, seed: u64, k
     }
     let mut csv = String::from("scene,sampler,instance,reachable,outcome,success\n");
     for r in &all {
-        let _ = writeln!(csv, "{},{},{},{},{},{}", r.scene, r.sampler, r.instance, r.reachable as u8, r.outcome, (r.outcome == Outcome::Success) as u8);
+        let _ = writeln!(csv, "{},{},{},{},{},{}", r.scene, r.sampler.name(), r.instance, r.reachable as u8, r.outcome, (r.outcome == Outcome::Success) as u8);
     }
     std::fs::write(out.join("candidates.csv"), csv)?;
     let mut summary = String::from("sampler,candidates,reachable,successes,success_pct,ci95_low,ci95_high,success_pct_of_reachable\n");
     let mut rows = Vec::new();
-    for sampler in SAMPLERS {
+    for sampler in SamplerKind::ALL {
         let rs: Vec<_> = all.iter().filter(|r| r.sampler == sampler).collect();
         let reach = rs.iter().filter(|r| r.reachable).count() as u64;
         let succ = rs.iter().filter(|r| r.outcome == Outcome::Success).count() as u64;
-        let row = SummaryRow::from_counts(scenario.name(), sampler, succ, rs.len() as u64, 0.0);
+        let row = SummaryRow::from_counts(scenario.name(), sampler.name(), succ, rs.len() as u64, 0.0);
         let of_reach = if reach > 0 { 100.0 * succ as f64 / reach as f64 } else { 0.0 };
-        let _ = writeln!(summary, "{sampler},{},{reach},{succ},{:.2},{:.2},{:.2},{:.2}", rs.len(), row.success_pct, row.ci95_low, row.ci95_high, of_reach);
+        let _ = writeln!(summary, "{},{},{reach},{succ},{:.2},{:.2},{:.2},{:.2}", sampler.name(), rs.len(), row.success_pct, row.ci95_low, row.ci95_high, of_reach);
         rows.push(row);
     }
     std::fs::write(out.join("summary.csv"), &summary)?;

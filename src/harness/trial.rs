@@ -9,8 +9,8 @@ use crate::objects::ObjectKind;
 use crate::planner::{PlanConfig, PlanInput, Planner, Privileged};
 use crate::rng;
 use crate::sim::camera::{self, CameraConfig};
-use crate::sim::execute::{self, ExecConfig, Outcome};
-use crate::sim::ik::ArmIk;
+use crate::sim::execute::{ExecConfig, Outcome};
+use crate::sim::rehearsal::Rehearsal;
 use crate::sim::scenario::Scenario;
 use crate::sim::scene::{Scene, SettleConfig, TABLE_HEIGHT};
 use anyhow::{Context, Result};
@@ -47,9 +47,9 @@ pub fn run_trial(ctx: &TrialContext<'_>, index: u64) -> Result<TrialRecord> {
     let seed = trial_seed(ctx.base_seed, ctx.scenario, index);
     let t0 = Instant::now();
     let scene = Scene::build(ctx.scenario, seed, ctx.kinds.to_vec(), &ctx.settle).with_context(|| format!("building the scene of trial {index} (seed {seed})"))?;
-    let mut data = scene.settled_data();
+    let mut rehearsal = Rehearsal::new(&scene, ctx.exec)?;
     let mut noise_rng = rng::stream(rng::derive(seed, "camera-noise"));
-    let frame = camera::render(&mut data, &scene.layout, &ctx.camera, &mut noise_rng)?;
+    let frame = camera::render(rehearsal.data_mut(), &scene.layout, &ctx.camera, &mut noise_rng)?;
     let obs = camera::observation(&frame, &scene.target_instances, TABLE_HEIGHT);
     let settle_ms = t0.elapsed().as_secs_f64() * 1e3;
 
@@ -63,7 +63,6 @@ pub fn run_trial(ctx: &TrialContext<'_>, index: u64) -> Result<TrialRecord> {
     let plan_ms = t1.elapsed().as_secs_f64() * 1e3;
 
     let t2 = Instant::now();
-    let mut ik = ArmIk::new()?;
     let mut rec = TrialRecord::new(ctx.scenario.name(), ctx.planner.name(), index, seed);
     rec.target_kind = scene.target_kind_name().to_string();
     rec.n_objects = scene.instances.len();
@@ -72,11 +71,10 @@ pub fn run_trial(ctx: &TrialContext<'_>, index: u64) -> Result<TrialRecord> {
     rec.candidates = candidates.len();
     rec.settle_steps = scene.stats.steps;
     rec.outcome = Outcome::NoGrasp.name().to_string();
-    let rest: Vec<f64> = scene.rest_poses.iter().map(|p| p.translation.vector.z).collect();
     for c in &candidates {
         rec.ik_tried += 1;
-        let Some(plan) = execute::plan(&mut ik, &c.pose, &ctx.exec) else { continue };
-        let e = execute::execute(&mut data, &scene.layout, &plan, c.width, &rest, &scene.target_instances, &ctx.exec);
+        let Some(plan) = rehearsal.plan(&c.pose) else { continue };
+        let e = rehearsal.execute(&plan, c.width);
         let p = pos(&c.pose);
         let q = quat_wxyz(&c.pose);
         rec.chosen_instance = Some(c.instance);

@@ -37,6 +37,8 @@ pub struct Candidate {
     pub score: f64,
     /// The target instance the candidate aims at.
     pub instance: usize,
+    /// The sampler that proposed it (see [`sampling::SamplerKind`]; learned samplers add names).
+    pub sampler: &'static str,
 }
 
 /// Settings the harness passes to every planner.

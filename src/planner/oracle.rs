@@ -1,12 +1,15 @@
-//! `oracle`: the ceiling for a given sampler. **Privileged**: it executes candidates in a copy
-//! of the simulation (same settled state, same execution as the harness) and returns the
-//! first that succeeds. Its success rate bounds what any scorer could reach with the same
-//! candidates and execution, so it measures the sampler and the physics, not a planner.
-use super::sampling::uniform_candidates;
+//! `oracle`: the ceiling of the hand and the physics. **Privileged**: it samples candidates
+//! with every sampler the project has (uniform, normal-constrained on the observed grid, and
+//! normal-constrained on the ground-truth complete shape), rehearses them in the settled
+//! simulation (the same [`Rehearsal`] the harness executes with) and returns the first that
+//! succeeds. Its success rate bounds what any scorer could reach with those samplers and
+//! this execution, so it measures the hand and the physics, not a planner.
+use super::sampling::{interleave, sample_all, SamplerKind};
 use super::{Candidate, PlanInput, Planner};
-use crate::sim::execute::{self, Outcome};
-use crate::sim::ik::ArmIk;
+use crate::sim::execute::{ExecConfig, Outcome};
+use crate::sim::rehearsal::Rehearsal;
 use anyhow::{anyhow, Result};
+use rand::Rng;
 use rand_chacha::ChaCha8Rng;
 
 /// The ceiling planner.
@@ -32,24 +35,29 @@ impl Planner for OraclePlanner {
 
     fn plan(&self, input: PlanInput<'_>, rng: &mut ChaCha8Rng) -> Result<Vec<Candidate>> {
         let sim = input.privileged.ok_or_else(|| anyhow!("oracle needs privileged simulator access"))?;
-        let scene = sim.scene;
-        let candidates = uniform_candidates(input.obs, input.config.candidates_per_instance, rng);
-        let mut ik = ArmIk::new()?;
-        let rest: Vec<f64> = scene.rest_poses.iter().map(|p| p.translation.vector.z).collect();
+        let seed: u64 = rng.gen();
+        let all = sample_all(&SamplerKind::ALL, input.obs, Some(sim.scene), input.config.candidates_per_instance, seed);
+        // One list per (instance, sampler), taken round-robin: the budget covers every
+        // sampler on every instance even when it stops early.
+        let mut lists: Vec<Vec<(SamplerKind, usize, crate::grasp::Grasp)>> = Vec::new();
+        for c in all {
+            match lists.last_mut() {
+                Some(l) if l[0].0 == c.0 && l[0].1 == c.1 => l.push(c),
+                _ => lists.push(vec![c]),
+            }
+        }
+        // A rehearsal stops once no target is between the pads (it cannot succeed then).
+        let mut rehearsal = Rehearsal::new(sim.scene, ExecConfig { stop_when_hopeless: true, ..*sim.exec })?;
         let mut tried = 0;
-        let rehearsal = execute::ExecConfig { stop_when_hopeless: true, ..*sim.exec };
-        for mut c in candidates {
+        for (sampler, instance, g) in interleave(lists) {
             if tried >= self.budget {
                 break;
             }
             // Candidates IK cannot reach cost nothing: the harness would skip them too.
-            let Some(plan) = execute::plan(&mut ik, &c.pose, sim.exec) else { continue };
+            let Some(plan) = rehearsal.plan(&g.pose) else { continue };
             tried += 1;
-            let mut data = scene.settled_data();
-            let e = execute::execute(&mut data, &scene.layout, &plan, c.width, &rest, &scene.target_instances, &rehearsal);
-            if e.outcome == Outcome::Success {
-                c.score = 1.0;
-                return Ok(vec![c]);
+            if rehearsal.execute(&plan, g.width).outcome == Outcome::Success {
+                return Ok(vec![Candidate { pose: g.pose, width: g.width, score: 1.0, instance, sampler: sampler.name() }]);
             }
         }
         Ok(Vec::new())

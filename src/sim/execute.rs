@@ -127,6 +127,58 @@ pub struct Execution {
     pub held_instance: Option<usize>,
     /// Simulation steps taken.
     pub steps: usize,
+    /// What the execution measured about itself.
+    pub diagnostics: ExecDiagnostics,
+}
+
+impl Execution {
+    /// The record of a pose IK cannot reach: `ik_failed`, no step taken.
+    pub fn unreachable() -> Execution {
+        Execution { outcome: Outcome::IkFailed, held_instance: None, steps: 0, diagnostics: ExecDiagnostics::default() }
+    }
+}
+
+/// Fidelity measurements of one execution (for records and the fidelity tests).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize)]
+pub struct ExecDiagnostics {
+    /// TCP position error (actual vs planned grasp) when closing started, metres.
+    pub tcp_error_m: Option<f64>,
+    /// TCP orientation error when closing started, radians.
+    pub tcp_error_rad: Option<f64>,
+    /// Fastest finger speed while closing, m/s (from qvel).
+    pub max_finger_speed: f64,
+    /// Finger speed at the first pad-object contact while closing, m/s.
+    pub contact_finger_speed: Option<f64>,
+    /// Deepest pad-object penetration over the execution, metres.
+    pub max_pad_penetration: f64,
+}
+
+/// Per-step bookkeeping for [`ExecDiagnostics`].
+struct Monitor {
+    diag: ExecDiagnostics,
+    closing: bool,
+}
+
+impl Monitor {
+    fn observe<M: ModelType>(&mut self, data: &MjData<M>, layout: &Layout) {
+        let qvel = data.qvel();
+        let mut pad_contact = false;
+        for c in data.contact() {
+            let (g1, g2) = (c.geom1 as usize, c.geom2 as usize);
+            let pad = layout.finger_geoms.contains(&g1) || layout.finger_geoms.contains(&g2);
+            if pad && (layout.geom_instance[g1] >= 0 || layout.geom_instance[g2] >= 0) {
+                pad_contact = true;
+                self.diag.max_pad_penetration = self.diag.max_pad_penetration.max(-c.dist);
+            }
+        }
+        if self.closing {
+            let v = layout.finger_dof.iter().map(|&d| qvel[d].abs()).fold(0.0, f64::max);
+            self.diag.max_finger_speed = self.diag.max_finger_speed.max(v);
+            if pad_contact && self.diag.contact_finger_speed.is_none() {
+                self.diag.contact_finger_speed = Some(v);
+            }
+        }
+    }
 }
 
 fn offset_along_approach(grasp: &Pose, d: f64) -> Pose {
@@ -251,7 +303,7 @@ fn unstable<M: ModelType>(data: &MjData<M>) -> bool {
 }
 
 /// Runs `steps` steps with the arm target given by `target(s)` for s in [0, 1].
-fn run_phase<M: ModelType>(data: &mut MjData<M>, layout: &Layout, seconds: f64, steps: &mut usize, mut target: impl FnMut(f64) -> [f64; 7]) -> bool {
+fn run_phase<M: ModelType>(data: &mut MjData<M>, layout: &Layout, seconds: f64, steps: &mut usize, mon: &mut Monitor, mut target: impl FnMut(f64) -> [f64; 7]) -> bool {
     let dt = data.model().opt().timestep;
     let n = (seconds / dt).round().max(1.0) as usize;
     for k in 0..n {
@@ -259,6 +311,7 @@ fn run_phase<M: ModelType>(data: &mut MjData<M>, layout: &Layout, seconds: f64, 
         layout.set_arm_ctrl(data, &q);
         data.step();
         *steps += 1;
+        mon.observe(data, layout);
         if k % 25 == 0 && unstable(data) {
             return false;
         }
@@ -280,28 +333,34 @@ pub fn execute<M: ModelType>(
     let start = layout.arm_q(data);
     let open = ((width + cfg.open_margin) / 2.0).min(FINGER_MAX);
     layout.set_finger_ctrl(data, open);
-    let fail = |steps| Execution { outcome: Outcome::SimError, held_instance: None, steps };
-    if !run_phase(data, layout, cfg.t_move, &mut steps, |s| lerp(&start, &plan.pregrasp, smoothstep(s))) {
-        return fail(steps);
+    let mut mon = Monitor { diag: ExecDiagnostics::default(), closing: false };
+    let fail = |steps, mon: &Monitor| Execution { outcome: Outcome::SimError, held_instance: None, steps, diagnostics: mon.diag };
+    if !run_phase(data, layout, cfg.t_move, &mut steps, &mut mon, |s| lerp(&start, &plan.pregrasp, smoothstep(s))) {
+        return fail(steps, &mon);
     }
-    if !run_phase(data, layout, cfg.t_approach, &mut steps, |s| path_at(&plan.pregrasp, &plan.approach, s)) {
-        return fail(steps);
+    if !run_phase(data, layout, cfg.t_approach, &mut steps, &mut mon, |s| path_at(&plan.pregrasp, &plan.approach, s)) {
+        return fail(steps, &mon);
     }
     let grasp_q = *plan.approach.last().unwrap_or(&plan.pregrasp);
+    let tcp_now = layout.tcp_pose(data);
+    mon.diag.tcp_error_m = Some((tcp_now.translation.vector - plan.tcp.translation.vector).norm());
+    mon.diag.tcp_error_rad = Some(tcp_now.rotation.angle_to(&plan.tcp.rotation));
+    mon.closing = true;
     layout.set_finger_ctrl(data, 0.0);
-    if !run_phase(data, layout, cfg.t_close, &mut steps, |_| grasp_q) {
-        return fail(steps);
+    if !run_phase(data, layout, cfg.t_close, &mut steps, &mut mon, |_| grasp_q) {
+        return fail(steps, &mon);
     }
+    mon.closing = false;
     let pinched_after_close = pinched(data, layout);
     if cfg.stop_when_hopeless && !pinched_after_close.iter().any(|i| targets.contains(i)) {
-        return Execution { outcome: Outcome::Empty, held_instance: None, steps };
+        return Execution { outcome: Outcome::Empty, held_instance: None, steps, diagnostics: mon.diag };
     }
-    if !run_phase(data, layout, cfg.t_lift, &mut steps, |s| path_at(&grasp_q, &plan.lift, s)) {
-        return fail(steps);
+    if !run_phase(data, layout, cfg.t_lift, &mut steps, &mut mon, |s| path_at(&grasp_q, &plan.lift, s)) {
+        return fail(steps, &mon);
     }
     let top = *plan.lift.last().unwrap_or(&grasp_q);
-    if !run_phase(data, layout, cfg.t_hold, &mut steps, |_| top) {
-        return fail(steps);
+    if !run_phase(data, layout, cfg.t_hold, &mut steps, &mut mon, |_| top) {
+        return fail(steps, &mon);
     }
     let held: Vec<usize> = pinched(data, layout)
         .into_iter()
@@ -316,7 +375,7 @@ pub fn execute<M: ModelType>(
     } else {
         (Outcome::Empty, None)
     };
-    Execution { outcome, held_instance, steps }
+    Execution { outcome, held_instance, steps, diagnostics: mon.diag }
 }
 
 /// Plans and executes one grasp (TCP pose + width) from the settled state in `data`: the
@@ -334,7 +393,7 @@ pub fn attempt<M: ModelType>(
 ) -> Execution {
     match plan(ik, tcp, cfg) {
         Some(p) => execute(data, layout, &p, width, rest_heights, targets, cfg),
-        None => Execution { outcome: Outcome::IkFailed, held_instance: None, steps: 0 },
+        None => Execution::unreachable(),
     }
 }
 

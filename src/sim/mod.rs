@@ -8,5 +8,6 @@ pub mod export;
 pub mod ground_truth;
 pub mod hand_probe;
 pub mod ik;
+pub mod rehearsal;
 pub mod scenario;
 pub mod scene;

@@ -222,10 +222,18 @@ impl Scene {
     /// A fresh MjData in the settled state (velocities zero, forward pass done).
     pub fn settled_data(&self) -> MjData<Arc<MjModel>> {
         let mut data = MjData::new(self.model.clone());
+        self.restore_settled(&mut data);
+        data
+    }
+
+    /// Puts `data` (of this scene's model) back into the settled state: a full reset
+    /// (`mj_resetData`: time, velocities, warm start, warnings), then the settled qpos and
+    /// controls and a forward pass. Identical to [`Scene::settled_data`] bit for bit.
+    pub fn restore_settled<M: mujoco_rs::wrappers::mj_model::traits::ModelType>(&self, data: &mut MjData<M>) {
+        data.reset();
         data.qpos_mut().copy_from_slice(&self.settled_qpos);
         data.ctrl_mut().copy_from_slice(&self.settled_ctrl);
         data.forward();
-        data
     }
 
     /// The scene as one self-contained MJCF document: objects placed at their rest poses (so

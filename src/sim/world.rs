@@ -31,6 +31,8 @@ pub struct Layout {
     pub arm_range: [(f64, f64); 7],
     /// qpos addresses of the two finger joints.
     pub finger_qpos: [usize; 2],
+    /// dof addresses of the two finger joints.
+    pub finger_dof: [usize; 2],
     /// Actuator index of each arm joint servo.
     pub arm_act: [usize; 7],
     /// Actuator index of the finger servo (target = opening per finger).
@@ -88,6 +90,7 @@ impl Layout {
         let fl = id(model, MjtObjBase::mjOBJ_JOINT, "finger_left")?;
         let fr = id(model, MjtObjBase::mjOBJ_JOINT, "finger_right")?;
         let finger_qpos = [model.jnt_qposadr()[fl] as usize, model.jnt_qposadr()[fr] as usize];
+        let finger_dof = [model.jnt_dofadr()[fl] as usize, model.jnt_dofadr()[fr] as usize];
         let finger_act = id(model, MjtObjBase::mjOBJ_ACTUATOR, "act_fingers")?;
         let tcp_site = id(model, MjtObjBase::mjOBJ_SITE, "tcp")?;
         let finger_geoms = [
@@ -124,6 +127,7 @@ impl Layout {
             arm_dof,
             arm_range,
             finger_qpos,
+            finger_dof,
             arm_act,
             finger_act,
             tcp_site,
