@@ -37,7 +37,7 @@ fn main() -> anyhow::Result<()> {
             let e = execute(&mut data, &scene.layout, &p, 0.05, &rest, &[inst.id], &cfg);
             let d = e.diagnostics;
             println!(
-                "{seed},{},{},{:.2},{:.2},{:.3},{},{:.2},{}",
+                "{seed},{},{},{:.2},{:.2},{:.4},{},{:.2},{}",
                 inst.id,
                 e.outcome,
                 d.tcp_error_m.unwrap_or(f64::NAN) * 1e3,

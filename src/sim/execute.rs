@@ -1,8 +1,9 @@
 //! Grasp execution with the simulated arm: IK from the ready pose, move to a pre-grasp pose
-//! 10 cm back along the approach axis, approach in a straight line, close with force, lift,
-//! hold; then judge the outcome from the physics alone.
+//! 10 cm back along the approach axis, approach in a straight line, wait until the TCP has
+//! arrived, close at the hand's own speed with the squeeze force, lift, hold; then judge the
+//! outcome from the physics alone.
 use super::ik::ArmIk;
-use super::world::{Layout, FINGER_MAX, READY_Q};
+use super::world::{Layout, FINGER_COMMAND_SPEED, FINGER_MAX, READY_Q};
 use crate::math::Pose;
 use mujoco_rs::prelude::*;
 use mujoco_rs::wrappers::mj_model::traits::ModelType;
@@ -58,8 +59,8 @@ impl fmt::Display for Outcome {
     }
 }
 
-/// Phase durations and distances.
-#[derive(Clone, Copy, Debug, Serialize)]
+/// Phase durations, distances and tolerances.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 pub struct ExecConfig {
     /// Pre-grasp stand-off along the approach axis, metres.
     pub pregrasp_distance: f64,
@@ -74,8 +75,18 @@ pub struct ExecConfig {
     pub t_move: f64,
     /// Seconds for the straight-line approach.
     pub t_approach: f64,
-    /// Seconds to close the fingers.
-    pub t_close: f64,
+    /// Arrival tolerance at the pre-grasp and at the grasp: TCP position error, metres.
+    pub arrive_pos_tol: f64,
+    /// Arrival tolerance: TCP orientation error, radians.
+    pub arrive_rot_tol: f64,
+    /// Longest wait for arrival at each of the pre-grasp and the grasp, seconds; closing
+    /// starts anyway after it (the record says the arm did not arrive).
+    pub t_arrive_max: f64,
+    /// Longest closing, seconds (the fingers stop earlier when they stall on an object or
+    /// close completely; at 0.05 m/s a full stroke takes 0.8 s).
+    pub t_close_max: f64,
+    /// Fingers count as stalled below this speed, m/s.
+    pub stall_speed: f64,
     /// Seconds to lift.
     pub t_lift: f64,
     /// Seconds to hold before judging.
@@ -96,7 +107,11 @@ impl Default for ExecConfig {
             open_margin: 0.01,
             t_move: 1.0,
             t_approach: 0.6,
-            t_close: 0.5,
+            arrive_pos_tol: 0.002,
+            arrive_rot_tol: 2f64.to_radians(),
+            t_arrive_max: 1.0,
+            t_close_max: 1.2,
+            stall_speed: 0.002,
             t_lift: 1.0,
             t_hold: 0.5,
             line_waypoints: 6,
@@ -145,6 +160,8 @@ pub struct ExecDiagnostics {
     pub tcp_error_m: Option<f64>,
     /// TCP orientation error when closing started, radians.
     pub tcp_error_rad: Option<f64>,
+    /// The arm reached the pre-grasp and the grasp within tolerance before closing.
+    pub arrived: Option<bool>,
     /// Fastest finger speed while closing, m/s (from qvel).
     pub max_finger_speed: f64,
     /// Finger speed at the first pad-object contact while closing, m/s.
@@ -154,6 +171,7 @@ pub struct ExecDiagnostics {
 }
 
 /// Per-step bookkeeping for [`ExecDiagnostics`].
+#[derive(Default)]
 struct Monitor {
     diag: ExecDiagnostics,
     closing: bool,
@@ -161,7 +179,6 @@ struct Monitor {
 
 impl Monitor {
     fn observe<M: ModelType>(&mut self, data: &MjData<M>, layout: &Layout) {
-        let qvel = data.qvel();
         let mut pad_contact = false;
         for c in data.contact() {
             let (g1, g2) = (c.geom1 as usize, c.geom2 as usize);
@@ -172,7 +189,7 @@ impl Monitor {
             }
         }
         if self.closing {
-            let v = layout.finger_dof.iter().map(|&d| qvel[d].abs()).fold(0.0, f64::max);
+            let v = layout.finger_speed(data);
             self.diag.max_finger_speed = self.diag.max_finger_speed.max(v);
             if pad_contact && self.diag.contact_finger_speed.is_none() {
                 self.diag.contact_finger_speed = Some(v);
@@ -302,24 +319,102 @@ fn unstable<M: ModelType>(data: &MjData<M>) -> bool {
     w[MjtWarning::mjWARN_BADQACC as usize].number > 0 || data.qpos().iter().any(|v| !v.is_finite())
 }
 
-/// Runs `steps` steps with the arm target given by `target(s)` for s in [0, 1].
-fn run_phase<M: ModelType>(data: &mut MjData<M>, layout: &Layout, seconds: f64, steps: &mut usize, mon: &mut Monitor, mut target: impl FnMut(f64) -> [f64; 7]) -> bool {
-    let dt = data.model().opt().timestep;
-    let n = (seconds / dt).round().max(1.0) as usize;
-    for k in 0..n {
-        let q = target((k + 1) as f64 / n as f64);
-        layout.set_arm_ctrl(data, &q);
-        data.step();
-        *steps += 1;
-        mon.observe(data, layout);
-        if k % 25 == 0 && unstable(data) {
-            return false;
+/// The stepping loop of one execution: arm servo targets with velocity feed-forward, the
+/// instability check, and the fidelity monitor.
+struct Stepper<'d, M: ModelType> {
+    data: &'d mut MjData<M>,
+    layout: &'d Layout,
+    dt: f64,
+    steps: usize,
+    mon: Monitor,
+    /// The finger servo's target now, and where it is heading at [`FINGER_COMMAND_SPEED`].
+    finger_cmd: f64,
+    finger_goal: f64,
+}
+
+/// The simulation became unstable.
+struct Unstable;
+
+impl<M: ModelType> Stepper<'_, M> {
+    /// One step towards arm target `q` moving at `qdot`.
+    fn step(&mut self, q: &[f64; 7], qdot: &[f64; 7]) -> Result<(), Unstable> {
+        self.layout.set_arm_target(self.data, q, qdot);
+        let max_move = FINGER_COMMAND_SPEED * self.dt;
+        self.finger_cmd += (self.finger_goal - self.finger_cmd).clamp(-max_move, max_move);
+        self.layout.set_finger_target(self.data, self.finger_cmd);
+        self.data.step();
+        self.steps += 1;
+        self.mon.observe(self.data, self.layout);
+        if self.steps % 25 == 0 && unstable(self.data) {
+            return Err(Unstable);
         }
+        Ok(())
     }
-    !unstable(data)
+
+    /// Follows the joint path `target(s)`, s in [0, 1], over `seconds`.
+    fn follow(&mut self, seconds: f64, target: impl Fn(f64) -> [f64; 7]) -> Result<(), Unstable> {
+        let n = (seconds / self.dt).round().max(1.0) as usize;
+        for k in 0..n {
+            let q = target((k + 1) as f64 / n as f64);
+            let next = target(((k + 2) as f64 / n as f64).min(1.0));
+            let qdot = std::array::from_fn(|i| (next[i] - q[i]) / self.dt);
+            self.step(&q, &qdot)?;
+        }
+        if unstable(self.data) {
+            return Err(Unstable);
+        }
+        Ok(())
+    }
+
+    /// The TCP's position and orientation error from `goal`.
+    fn tcp_error(&self, goal: &Pose) -> (f64, f64) {
+        let tcp = self.layout.tcp_pose(self.data);
+        ((tcp.translation.vector - goal.translation.vector).norm(), tcp.rotation.angle_to(&goal.rotation))
+    }
+
+    /// Holds `q` until the TCP is within tolerance of `goal`, at most `t_arrive_max`.
+    /// Returns whether it arrived and the error when the wait ended.
+    fn arrive(&mut self, q: &[f64; 7], goal: &Pose, cfg: &ExecConfig) -> Result<(bool, f64, f64), Unstable> {
+        let n = (cfg.t_arrive_max / self.dt).round() as usize;
+        for k in 0..=n {
+            let (e, r) = self.tcp_error(goal);
+            let arrived = e <= cfg.arrive_pos_tol && r <= cfg.arrive_rot_tol;
+            if arrived || k == n {
+                return Ok((arrived, e, r));
+            }
+            self.step(q, &[0.0; 7])?;
+        }
+        unreachable!("the loop returns at k == n")
+    }
+
+    /// Closes the fingers at the hand's speed, holding the arm at `q`, until they stall (on
+    /// an object, or fully closed) with the servo at its force limit, or `t_close_max`
+    /// passes; then the target jumps beyond fully closed so the full squeeze force holds
+    /// (the servo is already saturated, so the force does not jump).
+    fn close(&mut self, q: &[f64; 7], cfg: &ExecConfig) -> Result<(), Unstable> {
+        self.finger_goal = self.layout.finger_ctrl_min;
+        self.mon.closing = true;
+        let n = (cfg.t_close_max / self.dt).round() as usize;
+        let window = (0.03 / self.dt).round() as usize;
+        let mut stalled = 0;
+        for _ in 0..n {
+            self.step(q, &[0.0; 7])?;
+            let slow = self.layout.finger_speed(self.data) < cfg.stall_speed;
+            stalled = if slow && self.layout.finger_saturated(self.data) { stalled + 1 } else { 0 };
+            if stalled >= window {
+                break;
+            }
+        }
+        self.finger_cmd = self.finger_goal;
+        self.mon.closing = false;
+        Ok(())
+    }
 }
 
 /// Executes a planned grasp in `data` (which must be in the settled state, arm at ready).
+/// Phases: open to the planned width while moving to the pre-grasp; wait there until the
+/// TCP arrives; approach in a straight line; wait until the TCP arrives at the grasp; close
+/// with the squeeze force; lift; hold; judge.
 pub fn execute<M: ModelType>(
     data: &mut MjData<M>,
     layout: &Layout,
@@ -329,53 +424,44 @@ pub fn execute<M: ModelType>(
     targets: &[usize],
     cfg: &ExecConfig,
 ) -> Execution {
-    let mut steps = 0;
+    let dt = data.model().opt().timestep;
     let start = layout.arm_q(data);
     let open = ((width + cfg.open_margin) / 2.0).min(FINGER_MAX);
-    layout.set_finger_ctrl(data, open);
-    let mut mon = Monitor { diag: ExecDiagnostics::default(), closing: false };
-    let fail = |steps, mon: &Monitor| Execution { outcome: Outcome::SimError, held_instance: None, steps, diagnostics: mon.diag };
-    if !run_phase(data, layout, cfg.t_move, &mut steps, &mut mon, |s| lerp(&start, &plan.pregrasp, smoothstep(s))) {
-        return fail(steps, &mon);
-    }
-    if !run_phase(data, layout, cfg.t_approach, &mut steps, &mut mon, |s| path_at(&plan.pregrasp, &plan.approach, s)) {
-        return fail(steps, &mon);
-    }
-    let grasp_q = *plan.approach.last().unwrap_or(&plan.pregrasp);
-    let tcp_now = layout.tcp_pose(data);
-    mon.diag.tcp_error_m = Some((tcp_now.translation.vector - plan.tcp.translation.vector).norm());
-    mon.diag.tcp_error_rad = Some(tcp_now.rotation.angle_to(&plan.tcp.rotation));
-    mon.closing = true;
-    layout.set_finger_ctrl(data, 0.0);
-    if !run_phase(data, layout, cfg.t_close, &mut steps, &mut mon, |_| grasp_q) {
-        return fail(steps, &mon);
-    }
-    mon.closing = false;
-    let pinched_after_close = pinched(data, layout);
-    if cfg.stop_when_hopeless && !pinched_after_close.iter().any(|i| targets.contains(i)) {
-        return Execution { outcome: Outcome::Empty, held_instance: None, steps, diagnostics: mon.diag };
-    }
-    if !run_phase(data, layout, cfg.t_lift, &mut steps, &mut mon, |s| path_at(&grasp_q, &plan.lift, s)) {
-        return fail(steps, &mon);
-    }
-    let top = *plan.lift.last().unwrap_or(&grasp_q);
-    if !run_phase(data, layout, cfg.t_hold, &mut steps, &mut mon, |_| top) {
-        return fail(steps, &mon);
-    }
-    let held: Vec<usize> = pinched(data, layout)
-        .into_iter()
-        .filter(|&i| layout.object_pose(data, i).translation.vector.z - rest_heights[i] >= cfg.success_height)
-        .collect();
-    let (outcome, held_instance) = if let Some(&t) = held.iter().find(|i| targets.contains(i)) {
-        (Outcome::Success, Some(t))
-    } else if let Some(&o) = held.first() {
-        (Outcome::WrongObject, Some(o))
-    } else if pinched_after_close.iter().any(|i| targets.contains(i)) {
-        (Outcome::Slipped, None)
-    } else {
-        (Outcome::Empty, None)
-    };
-    Execution { outcome, held_instance, steps, diagnostics: mon.diag }
+    let finger_cmd = data.ctrl()[layout.finger_act];
+    let mut run = Stepper { data, layout, dt, steps: 0, mon: Monitor::default(), finger_cmd, finger_goal: open };
+    let result = (|| -> Result<(Outcome, Option<usize>), Unstable> {
+        let pregrasp_tcp = offset_along_approach(&plan.tcp, cfg.pregrasp_distance);
+        run.follow(cfg.t_move, |s| lerp(&start, &plan.pregrasp, smoothstep(s)))?;
+        let (at_pregrasp, _, _) = run.arrive(&plan.pregrasp, &pregrasp_tcp, cfg)?;
+        run.follow(cfg.t_approach, |s| path_at(&plan.pregrasp, &plan.approach, s))?;
+        let grasp_q = *plan.approach.last().unwrap_or(&plan.pregrasp);
+        let (at_grasp, e, r) = run.arrive(&grasp_q, &plan.tcp, cfg)?;
+        run.mon.diag.arrived = Some(at_pregrasp && at_grasp);
+        (run.mon.diag.tcp_error_m, run.mon.diag.tcp_error_rad) = (Some(e), Some(r));
+        run.close(&grasp_q, cfg)?;
+        let pinched_after_close = pinched(run.data, layout);
+        if cfg.stop_when_hopeless && !pinched_after_close.iter().any(|i| targets.contains(i)) {
+            return Ok((Outcome::Empty, None));
+        }
+        run.follow(cfg.t_lift, |s| path_at(&grasp_q, &plan.lift, s))?;
+        let top = *plan.lift.last().unwrap_or(&grasp_q);
+        run.follow(cfg.t_hold, |_| top)?;
+        let held: Vec<usize> = pinched(run.data, layout)
+            .into_iter()
+            .filter(|&i| layout.object_pose(run.data, i).translation.vector.z - rest_heights[i] >= cfg.success_height)
+            .collect();
+        Ok(if let Some(&t) = held.iter().find(|i| targets.contains(i)) {
+            (Outcome::Success, Some(t))
+        } else if let Some(&o) = held.first() {
+            (Outcome::WrongObject, Some(o))
+        } else if pinched_after_close.iter().any(|i| targets.contains(i)) {
+            (Outcome::Slipped, None)
+        } else {
+            (Outcome::Empty, None)
+        })
+    })();
+    let (outcome, held_instance) = result.unwrap_or((Outcome::SimError, None));
+    Execution { outcome, held_instance, steps: run.steps, diagnostics: run.mon.diag }
 }
 
 /// Plans and executes one grasp (TCP pose + width) from the settled state in `data`: the

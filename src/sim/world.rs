@@ -19,6 +19,11 @@ pub const READY_Q: [f64; 7] = [
 ];
 /// Largest finger opening per finger, metres (the hand opens 2 x this).
 pub const FINGER_MAX: f64 = 0.04;
+/// The Franka Hand's finger speed limit, m/s per finger (FACTS.md).
+pub const FINGER_SPEED: f64 = 0.05;
+/// The speed at which the execution moves the finger servo's target: 2% under the limit,
+/// the margin the servo needs so that its transients (contact, arm motion) stay under it.
+pub const FINGER_COMMAND_SPEED: f64 = 0.98 * FINGER_SPEED;
 
 /// Indices into a compiled model.
 #[derive(Clone, Debug)]
@@ -37,6 +42,14 @@ pub struct Layout {
     pub arm_act: [usize; 7],
     /// Actuator index of the finger servo (target = opening per finger).
     pub finger_act: usize,
+    /// The finger servo's lowest control: beyond fully closed, so the servo saturates at
+    /// its force limit (the squeeze force) whatever the object's width.
+    pub finger_ctrl_min: f64,
+    /// The finger servo's force limit (tendon force; each finger gets half).
+    pub finger_force_limit: f64,
+    /// Per arm joint: (kv + joint damping) / kp of its servo, the lag per unit joint speed
+    /// that the velocity feed-forward adds to the target.
+    pub arm_lead: [f64; 7],
     /// The TCP site.
     pub tcp_site: usize,
     /// Left and right finger pad geoms.
@@ -92,6 +105,13 @@ impl Layout {
         let finger_qpos = [model.jnt_qposadr()[fl] as usize, model.jnt_qposadr()[fr] as usize];
         let finger_dof = [model.jnt_dofadr()[fl] as usize, model.jnt_dofadr()[fr] as usize];
         let finger_act = id(model, MjtObjBase::mjOBJ_ACTUATOR, "act_fingers")?;
+        let finger_ctrl_min = model.actuator_ctrlrange()[finger_act][0];
+        let finger_force_limit = model.actuator_forcerange()[finger_act][1];
+        let arm_lead = std::array::from_fn(|i| {
+            let a = arm_act[i];
+            let (kp, kv) = (model.actuator_gainprm()[a][0], -model.actuator_biasprm()[a][2]);
+            (kv + model.dof_damping()[arm_dof[i]]) / kp
+        });
         let tcp_site = id(model, MjtObjBase::mjOBJ_SITE, "tcp")?;
         let finger_geoms = [
             id(model, MjtObjBase::mjOBJ_GEOM, "left_finger_pad")?,
@@ -130,6 +150,9 @@ impl Layout {
             finger_dof,
             arm_act,
             finger_act,
+            finger_ctrl_min,
+            finger_force_limit,
+            arm_lead,
             tcp_site,
             finger_geoms,
             geom_instance,
@@ -160,6 +183,32 @@ impl Layout {
         for i in 0..7 {
             data.ctrl_mut()[self.arm_act[i]] = q[i];
         }
+    }
+
+    /// Sets the arm servo targets to follow joint positions `q` moving at `qdot`: the
+    /// position servos' damping would make the arm lag a moving target by
+    /// (kv + damping) / kp x qdot, so that lead is added to the target (velocity feed-forward).
+    pub fn set_arm_target<M: ModelType>(&self, data: &mut MjData<M>, q: &[f64; 7], qdot: &[f64; 7]) {
+        for i in 0..7 {
+            data.ctrl_mut()[self.arm_act[i]] = q[i] + self.arm_lead[i] * qdot[i];
+        }
+    }
+
+    /// Sets the finger servo's raw target (per finger; below 0 squeezes, see
+    /// [`Layout::finger_ctrl_min`]).
+    pub fn set_finger_target<M: ModelType>(&self, data: &mut MjData<M>, target: f64) {
+        data.ctrl_mut()[self.finger_act] = target.clamp(self.finger_ctrl_min, FINGER_MAX);
+    }
+
+    /// True when the finger servo pushes at (98% of) its force limit.
+    pub fn finger_saturated<M: ModelType>(&self, data: &MjData<M>) -> bool {
+        data.actuator_force()[self.finger_act].abs() >= 0.98 * self.finger_force_limit
+    }
+
+    /// The faster finger's speed, m/s.
+    pub fn finger_speed<M: ModelType>(&self, data: &MjData<M>) -> f64 {
+        let v = data.qvel();
+        v[self.finger_dof[0]].abs().max(v[self.finger_dof[1]].abs())
     }
 
     /// Sets the finger servo target: the opening of each finger (half the hand's width).
