@@ -98,7 +98,7 @@ pub fn record(scene: &Scene, frame: &Frame) -> SceneRecord {
         .collect();
     let settle = SettleStats { build_s: 0.0, settle_s: 0.0, ..scene.stats.clone() };
     SceneRecord {
-        scenario: scene.scenario.name().to_string(),
+        scenario: scene.population.label.clone(),
         seed: scene.seed,
         table_height: TABLE_HEIGHT,
         target_kind: scene.target_kind_name().to_string(),

@@ -51,6 +51,15 @@ impl Default for SettleConfig {
     }
 }
 
+/// What a scene drops: a label (the scenario's name; it also seeds the scene) and a count.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Population {
+    /// Scenario name, or another label for scenes outside the six scenarios.
+    pub label: String,
+    /// Number of objects.
+    pub count: usize,
+}
+
 /// One object in a scene.
 #[derive(Clone, Debug, Serialize)]
 pub struct Instance {
@@ -85,8 +94,8 @@ pub struct SettleStats {
 
 /// A settled scene: its model, its settled state, and what is in it.
 pub struct Scene {
-    /// Scenario.
-    pub scenario: Scenario,
+    /// What was dropped (a scenario, or a data-collection arrangement).
+    pub population: Population,
     /// Scene seed.
     pub seed: u64,
     /// The object kinds of the set, in library order.
@@ -149,17 +158,27 @@ fn drop_position<R: Rng>(rng: &mut R, radius: f64, placed: &[([f64; 3], f64)]) -
 impl Scene {
     /// Builds and settles the scene of `scenario` with `seed` from the set's kinds.
     pub fn build(scenario: Scenario, seed: u64, kinds: Vec<ObjectKind>, settle: &SettleConfig) -> Result<Scene> {
+        let population = Population { label: scenario.name().to_string(), count: scenario.copies() * kinds.len() };
+        Scene::build_population(population, seed, kinds, settle)
+    }
+
+    /// Builds and settles `population.count` objects of the set's kinds (whole copies of the
+    /// set, shuffled, the first `count` kept) with `seed`.
+    pub fn build_population(population: Population, seed: u64, kinds: Vec<ObjectKind>, settle: &SettleConfig) -> Result<Scene> {
         if kinds.is_empty() {
-            bail!("object set '{}' has no objects", scenario.object_set());
+            bail!("the object set for '{}' has no objects", population.label);
         }
+        let label = population.label.as_str();
         let t0 = Instant::now();
-        let scene_seed = rng::derive(rng::derive(seed, scenario.name()), "scene");
+        let scene_seed = rng::derive(rng::derive(seed, label), "scene");
         let mut rng = rng::stream(scene_seed);
-        let mut instances: Vec<Instance> = (0..scenario.copies())
+        let copies = population.count.div_ceil(kinds.len());
+        let mut instances: Vec<Instance> = (0..copies)
             .flat_map(|_| kinds.iter().enumerate())
             .map(|(k, kind)| Instance { id: 0, kind: k, kind_name: kind.name.clone() })
             .collect();
         instances.shuffle(&mut rng);
+        instances.truncate(population.count);
         for (i, inst) in instances.iter_mut().enumerate() {
             inst.id = i;
         }
@@ -189,7 +208,7 @@ impl Scene {
         stats.build_s = build_s;
         stats.settle_s = t1.elapsed().as_secs_f64();
 
-        let target_seed = rng::derive(rng::derive(seed, scenario.name()), "target");
+        let target_seed = rng::derive(rng::derive(seed, label), "target");
         let mut trng = rng::stream(target_seed);
         let present: Vec<usize> = {
             let mut k: Vec<usize> = instances.iter().map(|i| i.kind).collect();
@@ -203,7 +222,7 @@ impl Scene {
         let settled_qpos = data.qpos().to_vec();
         let settled_ctrl = data.ctrl().to_vec();
         Ok(Scene {
-            scenario,
+            population,
             seed,
             kinds,
             instances,
