@@ -199,10 +199,106 @@ pub enum Command {
     Scenarios(ObjectArgs),
     /// Build, settle and render one scene; write scene.xml, rgb.png, depth.png, mask.png, scene.json.
     Scene(SceneArgs),
+    /// Collect labelled grasp attempts on random clutter of the training blocks (resumable
+    /// per arrangement): OUT/manifest.json, arrangements.jsonl, candidates.csv.
+    Collect {
+        /// Output folder (rerun the same command to resume).
+        #[arg(long)]
+        out: PathBuf,
+        /// Arrangements 0..N to collect (the paper: 3000).
+        #[arg(long, default_value_t = 3000)]
+        arrangements: usize,
+        /// Grasp attempts per arrangement, all from the same settled state (the paper: 32).
+        #[arg(long, default_value_t = 32)]
+        attempts: usize,
+        /// Base seed.
+        #[arg(long, default_value_t = 1)]
+        seed: u64,
+        /// Object count range per arrangement, MIN-MAX.
+        #[arg(long, default_value = "10-35")]
+        objects_per_scene: String,
+        /// Samplers and their shares of the attempts, NAME=SHARE,... (uniform, normal_partial,
+        /// normal_truth).
+        #[arg(long, default_value = "uniform=0.5,normal_truth=0.5")]
+        samplers: String,
+        /// Execute every attempt in full (no stop once no target is between the pads).
+        #[arg(long)]
+        no_shortcut: bool,
+        /// Also execute every attempt in full and record both labels (checks the shortcut).
+        #[arg(long)]
+        verify_shortcut: bool,
+        /// Take the K-th of N disjoint slices of the arrangements (a cluster job array).
+        #[arg(long, default_value = "0/1")]
+        shard: String,
+        /// Worker threads.
+        #[arg(long, default_value_t = 1)]
+        jobs: usize,
+        #[command(flatten)]
+        objects: ObjectArgs,
+        #[command(flatten)]
+        camera: CameraArgs,
+    },
+    /// Arrangements, attempts and positives per sampler and per density of a dataset folder
+    /// (printed and written to DIR/stats.csv).
+    DatasetStats {
+        /// Dataset folder.
+        dir: PathBuf,
+    },
+}
+
+/// Parses `MIN-MAX`.
+fn parse_range(s: &str, flag: &str) -> Result<(usize, usize)> {
+    let parsed = s.split_once('-').and_then(|(a, b)| Some((a.trim().parse().ok()?, b.trim().parse().ok()?)));
+    parsed.ok_or_else(|| anyhow::anyhow!("{flag} '{s}': expected MIN-MAX, e.g. 10-35"))
+}
+
+/// Parses `NAME=SHARE,...`.
+fn parse_shares(s: &str, flag: &str) -> Result<Vec<(String, f64)>> {
+    s.split(',')
+        .map(|part| {
+            let (name, share) = part.split_once('=').ok_or_else(|| anyhow::anyhow!("{flag} '{part}': expected NAME=SHARE, e.g. uniform=0.5"))?;
+            let share: f64 = share.trim().parse().map_err(|_| anyhow::anyhow!("{flag} '{part}': SHARE must be a number"))?;
+            Ok((name.trim().to_string(), share))
+        })
+        .collect()
 }
 
 pub fn run(cli: Cli) -> Result<()> {
     match cli.command {
+        Command::Collect { out, arrangements, attempts, seed, objects_per_scene, samplers, no_shortcut, verify_shortcut, shard, jobs, objects, camera } => {
+            use clutterbench::dataset::{arrangement::World, collect, CollectConfig, Shard};
+            let (min_objects, max_objects) = parse_range(&objects_per_scene, "--objects-per-scene")?;
+            let config = CollectConfig {
+                seed,
+                arrangements,
+                attempts,
+                min_objects,
+                max_objects,
+                samplers: parse_shares(&samplers, "--samplers")?,
+                shortcut: !no_shortcut,
+                verify_shortcut,
+            };
+            let blocks = objects.load(Scenario::BlockNormal)?;
+            let world = World { camera: camera.config(), settle: SettleConfig::default(), exec: Default::default() };
+            let req = collect::CollectRequest { config, shard: Shard::parse(&shard)?, out: out.clone(), jobs, blocks: &blocks, world };
+            let s = collect::run(&req)?;
+            println!(
+                "{} arrangements, {} attempts, {} positive ({:.1}%) in {}; this run: {} attempts in {:.0} s ({:.2} grasps/s)",
+                s.arrangements,
+                s.candidates,
+                s.positives,
+                100.0 * s.positives as f64 / s.candidates.max(1) as f64,
+                out.display(),
+                s.new_candidates,
+                s.seconds,
+                s.new_candidates as f64 / s.seconds.max(1e-9)
+            );
+            Ok(())
+        }
+        Command::DatasetStats { dir } => {
+            clutterbench::dataset::stats::run(&dir)?;
+            Ok(())
+        }
         Command::Table { runs, out, name, order } => {
             use clutterbench::harness::collect;
             let files = collect::find_summaries(&runs)?;

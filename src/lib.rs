@@ -14,10 +14,12 @@
 //! - [`grasp`]: `Grasp { pose, width }`, the hand geometry, grasp samplers.
 //! - [`planner`]: the `Planner` trait and every planner.
 //! - [`harness`]: trials, the resumable parallel runner, result files.
+//! - [`dataset`]: grasp data collection (labelled attempts on training clutter) and statistics.
 //! - [`nn`]: the networks (candle): 3D convolutions, autoencoder, shape completion, GSP, G2N2.
 #![warn(missing_docs)]
 
 pub mod grasp;
+pub mod dataset;
 pub mod harness;
 pub mod imaging;
 pub mod math;

@@ -1,0 +1,204 @@
+//! Arrangements: random clutter of the training blocks (never the novel objects) with an
+//! object count spread over normal to dense, and the grasp candidates attempted on each.
+//! Everything is a function of (collection seed, arrangement index).
+use crate::grasp::Grasp;
+use crate::objects::ObjectKind;
+use crate::observation::Observation;
+use crate::planner::sampling::{interleave, sample_all, SamplerKind};
+use crate::rng;
+use crate::sim::camera::CameraConfig;
+use crate::sim::execute::ExecConfig;
+use crate::sim::scene::{Population, Scene, SettleConfig};
+use anyhow::{bail, Result};
+use rand::Rng;
+use serde::{Deserialize, Serialize};
+
+/// The label that seeds collection scenes (distinct from every scenario's).
+pub const LABEL: &str = "train-blocks";
+
+/// What a collection does.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct CollectConfig {
+    /// Base seed of the collection.
+    pub seed: u64,
+    /// Arrangements 0..n.
+    pub arrangements: usize,
+    /// Grasp attempts per arrangement (all from the same settled state).
+    pub attempts: usize,
+    /// Fewest objects in an arrangement.
+    pub min_objects: usize,
+    /// Most objects in an arrangement.
+    pub max_objects: usize,
+    /// The samplers whose candidates are attempted, with their share of the attempts.
+    pub samplers: Vec<(String, f64)>,
+    /// Stop an attempt after closing when no target is between the pads (label 0 then; the
+    /// outcome is `empty`). Checked against full execution by `--verify-shortcut`.
+    pub shortcut: bool,
+    /// Also execute every attempt in full and record both labels.
+    pub verify_shortcut: bool,
+}
+
+impl Default for CollectConfig {
+    fn default() -> Self {
+        CollectConfig {
+            seed: 1,
+            arrangements: 3000,
+            attempts: 32,
+            min_objects: 10,
+            max_objects: 35,
+            samplers: vec![("uniform".into(), 0.5), ("normal_truth".into(), 0.5)],
+            shortcut: true,
+            verify_shortcut: false,
+        }
+    }
+}
+
+/// Settings that are not the collection's own but decide its labels (recorded in the manifest).
+#[derive(Clone, Debug, Serialize)]
+pub struct World {
+    /// Camera.
+    pub camera: CameraConfig,
+    /// Settling.
+    pub settle: SettleConfig,
+    /// Execution (the shortcut flag is set from [`CollectConfig::shortcut`]).
+    pub exec: ExecConfig,
+}
+
+/// The K-th of N disjoint slices of the arrangements (index % N == K).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub struct Shard {
+    /// Slice index, 0-based.
+    pub index: usize,
+    /// Number of slices.
+    pub count: usize,
+}
+
+impl Shard {
+    /// The whole collection.
+    pub const ALL: Shard = Shard { index: 0, count: 1 };
+
+    /// Parses `K/N`.
+    pub fn parse(s: &str) -> Result<Shard> {
+        let Some((k, n)) = s.split_once('/') else { bail!("--shard '{s}': expected K/N, e.g. 0/4") };
+        let (k, n): (usize, usize) = match (k.trim().parse(), n.trim().parse()) {
+            (Ok(k), Ok(n)) => (k, n),
+            _ => bail!("--shard '{s}': K and N must be whole numbers (K/N, e.g. 0/4)"),
+        };
+        if n == 0 || k >= n {
+            bail!("--shard '{s}': need 0 <= K < N");
+        }
+        Ok(Shard { index: k, count: n })
+    }
+
+    /// True when arrangement `a` belongs to this shard.
+    pub fn contains(&self, a: usize) -> bool {
+        a % self.count == self.index
+    }
+}
+
+impl CollectConfig {
+    /// Checks the settings, naming the flag to fix.
+    pub fn validate(&self) -> Result<()> {
+        if self.attempts == 0 {
+            bail!("--attempts must be at least 1");
+        }
+        if self.min_objects == 0 || self.min_objects > self.max_objects {
+            bail!("--objects {}-{}: need 1 <= MIN <= MAX", self.min_objects, self.max_objects);
+        }
+        if self.samplers.is_empty() {
+            bail!("--samplers: name at least one sampler");
+        }
+        for (name, share) in &self.samplers {
+            sampler_by_name(name)?;
+            if !(*share > 0.0) {
+                bail!("--samplers: share of '{name}' must be positive");
+            }
+        }
+        Ok(())
+    }
+
+    /// Arrangement `a`'s seed.
+    pub fn arrangement_seed(&self, a: usize) -> u64 {
+        rng::derive_index(rng::derive(self.seed, LABEL), a as u64)
+    }
+
+    /// Arrangement `a`'s object count, uniform over [min, max].
+    pub fn object_count(&self, a: usize) -> usize {
+        rng::stream(rng::derive(self.arrangement_seed(a), "count")).gen_range(self.min_objects..=self.max_objects)
+    }
+
+    /// Builds and settles arrangement `a` from the training blocks.
+    pub fn build(&self, a: usize, blocks: &[ObjectKind], settle: &SettleConfig) -> Result<Scene> {
+        let population = Population { label: LABEL.to_string(), count: self.object_count(a) };
+        Scene::build_population(population, self.arrangement_seed(a), blocks.to_vec(), settle)
+    }
+
+    /// Attempts per sampler: shares rounded so they sum to `attempts` (largest remainders).
+    pub fn attempts_per_sampler(&self) -> Result<Vec<(SamplerKind, usize)>> {
+        let total: f64 = self.samplers.iter().map(|s| s.1).sum();
+        let exact: Vec<f64> = self.samplers.iter().map(|s| s.1 / total * self.attempts as f64).collect();
+        let mut counts: Vec<usize> = exact.iter().map(|e| e.floor() as usize).collect();
+        let mut order: Vec<usize> = (0..exact.len()).collect();
+        order.sort_by(|&a, &b| (exact[b] - exact[b].floor()).partial_cmp(&(exact[a] - exact[a].floor())).unwrap().then(a.cmp(&b)));
+        let mut left = self.attempts - counts.iter().sum::<usize>();
+        for i in order {
+            if left == 0 {
+                break;
+            }
+            counts[i] += 1;
+            left -= 1;
+        }
+        self.samplers.iter().zip(counts).map(|((n, _), c)| Ok((sampler_by_name(n)?, c))).collect()
+    }
+
+    /// The candidate stream of arrangement `a`, per sampler: oversampled (4x) so that
+    /// candidates IK cannot reach can be skipped; round-robin over the target instances.
+    pub fn candidate_pool(&self, a: usize, scene: &Scene, obs: &Observation) -> Result<Vec<(SamplerKind, usize, Vec<(usize, Grasp)>)>> {
+        let visible = obs.target_instances.iter().filter(|&&i| obs.cloud(i).is_some()).count().max(1);
+        let mut out = Vec::new();
+        for (sampler, n) in self.attempts_per_sampler()? {
+            let per_instance = (4 * n).div_ceil(visible);
+            let seed = rng::derive(self.arrangement_seed(a), sampler.name());
+            let all = sample_all(&[sampler], obs, Some(scene), per_instance, seed);
+            let mut lists: Vec<Vec<(usize, Grasp)>> = Vec::new();
+            let mut last = usize::MAX;
+            for (_, inst, g) in all {
+                if inst != last {
+                    lists.push(Vec::new());
+                    last = inst;
+                }
+                lists.last_mut().expect("pushed").push((inst, g));
+            }
+            out.push((sampler, n, interleave(lists)));
+        }
+        Ok(out)
+    }
+}
+
+/// A sampler by its result-file name.
+pub fn sampler_by_name(name: &str) -> Result<SamplerKind> {
+    SamplerKind::ALL.into_iter().find(|s| s.name() == name).ok_or_else(|| {
+        anyhow::anyhow!("unknown sampler '{name}' (--samplers); known: {}", SamplerKind::ALL.map(|s| s.name()).join(", "))
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn shares_round_to_the_attempts_and_shards_partition() {
+        let cfg = CollectConfig { attempts: 32, samplers: vec![("uniform".into(), 1.0), ("normal_truth".into(), 1.0), ("normal_partial".into(), 1.0)], ..Default::default() };
+        let counts: Vec<usize> = cfg.attempts_per_sampler().unwrap().into_iter().map(|c| c.1).collect();
+        assert_eq!(counts.iter().sum::<usize>(), 32);
+        assert_eq!(counts, vec![11, 11, 10]);
+        let shards: Vec<Shard> = (0..3).map(|k| Shard::parse(&format!("{k}/3")).unwrap()).collect();
+        for a in 0..30 {
+            assert_eq!(shards.iter().filter(|s| s.contains(a)).count(), 1);
+        }
+        assert!(Shard::parse("3/3").is_err() && Shard::parse("x").is_err() && Shard::parse("1/0").is_err());
+        let counts: Vec<usize> = (0..200).map(|a| cfg.object_count(a)).collect();
+        assert!(counts.iter().all(|&n| (10..=35).contains(&n)) && counts.contains(&10) && counts.contains(&35));
+        assert!(CollectConfig { samplers: vec![("vae".into(), 1.0)], ..Default::default() }.validate().unwrap_err().to_string().contains("--samplers"));
+    }
+}

@@ -1,0 +1,215 @@
+//! `clutterbench collect`: labelled grasp attempts on random clutter of the training blocks.
+//! Per arrangement: build and settle the scene, render one observation, draw the candidates
+//! of every configured sampler, and attempt each from the same settled state (the
+//! [`Rehearsal`] restores it; nothing is rebuilt) with the arm, the execution every trial uses.
+//! Arrangements run in parallel (rayon, one scene per worker) and are appended as they finish;
+//! `--shard K/N` takes every N-th arrangement, so shards run as a cluster job array.
+use super::arrangement::{CollectConfig, Shard, World};
+use super::store::{encode_f64s, ArrangementRecord, CandidateRecord, Dataset};
+use crate::math::{pos, quat_wxyz};
+use crate::objects::ObjectKind;
+use crate::rng;
+use crate::sim::camera::{self, Frame};
+use crate::sim::execute::{ExecConfig, Outcome};
+use crate::sim::rehearsal::Rehearsal;
+use crate::sim::scene::TABLE_HEIGHT;
+use anyhow::{anyhow, bail, Context, Result};
+use indicatif::{ProgressBar, ProgressStyle};
+use rayon::prelude::*;
+use std::io::IsTerminal;
+use std::path::PathBuf;
+use std::sync::Mutex;
+use std::time::Instant;
+
+/// A collection request.
+pub struct CollectRequest<'a> {
+    /// What to collect.
+    pub config: CollectConfig,
+    /// Which slice of the arrangements.
+    pub shard: Shard,
+    /// Output folder.
+    pub out: PathBuf,
+    /// Worker threads.
+    pub jobs: usize,
+    /// The training blocks.
+    pub blocks: &'a [ObjectKind],
+    /// Camera, settling and execution settings.
+    pub world: World,
+}
+
+/// What a finished (or resumed) collection holds.
+#[derive(Clone, Debug)]
+pub struct CollectSummary {
+    /// Finished arrangements in the folder.
+    pub arrangements: usize,
+    /// Attempts in the folder.
+    pub candidates: usize,
+    /// Successful attempts.
+    pub positives: usize,
+    /// Attempts made by this command.
+    pub new_candidates: usize,
+    /// Wall seconds of this command.
+    pub seconds: f64,
+}
+
+/// A 64-bit hash of the rendered depth and instance mask: rebuilt observations must match.
+pub fn observation_hash(frame: &Frame) -> String {
+    let mut h = rng::mix64(frame.depth.len() as u64);
+    for d in &frame.depth {
+        h = rng::mix64(h ^ d.to_bits() as u64);
+    }
+    for m in &frame.instance_mask {
+        h = rng::mix64(h ^ (*m as u32 as u64) ^ 0x6d61_736b_0000_0000);
+    }
+    format!("{h:016x}")
+}
+
+/// Collects arrangement `a`: the scene, its observation and every attempt.
+pub fn collect_arrangement(cfg: &CollectConfig, world: &World, blocks: &[ObjectKind], a: usize) -> Result<(ArrangementRecord, Vec<CandidateRecord>)> {
+    let seed = cfg.arrangement_seed(a);
+    let scene = cfg.build(a, blocks, &world.settle).with_context(|| format!("building arrangement {a} (seed {seed})"))?;
+    let exec = ExecConfig { stop_when_hopeless: cfg.shortcut, ..world.exec };
+    let mut rehearsal = Rehearsal::new(&scene, exec)?;
+    let mut full = if cfg.verify_shortcut { Some(Rehearsal::new(&scene, ExecConfig { stop_when_hopeless: false, ..world.exec })?) } else { None };
+    let mut noise_rng = rng::stream(rng::derive(seed, "camera-noise"));
+    let frame = camera::render(rehearsal.data_mut(), &scene.layout, &world.camera, &mut noise_rng)?;
+    let obs = camera::observation(&frame, &scene.target_instances, TABLE_HEIGHT);
+    let mut records = Vec::new();
+    let mut unreachable = 0;
+    for (sampler, n, pool) in cfg.candidate_pool(a, &scene, &obs)? {
+        let mut taken = 0;
+        for (instance, g) in pool {
+            if taken == n {
+                break;
+            }
+            let Some(plan) = rehearsal.plan(&g.pose) else {
+                unreachable += 1;
+                continue;
+            };
+            taken += 1;
+            let e = rehearsal.execute(&plan, g.width);
+            let label_full = full.as_mut().map(|f| (f.execute(&plan, g.width).outcome == Outcome::Success) as u8);
+            let (p, q) = (pos(&g.pose), quat_wxyz(&g.pose));
+            records.push(CandidateRecord {
+                arrangement: a,
+                attempt: records.len(),
+                sampler: sampler.name().to_string(),
+                instance,
+                x: p[0],
+                y: p[1],
+                z: p[2],
+                qw: q[0],
+                qx: q[1],
+                qy: q[2],
+                qz: q[3],
+                width: g.width,
+                outcome: e.outcome,
+                label: (e.outcome == Outcome::Success) as u8,
+                held_instance: e.held_instance,
+                steps: e.steps,
+                label_full,
+            });
+        }
+    }
+    let arrangement = ArrangementRecord {
+        index: a,
+        seed,
+        n_objects: scene.instances.len(),
+        target_kind: scene.target_kind_name().to_string(),
+        target_instances: scene.target_instances.clone(),
+        visible_targets: scene.target_instances.iter().filter(|&&i| obs.cloud(i).is_some()).count(),
+        at_rest: scene.stats.at_rest,
+        settle_steps: scene.stats.steps,
+        observation_hash: observation_hash(&frame),
+        unreachable,
+        settled_qpos: encode_f64s(&scene.settled_qpos),
+    };
+    Ok((arrangement, records))
+}
+
+/// Runs (or resumes) a collection.
+pub fn run(req: &CollectRequest<'_>) -> Result<CollectSummary> {
+    req.config.validate()?;
+    if req.jobs == 0 {
+        bail!("--jobs must be at least 1");
+    }
+    let t0 = Instant::now();
+    let mut dataset = Dataset::open(&req.out, &req.config, &req.world)?;
+    let done = dataset.finished();
+    let todo: Vec<usize> = (0..req.config.arrangements).filter(|&a| req.shard.contains(a) && !done.contains(&a)).collect();
+    let in_shard = (0..req.config.arrangements).filter(|&a| req.shard.contains(a)).count();
+    let progress = Mutex::new(CollectProgress::new(in_shard as u64, (in_shard - todo.len()) as u64));
+    let sink = Mutex::new(&mut dataset);
+    let pool = rayon::ThreadPoolBuilder::new().num_threads(req.jobs).build().map_err(|e| anyhow!("starting {} worker threads: {e}", req.jobs))?;
+    pool.install(|| {
+        todo.par_iter().with_max_len(1).try_for_each(|&a| -> Result<()> {
+            let (arr, cands) = collect_arrangement(&req.config, &req.world, req.blocks, a)?;
+            let (n, pos) = (cands.len() as u64, cands.iter().filter(|c| c.label == 1).count() as u64);
+            sink.lock().map_err(|_| anyhow!("a worker panicked"))?.append(arr, cands)?;
+            progress.lock().map_err(|_| anyhow!("a worker panicked"))?.finish_arrangement(n, pos);
+            Ok(())
+        })
+    })?;
+    drop(sink);
+    progress.into_inner().map_err(|_| anyhow!("a worker panicked"))?.finish();
+    let all_done = (0..req.config.arrangements).filter(|&a| req.shard.contains(a)).all(|a| dataset.finished().contains(&a));
+    if all_done {
+        dataset.finalize()?;
+    }
+    let new_candidates = dataset.candidates.len() - dataset.candidates.iter().filter(|c| done.contains(&c.arrangement)).count();
+    Ok(CollectSummary {
+        arrangements: dataset.arrangements.len(),
+        candidates: dataset.candidates.len(),
+        positives: dataset.candidates.iter().filter(|c| c.label == 1).count(),
+        new_candidates,
+        seconds: t0.elapsed().as_secs_f64(),
+    })
+}
+
+/// Progress for people: arrangements, grasps/s and the positive rate.
+struct CollectProgress {
+    bar: Option<ProgressBar>,
+    total: u64,
+    done: u64,
+    grasps: u64,
+    positives: u64,
+    start: Instant,
+    last_line: Instant,
+}
+
+impl CollectProgress {
+    fn new(total: u64, done: u64) -> CollectProgress {
+        let bar = std::io::stderr().is_terminal().then(|| {
+            let b = ProgressBar::new(total);
+            b.set_style(ProgressStyle::with_template("collect [{bar:30}] {pos}/{len} arrangements {msg} ETA {eta}").expect("valid template").progress_chars("=> "));
+            b.set_position(done);
+            b
+        });
+        CollectProgress { bar, total, done, grasps: 0, positives: 0, start: Instant::now(), last_line: Instant::now() }
+    }
+
+    fn finish_arrangement(&mut self, grasps: u64, positives: u64) {
+        self.done += 1;
+        self.grasps += grasps;
+        self.positives += positives;
+        let rate = self.grasps as f64 / self.start.elapsed().as_secs_f64().max(1e-9);
+        let msg = format!("{rate:.2} grasps/s, positive {:.1}%", 100.0 * self.positives as f64 / self.grasps.max(1) as f64);
+        match &self.bar {
+            Some(b) => {
+                b.set_position(self.done);
+                b.set_message(msg);
+            }
+            None if self.last_line.elapsed().as_secs_f64() >= 10.0 || self.done == self.total => {
+                self.last_line = Instant::now();
+                eprintln!("collect: {}/{} arrangements, {msg}, {:.0} s elapsed", self.done, self.total, self.start.elapsed().as_secs_f64());
+            }
+            None => {}
+        }
+    }
+
+    fn finish(&self) {
+        if let Some(b) = &self.bar {
+            b.finish();
+        }
+    }
+}
