@@ -213,3 +213,71 @@ impl CollectProgress {
         }
     }
 }
+
+/// Rebuilds arrangement `record.index` from its seed and checks it against the record: the
+/// settled state bit for bit and the rendered observation's hash. This is what training
+/// relies on when it regenerates grids and graphs instead of storing them.
+pub fn verify_rebuild(cfg: &CollectConfig, world: &World, blocks: &[ObjectKind], record: &ArrangementRecord) -> Result<()> {
+    let scene = cfg.build(record.index, blocks, &world.settle)?;
+    if encode_f64s(&scene.settled_qpos) != record.settled_qpos {
+        bail!("arrangement {}: the rebuilt settled state differs from the recorded one", record.index);
+    }
+    let mut data = scene.settled_data();
+    let mut noise_rng = rng::stream(rng::derive(record.seed, "camera-noise"));
+    let frame = camera::render(&mut data, &scene.layout, &world.camera, &mut noise_rng)?;
+    let hash = observation_hash(&frame);
+    if hash != record.observation_hash {
+        bail!("arrangement {}: the rebuilt observation hashes to {hash}, the recorded one to {}", record.index, record.observation_hash);
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::sim::camera::CameraConfig;
+    use crate::sim::scene::{test_kinds, SettleConfig};
+
+    #[test]
+    fn collects_resumes_and_rebuilds_bit_identical_observations() {
+        let blocks = test_kinds::three();
+        let config = CollectConfig { arrangements: 3, attempts: 3, min_objects: 4, max_objects: 8, ..Default::default() };
+        let world = World { camera: CameraConfig { width: 160, height: 120, ..Default::default() }, settle: SettleConfig::default(), exec: ExecConfig::default() };
+        let tmp = std::env::temp_dir().join(format!("cb_collect_{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&tmp);
+        let req = |n: usize, jobs: usize, dir: &str| CollectRequest {
+            config: CollectConfig { arrangements: n, ..config.clone() },
+            shard: Shard::ALL,
+            out: tmp.join(dir),
+            jobs,
+            blocks: &blocks,
+            world: world.clone(),
+        };
+        // In one go, and in two goes with a crash's leftovers in between.
+        let whole = run(&req(3, 2, "whole")).unwrap();
+        assert_eq!(whole.arrangements, 3);
+        run(&req(2, 1, "parts")).unwrap();
+        let cpath = tmp.join("parts/candidates.csv");
+        let mut text = std::fs::read_to_string(&cpath).unwrap();
+        text.push_str("9,0,uniform,1,0.5,0,0.1,1,0,0,0,0.05,empty,0,,100,\n9,1,unif");
+        std::fs::write(&cpath, text).unwrap();
+        let parts = run(&req(3, 2, "parts")).unwrap();
+        assert_eq!((parts.arrangements, parts.candidates), (whole.arrangements, whole.candidates));
+        for f in ["arrangements.jsonl", "candidates.csv"] {
+            let a = std::fs::read_to_string(tmp.join("whole").join(f)).unwrap();
+            let b = std::fs::read_to_string(tmp.join("parts").join(f)).unwrap();
+            assert_eq!(a, b, "{f}: resumed collection differs from the uninterrupted one");
+        }
+        let (_, arrangements, candidates) = super::super::store::read(&tmp.join("whole")).unwrap();
+        assert!(candidates.iter().all(|c| c.arrangement < 3 && c.label == (c.outcome == Outcome::Success) as u8));
+        for a in &arrangements {
+            verify_rebuild(&config, &world, &blocks, a).unwrap();
+        }
+        // Other settings into the same folder are refused, naming the field.
+        let mut other = req(3, 1, "whole");
+        other.config.attempts = 4;
+        let err = run(&other).unwrap_err().to_string();
+        assert!(err.contains("collect.attempts"), "{err}");
+        let _ = std::fs::remove_dir_all(&tmp);
+    }
+}
