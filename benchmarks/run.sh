@@ -18,6 +18,8 @@ cargo bench --bench nn_speed | tee results/bench/nn_speed.txt
 
 echo "== perception speed and collision-check quality (results/bench/perception_*.csv)"
 cargo bench --bench perception_speed
+cargo bench --bench rehearsal_speed
+cargo run --release --example scripted_grasp -- 1 6 > results/bench/scripted_grasp.csv
 
 echo "== one scene per scenario (results/scenes/)"
 for s in $SCENARIOS; do
