@@ -109,7 +109,7 @@ impl Default for ExecConfig {
             t_approach: 0.6,
             arrive_pos_tol: 0.002,
             arrive_rot_tol: 2f64.to_radians(),
-            t_arrive_max: 1.0,
+            t_arrive_max: 0.5,
             t_close_max: 1.2,
             stall_speed: 0.002,
             t_lift: 1.0,
