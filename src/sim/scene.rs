@@ -1,6 +1,7 @@
 //! Scene generation: objects dropped in random poses over one fixed workspace footprint and
 //! simulated until at rest. Everything is derived from (scenario, seed): the same seed gives
 //! the same scene bit for bit (MuJoCo is deterministic on one thread).
+use super::error::check_stable;
 use super::mjcf::{self, Fragment};
 use super::scenario::Scenario;
 use super::world::{Layout, FINGER_MAX, READY_Q};
@@ -271,9 +272,8 @@ fn settle_objects<R: Rng>(
         }
         stats.steps += chunk;
         stats.sim_time = data.time();
-        if data.qpos().iter().any(|v| !v.is_finite()) {
-            bail!("simulation diverged while settling (non-finite state)");
-        }
+        // data.time() restarts when MuJoCo resets an unstable state: count time from steps.
+        check_stable(data, || format!("settling (step {}, {:.2} s simulated)", stats.steps, stats.steps as f64 * dt))?;
         // Re-drop objects that left the table.
         let mut redropped = false;
         for (i, inst) in instances.iter().enumerate() {
@@ -408,6 +408,19 @@ pub fn drift_of_saved_scene(xml: &str, n_objects: usize, seconds: f64) -> Result
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::sim::error::SimError;
+
+    #[test]
+    fn a_diverging_settle_is_a_sim_error() {
+        // Inertia ten million times too small for the cube's mass: a contact torque gives an
+        // acceleration MuJoCo flags as bad (mjWARN_BADQACC) and answers by resetting the state,
+        // which leaves qpos finite: only the warning tells.
+        let mut spinner = test_kinds::boxed("spinner", [0.02, 0.02, 0.02], [0.9, 0.2, 0.2, 1.0]);
+        spinner.inertia = [1e-12, 1e-12, 1e-12, 0.0, 0.0, 0.0];
+        let err = Scene::build(Scenario::NovelSingle, 0, vec![spinner, test_kinds::three().remove(1)], &SettleConfig::default()).err().expect("diverges");
+        assert!(matches!(err.downcast_ref::<SimError>(), Some(SimError::Unstable { .. })), "{err:#}");
+        assert!(err.to_string().contains("bad qacc") && err.to_string().contains("settling"), "{err}");
+    }
 
     #[test]
     fn saved_scene_stays_at_rest_and_rebuilds_identically() {
