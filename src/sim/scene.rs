@@ -1,7 +1,7 @@
 //! Scene generation: objects dropped in random poses over one fixed workspace footprint and
 //! simulated until at rest. Everything is derived from (scenario, seed): the same seed gives
 //! the same scene bit for bit (MuJoCo is deterministic on one thread).
-use super::error::check_stable;
+use super::error::{check_stable, SimError};
 use super::mjcf::{self, Fragment};
 use super::scenario::Scenario;
 use super::world::{Layout, FINGER_MAX, READY_Q};
@@ -27,6 +27,12 @@ pub const TABLE_HEIGHT: f64 = 0.0;
 pub const TABLE_X: (f64, f64) = (-0.1, 1.0);
 /// See [`TABLE_X`].
 pub const TABLE_Y: (f64, f64) = (-0.6, 0.6);
+
+/// True when an object at world position `p` has left the table: outside its extent, or
+/// more than 3 cm below its top (fallen past the edge).
+pub fn off_table(p: &Vector3<f64>) -> bool {
+    p.z < TABLE_HEIGHT - 0.03 || p.x < TABLE_X.0 || p.x > TABLE_X.1 || p.y < TABLE_Y.0 || p.y > TABLE_Y.1
+}
 
 /// Settling rules: simulate in 0.1 s windows until every object's mean speed over the last
 /// window is under the thresholds. Mean speed (displacement / window) rather than
@@ -78,6 +84,8 @@ pub struct SettleStats {
     pub final_max_speed: f64,
     /// Instances still above the speed thresholds when the time limit ended settling.
     pub still_moving: Vec<usize>,
+    /// Instances off the table when settling ended (their re-drops ran out); never targets.
+    pub off_table: Vec<usize>,
     /// Wall-clock seconds to assemble and compile the model.
     pub build_s: f64,
     /// Wall-clock seconds to settle.
@@ -96,7 +104,7 @@ pub struct Scene {
     pub instances: Vec<Instance>,
     /// Index of the target kind.
     pub target_kind: usize,
-    /// All instances of the target kind.
+    /// The instances of the target kind that are on the table.
     pub target_instances: Vec<usize>,
     /// The compiled model.
     pub model: Arc<MjModel>,
@@ -191,15 +199,7 @@ impl Scene {
         stats.settle_s = t1.elapsed().as_secs_f64();
 
         let target_seed = rng::derive(rng::derive(seed, scenario.name()), "target");
-        let mut trng = rng::stream(target_seed);
-        let present: Vec<usize> = {
-            let mut k: Vec<usize> = instances.iter().map(|i| i.kind).collect();
-            k.sort_unstable();
-            k.dedup();
-            k
-        };
-        let target_kind = *present.choose(&mut trng).expect("non-empty");
-        let target_instances = instances.iter().filter(|i| i.kind == target_kind).map(|i| i.id).collect();
+        let (target_kind, target_instances) = draw_target(&instances, &stats.off_table, &mut rng::stream(target_seed))?;
         let rest_poses = (0..instances.len()).map(|i| layout.object_pose(&data, i)).collect();
         let settled_qpos = data.qpos().to_vec();
         let settled_ctrl = data.ctrl().to_vec();
@@ -243,6 +243,18 @@ impl Scene {
     }
 }
 
+/// Draws the target kind uniformly among the kinds with at least one instance on the table;
+/// returns it with its on-table instances. With nothing off the table this is the draw among
+/// all kinds present, so scenes keep their targets.
+fn draw_target<R: Rng>(instances: &[Instance], off: &[usize], rng: &mut R) -> Result<(usize, Vec<usize>), SimError> {
+    let on_table = || instances.iter().filter(|i| !off.contains(&i.id));
+    let mut kinds: Vec<usize> = on_table().map(|i| i.kind).collect();
+    kinds.sort_unstable();
+    kinds.dedup();
+    let &kind = kinds.choose(rng).ok_or(SimError::NothingOnTable)?;
+    Ok((kind, on_table().filter(|i| i.kind == kind).map(|i| i.id).collect()))
+}
+
 fn scene_xml(fragments: &[Fragment], kinds: &[ObjectKind], instances: &[Instance], poses: &[Pose], key: Option<&str>) -> String {
     let used: Vec<&ObjectKind> = kinds.iter().collect();
     let assets = mjcf::object_assets(&used);
@@ -277,9 +289,7 @@ fn settle_objects<R: Rng>(
         // Re-drop objects that left the table.
         let mut redropped = false;
         for (i, inst) in instances.iter().enumerate() {
-            let p = layout.object_pose(data, i).translation.vector;
-            let off = p.z < TABLE_HEIGHT - 0.03 || p.x < TABLE_X.0 || p.x > TABLE_X.1 || p.y < TABLE_Y.0 || p.y > TABLE_Y.1;
-            if off && redrops[i] < cfg.max_redrops {
+            if off_table(&layout.object_pose(data, i).translation.vector) && redrops[i] < cfg.max_redrops {
                 redrops[i] += 1;
                 stats.redrops += 1;
                 let top = (0..instances.len()).map(|j| layout.object_pose(data, j).translation.vector.z).fold(TABLE_HEIGHT, f64::max);
@@ -327,6 +337,7 @@ fn settle_objects<R: Rng>(
             break;
         }
     }
+    stats.off_table = (0..instances.len()).filter(|&i| off_table(&layout.object_pose(data, i).translation.vector)).collect();
     // Settled means at rest: zero the residual velocities.
     data.qvel_mut().fill(0.0);
     data.forward();
@@ -408,7 +419,49 @@ pub fn drift_of_saved_scene(xml: &str, n_objects: usize, seconds: f64) -> Result
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::sim::error::SimError;
+
+    #[test]
+    fn an_object_off_the_table_is_never_a_target() {
+        // Two copies of three kinds, shuffled as Scene::build does.
+        let instances: Vec<Instance> = [2, 0, 1, 1, 0, 2].iter().enumerate().map(|(id, &kind)| Instance { id, kind, kind_name: format!("k{kind}") }).collect();
+        for seed in 0..50u64 {
+            // Nothing off the table: the draw that scenes have always used.
+            let mut old_rng = rng::stream(seed);
+            let mut present: Vec<usize> = instances.iter().map(|i| i.kind).collect();
+            present.sort_unstable();
+            present.dedup();
+            let old_kind = *present.choose(&mut old_rng).unwrap();
+            let (kind, targets) = draw_target(&instances, &[], &mut rng::stream(seed)).unwrap();
+            assert_eq!(kind, old_kind);
+            assert_eq!(targets, instances.iter().filter(|i| i.kind == kind).map(|i| i.id).collect::<Vec<_>>());
+            // Both instances of kind 1 off the table, and one of kind 2: kind 1 is never drawn,
+            // and the fallen kind-2 instance is not a target.
+            let (kind, targets) = draw_target(&instances, &[2, 3, 5], &mut rng::stream(seed)).unwrap();
+            assert_ne!(kind, 1);
+            assert!(!targets.is_empty() && targets.iter().all(|t| ![2, 3, 5].contains(t) && instances[*t].kind == kind), "{kind} {targets:?}");
+        }
+        assert_eq!(draw_target(&instances, &[0, 1, 2, 3, 4, 5], &mut rng::stream(0)), Err(SimError::NothingOnTable));
+    }
+
+    #[test]
+    fn a_real_scene_with_an_object_off_the_table_does_not_target_it() {
+        // With a cube that cannot turn (inertia 1e12 kg m^2) the pair never comes to rest and in
+        // some scenes an object leaves the table for good (its re-drops run out).
+        let mut stiff = test_kinds::boxed("stiff", [0.02, 0.02, 0.02], [0.9, 0.2, 0.2, 1.0]);
+        stiff.inertia = [1e12, 1e12, 1e12, 0.0, 0.0, 0.0];
+        let kinds = vec![stiff, test_kinds::boxed("bar", [0.04, 0.015, 0.015], [0.2, 0.7, 0.2, 1.0])];
+        let mut seen_off = 0;
+        for seed in 0..3 {
+            let scene = Scene::build(Scenario::NovelSingle, seed, kinds.clone(), &SettleConfig::default()).unwrap();
+            seen_off += scene.stats.off_table.len();
+            for &i in &scene.stats.off_table {
+                assert!(off_table(&scene.rest_poses[i].translation.vector));
+                assert!(!scene.target_instances.contains(&i), "seed {seed}: instance {i} is off the table but a target");
+            }
+            assert!(!scene.target_instances.is_empty());
+        }
+        assert!(seen_off > 0, "no scene had an object off the table: the test no longer tests anything");
+    }
 
     #[test]
     fn a_diverging_settle_is_a_sim_error() {
@@ -469,3 +522,4 @@ mod tests {
         assert!(checked > 10, "table pixels back-projected onto z = 0: {checked}");
     }
 }
+
