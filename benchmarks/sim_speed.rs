@@ -36,22 +36,29 @@ fn main() -> anyhow::Result<()> {
             let t = Instant::now();
             let _ = camera::render(&mut data, &scene.layout, &CameraConfig::default(), &mut clutterbench::rng::stream(0))?;
             let render_ms = t.elapsed().as_secs_f64() * 1e3;
-            // A top-down grasp at the first target's rest position.
-            let p = scene.rest_poses[scene.target_instances[0]].translation.vector;
-            let g = Isometry3::from_parts(Translation3::from(p), clutterbench::math::rotation_from_z_x(-Vector3::z(), Vector3::x()));
+            // A top-down grasp on the first object (targets first) and yaw that IK reaches: the
+            // execution cost is measured, not its success. None reachable is an error, not a NaN row.
             let cfg = ExecConfig::default();
             let mut ik = ArmIk::new()?;
-            let (exec_steps, exec_s) = match execute::plan(&mut ik, &g, &cfg) {
-                Some(plan) => {
-                    let rest: Vec<f64> = scene.rest_poses.iter().map(|p| p.translation.vector.z).collect();
-                    let mut data = scene.settled_data();
-                    let t = Instant::now();
-                    let e = execute::execute(&mut data, &scene.layout, &plan, 0.08, &rest, &scene.target_instances, &cfg);
-                    (e.steps, t.elapsed().as_secs_f64())
-                }
-                None => (0, 0.0),
+            let others = (0..scene.instances.len()).filter(|i| !scene.target_instances.contains(i));
+            let plan = scene.target_instances.iter().copied().chain(others).find_map(|i| {
+                let p = scene.rest_poses[i].translation.vector;
+                (0..4).find_map(|k| {
+                    let yaw = k as f64 * std::f64::consts::FRAC_PI_4;
+                    let x = Vector3::new(yaw.cos(), yaw.sin(), 0.0);
+                    let g = Isometry3::from_parts(Translation3::from(p), clutterbench::math::rotation_from_z_x(-Vector3::z(), x));
+                    execute::plan(&mut ik, &g, &cfg)
+                })
+            });
+            let Some(plan) = plan else {
+                anyhow::bail!("{} seed {seed}: no top-down grasp on any object is within IK's reach; no execution to time", scenario.name());
             };
-            let ratio = if exec_steps > 0 { exec_s / (exec_steps as f64 / raw_rate) } else { f64::NAN };
+            let rest: Vec<f64> = scene.rest_poses.iter().map(|p| p.translation.vector.z).collect();
+            let mut data = scene.settled_data();
+            let t = Instant::now();
+            let e = execute::execute(&mut data, &scene.layout, &plan, 0.08, &rest, &scene.target_instances, &cfg);
+            let (exec_steps, exec_s) = (e.steps, t.elapsed().as_secs_f64());
+            let ratio = exec_s / (exec_steps as f64 / raw_rate);
             let s = &scene.stats;
             println!(
                 "{:<13} {:>4} {:>8.3} {:>9.3} {:>8} {:>12.0} {:>10.1} {:>10.2}",

@@ -20,10 +20,18 @@ use std::time::Instant;
 /// Which sampler produced a candidate.
 pub const SAMPLERS: [&str; 3] = ["uniform", "normal_partial", "normal_truth"];
 
+/// [`try_sample_all`] for callers that treat a broken object mesh as a bug.
+///
+/// # Panics
+/// When a target's visual mesh cannot be built (see [`complete_grid`]).
+pub fn sample_all(scene: &Scene, obs: &Observation, k: usize, seed: u64) -> Vec<(&'static str, usize, Grasp)> {
+    try_sample_all(scene, obs, k, seed).unwrap_or_else(|e| panic!("{e:#}"))
+}
+
 /// Candidates of every sampler on every visible target instance: (sampler, instance, grasp).
 /// `normal_partial` samples on the observed (partial) object-centred grid; `normal_truth`
 /// on the complete ground-truth grid (privileged: an upper bound for shape completion).
-pub fn sample_all(scene: &Scene, obs: &Observation, k: usize, seed: u64) -> Vec<(&'static str, usize, Grasp)> {
+pub fn try_sample_all(scene: &Scene, obs: &Observation, k: usize, seed: u64) -> Result<Vec<(&'static str, usize, Grasp)>> {
     let hand = HandGeometry::default();
     let uniform = UniformSampler::new(UniformSamplerConfig { k, ..Default::default() }, hand.clone());
     let normal = NormalSampler::new(NormalSamplerConfig { k, table_height: Some(obs.table_height), ..Default::default() }, hand);
@@ -33,12 +41,12 @@ pub fn sample_all(scene: &Scene, obs: &Observation, k: usize, seed: u64) -> Vec<
         let s = rng::derive_index(seed, inst as u64);
         out.extend(uniform.sample(obs, inst, rng::derive(s, "uniform")).grasps.into_iter().map(|g| (SAMPLERS[0], inst, g)));
         if let Some(partial) = OccupancyGrid::object_centred(&cloud.points) {
-            let truth = complete_grid(scene, inst, partial.world_from_grid);
+            let truth = complete_grid(scene, inst, partial.world_from_grid)?;
             out.extend(normal.sample(&partial, inst, rng::derive(s, "normal")).grasps.into_iter().map(|g| (SAMPLERS[1], inst, g)));
             out.extend(normal.sample(&truth, inst, rng::derive(s, "normal")).grasps.into_iter().map(|g| (SAMPLERS[2], inst, g)));
         }
     }
-    out
+    Ok(out)
 }
 
 /// Writes the inspection folder for one scene; returns the number of candidates.
@@ -48,7 +56,7 @@ pub fn inspect(scene: &Scene, cam: &CameraConfig, k: usize, dir: &Path) -> Resul
     let mut noise_rng = rng::stream(rng::derive(scene.seed, "camera-noise"));
     let frame = camera::render(&mut data, &scene.layout, cam, &mut noise_rng)?;
     let obs = camera::observation(&frame, &scene.target_instances, TABLE_HEIGHT);
-    let candidates = sample_all(scene, &obs, k, rng::derive(scene.seed, "inspect"));
+    let candidates = try_sample_all(scene, &obs, k, rng::derive(scene.seed, "inspect"))?;
     let hand = HandGeometry::default();
     let cfg = CollisionConfig::default();
     let t = Instant::now();
