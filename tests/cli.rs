@@ -22,14 +22,16 @@ fn err(out: Output) -> String {
     String::from_utf8(out.stderr).unwrap()
 }
 
-const HEADER: &str = "scenario,planner,trial,seed,target_kind,n_objects,n_target_instances,chosen_instance,success,outcome,score,x,y,z,qw,qx,qy,qz,width,plan_ms,sim_ms";
+const HEADER: &str = "scenario,planner,trial,seed,target_kind,n_objects,n_target_instances,chosen_instance,success,outcome,score,x,y,z,qw,qx,qy,qz,width,plan_ms,sim_ms,\
+settle_ms,settle_steps,exec_steps,candidates,ik_tried,visible_targets,held_instance,\
+scene_at_rest,still_moving,redrops,off_table,exec_qw,exec_qx,exec_qy,exec_qz,tcp_error_mm,tcp_error_deg,arrived";
 const OUTCOMES: [&str; 7] = ["success", "wrong_object", "empty", "ik_failed", "slipped", "sim_error", "no_grasp"];
 
-/// (trial, seed, target_kind, n_objects, chosen_instance, success, outcome, x) per row, sorted by trial.
+/// The columns that must not depend on --jobs or on reruns, per row, sorted by trial.
 fn outcome_columns(dir: &Path) -> Vec<Vec<String>> {
     let mut rdr = csv::Reader::from_path(dir.join("trials.csv")).unwrap();
     let headers = rdr.headers().unwrap().clone();
-    let idx: Vec<usize> = ["trial", "seed", "target_kind", "n_objects", "chosen_instance", "success", "outcome", "x", "qw", "width"]
+    let idx: Vec<usize> = ["trial", "seed", "target_kind", "n_objects", "chosen_instance", "success", "outcome", "x", "qw", "width", "scene_at_rest", "still_moving", "redrops", "off_table"]
         .iter()
         .map(|c| headers.iter().position(|h| h == *c).unwrap())
         .collect();
@@ -89,13 +91,14 @@ fn tiny_runs_write_wellformed_csvs_and_repeat_exactly() {
     ok(args(&b, "2").output().unwrap());
     ok(args(&c, "1").output().unwrap());
     let trials = std::fs::read_to_string(a.join("trials.csv")).unwrap();
-    assert!(trials.starts_with(HEADER), "trials.csv header: {}", trials.lines().next().unwrap());
+    assert_eq!(trials.lines().next().unwrap(), HEADER, "trials.csv header");
     let rows = outcome_columns(&a);
     assert_eq!(rows.len(), 3);
     for r in &rows {
         assert!(OUTCOMES.contains(&r[6].as_str()), "outcome {}", r[6]);
         assert_eq!(r[5] == "1", r[6] == "success");
         assert_eq!(r[3], "35");
+        assert!(r[10] == "0" || r[10] == "1", "scene_at_rest {}", r[10]);
     }
     assert_eq!(rows, outcome_columns(&c), "the same command twice gives different outcomes");
     assert_eq!(rows, outcome_columns(&b), "--jobs 1 and --jobs 2 differ");

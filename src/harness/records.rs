@@ -1,14 +1,16 @@
-//! trials.csv rows and the run manifest. One row per trial, appended and flushed as each
-//! trial finishes; summary.csv is derived from the rows and rewritten after every trial.
+//! trials.csv rows, summary.csv and the run manifest. One row per trial, appended and flushed
+//! as each trial finishes; summary.csv is derived from the rows and rewritten after every trial.
 use crate::report::table::SummaryRow;
+use crate::sim::execute::Outcome;
 use anyhow::{bail, Context, Result};
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeSet;
-use std::io::Write;
+use std::io::{BufRead, Write};
 use std::path::Path;
 
-/// One trial's result (a row of trials.csv). Empty optional fields mean "no candidate
-/// executed" (outcome `no_grasp`).
+/// One trial's result (a row of trials.csv). Empty optional fields mean "not known": no
+/// candidate executed (`no_grasp`), or the simulation failed before the scene settled
+/// (`sim_error`, explained in errors.log). New columns go at the end.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct TrialRecord {
     /// Scenario name.
@@ -27,10 +29,10 @@ pub struct TrialRecord {
     pub n_target_instances: usize,
     /// Target instance the executed candidate aimed at.
     pub chosen_instance: Option<usize>,
-    /// 1 when the outcome is success.
+    /// 1 when the outcome is success (kept for readers of the CSV; must agree with `outcome`).
     pub success: u8,
     /// success, wrong_object, empty, ik_failed, slipped, sim_error or no_grasp.
-    pub outcome: String,
+    pub outcome: Outcome,
     /// Planner score of the executed candidate.
     pub score: Option<f64>,
     /// Executed TCP position x (world, m).
@@ -67,6 +69,29 @@ pub struct TrialRecord {
     pub visible_targets: usize,
     /// Object held at the end, if any (target or not).
     pub held_instance: Option<usize>,
+    /// 1 when every object met the settling thresholds; 0 when the time limit ended settling.
+    pub scene_at_rest: Option<u8>,
+    /// Objects still above the settling thresholds when the time limit ended settling.
+    pub still_moving: Option<usize>,
+    /// Re-drops of objects that fell off the table while settling.
+    pub redrops: Option<usize>,
+    /// Objects off the table after their re-drops ran out (never targets).
+    pub off_table: Option<usize>,
+    /// TCP orientation the arm executed (the planned pose or its 180-degree roll twin),
+    /// quaternion w.
+    pub exec_qw: Option<f64>,
+    /// Executed quaternion x.
+    pub exec_qx: Option<f64>,
+    /// Executed quaternion y.
+    pub exec_qy: Option<f64>,
+    /// Executed quaternion z.
+    pub exec_qz: Option<f64>,
+    /// Distance of the actual TCP from the executed pose when closing starts, mm.
+    pub tcp_error_mm: Option<f64>,
+    /// Rotation of the actual TCP from the executed pose when closing starts, degrees.
+    pub tcp_error_deg: Option<f64>,
+    /// 1 when the arm reached the grasp within tolerance before closing.
+    pub arrived: Option<u8>,
 }
 
 impl TrialRecord {
@@ -82,7 +107,7 @@ impl TrialRecord {
             n_target_instances: 0,
             chosen_instance: None,
             success: 0,
-            outcome: String::new(),
+            outcome: Outcome::NoGrasp,
             score: None,
             x: None,
             y: None,
@@ -101,13 +126,40 @@ impl TrialRecord {
             ik_tried: 0,
             visible_targets: 0,
             held_instance: None,
+            scene_at_rest: None,
+            still_moving: None,
+            redrops: None,
+            off_table: None,
+            exec_qw: None,
+            exec_qx: None,
+            exec_qy: None,
+            exec_qz: None,
+            tcp_error_mm: None,
+            tcp_error_deg: None,
+            arrived: None,
         }
     }
+
+    /// Sets the outcome and the success flag together, so they cannot disagree.
+    pub fn set_outcome(&mut self, outcome: Outcome) {
+        self.outcome = outcome;
+        self.success = (outcome == Outcome::Success) as u8;
+    }
+}
+
+/// The header line of trials.csv, as this version writes it.
+pub fn trials_header() -> String {
+    let mut w = csv::Writer::from_writer(Vec::new());
+    w.serialize(TrialRecord::new("", "", 0, 0)).expect("a record serializes");
+    let bytes = w.into_inner().expect("writing to memory");
+    String::from_utf8_lossy(&bytes).lines().next().unwrap_or_default().to_string()
 }
 
 /// Reads the finished rows of an existing trials.csv. A last line cut short by a crash (no
 /// final newline) is dropped from the file; any other malformed row is an error naming the
-/// line. Duplicate trial indices are an error.
+/// line, and so is a row whose success flag disagrees with its outcome. Duplicate trial
+/// indices are an error. Files from older versions still read (the optional columns they
+/// lack are empty), so `compare` and `table` work on them.
 pub fn read_trials(path: &Path) -> Result<Vec<TrialRecord>> {
     if !path.exists() {
         return Ok(Vec::new());
@@ -123,6 +175,9 @@ pub fn read_trials(path: &Path) -> Result<Vec<TrialRecord>> {
     let mut seen = BTreeSet::new();
     for (k, row) in rdr.deserialize::<TrialRecord>().enumerate() {
         let row = row.with_context(|| format!("{}: line {} is not a valid trial row", path.display(), k + 2))?;
+        if row.success != (row.outcome == Outcome::Success) as u8 {
+            bail!("{}: line {} has success {} but outcome {}; the file is corrupt", path.display(), k + 2, row.success, row.outcome);
+        }
         if !seen.insert(row.trial) {
             bail!("{}: trial {} appears twice (line {}); the file is corrupt", path.display(), row.trial, k + 2);
         }
@@ -137,9 +192,17 @@ pub struct TrialWriter {
 }
 
 impl TrialWriter {
-    /// Opens for appending, writing the header when the file is new or empty.
+    /// Opens for appending, writing the header when the file is new or empty. A file with
+    /// other columns (written by another version) is refused: rows would not line up.
     pub fn open(path: &Path) -> Result<TrialWriter> {
         let fresh = std::fs::metadata(path).map(|m| m.len() == 0).unwrap_or(true);
+        if !fresh {
+            let mut first = String::new();
+            std::io::BufReader::new(std::fs::File::open(path).with_context(|| format!("opening {}", path.display()))?).read_line(&mut first)?;
+            if first.trim_end() != trials_header() {
+                bail!("{} has other columns than this clutterbench writes (an older version made it); rerun into a new --out", path.display());
+            }
+        }
         let file = std::fs::OpenOptions::new().create(true).append(true).open(path).with_context(|| format!("opening {}", path.display()))?;
         let inner = csv::WriterBuilder::new().has_headers(fresh).from_writer(file);
         Ok(TrialWriter { inner })
@@ -155,7 +218,7 @@ impl TrialWriter {
 
 /// The summary of some rows (one scenario, one planner): Wilson 95% interval in percent.
 pub fn summarize(scenario: &str, planner: &str, rows: &[TrialRecord]) -> SummaryRow {
-    let successes = rows.iter().filter(|r| r.success == 1).count() as u64;
+    let successes = rows.iter().filter(|r| r.outcome == Outcome::Success).count() as u64;
     let mean_plan = if rows.is_empty() { 0.0 } else { rows.iter().map(|r| r.plan_ms).sum::<f64>() / rows.len() as f64 };
     SummaryRow::from_counts(scenario, planner, successes, rows.len() as u64, mean_plan)
 }
@@ -175,4 +238,52 @@ pub fn write_file(path: &Path, bytes: &[u8]) -> Result<()> {
     f.write_all(bytes)?;
     f.sync_all()?;
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn temp(tag: &str) -> std::path::PathBuf {
+        let d = std::env::temp_dir().join(format!("cb_records_{tag}_{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&d);
+        std::fs::create_dir_all(&d).unwrap();
+        d
+    }
+
+    #[test]
+    fn rows_round_trip_and_a_success_flag_must_match_the_outcome() {
+        let dir = temp("flag");
+        let path = dir.join("trials.csv");
+        let mut rec = TrialRecord::new("block-dense", "random", 0, 11);
+        rec.set_outcome(Outcome::WrongObject);
+        let mut w = TrialWriter::open(&path).unwrap();
+        w.append(&rec).unwrap();
+        rec.trial = 1;
+        rec.set_outcome(Outcome::Success);
+        w.append(&rec).unwrap();
+        drop(w);
+        let rows = read_trials(&path).unwrap();
+        assert_eq!((rows[0].outcome, rows[0].success, rows[1].outcome, rows[1].success), (Outcome::WrongObject, 0, Outcome::Success, 1));
+        let text = std::fs::read_to_string(&path).unwrap();
+        assert!(text.contains(",0,wrong_object,"), "{text}");
+        std::fs::write(&path, text.replace(",0,wrong_object,", ",1,wrong_object,")).unwrap();
+        let err = format!("{:#}", read_trials(&path).unwrap_err());
+        assert!(err.contains("trials.csv: line 2 has success 1 but outcome wrong_object"), "{err}");
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+
+    #[test]
+    fn older_files_read_but_are_never_appended_to() {
+        let dir = temp("old");
+        let path = dir.join("trials.csv");
+        let header = "scenario,planner,trial,seed,target_kind,n_objects,n_target_instances,chosen_instance,success,outcome,score,x,y,z,qw,qx,qy,qz,width,plan_ms,sim_ms,settle_ms,settle_steps,exec_steps,candidates,ik_tried,visible_targets,held_instance";
+        std::fs::write(&path, format!("{header}\nblock-dense,random,0,5,cube,35,5,,0,no_grasp,,,,,,,,,,1.0,2.0,3.0,100,0,0,0,5,\n")).unwrap();
+        let rows = read_trials(&path).unwrap();
+        assert_eq!((rows[0].outcome, rows[0].scene_at_rest, rows[0].arrived), (Outcome::NoGrasp, None, None));
+        let err = TrialWriter::open(&path).err().expect("an old header is refused").to_string();
+        assert!(err.contains("older version") && err.contains("--out"), "{err}");
+        assert!(trials_header().ends_with("held_instance,scene_at_rest,still_moving,redrops,off_table,exec_qw,exec_qx,exec_qy,exec_qz,tcp_error_mm,tcp_error_deg,arrived"));
+        let _ = std::fs::remove_dir_all(&dir);
+    }
 }

@@ -8,7 +8,7 @@ use crate::objects::ObjectKind;
 use crate::planner::{PlanConfig, Planner};
 use crate::report::table::SummaryRow;
 use crate::sim::camera::CameraConfig;
-use crate::sim::execute::ExecConfig;
+use crate::sim::execute::{ExecConfig, Outcome};
 use crate::sim::scenario::Scenario;
 use crate::sim::scene::SettleConfig;
 use anyhow::{anyhow, bail, Context, Result};
@@ -142,7 +142,7 @@ pub fn run(req: &RunRequest<'_>) -> Result<SummaryRow> {
             let rec = run_trial(&ctx, i)?;
             let mut s = sink.lock().map_err(|_| anyhow!("a worker panicked"))?;
             s.writer.append(&rec)?;
-            let ok = rec.success == 1;
+            let ok = rec.outcome == Outcome::Success;
             s.rows.push(rec);
             let summary = summarize(scenario, planner, &s.rows);
             write_summary(&summary_path, &summary)?;
@@ -176,11 +176,11 @@ mod tests {
         }
     }
 
-    fn outcome_columns(dir: &Path) -> Vec<(u64, u64, String, String, Option<usize>)> {
+    fn outcome_columns(dir: &Path) -> Vec<(u64, u64, String, Outcome, Option<usize>, Option<u8>)> {
         let mut rows: Vec<_> = read_trials(&dir.join("trials.csv"))
             .unwrap()
             .into_iter()
-            .map(|r| (r.trial, r.seed, r.target_kind, r.outcome, r.chosen_instance))
+            .map(|r| (r.trial, r.seed, r.target_kind, r.outcome, r.chosen_instance, r.scene_at_rest))
             .collect();
         rows.sort_by_key(|r| r.0);
         rows

@@ -71,7 +71,11 @@ pub fn run_trial(ctx: &TrialContext<'_>, index: u64) -> Result<TrialRecord> {
     rec.visible_targets = scene.target_instances.iter().filter(|&&i| obs.cloud(i).is_some()).count();
     rec.candidates = candidates.len();
     rec.settle_steps = scene.stats.steps;
-    rec.outcome = Outcome::NoGrasp.name().to_string();
+    rec.scene_at_rest = Some(scene.stats.at_rest as u8);
+    rec.still_moving = Some(scene.stats.still_moving.len());
+    rec.redrops = Some(scene.stats.redrops);
+    rec.off_table = Some(scene.stats.off_table.len());
+    rec.set_outcome(Outcome::NoGrasp);
     let rest: Vec<f64> = scene.rest_poses.iter().map(|p| p.translation.vector.z).collect();
     for c in &candidates {
         rec.ik_tried += 1;
@@ -84,8 +88,7 @@ pub fn run_trial(ctx: &TrialContext<'_>, index: u64) -> Result<TrialRecord> {
         (rec.x, rec.y, rec.z) = (Some(p[0]), Some(p[1]), Some(p[2]));
         (rec.qw, rec.qx, rec.qy, rec.qz) = (Some(q[0]), Some(q[1]), Some(q[2]), Some(q[3]));
         rec.width = Some(c.width);
-        rec.outcome = e.outcome.name().to_string();
-        rec.success = (e.outcome == Outcome::Success) as u8;
+        rec.set_outcome(e.outcome);
         rec.held_instance = e.held_instance;
         rec.exec_steps = e.steps;
         break;
