@@ -112,6 +112,9 @@ fn tiny_runs_write_wellformed_csvs_and_repeat_exactly() {
     // The same command again resumes a finished run: nothing added.
     ok(args(&a, "2").output().unwrap());
     assert_eq!(outcome_columns(&a), rows);
+    // Fewer trials than the folder holds: the summary counts only those asked for.
+    ok(bin().args(["run", "--planner", "random", "--scenario", "block-dense", "--trials", "2", "--seed", "1", "--candidates", "20", "--width", "160", "--height", "120", "--out"]).arg(&a).output().unwrap());
+    assert!(std::fs::read_to_string(a.join("summary.csv")).unwrap().lines().nth(1).unwrap().starts_with("block-dense,random,2,"));
     // Different arguments into the same folder are refused, naming what differs.
     let e = err(bin().args(["run", "--planner", "random", "--scenario", "block-dense", "--trials", "3", "--seed", "2", "--out"]).arg(&a).output().unwrap());
     assert!(e.contains("seed") && e.contains("different arguments"), "{e}");

@@ -216,8 +216,10 @@ impl TrialWriter {
     }
 }
 
-/// The summary of some rows (one scenario, one planner): Wilson 95% interval in percent.
-pub fn summarize(scenario: &str, planner: &str, rows: &[TrialRecord]) -> SummaryRow {
+/// The summary of trials 0..n of one scenario and planner (rows beyond n, from a longer
+/// earlier run into the same folder, are left out): Wilson 95% interval in percent.
+pub fn summarize(scenario: &str, planner: &str, rows: &[TrialRecord], n: u64) -> SummaryRow {
+    let rows: Vec<&TrialRecord> = rows.iter().filter(|r| r.trial < n).collect();
     let successes = rows.iter().filter(|r| r.outcome == Outcome::Success).count() as u64;
     let mean_plan = if rows.is_empty() { 0.0 } else { rows.iter().map(|r| r.plan_ms).sum::<f64>() / rows.len() as f64 };
     SummaryRow::from_counts(scenario, planner, successes, rows.len() as u64, mean_plan)

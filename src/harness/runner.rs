@@ -89,7 +89,7 @@ fn check_manifest(path: &Path, want: &Manifest) -> Result<()> {
     Ok(())
 }
 
-/// Runs (or resumes) the trials and returns the summary of all finished ones.
+/// Runs (or resumes) the trials and returns the summary of trials 0..`trials`.
 pub fn run(req: &RunRequest<'_>) -> Result<SummaryRow> {
     if req.jobs == 0 {
         bail!("--jobs must be at least 1");
@@ -134,7 +134,7 @@ pub fn run(req: &RunRequest<'_>) -> Result<SummaryRow> {
     let sink = Mutex::new(Sink { writer: TrialWriter::open(&trials_path)?, rows: existing, progress });
     let (scenario, planner) = (req.scenario.name(), req.planner.name());
     if let Ok(s) = sink.lock() {
-        write_summary(&summary_path, &summarize(scenario, planner, &s.rows))?;
+        write_summary(&summary_path, &summarize(scenario, planner, &s.rows, req.trials))?;
     }
     let pool = rayon::ThreadPoolBuilder::new().num_threads(req.jobs).build().map_err(|e| anyhow!("starting {} worker threads: {e}", req.jobs))?;
     pool.install(|| {
@@ -144,7 +144,7 @@ pub fn run(req: &RunRequest<'_>) -> Result<SummaryRow> {
             s.writer.append(&rec)?;
             let ok = rec.outcome == Outcome::Success;
             s.rows.push(rec);
-            let summary = summarize(scenario, planner, &s.rows);
+            let summary = summarize(scenario, planner, &s.rows, req.trials);
             write_summary(&summary_path, &summary)?;
             s.progress.finish_trial(ok);
             Ok(())
@@ -152,7 +152,7 @@ pub fn run(req: &RunRequest<'_>) -> Result<SummaryRow> {
     })?;
     let s = sink.into_inner().map_err(|_| anyhow!("a worker panicked"))?;
     s.progress.finish();
-    Ok(summarize(scenario, planner, &s.rows))
+    Ok(summarize(scenario, planner, &s.rows, req.trials))
 }
 
 #[cfg(test)]
@@ -209,12 +209,17 @@ mod tests {
         // Rerunning a finished run adds nothing.
         run(&request(planner.as_ref(), &kinds, &c, 4, 1)).unwrap();
         assert_eq!(read_trials(&path).unwrap().len(), 4);
+        // Asking for fewer trials than the folder holds: the summary counts only those.
+        let s2 = run(&request(planner.as_ref(), &kinds, &c, 2, 1)).unwrap();
+        assert_eq!(s2.trials, 2);
+        let summary = std::fs::read_to_string(c.join("summary.csv")).unwrap();
+        assert!(summary.lines().nth(1).unwrap().starts_with("block-normal,random,2,"), "{summary}");
+        assert_eq!(read_trials(&path).unwrap().len(), 4, "rows beyond --trials stay in trials.csv");
         // Different arguments into the same folder are refused, naming the difference.
         let mut other = request(planner.as_ref(), &kinds, &c, 4, 1);
         other.seed = 8;
         let err = run(&other).unwrap_err().to_string();
         assert!(err.contains("seed"), "{err}");
-        let summary = std::fs::read_to_string(c.join("summary.csv")).unwrap();
         assert!(summary.starts_with("scenario,planner,trials,successes,success_pct,ci95_low,ci95_high,mean_plan_ms\n"), "{summary}");
         let _ = std::fs::remove_dir_all(&tmp);
     }
