@@ -1,4 +1,4 @@
-//! trials.csv rows, summary.csv and the run manifest. One row per trial, appended and flushed
+//! trials.csv rows, errors.log lines, summary.csv and the run manifest. One row per trial, appended and flushed
 //! as each trial finishes; summary.csv is derived from the rows and rewritten after every trial.
 use crate::report::table::SummaryRow;
 use crate::sim::execute::Outcome;
@@ -234,6 +234,18 @@ pub fn write_summary(path: &Path, row: &SummaryRow) -> Result<()> {
     Ok(())
 }
 
+/// Appends one line per trial that failed in simulation to errors.log (tab-separated trial,
+/// seed, message; the message on one line), flushed before the trial's row is written.
+pub fn append_error(path: &Path, trial: u64, seed: u64, message: &str) -> Result<()> {
+    let fresh = std::fs::metadata(path).map(|m| m.len() == 0).unwrap_or(true);
+    let mut f = std::fs::OpenOptions::new().create(true).append(true).open(path).with_context(|| format!("opening {}", path.display()))?;
+    let one_line: String = message.chars().map(|c| if c == '\n' || c == '\t' { ' ' } else { c }).collect();
+    let header = if fresh { "trial\tseed\tmessage\n" } else { "" };
+    f.write_all(format!("{header}{trial}\t{seed}\t{one_line}\n").as_bytes()).with_context(|| format!("writing {}", path.display()))?;
+    f.sync_data()?;
+    Ok(())
+}
+
 /// Writes bytes and flushes (used for the manifest).
 pub fn write_file(path: &Path, bytes: &[u8]) -> Result<()> {
     let mut f = std::fs::File::create(path).with_context(|| format!("creating {}", path.display()))?;
@@ -285,6 +297,10 @@ mod tests {
         assert_eq!((rows[0].outcome, rows[0].scene_at_rest, rows[0].arrived), (Outcome::NoGrasp, None, None));
         let err = TrialWriter::open(&path).err().expect("an old header is refused").to_string();
         assert!(err.contains("older version") && err.contains("--out"), "{err}");
+        let log = dir.join("errors.log");
+        append_error(&log, 3, 99, "settling\ndiverged").unwrap();
+        append_error(&log, 4, 100, "again").unwrap();
+        assert_eq!(std::fs::read_to_string(&log).unwrap(), "trial\tseed\tmessage\n3\t99\tsettling diverged\n4\t100\tagain\n");
         assert!(trials_header().ends_with("held_instance,scene_at_rest,still_moving,redrops,off_table,exec_qw,exec_qx,exec_qy,exec_qz,tcp_error_mm,tcp_error_deg,arrived"));
         let _ = std::fs::remove_dir_all(&dir);
     }

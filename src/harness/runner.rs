@@ -1,13 +1,18 @@
 //! The runner: trials in parallel (rayon, one MjData per worker), appended to trials.csv as
 //! they finish, summary.csv rewritten after every trial, and resume: rerunning the same
 //! command into the same folder keeps finished trials and runs only the missing ones.
+//!
+//! A trial whose simulation fails ([`SimError`]: a diverging settle, a MuJoCo instability
+//! warning) is a `sim_error` row with its message in errors.log, and the run goes on. Any
+//! other error (planner, I/O) ends the run: it is a bug or the user's to fix.
 use super::progress::Progress;
-use super::records::{read_trials, summarize, write_file, write_summary, TrialRecord, TrialWriter};
-use super::trial::{run_trial, TrialContext};
+use super::records::{append_error, read_trials, summarize, write_file, write_summary, TrialRecord, TrialWriter};
+use super::trial::{run_trial, trial_seed, TrialContext};
 use crate::objects::ObjectKind;
 use crate::planner::{PlanConfig, Planner};
 use crate::report::table::SummaryRow;
 use crate::sim::camera::CameraConfig;
+use crate::sim::error::SimError;
 use crate::sim::execute::{ExecConfig, Outcome};
 use crate::sim::scenario::Scenario;
 use crate::sim::scene::SettleConfig;
@@ -89,6 +94,20 @@ fn check_manifest(path: &Path, want: &Manifest) -> Result<()> {
     Ok(())
 }
 
+/// Runs trial `i`; a simulation failure becomes a `sim_error` row and its message.
+fn trial_row(ctx: &TrialContext<'_>, i: u64) -> Result<(TrialRecord, Option<String>)> {
+    match run_trial(ctx, i) {
+        Ok(rec) if rec.outcome == Outcome::SimError => Ok((rec, Some("MuJoCo flagged an instability while executing the grasp".to_string()))),
+        Ok(rec) => Ok((rec, None)),
+        Err(e) if e.downcast_ref::<SimError>().is_some() => {
+            let mut rec = TrialRecord::new(ctx.scenario.name(), ctx.planner.name(), i, trial_seed(ctx.base_seed, ctx.scenario, i));
+            rec.set_outcome(Outcome::SimError);
+            Ok((rec, Some(format!("{e:#}"))))
+        }
+        Err(e) => Err(e),
+    }
+}
+
 /// Runs (or resumes) the trials and returns the summary of trials 0..`trials`.
 pub fn run(req: &RunRequest<'_>) -> Result<SummaryRow> {
     if req.jobs == 0 {
@@ -109,6 +128,7 @@ pub fn run(req: &RunRequest<'_>) -> Result<SummaryRow> {
     check_manifest(&req.out.join("run.json"), &manifest)?;
     let trials_path = req.out.join("trials.csv");
     let summary_path = req.out.join("summary.csv");
+    let errors_path = req.out.join("errors.log");
     let existing = read_trials(&trials_path)?;
     let done: std::collections::BTreeSet<u64> = existing.iter().map(|r| r.trial).collect();
     let todo: Vec<u64> = (0..req.trials).filter(|i| !done.contains(i)).collect();
@@ -139,8 +159,12 @@ pub fn run(req: &RunRequest<'_>) -> Result<SummaryRow> {
     let pool = rayon::ThreadPoolBuilder::new().num_threads(req.jobs).build().map_err(|e| anyhow!("starting {} worker threads: {e}", req.jobs))?;
     pool.install(|| {
         todo.par_iter().with_max_len(1).try_for_each(|&i| -> Result<()> {
-            let rec = run_trial(&ctx, i)?;
+            let (rec, error) = trial_row(&ctx, i)?;
             let mut s = sink.lock().map_err(|_| anyhow!("a worker panicked"))?;
+            // The message before the row: a crash between the two repeats a line, never loses one.
+            if let Some(message) = error {
+                append_error(&errors_path, rec.trial, rec.seed, &message)?;
+            }
             s.writer.append(&rec)?;
             let ok = rec.outcome == Outcome::Success;
             s.rows.push(rec);
@@ -174,6 +198,12 @@ mod tests {
             kinds,
             objects_dir: PathBuf::from("test"),
         }
+    }
+
+    fn temp(tag: &str) -> PathBuf {
+        let d = std::env::temp_dir().join(format!("cb_runner_{tag}_{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&d);
+        d
     }
 
     fn outcome_columns(dir: &Path) -> Vec<(u64, u64, String, Outcome, Option<usize>, Option<u8>)> {
@@ -222,5 +252,38 @@ mod tests {
         assert!(err.contains("seed"), "{err}");
         assert!(summary.starts_with("scenario,planner,trials,successes,success_pct,ci95_low,ci95_high,mean_plan_ms\n"), "{summary}");
         let _ = std::fs::remove_dir_all(&tmp);
+    }
+
+    #[test]
+    fn a_trial_whose_settling_diverges_is_a_sim_error_row_and_the_run_goes_on() {
+        // A real divergence: a fourth kind whose inertia (1e-11 kg m^2) is about 10^6 times too
+        // small for its 38 g. In some scenes a contact torque gives it an acceleration MuJoCo
+        // flags as bad (mjWARN_BADQACC); with seed 7 trials 1 and 2 diverge, 0 and 3 do not.
+        let mut spinner = test_kinds::boxed("spinner", [0.02, 0.02, 0.02], [0.6, 0.6, 0.1, 1.0]);
+        spinner.inertia = [1e-11, 1e-11, 1e-11, 0.0, 0.0, 0.0];
+        let mut kinds = test_kinds::three();
+        kinds.push(spinner);
+        let planner = by_name("random").unwrap();
+        let out = temp("diverge");
+        let s = run(&request(planner.as_ref(), &kinds, &out, 4, 1)).unwrap();
+        assert_eq!(s.trials, 4);
+        let rows = outcome_columns(&out);
+        let failed: Vec<u64> = rows.iter().filter(|r| r.3 == Outcome::SimError).map(|r| r.0).collect();
+        assert!(!failed.is_empty(), "no trial diverged: the test no longer tests anything");
+        assert!(rows.iter().any(|r| r.0 > failed[0] && r.3 != Outcome::SimError), "no trial ran on after a divergence: {rows:?}");
+        for r in rows.iter().filter(|r| r.3 == Outcome::SimError) {
+            assert_eq!((r.2.as_str(), r.5), ("", None), "a scene that never settled has no target and no settling figures");
+        }
+        let log = std::fs::read_to_string(out.join("errors.log")).unwrap();
+        let lines: Vec<&str> = log.lines().skip(1).collect();
+        assert_eq!(lines.len(), failed.len(), "{log}");
+        for (line, t) in lines.iter().zip(&failed) {
+            assert!(line.starts_with(&format!("{t}\t")) && line.contains("unstable while settling") && line.contains("bad qacc"), "{line}");
+        }
+        // A resume keeps the failed rows: the same seed would fail the same way.
+        run(&request(planner.as_ref(), &kinds, &out, 4, 1)).unwrap();
+        assert_eq!(outcome_columns(&out), rows);
+        assert_eq!(std::fs::read_to_string(out.join("errors.log")).unwrap(), log);
+        let _ = std::fs::remove_dir_all(&out);
     }
 }

@@ -3,6 +3,9 @@
 //! 2. render one observation; the planner returns candidates, best first;
 //! 3. the first candidate that IK can reach is executed; none reachable -> `no_grasp`;
 //! 4. the outcome comes from the physics at the end of the hold.
+//!
+//! A simulation failure while settling is returned as a [`crate::sim::error::SimError`] (in
+//! the error chain); the runner turns it into a `sim_error` row.
 use super::records::TrialRecord;
 use crate::math::{pos, quat_wxyz};
 use crate::objects::ObjectKind;
