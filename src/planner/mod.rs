@@ -16,6 +16,7 @@ use crate::math::Pose;
 use crate::observation::Observation;
 use anyhow::{bail, Result};
 use rand_chacha::ChaCha8Rng;
+use std::path::PathBuf;
 
 mod oracle;
 mod random;
@@ -80,6 +81,15 @@ pub trait Planner: Send + Sync {
     }
     /// Candidates, best first (may be empty).
     fn plan(&self, input: PlanInput<'_>, rng: &mut ChaCha8Rng) -> Result<Vec<Candidate>>;
+    /// The planner's own settings, recorded in run.json so a resume with other settings is
+    /// refused. Null for a planner without any.
+    fn config(&self) -> serde_json::Value {
+        serde_json::Value::Null
+    }
+    /// The weights files the planner loads; the runner records their sha256 in run.json.
+    fn weights(&self) -> Vec<PathBuf> {
+        Vec::new()
+    }
 }
 
 /// Every planner: (name, one-line description).

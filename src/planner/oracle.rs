@@ -30,6 +30,10 @@ impl Planner for OraclePlanner {
         true
     }
 
+    fn config(&self) -> serde_json::Value {
+        serde_json::json!({ "budget": self.budget })
+    }
+
     fn plan(&self, input: PlanInput<'_>, rng: &mut ChaCha8Rng) -> Result<Vec<Candidate>> {
         let sim = input.privileged.ok_or_else(|| anyhow!("oracle needs privileged simulator access"))?;
         let scene = sim.scene;
