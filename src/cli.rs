@@ -181,7 +181,7 @@ pub enum Command {
         /// Base seed S0.
         #[arg(long, default_value_t = 1)]
         seed: u64,
-        /// Output folder: trials.csv, summary.csv, run.json. Rerunning resumes.
+        /// Output folder: trials.csv, summary.csv, run.json, errors.log. Rerunning resumes.
         #[arg(long)]
         out: PathBuf,
         /// Worker threads (trials in parallel). Never changes an outcome.
@@ -194,6 +194,10 @@ pub enum Command {
         objects: ObjectArgs,
         #[command(flatten)]
         camera: CameraArgs,
+        /// Resume into a folder whose run.json was made by other code or configuration; the
+        /// differences are recorded in run.json (forced_resumes).
+        #[arg(long)]
+        force_resume: bool,
     },
     /// List the six scenarios with their object counts.
     Scenarios(ObjectArgs),
@@ -254,7 +258,7 @@ pub fn run(cli: Cli) -> Result<()> {
             }
             Ok(())
         }
-        Command::Run { planner, scenario, trials, seed, out, jobs, candidates, objects, camera } => {
+        Command::Run { planner, scenario, trials, seed, out, jobs, candidates, objects, camera, force_resume } => {
             let planner = clutterbench::planner::by_name(&planner)?;
             let kinds = objects.load(scenario)?;
             let req = clutterbench::harness::runner::RunRequest {
@@ -266,8 +270,11 @@ pub fn run(cli: Cli) -> Result<()> {
                 jobs,
                 plan: clutterbench::planner::PlanConfig { candidates_per_instance: candidates as usize },
                 camera: camera.config(),
+                settle: SettleConfig::default(),
+                exec: clutterbench::sim::execute::ExecConfig::default(),
                 kinds: &kinds,
                 objects_dir: objects.manifest_dir(scenario),
+                force_resume,
             };
             let s = clutterbench::harness::runner::run(&req)?;
             println!(

@@ -112,12 +112,28 @@ fn tiny_runs_write_wellformed_csvs_and_repeat_exactly() {
     // The same command again resumes a finished run: nothing added.
     ok(args(&a, "2").output().unwrap());
     assert_eq!(outcome_columns(&a), rows);
+    // run.json says which code made the run.
+    let manifest: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(a.join("run.json")).unwrap()).unwrap();
+    let commit = manifest["commit"].as_str().unwrap();
+    assert!(commit == "unknown" || commit.len() == 40, "commit {commit}");
+    assert_eq!(manifest["exec"]["t_close"], 0.5);
     // Fewer trials than the folder holds: the summary counts only those asked for.
     ok(bin().args(["run", "--planner", "random", "--scenario", "block-dense", "--trials", "2", "--seed", "1", "--candidates", "20", "--width", "160", "--height", "120", "--out"]).arg(&a).output().unwrap());
     assert!(std::fs::read_to_string(a.join("summary.csv")).unwrap().lines().nth(1).unwrap().starts_with("block-dense,random,2,"));
-    // Different arguments into the same folder are refused, naming what differs.
-    let e = err(bin().args(["run", "--planner", "random", "--scenario", "block-dense", "--trials", "3", "--seed", "2", "--out"]).arg(&a).output().unwrap());
-    assert!(e.contains("seed") && e.contains("different arguments"), "{e}");
+    // Different arguments into the same folder are refused, naming what differs; --force-resume
+    // goes on and says so in run.json.
+    let other = |d: &Path| {
+        let mut c = bin();
+        c.args(["run", "--planner", "random", "--scenario", "block-dense", "--trials", "3", "--seed", "2", "--candidates", "20", "--width", "160", "--height", "120", "--out"]).arg(d);
+        c
+    };
+    let e = err(other(&a).output().unwrap());
+    assert!(e.contains("seed: folder has 1, command asks 2") && e.contains("--force-resume"), "{e}");
+    ok(other(&a).arg("--force-resume").output().unwrap());
+    let manifest: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(a.join("run.json")).unwrap()).unwrap();
+    assert_eq!(manifest["seed"], 2);
+    assert_eq!(manifest["forced_resumes"][0]["differences"][0], "seed: folder has 1, command asks 2");
+    assert_eq!(manifest["forced_resumes"][0]["kept_trials"], 3);
     for d in [a, b, c] {
         let _ = std::fs::remove_dir_all(d);
     }

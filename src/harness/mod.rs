@@ -1,7 +1,9 @@
-//! The experiment harness: one trial, the parallel resumable runner, and its result files.
+//! The experiment harness: one trial, the parallel resumable runner, its result files and
+//! its manifest.
 pub mod collect;
 pub mod compare;
 pub mod inspect;
+pub mod manifest;
 pub mod progress;
 pub mod records;
 pub mod runner;

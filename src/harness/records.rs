@@ -1,4 +1,4 @@
-//! trials.csv rows, errors.log lines, summary.csv and the run manifest. One row per trial, appended and flushed
+//! trials.csv rows, errors.log lines and summary.csv. One row per trial, appended and flushed
 //! as each trial finishes; summary.csv is derived from the rows and rewritten after every trial.
 use crate::report::table::SummaryRow;
 use crate::sim::execute::Outcome;
@@ -246,14 +246,6 @@ pub fn append_error(path: &Path, trial: u64, seed: u64, message: &str) -> Result
     Ok(())
 }
 
-/// Writes bytes and flushes (used for the manifest).
-pub fn write_file(path: &Path, bytes: &[u8]) -> Result<()> {
-    let mut f = std::fs::File::create(path).with_context(|| format!("creating {}", path.display()))?;
-    f.write_all(bytes)?;
-    f.sync_all()?;
-    Ok(())
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -297,11 +289,11 @@ mod tests {
         assert_eq!((rows[0].outcome, rows[0].scene_at_rest, rows[0].arrived), (Outcome::NoGrasp, None, None));
         let err = TrialWriter::open(&path).err().expect("an old header is refused").to_string();
         assert!(err.contains("older version") && err.contains("--out"), "{err}");
+        assert!(trials_header().ends_with("held_instance,scene_at_rest,still_moving,redrops,off_table,exec_qw,exec_qx,exec_qy,exec_qz,tcp_error_mm,tcp_error_deg,arrived"));
         let log = dir.join("errors.log");
         append_error(&log, 3, 99, "settling\ndiverged").unwrap();
         append_error(&log, 4, 100, "again").unwrap();
         assert_eq!(std::fs::read_to_string(&log).unwrap(), "trial\tseed\tmessage\n3\t99\tsettling diverged\n4\t100\tagain\n");
-        assert!(trials_header().ends_with("held_instance,scene_at_rest,still_moving,redrops,off_table,exec_qw,exec_qx,exec_qy,exec_qz,tcp_error_mm,tcp_error_deg,arrived"));
         let _ = std::fs::remove_dir_all(&dir);
     }
 }

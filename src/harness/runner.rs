@@ -5,8 +5,9 @@
 //! A trial whose simulation fails ([`SimError`]: a diverging settle, a MuJoCo instability
 //! warning) is a `sim_error` row with its message in errors.log, and the run goes on. Any
 //! other error (planner, I/O) ends the run: it is a bug or the user's to fix.
+use super::manifest::{self, Manifest};
 use super::progress::Progress;
-use super::records::{append_error, read_trials, summarize, write_file, write_summary, TrialRecord, TrialWriter};
+use super::records::{append_error, read_trials, summarize, write_summary, TrialRecord, TrialWriter};
 use super::trial::{run_trial, trial_seed, TrialContext};
 use crate::objects::ObjectKind;
 use crate::planner::{PlanConfig, Planner};
@@ -18,34 +19,8 @@ use crate::sim::scenario::Scenario;
 use crate::sim::scene::SettleConfig;
 use anyhow::{anyhow, bail, Context, Result};
 use rayon::prelude::*;
-use serde::{Deserialize, Serialize};
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::sync::Mutex;
-
-/// What defines a run's results. Two commands with equal manifests produce identical
-/// outcome columns; `--trials` and `--jobs` are not part of it (trial seeds do not depend on
-/// the count, and jobs never change an outcome), so a run can be extended.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-pub struct Manifest {
-    /// Planner name.
-    pub planner: String,
-    /// Scenario name.
-    pub scenario: String,
-    /// Base seed S0.
-    pub seed: u64,
-    /// Candidates per target instance.
-    pub candidates: usize,
-    /// Image width.
-    pub width: usize,
-    /// Image height.
-    pub height: usize,
-    /// Depth noise on.
-    pub noise: bool,
-    /// Object set folder.
-    pub objects: String,
-    /// Crate version that wrote the run.
-    pub version: String,
-}
 
 /// A run request.
 pub struct RunRequest<'a> {
@@ -65,33 +40,38 @@ pub struct RunRequest<'a> {
     pub plan: PlanConfig,
     /// Camera settings.
     pub camera: CameraConfig,
+    /// Settling rules.
+    pub settle: SettleConfig,
+    /// Grasp execution settings.
+    pub exec: ExecConfig,
     /// The object set.
     pub kinds: &'a [ObjectKind],
     /// Where the set was loaded from.
     pub objects_dir: PathBuf,
+    /// Resume even when the folder's run.json differs (recorded in run.json).
+    pub force_resume: bool,
 }
 
-fn check_manifest(path: &Path, want: &Manifest) -> Result<()> {
-    if !path.exists() {
-        return write_file(path, (serde_json::to_string_pretty(want)? + "\n").as_bytes());
+impl RunRequest<'_> {
+    /// The manifest this request would write.
+    pub fn manifest(&self) -> Result<Manifest> {
+        Ok(Manifest {
+            planner: self.planner.name().to_string(),
+            planner_config: self.planner.config(),
+            weights: manifest::weights_sha256(&self.planner.weights())?,
+            scenario: self.scenario.name().to_string(),
+            seed: self.seed,
+            candidates: self.plan.candidates_per_instance,
+            objects: self.objects_dir.display().to_string(),
+            camera: serde_json::to_value(self.camera)?,
+            settle: serde_json::to_value(self.settle)?,
+            exec: serde_json::to_value(self.exec)?,
+            version: env!("CARGO_PKG_VERSION").to_string(),
+            commit: manifest::GIT_COMMIT.to_string(),
+            dirty: manifest::git_dirty(),
+            forced_resumes: Vec::new(),
+        })
     }
-    let text = std::fs::read_to_string(path).with_context(|| format!("reading {}", path.display()))?;
-    let have: Manifest = serde_json::from_str(&text).with_context(|| format!("{} is not a clutterbench run manifest", path.display()))?;
-    if &have != want {
-        let mut diffs = Vec::new();
-        let (a, b) = (serde_json::to_value(&have)?, serde_json::to_value(want)?);
-        for (k, v) in b.as_object().expect("object") {
-            if a.get(k) != Some(v) {
-                diffs.push(format!("{k}: folder has {}, command asks {}", a.get(k).map(|x| x.to_string()).unwrap_or_default(), v));
-            }
-        }
-        bail!(
-            "{} holds a run made with different arguments ({}); rerun with the same arguments to resume, or choose another --out",
-            path.parent().unwrap_or(path).display(),
-            diffs.join("; ")
-        );
-    }
-    Ok(())
 }
 
 /// Runs trial `i`; a simulation failure becomes a `sim_error` row and its message.
@@ -114,22 +94,15 @@ pub fn run(req: &RunRequest<'_>) -> Result<SummaryRow> {
         bail!("--jobs must be at least 1");
     }
     std::fs::create_dir_all(&req.out).with_context(|| format!("creating output folder {}", req.out.display()))?;
-    let manifest = Manifest {
-        planner: req.planner.name().to_string(),
-        scenario: req.scenario.name().to_string(),
-        seed: req.seed,
-        candidates: req.plan.candidates_per_instance,
-        width: req.camera.width,
-        height: req.camera.height,
-        noise: req.camera.noise.is_some(),
-        objects: req.objects_dir.display().to_string(),
-        version: env!("CARGO_PKG_VERSION").to_string(),
-    };
-    check_manifest(&req.out.join("run.json"), &manifest)?;
+    let manifest_path = req.out.join("run.json");
+    let want = req.manifest()?;
+    let admission = manifest::admit(&manifest_path, &want, req.force_resume)?;
     let trials_path = req.out.join("trials.csv");
     let summary_path = req.out.join("summary.csv");
     let errors_path = req.out.join("errors.log");
     let existing = read_trials(&trials_path)?;
+    let writer = TrialWriter::open(&trials_path)?;
+    manifest::record(&manifest_path, &want, admission, existing.len())?;
     let done: std::collections::BTreeSet<u64> = existing.iter().map(|r| r.trial).collect();
     let todo: Vec<u64> = (0..req.trials).filter(|i| !done.contains(i)).collect();
 
@@ -140,8 +113,8 @@ pub fn run(req: &RunRequest<'_>) -> Result<SummaryRow> {
         planner: req.planner,
         plan: req.plan,
         camera: req.camera,
-        settle: SettleConfig::default(),
-        exec: ExecConfig::default(),
+        settle: req.settle,
+        exec: req.exec,
     };
     let label = format!("{} on {}", req.planner.name(), req.scenario);
     let in_range = existing.iter().filter(|r| r.trial < req.trials);
@@ -151,7 +124,7 @@ pub fn run(req: &RunRequest<'_>) -> Result<SummaryRow> {
         rows: Vec<TrialRecord>,
         progress: Progress,
     }
-    let sink = Mutex::new(Sink { writer: TrialWriter::open(&trials_path)?, rows: existing, progress });
+    let sink = Mutex::new(Sink { writer, rows: existing, progress });
     let (scenario, planner) = (req.scenario.name(), req.planner.name());
     if let Ok(s) = sink.lock() {
         write_summary(&summary_path, &summarize(scenario, planner, &s.rows, req.trials))?;
@@ -168,8 +141,7 @@ pub fn run(req: &RunRequest<'_>) -> Result<SummaryRow> {
             s.writer.append(&rec)?;
             let ok = rec.outcome == Outcome::Success;
             s.rows.push(rec);
-            let summary = summarize(scenario, planner, &s.rows, req.trials);
-            write_summary(&summary_path, &summary)?;
+            write_summary(&summary_path, &summarize(scenario, planner, &s.rows, req.trials))?;
             s.progress.finish_trial(ok);
             Ok(())
         })
@@ -184,6 +156,7 @@ mod tests {
     use super::*;
     use crate::planner::by_name;
     use crate::sim::scene::test_kinds;
+    use std::path::Path;
 
     fn request<'a>(planner: &'a dyn Planner, kinds: &'a [ObjectKind], out: &Path, trials: u64, jobs: usize) -> RunRequest<'a> {
         RunRequest {
@@ -195,8 +168,11 @@ mod tests {
             jobs,
             plan: PlanConfig { candidates_per_instance: 20 },
             camera: CameraConfig { width: 160, height: 120, ..Default::default() },
+            settle: SettleConfig::default(),
+            exec: ExecConfig::default(),
             kinds,
             objects_dir: PathBuf::from("test"),
+            force_resume: false,
         }
     }
 
@@ -216,12 +192,15 @@ mod tests {
         rows
     }
 
+    fn run_json(dir: &Path) -> serde_json::Value {
+        serde_json::from_str(&std::fs::read_to_string(dir.join("run.json")).unwrap()).unwrap()
+    }
+
     #[test]
     fn jobs_do_not_change_outcomes_and_runs_resume() {
         let kinds = test_kinds::three();
         let planner = by_name("random").unwrap();
-        let tmp = std::env::temp_dir().join(format!("cb_runner_{}", std::process::id()));
-        let _ = std::fs::remove_dir_all(&tmp);
+        let tmp = temp("resume");
         let (a, b, c) = (tmp.join("a"), tmp.join("b"), tmp.join("c"));
         let sa = run(&request(planner.as_ref(), &kinds, &a, 4, 1)).unwrap();
         run(&request(planner.as_ref(), &kinds, &b, 4, 2)).unwrap();
@@ -249,7 +228,7 @@ mod tests {
         let mut other = request(planner.as_ref(), &kinds, &c, 4, 1);
         other.seed = 8;
         let err = run(&other).unwrap_err().to_string();
-        assert!(err.contains("seed"), "{err}");
+        assert!(err.contains("seed: folder has 7, command asks 8"), "{err}");
         assert!(summary.starts_with("scenario,planner,trials,successes,success_pct,ci95_low,ci95_high,mean_plan_ms\n"), "{summary}");
         let _ = std::fs::remove_dir_all(&tmp);
     }
@@ -285,5 +264,82 @@ mod tests {
         assert_eq!(outcome_columns(&out), rows);
         assert_eq!(std::fs::read_to_string(out.join("errors.log")).unwrap(), log);
         let _ = std::fs::remove_dir_all(&out);
+    }
+
+    /// `random` with a weights file, to see the runner hash it.
+    struct Weighted(PathBuf);
+
+    impl Planner for Weighted {
+        fn name(&self) -> &str {
+            "random"
+        }
+        fn plan(&self, input: crate::planner::PlanInput<'_>, rng: &mut rand_chacha::ChaCha8Rng) -> Result<Vec<crate::planner::Candidate>> {
+            crate::planner::RandomPlanner.plan(input, rng)
+        }
+        fn weights(&self) -> Vec<PathBuf> {
+            vec![self.0.clone()]
+        }
+    }
+
+    #[test]
+    fn a_changed_config_is_refused_on_resume_unless_forced_and_forcing_is_recorded() {
+        let kinds = test_kinds::three();
+        let dir = temp("config");
+        std::fs::create_dir_all(&dir).unwrap();
+        let weights = dir.join("w.safetensors");
+        std::fs::write(&weights, b"first").unwrap();
+        let planner = Weighted(weights.clone());
+        let out = dir.join("run");
+        run(&request(&planner, &kinds, &out, 2, 1)).unwrap();
+        let m = run_json(&out);
+        assert_eq!(m["exec"]["t_close"], 0.5);
+        assert_eq!(m["settle"]["max_redrops"], 5);
+        assert_eq!(m["weights"]["w.safetensors"].as_str().unwrap().len(), 64);
+        assert_eq!(m["commit"], manifest::GIT_COMMIT);
+        // Another execution config: refused, naming the field.
+        let mut changed = request(&planner, &kinds, &out, 2, 1);
+        changed.exec.t_close = 0.8;
+        let err = run(&changed).unwrap_err();
+        assert!(err.to_string().contains("exec.t_close: folder has 0.5, command asks 0.8"), "{err}");
+        assert!(matches!(err.downcast_ref::<manifest::ResumeError>(), Some(manifest::ResumeError::Differs { .. })));
+        // Forced: it goes on and run.json says what differed and how many rows it kept.
+        changed.force_resume = true;
+        run(&changed).unwrap();
+        let m = run_json(&out);
+        assert_eq!(m["exec"]["t_close"], 0.8);
+        let forced = m["forced_resumes"].as_array().unwrap();
+        assert_eq!(forced.len(), 1);
+        assert_eq!(forced[0]["differences"], serde_json::json!(["exec.t_close: folder has 0.5, command asks 0.8"]));
+        assert_eq!(forced[0]["kept_trials"], 2);
+        assert_eq!(forced[0]["commit"], manifest::GIT_COMMIT);
+        assert!(forced[0]["at_utc"].as_str().unwrap().ends_with('Z'));
+        // The forced config is now the folder's: the same command resumes without force.
+        changed.force_resume = false;
+        run(&changed).unwrap();
+        // Other weights are another planner: refused too.
+        std::fs::write(&weights, b"second").unwrap();
+        let err = run(&changed).unwrap_err().to_string();
+        assert!(err.contains("weights.w.safetensors: folder has"), "{err}");
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+
+    #[test]
+    fn an_old_format_manifest_names_the_way_out() {
+        let kinds = test_kinds::three();
+        let planner = by_name("random").unwrap();
+        let dir = temp("old");
+        std::fs::create_dir_all(&dir).unwrap();
+        let old = r#"{"planner":"random","scenario":"block-normal","seed":7,"candidates":20,"width":160,"height":120,"noise":false,"objects":"test","version":"0.1.0"}"#;
+        std::fs::write(dir.join("run.json"), old).unwrap();
+        let err = run(&request(planner.as_ref(), &kinds, &dir, 0, 1)).unwrap_err().to_string();
+        assert!(err.contains("older clutterbench") && err.contains("new --out") && err.contains("--force-resume"), "{err}");
+        let mut forced = request(planner.as_ref(), &kinds, &dir, 0, 1);
+        forced.force_resume = true;
+        run(&forced).unwrap();
+        let m = run_json(&dir);
+        let diffs = m["forced_resumes"][0]["differences"].as_array().unwrap();
+        assert!(diffs.iter().any(|d| d == "width: folder has 160, command asks nothing"), "{diffs:?}");
+        assert!(diffs.iter().any(|d| d.as_str().unwrap().starts_with("exec: folder has nothing")), "{diffs:?}");
+        let _ = std::fs::remove_dir_all(&dir);
     }
 }

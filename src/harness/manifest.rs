@@ -1,0 +1,260 @@
+//! run.json: what made a run (the code's git commit, every configuration, the arguments, the
+//! planner's weights) and the resumes forced past a difference. A rerun into a folder resumes
+//! only when its manifest equals the folder's, or when `--force-resume` says so; a forced
+//! resume is recorded with what differed.
+use anyhow::{Context, Result};
+use serde::{Deserialize, Serialize};
+use serde_json::Value;
+use sha2::{Digest, Sha256};
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+
+/// The git commit the binary was built from ("unknown" without git).
+pub const GIT_COMMIT: &str = env!("CLUTTERBENCH_GIT_COMMIT");
+
+/// Whether the code (src, tests, mjcf, objects, Cargo files...) had uncommitted changes at
+/// build time; None without git.
+pub fn git_dirty() -> Option<bool> {
+    match env!("CLUTTERBENCH_GIT_DIRTY") {
+        "true" => Some(true),
+        "false" => Some(false),
+        _ => None,
+    }
+}
+
+/// What defines a run's results. Two commands with equal manifests produce identical outcome
+/// columns; `--trials` and `--jobs` are not part of it (trial seeds do not depend on the
+/// count, and jobs never change an outcome), so a run can be extended.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Manifest {
+    /// Planner name.
+    pub planner: String,
+    /// The planner's own settings (`Planner::config`; null when it has none).
+    pub planner_config: Value,
+    /// sha256 of each weights file the planner loads, by file name.
+    pub weights: BTreeMap<String, String>,
+    /// Scenario name.
+    pub scenario: String,
+    /// Base seed S0.
+    pub seed: u64,
+    /// Candidates per target instance.
+    pub candidates: usize,
+    /// Object set folder.
+    pub objects: String,
+    /// Camera settings (resolution, noise model, range).
+    pub camera: Value,
+    /// Settling rules.
+    pub settle: Value,
+    /// Grasp execution settings.
+    pub exec: Value,
+    /// Crate version that wrote the run.
+    pub version: String,
+    /// Git commit of the code.
+    pub commit: String,
+    /// Uncommitted changes in the code at build time (null: unknown).
+    pub dirty: Option<bool>,
+    /// Resumes forced past a difference, oldest first. Not compared.
+    #[serde(default)]
+    pub forced_resumes: Vec<ForcedResume>,
+}
+
+/// One `--force-resume` past a differing manifest.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct ForcedResume {
+    /// Commit of the code that resumed.
+    pub commit: String,
+    /// Its dirty flag.
+    pub dirty: Option<bool>,
+    /// When, UTC (RFC 3339).
+    pub at_utc: String,
+    /// Rows already in trials.csv: they were made under the folder's earlier manifest.
+    pub kept_trials: usize,
+    /// What differed, one "field: folder has A, command asks B" per field.
+    pub differences: Vec<String>,
+}
+
+/// Why a folder refuses a resume.
+#[derive(Debug, thiserror::Error)]
+pub enum ResumeError {
+    /// run.json predates the fields that record code and configuration.
+    #[error("{} was made by an older clutterbench (its run.json lacks today's fields); rerun into a new --out or use --force-resume", dir.display())]
+    OldFormat {
+        /// The run folder.
+        dir: PathBuf,
+    },
+    /// The manifests differ.
+    #[error("{} holds a run made with different code, configuration or arguments ({}); rerun with the same build and arguments to resume, choose another --out, or pass --force-resume to resume anyway (recorded in run.json)", dir.display(), differences.join("; "))]
+    Differs {
+        /// The run folder.
+        dir: PathBuf,
+        /// One entry per differing field.
+        differences: Vec<String>,
+    },
+}
+
+/// What the folder's run.json allows.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Admission {
+    /// No run.json: a new run.
+    New,
+    /// Same manifest: resume.
+    Same,
+    /// Different, resumed anyway.
+    Forced {
+        /// What differed.
+        differences: Vec<String>,
+        /// The folder's earlier forced resumes (empty for an old-format run.json).
+        earlier: Vec<ForcedResume>,
+    },
+}
+
+/// The field-by-field differences between the folder's manifest and the command's, nested
+/// objects compared key by key ("exec.t_close: folder has 0.5, command asks 0.8").
+/// `forced_resumes` is history, not configuration, and is skipped.
+pub fn differences(folder: &Value, command: &Value) -> Vec<String> {
+    let mut out = Vec::new();
+    diff_into("", folder, command, &mut out);
+    out
+}
+
+fn diff_into(at: &str, a: &Value, b: &Value, out: &mut Vec<String>) {
+    match (a, b) {
+        (Value::Object(x), Value::Object(y)) => {
+            let keys: std::collections::BTreeSet<&String> = x.keys().chain(y.keys()).collect();
+            // Keys in the command's order first (the struct's field order), then the folder's extras.
+            let mut ordered: Vec<&String> = y.keys().collect();
+            ordered.extend(keys.into_iter().filter(|k| !y.contains_key(*k)));
+            for k in ordered {
+                if at.is_empty() && k == "forced_resumes" {
+                    continue;
+                }
+                let path = if at.is_empty() { k.clone() } else { format!("{at}.{k}") };
+                match (x.get(k), y.get(k)) {
+                    (Some(va), Some(vb)) => diff_into(&path, va, vb, out),
+                    (va, vb) => out.push(format!("{path}: folder has {}, command asks {}", shown(va), shown(vb))),
+                }
+            }
+        }
+        _ if a != b => out.push(format!("{at}: folder has {a}, command asks {b}")),
+        _ => {}
+    }
+}
+
+fn shown(v: Option<&Value>) -> String {
+    v.map_or_else(|| "nothing".to_string(), |v| v.to_string())
+}
+
+/// Compares the folder's run.json (if any) with `want`; refuses a differing or old-format
+/// one unless `force`. Writes nothing.
+pub fn admit(path: &Path, want: &Manifest, force: bool) -> Result<Admission> {
+    if !path.exists() {
+        return Ok(Admission::New);
+    }
+    let dir = path.parent().unwrap_or(path).to_path_buf();
+    let text = std::fs::read_to_string(path).with_context(|| format!("reading {}", path.display()))?;
+    let folder: Value = serde_json::from_str(&text).with_context(|| format!("{} is not a clutterbench run manifest", path.display()))?;
+    if folder.get("planner").is_none() {
+        anyhow::bail!("{} is not a clutterbench run manifest (no planner)", path.display());
+    }
+    // Both sides through the same text form, so a float parsed back compares equal.
+    let command: Value = serde_json::from_str(&serde_json::to_string(want)?)?;
+    let diffs = differences(&folder, &command);
+    let earlier = match serde_json::from_value::<Manifest>(folder) {
+        Ok(m) => m.forced_resumes,
+        Err(_) if force => Vec::new(),
+        Err(_) => return Err(ResumeError::OldFormat { dir }.into()),
+    };
+    match (diffs.is_empty(), force) {
+        (true, _) => Ok(Admission::Same),
+        (false, true) => Ok(Admission::Forced { differences: diffs, earlier }),
+        (false, false) => Err(ResumeError::Differs { dir, differences: diffs }.into()),
+    }
+}
+
+/// Writes run.json for a new or forced run (a forced one appends its record to the folder's
+/// history; `want` becomes the folder's manifest, so the same command resumes again without
+/// force); leaves it as it is for `Same`.
+pub fn record(path: &Path, want: &Manifest, admission: Admission, kept_trials: usize) -> Result<()> {
+    let manifest = match admission {
+        Admission::Same => return Ok(()),
+        Admission::New => want.clone(),
+        Admission::Forced { differences, mut earlier } => {
+            earlier.push(ForcedResume { commit: GIT_COMMIT.into(), dirty: git_dirty(), at_utc: utc_now(), kept_trials, differences });
+            Manifest { forced_resumes: earlier, ..want.clone() }
+        }
+    };
+    crate::report::write_atomic(path, (serde_json::to_string_pretty(&manifest)? + "\n").as_bytes())?;
+    Ok(())
+}
+
+/// sha256 (lowercase hex) of each file, by file name. Two files with the same name are an
+/// error: the name is the key, so a run folder resumes from any clone.
+pub fn weights_sha256(paths: &[PathBuf]) -> Result<BTreeMap<String, String>> {
+    let mut out = BTreeMap::new();
+    for p in paths {
+        let name = p.file_name().map(|n| n.to_string_lossy().to_string()).unwrap_or_else(|| p.display().to_string());
+        let bytes = std::fs::read(p).with_context(|| format!("reading weights file {}", p.display()))?;
+        let hex: String = Sha256::digest(&bytes).iter().map(|b| format!("{b:02x}")).collect();
+        if out.insert(name.clone(), hex).is_some() {
+            anyhow::bail!("two weights files are named '{name}'; rename one so run.json can tell them apart");
+        }
+    }
+    Ok(out)
+}
+
+/// Now, UTC, as RFC 3339 with seconds ("2025-01-31T12:00:00Z").
+pub fn utc_now() -> String {
+    let secs = std::time::SystemTime::now().duration_since(std::time::UNIX_EPOCH).map(|d| d.as_secs()).unwrap_or(0);
+    utc_from_unix(secs)
+}
+
+/// Seconds since 1970 as RFC 3339 UTC (Hinnant's days-to-civil; no calendar crate needed).
+fn utc_from_unix(secs: u64) -> String {
+    let (days, rem) = ((secs / 86_400) as i64, secs % 86_400);
+    let z = days + 719_468;
+    let era = z.div_euclid(146_097);
+    let doe = z - era * 146_097;
+    let yoe = (doe - doe / 1460 + doe / 36_524 - doe / 146_096) / 365;
+    let doy = doe - (365 * yoe + yoe / 4 - yoe / 100);
+    let mp = (5 * doy + 2) / 153;
+    let d = doy - (153 * mp + 2) / 5 + 1;
+    let m = if mp < 10 { mp + 3 } else { mp - 9 };
+    let y = yoe + era * 400 + (m <= 2) as i64;
+    format!("{y:04}-{m:02}-{d:02}T{:02}:{:02}:{:02}Z", rem / 3600, rem / 60 % 60, rem % 60)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use serde_json::json;
+
+    #[test]
+    fn differences_name_nested_fields() {
+        let a = json!({"seed": 1, "exec": {"t_close": 0.5, "t_lift": 1.0}, "forced_resumes": [1], "width": 640});
+        let b = json!({"seed": 1, "exec": {"t_close": 0.8, "t_lift": 1.0, "t_new": 2.0}, "forced_resumes": []});
+        assert_eq!(
+            differences(&a, &b),
+            vec![
+                "exec.t_close: folder has 0.5, command asks 0.8".to_string(),
+                "exec.t_new: folder has nothing, command asks 2.0".to_string(),
+                "width: folder has 640, command asks nothing".to_string(),
+            ]
+        );
+        assert!(differences(&a, &a).is_empty());
+    }
+
+    #[test]
+    fn sha256_and_utc_match_known_values() {
+        let dir = std::env::temp_dir().join(format!("cb_manifest_{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let f = dir.join("w.safetensors");
+        std::fs::write(&f, b"abc").unwrap();
+        let w = weights_sha256(&[f.clone()]).unwrap();
+        assert_eq!(w["w.safetensors"], "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
+        assert!(weights_sha256(&[f.clone(), f]).unwrap_err().to_string().contains("w.safetensors"));
+        let _ = std::fs::remove_dir_all(&dir);
+        assert_eq!(utc_from_unix(0), "1970-01-01T00:00:00Z");
+        assert_eq!(utc_from_unix(951_782_400 + 3661), "2000-02-29T01:01:01Z");
+        assert_eq!(utc_from_unix(1_735_689_599), "2024-12-31T23:59:59Z");
+    }
+}
