@@ -22,7 +22,7 @@ fn main() -> anyhow::Result<()> {
         let mut rehearsal = Rehearsal::new(&scene, exec)?;
         let frame = camera::render(rehearsal.data_mut(), &scene.layout, &CameraConfig::default(), &mut clutterbench::rng::stream(0))?;
         let obs = camera::observation(&frame, &scene.target_instances, TABLE_HEIGHT);
-        let plans: Vec<_> = sample_all(&[SamplerKind::Uniform], &obs, None, 20, 7)
+        let plans: Vec<_> = sample_all(&[SamplerKind::Uniform], &obs, None, 20, 7)?
             .into_iter()
             .filter_map(|(_, _, g)| rehearsal.plan(&g.pose).map(|p| (p, g.width)))
             .take(12)

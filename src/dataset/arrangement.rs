@@ -159,7 +159,7 @@ impl CollectConfig {
         for (sampler, n) in self.attempts_per_sampler()? {
             let per_instance = (4 * n).div_ceil(visible);
             let seed = rng::derive(self.arrangement_seed(a), sampler.name());
-            let all = sample_all(&[sampler], obs, Some(scene), per_instance, seed);
+            let all = sample_all(&[sampler], obs, Some(scene), per_instance, seed)?;
             let mut lists: Vec<Vec<(usize, Grasp)>> = Vec::new();
             let mut last = usize::MAX;
             for (_, inst, g) in all {

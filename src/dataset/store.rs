@@ -95,6 +95,10 @@ pub struct Manifest {
     pub world: serde_json::Value,
     /// Crate version.
     pub version: String,
+    /// Git commits of the code that collected into the folder, with "+dirty" where it had
+    /// uncommitted changes: provenance, not compared on resume (a later commit that leaves
+    /// the execution alone may extend a collection; the world settings above are compared).
+    pub commits: Vec<String>,
 }
 
 /// A dataset folder opened for appending.
@@ -106,26 +110,6 @@ pub struct Dataset {
     pub candidates: Vec<CandidateRecord>,
     cand_writer: csv::Writer<std::fs::File>,
     arr_file: std::fs::File,
-}
-
-/// The differing leaves of two JSON values: "path: folder has A, command asks B".
-fn json_diff(have: &serde_json::Value, want: &serde_json::Value) -> Vec<String> {
-    fn walk(path: &str, a: &serde_json::Value, b: &serde_json::Value, out: &mut Vec<String>) {
-        match (a, b) {
-            (serde_json::Value::Object(x), serde_json::Value::Object(y)) => {
-                let keys: BTreeSet<&String> = x.keys().chain(y.keys()).collect();
-                for k in keys {
-                    let p = if path.is_empty() { k.clone() } else { format!("{path}.{k}") };
-                    walk(&p, x.get(k).unwrap_or(&serde_json::Value::Null), y.get(k).unwrap_or(&serde_json::Value::Null), out);
-                }
-            }
-            _ if a != b => out.push(format!("{path}: folder has {a}, command asks {b}")),
-            _ => {}
-        }
-    }
-    let mut out = Vec::new();
-    walk("", have, want, &mut out);
-    out
 }
 
 /// f64 bit patterns as hex.
@@ -193,7 +177,14 @@ impl Dataset {
     /// made with other settings is refused, naming the differing field.
     pub fn open(dir: &Path, collect: &CollectConfig, world: &World) -> Result<Dataset> {
         std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
-        let want = Manifest { collect: collect.clone(), world: serde_json::to_value(world)?, version: env!("CARGO_PKG_VERSION").to_string() };
+        use crate::harness::manifest::{git_dirty, GIT_COMMIT};
+        let this_code = format!("{GIT_COMMIT}{}", if git_dirty() == Some(false) { "" } else { "+dirty" });
+        let mut want = Manifest {
+            collect: collect.clone(),
+            world: serde_json::to_value(world)?,
+            version: env!("CARGO_PKG_VERSION").to_string(),
+            commits: vec![this_code.clone()],
+        };
         let mpath = dir.join("manifest.json");
         if mpath.exists() {
             let have: Manifest = serde_json::from_str(&std::fs::read_to_string(&mpath)?)
@@ -201,9 +192,14 @@ impl Dataset {
             // The arrangement count may grow: it only says how many to collect.
             let mut same = have.clone();
             same.collect.arrangements = want.collect.arrangements;
+            same.commits = want.commits.clone();
             if same != want {
-                let diffs = json_diff(&serde_json::to_value(&have)?, &serde_json::to_value(&want)?);
+                let diffs = crate::harness::manifest::differences(&serde_json::to_value(&have)?, &serde_json::to_value(&want)?);
                 bail!("{} holds a dataset collected with other settings ({}); use the same flags to resume, or another --out", dir.display(), diffs.join("; "));
+            }
+            want.commits = have.commits;
+            if !want.commits.contains(&this_code) {
+                want.commits.push(this_code);
             }
         }
         crate::report::write_atomic(&mpath, (serde_json::to_string_pretty(&want)? + "\n").as_bytes())?;

@@ -23,7 +23,7 @@ pub fn inspect(scene: &Scene, cam: &CameraConfig, k: usize, dir: &Path) -> Resul
     let mut noise_rng = rng::stream(rng::derive(scene.seed, "camera-noise"));
     let frame = camera::render(&mut data, &scene.layout, cam, &mut noise_rng)?;
     let obs = camera::observation(&frame, &scene.target_instances, TABLE_HEIGHT);
-    let candidates = sample_all(&SamplerKind::ALL, &obs, Some(scene), k, rng::derive(scene.seed, "inspect"));
+    let candidates = sample_all(&SamplerKind::ALL, &obs, Some(scene), k, rng::derive(scene.seed, "inspect"))?;
     let hand = HandGeometry::default();
     let cfg = CollisionConfig::default();
     let t = Instant::now();

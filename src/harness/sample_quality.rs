@@ -43,7 +43,7 @@ pub fn run(scenario: Scenario, kinds: &[ObjectKind], scenes: usize, seed: u64, k
         let mut data = scene.settled_data();
         let frame = camera::render(&mut data, &scene.layout, &CameraConfig::default(), &mut rng::stream(0))?;
         let obs = camera::observation(&frame, &scene.target_instances, TABLE_HEIGHT);
-        let candidates = sample_all(&SamplerKind::ALL, &obs, Some(&scene), k, scene_seed);
+        let candidates = sample_all(&SamplerKind::ALL, &obs, Some(&scene), k, scene_seed)?;
         let results: Vec<SampleOutcome> = pool.install(|| {
             candidates
                 .par_iter()

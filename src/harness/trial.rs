@@ -3,6 +3,9 @@
 //! 2. render one observation; the planner returns candidates, best first;
 //! 3. the first candidate that IK can reach is executed; none reachable -> `no_grasp`;
 //! 4. the outcome comes from the physics at the end of the hold.
+//!
+//! A simulation failure while settling is returned as a [`crate::sim::error::SimError`] (in
+//! the error chain); the runner turns it into a `sim_error` row.
 use super::records::TrialRecord;
 use crate::math::{pos, quat_wxyz};
 use crate::objects::ObjectKind;
@@ -70,7 +73,11 @@ pub fn run_trial(ctx: &TrialContext<'_>, index: u64) -> Result<TrialRecord> {
     rec.visible_targets = scene.target_instances.iter().filter(|&&i| obs.cloud(i).is_some()).count();
     rec.candidates = candidates.len();
     rec.settle_steps = scene.stats.steps;
-    rec.outcome = Outcome::NoGrasp.name().to_string();
+    rec.scene_at_rest = Some(scene.stats.at_rest as u8);
+    rec.still_moving = Some(scene.stats.still_moving.len());
+    rec.redrops = Some(scene.stats.redrops);
+    rec.off_table = Some(scene.stats.off_table.len());
+    rec.set_outcome(Outcome::NoGrasp);
     for c in &candidates {
         rec.ik_tried += 1;
         let Some(plan) = rehearsal.plan(&c.pose) else { continue };
@@ -82,10 +89,16 @@ pub fn run_trial(ctx: &TrialContext<'_>, index: u64) -> Result<TrialRecord> {
         (rec.x, rec.y, rec.z) = (Some(p[0]), Some(p[1]), Some(p[2]));
         (rec.qw, rec.qx, rec.qy, rec.qz) = (Some(q[0]), Some(q[1]), Some(q[2]), Some(q[3]));
         rec.width = Some(c.width);
-        rec.outcome = e.outcome.name().to_string();
-        rec.success = (e.outcome == Outcome::Success) as u8;
+        rec.set_outcome(e.outcome);
         rec.held_instance = e.held_instance;
         rec.exec_steps = e.steps;
+        rec.sampler = Some(c.sampler.to_string());
+        let eq = quat_wxyz(&plan.tcp);
+        (rec.exec_qw, rec.exec_qx, rec.exec_qy, rec.exec_qz) = (Some(eq[0]), Some(eq[1]), Some(eq[2]), Some(eq[3]));
+        let d = e.diagnostics;
+        rec.tcp_error_mm = d.tcp_error_m.map(|m| m * 1e3);
+        rec.tcp_error_deg = d.tcp_error_rad.map(f64::to_degrees);
+        rec.arrived = d.arrived.map(u8::from);
         break;
     }
     rec.plan_ms = plan_ms;

@@ -33,10 +33,14 @@ impl Planner for OraclePlanner {
         true
     }
 
+    fn config(&self) -> serde_json::Value {
+        serde_json::json!({ "budget": self.budget })
+    }
+
     fn plan(&self, input: PlanInput<'_>, rng: &mut ChaCha8Rng) -> Result<Vec<Candidate>> {
         let sim = input.privileged.ok_or_else(|| anyhow!("oracle needs privileged simulator access"))?;
         let seed: u64 = rng.gen();
-        let all = sample_all(&SamplerKind::ALL, input.obs, Some(sim.scene), input.config.candidates_per_instance, seed);
+        let all = sample_all(&SamplerKind::ALL, input.obs, Some(sim.scene), input.config.candidates_per_instance, seed)?;
         // One list per (instance, sampler), taken round-robin: the budget covers every
         // sampler on every instance even when it stops early.
         let mut lists: Vec<Vec<(SamplerKind, usize, crate::grasp::Grasp)>> = Vec::new();

@@ -14,6 +14,7 @@ use crate::perception::OccupancyGrid;
 use crate::rng;
 use crate::sim::ground_truth::complete_grid;
 use crate::sim::scene::Scene;
+use anyhow::Result;
 use rand::Rng;
 use rand_chacha::ChaCha8Rng;
 
@@ -48,12 +49,13 @@ impl SamplerKind {
 }
 
 /// `k` grasps of `sampler` on `instance` from `seed`. Empty when the instance is not visible.
-/// `scene` is required by privileged samplers (None gives no candidates for them).
-pub fn sample_instance(sampler: SamplerKind, obs: &Observation, scene: Option<&Scene>, instance: usize, k: usize, seed: u64) -> Vec<Grasp> {
+/// `scene` is required by privileged samplers (None gives no candidates for them). Fails
+/// only when the ground-truth grid cannot be built (a broken object mesh, named).
+pub fn sample_instance(sampler: SamplerKind, obs: &Observation, scene: Option<&Scene>, instance: usize, k: usize, seed: u64) -> Result<Vec<Grasp>> {
     let hand = HandGeometry::default();
-    let Some(cloud) = obs.cloud(instance) else { return Vec::new() };
+    let Some(cloud) = obs.cloud(instance) else { return Ok(Vec::new()) };
     let normal = || NormalSampler::new(NormalSamplerConfig { k, table_height: Some(obs.table_height), ..Default::default() }, hand.clone());
-    match sampler {
+    Ok(match sampler {
         SamplerKind::Uniform => {
             UniformSampler::new(UniformSamplerConfig { k, ..Default::default() }, hand.clone()).sample(obs, instance, seed).grasps
         }
@@ -62,26 +64,26 @@ pub fn sample_instance(sampler: SamplerKind, obs: &Observation, scene: Option<&S
             None => Vec::new(),
         },
         SamplerKind::NormalTruth => match (scene, OccupancyGrid::object_centred(&cloud.points)) {
-            (Some(scene), Some(partial)) => normal().sample(&complete_grid(scene, instance, partial.world_from_grid), instance, seed).grasps,
+            (Some(scene), Some(partial)) => normal().sample(&complete_grid(scene, instance, partial.world_from_grid)?, instance, seed).grasps,
             _ => Vec::new(),
         },
-    }
+    })
 }
 
 /// Candidates of every sampler in `samplers` on every visible target instance, `k` each:
 /// (sampler, instance, grasp), grouped by instance, then sampler. The seeds depend on
 /// (seed, instance) and the sampler family (the two normal samplers share one stream, so they
 /// differ only in the grid they sample on).
-pub fn sample_all(samplers: &[SamplerKind], obs: &Observation, scene: Option<&Scene>, k: usize, seed: u64) -> Vec<(SamplerKind, usize, Grasp)> {
+pub fn sample_all(samplers: &[SamplerKind], obs: &Observation, scene: Option<&Scene>, k: usize, seed: u64) -> Result<Vec<(SamplerKind, usize, Grasp)>> {
     let mut out = Vec::new();
     for &inst in &obs.target_instances {
         let s = rng::derive_index(seed, inst as u64);
         for &sampler in samplers {
             let stream = if sampler == SamplerKind::Uniform { "uniform" } else { "normal" };
-            out.extend(sample_instance(sampler, obs, scene, inst, k, rng::derive(s, stream)).into_iter().map(|g| (sampler, inst, g)));
+            out.extend(sample_instance(sampler, obs, scene, inst, k, rng::derive(s, stream))?.into_iter().map(|g| (sampler, inst, g)));
         }
     }
-    out
+    Ok(out)
 }
 
 /// `per_instance` uniform candidates on every visible target instance (invisible targets get
@@ -90,7 +92,8 @@ pub fn uniform_candidates(obs: &Observation, per_instance: usize, rng: &mut ChaC
     let mut out = Vec::new();
     for &inst in &obs.target_instances {
         let seed: u64 = rng.gen();
-        for g in sample_instance(SamplerKind::Uniform, obs, None, inst, per_instance, seed) {
+        // The uniform sampler reads no ground truth, so it cannot fail.
+        for g in sample_instance(SamplerKind::Uniform, obs, None, inst, per_instance, seed).unwrap_or_default() {
             out.push(Candidate { pose: g.pose, width: g.width, score: rng.gen(), instance: inst, sampler: SamplerKind::Uniform.name() });
         }
     }
