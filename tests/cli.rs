@@ -24,7 +24,7 @@ fn err(out: Output) -> String {
 
 const HEADER: &str = "scenario,planner,trial,seed,target_kind,n_objects,n_target_instances,chosen_instance,success,outcome,score,x,y,z,qw,qx,qy,qz,width,plan_ms,sim_ms,\
 settle_ms,settle_steps,exec_steps,candidates,ik_tried,visible_targets,held_instance,\
-scene_at_rest,still_moving,redrops,off_table,exec_qw,exec_qx,exec_qy,exec_qz,tcp_error_mm,tcp_error_deg,arrived";
+scene_at_rest,still_moving,redrops,off_table,exec_qw,exec_qx,exec_qy,exec_qz,tcp_error_mm,tcp_error_deg,arrived,sampler";
 const OUTCOMES: [&str; 7] = ["success", "wrong_object", "empty", "ik_failed", "slipped", "sim_error", "no_grasp"];
 
 /// The columns that must not depend on --jobs or on reruns, per row, sorted by trial.
