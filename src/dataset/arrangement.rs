@@ -4,7 +4,7 @@
 use crate::grasp::Grasp;
 use crate::objects::ObjectKind;
 use crate::observation::Observation;
-use crate::planner::sampling::{interleave, sample_all, SamplerKind};
+use crate::planner::sampling::{round_robin, sample_all, SamplerKind};
 use crate::rng;
 use crate::sim::camera::CameraConfig;
 use crate::sim::execute::ExecConfig;
@@ -151,25 +151,16 @@ impl CollectConfig {
         self.samplers.iter().zip(counts).map(|((n, _), c)| Ok((sampler_by_name(n)?, c))).collect()
     }
 
-    /// The candidate stream of arrangement `a`, per sampler: oversampled (4x) so that
-    /// candidates IK cannot reach can be skipped; round-robin over the target instances.
-    pub fn candidate_pool(&self, a: usize, scene: &Scene, obs: &Observation) -> Result<Vec<(SamplerKind, usize, Vec<(usize, Grasp)>)>> {
+    /// The candidate stream of arrangement `a`, per sampler: (attempts wanted, candidates),
+    /// oversampled (4x) so that candidates IK cannot reach can be skipped; round-robin over
+    /// the target instances.
+    pub fn candidate_pool(&self, a: usize, scene: &Scene, obs: &Observation) -> Result<Vec<(usize, Vec<(SamplerKind, usize, Grasp)>)>> {
         let visible = obs.target_instances.iter().filter(|&&i| obs.cloud(i).is_some()).count().max(1);
         let mut out = Vec::new();
         for (sampler, n) in self.attempts_per_sampler()? {
             let per_instance = (4 * n).div_ceil(visible);
             let seed = rng::derive(self.arrangement_seed(a), sampler.name());
-            let all = sample_all(&[sampler], obs, Some(scene), per_instance, seed)?;
-            let mut lists: Vec<Vec<(usize, Grasp)>> = Vec::new();
-            let mut last = usize::MAX;
-            for (_, inst, g) in all {
-                if inst != last {
-                    lists.push(Vec::new());
-                    last = inst;
-                }
-                lists.last_mut().expect("pushed").push((inst, g));
-            }
-            out.push((sampler, n, interleave(lists)));
+            out.push((n, round_robin(sample_all(&[sampler], obs, Some(scene), per_instance, seed)?)));
         }
         Ok(out)
     }

@@ -76,9 +76,9 @@ pub fn collect_arrangement(cfg: &CollectConfig, world: &World, blocks: &[ObjectK
     let obs = camera::observation(&frame, &scene.target_instances, TABLE_HEIGHT);
     let mut records = Vec::new();
     let mut unreachable = 0;
-    for (sampler, n, pool) in cfg.candidate_pool(a, &scene, &obs)? {
+    for (n, pool) in cfg.candidate_pool(a, &scene, &obs)? {
         let mut taken = 0;
-        for (instance, g) in pool {
+        for (sampler, instance, g) in pool {
             if taken == n {
                 break;
             }

@@ -4,7 +4,7 @@
 //! simulation (the same [`Rehearsal`] the harness executes with) and returns the first that
 //! succeeds. Its success rate bounds what any scorer could reach with those samplers and
 //! this execution, so it measures the hand and the physics, not a planner.
-use super::sampling::{interleave, sample_all, SamplerKind};
+use super::sampling::{round_robin, sample_all, SamplerKind};
 use super::{Candidate, PlanInput, Planner};
 use crate::sim::execute::{ExecConfig, Outcome};
 use crate::sim::rehearsal::Rehearsal;
@@ -41,19 +41,10 @@ impl Planner for OraclePlanner {
         let sim = input.privileged.ok_or_else(|| anyhow!("oracle needs privileged simulator access"))?;
         let seed: u64 = rng.gen();
         let all = sample_all(&SamplerKind::ALL, input.obs, Some(sim.scene), input.config.candidates_per_instance, seed)?;
-        // One list per (instance, sampler), taken round-robin: the budget covers every
-        // sampler on every instance even when it stops early.
-        let mut lists: Vec<Vec<(SamplerKind, usize, crate::grasp::Grasp)>> = Vec::new();
-        for c in all {
-            match lists.last_mut() {
-                Some(l) if l[0].0 == c.0 && l[0].1 == c.1 => l.push(c),
-                _ => lists.push(vec![c]),
-            }
-        }
         // A rehearsal stops once no target is between the pads (it cannot succeed then).
         let mut rehearsal = Rehearsal::new(sim.scene, ExecConfig { stop_when_hopeless: true, ..*sim.exec })?;
         let mut tried = 0;
-        for (sampler, instance, g) in interleave(lists) {
+        for (sampler, instance, g) in round_robin(all) {
             if tried >= self.budget {
                 break;
             }

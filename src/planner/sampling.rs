@@ -114,6 +114,20 @@ pub fn interleave<T>(lists: Vec<Vec<T>>) -> Vec<T> {
     out
 }
 
+/// Candidates as [`sample_all`] returns them (runs of one sampler on one instance), taken
+/// round-robin over those runs, so a budget that stops early still covers every sampler on
+/// every instance.
+pub fn round_robin(all: Vec<(SamplerKind, usize, Grasp)>) -> Vec<(SamplerKind, usize, Grasp)> {
+    let mut runs: Vec<Vec<(SamplerKind, usize, Grasp)>> = Vec::new();
+    for c in all {
+        match runs.last_mut() {
+            Some(run) if (run[0].0, run[0].1) == (c.0, c.1) => run.push(c),
+            _ => runs.push(vec![c]),
+        }
+    }
+    interleave(runs)
+}
+
 /// Sorts candidates best first; ties keep their order (stable), so results are reproducible.
 pub fn sort_best_first(c: &mut [Candidate]) {
     c.sort_by(|a, b| b.score.partial_cmp(&a.score).unwrap_or(std::cmp::Ordering::Equal));

@@ -464,25 +464,6 @@ pub fn execute<M: ModelType>(
     Execution { outcome, held_instance, steps: run.steps, diagnostics: run.mon.diag }
 }
 
-/// Plans and executes one grasp (TCP pose + width) from the settled state in `data`: the
-/// whole execution contract in one call. An unreachable pose is `ik_failed` (no step taken).
-#[allow(clippy::too_many_arguments)]
-pub fn attempt<M: ModelType>(
-    data: &mut MjData<M>,
-    layout: &Layout,
-    ik: &mut ArmIk,
-    tcp: &Pose,
-    width: f64,
-    rest_heights: &[f64],
-    targets: &[usize],
-    cfg: &ExecConfig,
-) -> Execution {
-    match plan(ik, tcp, cfg) {
-        Some(p) => execute(data, layout, &p, width, rest_heights, targets, cfg),
-        None => Execution::unreachable(),
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;

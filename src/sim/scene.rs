@@ -209,10 +209,10 @@ impl Scene {
         let t1 = Instant::now();
         let mut data = MjData::new(model.clone());
         layout.set_arm_q(&mut data, &READY_Q);
-        layout.set_arm_ctrl(&mut data, &READY_Q);
+        layout.set_arm_target(&mut data, &READY_Q, &[0.0; 7]);
         data.qpos_mut()[layout.finger_qpos[0]] = FINGER_MAX;
         data.qpos_mut()[layout.finger_qpos[1]] = FINGER_MAX;
-        layout.set_finger_ctrl(&mut data, FINGER_MAX);
+        layout.set_finger_target(&mut data, FINGER_MAX);
         let mut stats = settle_objects(&mut data, &layout, &kinds, &instances, settle, &mut rng)?;
         stats.build_s = build_s;
         stats.settle_s = t1.elapsed().as_secs_f64();

@@ -178,13 +178,6 @@ impl Layout {
         }
     }
 
-    /// Sets the arm servo targets.
-    pub fn set_arm_ctrl<M: ModelType>(&self, data: &mut MjData<M>, q: &[f64; 7]) {
-        for i in 0..7 {
-            data.ctrl_mut()[self.arm_act[i]] = q[i];
-        }
-    }
-
     /// Sets the arm servo targets to follow joint positions `q` moving at `qdot`: the
     /// position servos' damping would make the arm lag a moving target by
     /// (kv + damping) / kp x qdot, so that lead is added to the target (velocity feed-forward).
@@ -209,11 +202,6 @@ impl Layout {
     pub fn finger_speed<M: ModelType>(&self, data: &MjData<M>) -> f64 {
         let v = data.qvel();
         v[self.finger_dof[0]].abs().max(v[self.finger_dof[1]].abs())
-    }
-
-    /// Sets the finger servo target: the opening of each finger (half the hand's width).
-    pub fn set_finger_ctrl<M: ModelType>(&self, data: &mut MjData<M>, per_finger: f64) {
-        data.ctrl_mut()[self.finger_act] = per_finger.clamp(0.0, FINGER_MAX);
     }
 
     /// World pose of the TCP site.
