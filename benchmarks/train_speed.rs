@@ -1,4 +1,5 @@
-//! Training speed of the trunk-based networks (GSP, the autoencoder, shape completion) on this machine: samples/s of one AdamW step
+//! Training speed of the trunk-based networks (GSP, the autoencoder, shape completion), and of
+//! the graph networks on precomputed features, on this machine: samples/s of one AdamW step
 //! (forward + backward + update, `candle_nn::Optimizer::backward_step`) on the dense path
 //! against the sparse path (`forward_sparse` / `loss_sparse`), same batches, same run. The
 //! dense reference is timed on a few steps only (it is slow).
@@ -10,7 +11,8 @@ use candle_core::{DType, Device, Module, Tensor};
 use candle_nn::{AdamW, Optimizer, ParamsAdamW, VarBuilder, VarMap};
 use clutterbench::nn::ops3d::{bce_with_logits, conv_transpose3d, upsample3d_2};
 use clutterbench::nn::sparse::random_grids;
-use clutterbench::nn::{AutoencoderConfig, Gsp, GspConfig, ShapeCompletion, ShapeCompletionConfig, SparseGrid, VoxelAutoencoder};
+use clutterbench::nn::{AutoencoderConfig, Fcn, G2N2Config, Gcn, GraphBatch, GraphScorer, Gsp, GspConfig, NoMsg, ShapeCompletion, ShapeCompletionConfig, SparseGrid, VoxelAutoencoder, G2N2};
+use clutterbench::train::tasks::weighted_bce;
 
 #[path = "common.rs"]
 mod common;
@@ -102,5 +104,26 @@ fn main() -> anyhow::Result<()> {
         Ok(opt.backward_step(&sc.loss_sparse(&batches[i], &batches[next(i)])?)?)
     })?;
     report("sc sparse", steps, s, Some(d.0));
+
+    // The graph networks on precomputed node features (what `train g2n2` runs): 1 to 10
+    // nodes per graph, fully connected, the training loop's own Adam.
+    let graphs: Vec<GraphBatch> = (0..steps.min(8) + 1)
+        .map(|i| GraphBatch::random(&(0..batch).map(|k| 1 + (k * 7 + i) % 10).collect::<Vec<_>>(), 128, 200 + i as u64, &dev))
+        .collect::<candle_core::Result<_>>()?;
+    let glabels: Vec<u8> = (0..batch).map(|i| (i % 2) as u8).collect();
+    fn graph_step<N: GraphScorer>(name: &str, net: &N, vm: &VarMap, graphs: &[GraphBatch], labels: &[u8], steps: usize, batch: usize) -> anyhow::Result<()> {
+        let mut opt = clutterbench::train::optim::Adam::new(vm, 1e-3)?;
+        let r = rate(steps, batch, |i| Ok(opt.backward_step(&weighted_bce(&net.logits(&graphs[i % graphs.len()])?, labels, (1.0, 1.0))?)?))?;
+        report(name, steps, r, None);
+        Ok(())
+    }
+    let vm = VarMap::new();
+    graph_step("g2n2 step", &G2N2::new(VarBuilder::from_varmap(&vm, DType::F32, &dev), &G2N2Config::default())?, &vm, &graphs, &glabels, steps, batch)?;
+    let vm = VarMap::new();
+    graph_step("g2n2-nomsg step", &NoMsg::new(VarBuilder::from_varmap(&vm, DType::F32, &dev), &Default::default())?, &vm, &graphs, &glabels, steps, batch)?;
+    let vm = VarMap::new();
+    graph_step("g2n2-fcn step", &Fcn::new(VarBuilder::from_varmap(&vm, DType::F32, &dev), &Default::default())?, &vm, &graphs, &glabels, steps, batch)?;
+    let vm = VarMap::new();
+    graph_step("g2n2-gcn step", &Gcn::new(VarBuilder::from_varmap(&vm, DType::F32, &dev), &Default::default())?, &vm, &graphs, &glabels, steps, batch)?;
     Ok(())
 }

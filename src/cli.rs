@@ -389,7 +389,11 @@ pub fn run(cli: Cli) -> Result<()> {
                 verify_shortcut,
             };
             let (blocks, world) = (world.blocks()?, world.world());
-            let req = collect::CollectRequest { config, shard: Shard::parse(&shard)?, out: out.clone(), jobs, blocks: &blocks, world };
+            // Each arrangement's training examples are cached as it finishes, so `train`
+            // need not rebuild and settle it again.
+            let (cache_dir, cache_world) = (out.clone(), world.clone());
+            let cache = move |scene: &_, obs: &_, record: &_, cands: &[_]| clutterbench::train::examples::cache_collected(&cache_dir, &cache_world, scene, obs, record, cands);
+            let req = collect::CollectRequest { config, shard: Shard::parse(&shard)?, out: out.clone(), jobs, blocks: &blocks, world, on_collected: Some(&cache) };
             let s = collect::run(&req)?;
             println!(
                 "{} arrangements, {} attempts, {} positive ({:.1}%) in {}; this run: {} attempts in {:.0} s ({:.2} grasps/s)",

@@ -9,7 +9,9 @@ use super::store::{encode_f64s, ArrangementRecord, CandidateRecord, Dataset};
 use crate::math::{pos, quat_wxyz};
 use crate::objects::ObjectKind;
 use crate::rng;
+use crate::observation::Observation;
 use crate::sim::camera::Frame;
+use crate::sim::scene::Scene;
 use crate::sim::execute::{ExecConfig, Outcome};
 use crate::sim::rehearsal::Rehearsal;
 use crate::sim::timers::{self, MjTimes, STAGES};
@@ -35,7 +37,14 @@ pub struct CollectRequest<'a> {
     pub blocks: &'a [ObjectKind],
     /// Camera, settling and execution settings.
     pub world: World,
+    /// Called with each finished arrangement's scene and observation before it is appended
+    /// (the CLI caches the training examples there, so `train` need not rebuild them).
+    pub on_collected: Option<&'a OnCollected<'a>>,
 }
+
+/// What [`CollectRequest::on_collected`] is given: the settled scene, the observation that
+/// was labelled, the arrangement's record and its attempts.
+pub type OnCollected<'f> = dyn Fn(&Scene, &Observation, &ArrangementRecord, &[CandidateRecord]) -> Result<()> + Sync + 'f;
 
 /// What a finished (or resumed) collection holds.
 #[derive(Clone, Debug)]
@@ -69,6 +78,8 @@ pub struct PhaseTimes {
     pub execute: f64,
     /// Full executions that check the shortcut (`--verify-shortcut`).
     pub verify: f64,
+    /// The [`CollectRequest::on_collected`] hook (caching the training examples).
+    pub hook: f64,
     /// MuJoCo's timers over the label executions.
     pub mujoco: MjTimes,
 }
@@ -81,19 +92,20 @@ impl PhaseTimes {
         self.plan += o.plan;
         self.execute += o.execute;
         self.verify += o.verify;
+        self.hook += o.hook;
         self.mujoco.merge(&o.mujoco);
     }
 
     /// Sum of the phases, seconds.
     pub fn total(&self) -> f64 {
-        self.build + self.render + self.sample + self.plan + self.execute + self.verify
+        self.build + self.render + self.sample + self.plan + self.execute + self.verify + self.hook
     }
 
     /// `phase,seconds,share` rows: the phases, then MuJoCo's stages of the label executions.
     pub fn csv(&self) -> String {
         let total = self.total().max(1e-12);
         let mut out = String::from("phase,seconds,share\n");
-        for (name, s) in [("build_and_settle", self.build), ("render", self.render), ("sample", self.sample), ("plan_ik", self.plan), ("execute", self.execute), ("verify_full", self.verify)] {
+        for (name, s) in [("build_and_settle", self.build), ("render", self.render), ("sample", self.sample), ("plan_ik", self.plan), ("execute", self.execute), ("verify_full", self.verify), ("cache_examples", self.hook)] {
             out.push_str(&format!("{name},{s:.3},{:.4}\n", s / total));
         }
         for (k, (name, _)) in STAGES.iter().enumerate() {
@@ -117,8 +129,9 @@ pub fn observation_hash(frame: &Frame) -> String {
     format!("{h:016x}")
 }
 
-/// Collects arrangement `a`: the scene, its observation and every attempt.
-pub fn collect_arrangement(cfg: &CollectConfig, world: &World, blocks: &[ObjectKind], a: usize) -> Result<(ArrangementRecord, Vec<CandidateRecord>, PhaseTimes)> {
+/// Collects arrangement `a`: the scene, its observation and every attempt; `hook` (if any)
+/// sees them before they are returned.
+pub fn collect_arrangement(cfg: &CollectConfig, world: &World, blocks: &[ObjectKind], a: usize, hook: Option<&OnCollected<'_>>) -> Result<(ArrangementRecord, Vec<CandidateRecord>, PhaseTimes)> {
     let mut times = PhaseTimes::default();
     let mut clock = Instant::now();
     let mut lap = |slot: &mut f64| {
@@ -191,6 +204,10 @@ pub fn collect_arrangement(cfg: &CollectConfig, world: &World, blocks: &[ObjectK
         settled_qpos: encode_f64s(&scene.settled_qpos),
     };
     times.mujoco = *rehearsal.mujoco_times();
+    if let Some(hook) = hook {
+        hook(&scene, &obs, &arrangement, &records).with_context(|| format!("after collecting arrangement {a}"))?;
+        lap(&mut times.hook);
+    }
     Ok((arrangement, records, times))
 }
 
@@ -212,7 +229,7 @@ pub fn run(req: &CollectRequest<'_>) -> Result<CollectSummary> {
     let pool = rayon::ThreadPoolBuilder::new().num_threads(req.jobs).build().map_err(|e| anyhow!("starting {} worker threads: {e}", req.jobs))?;
     pool.install(|| {
         todo.par_iter().with_max_len(1).try_for_each(|&a| -> Result<()> {
-            let (arr, cands, t) = collect_arrangement(&req.config, &req.world, req.blocks, a)?;
+            let (arr, cands, t) = collect_arrangement(&req.config, &req.world, req.blocks, a, req.on_collected)?;
             times.lock().map_err(|_| anyhow!("a worker panicked"))?.merge(&t);
             let (n, pos) = (cands.len() as u64, cands.iter().filter(|c| c.label == 1).count() as u64);
             sink.lock().map_err(|_| anyhow!("a worker panicked"))?.append(arr, cands)?;
@@ -327,6 +344,7 @@ mod tests {
             jobs,
             blocks: &blocks,
             world: world.clone(),
+            on_collected: None,
         };
         // In one go, and in two goes with a crash's leftovers in between.
         let whole = run(&req(3, 2, "whole")).unwrap();

@@ -103,8 +103,8 @@ mod tests {
     use super::super::sparse::random_grids;
     use super::super::tests::assert_grads_match;
     use super::*;
-    use candle_core::{DType, Device, Module};
-    use candle_nn::{VarBuilder, VarMap};
+    use candle_core::{Device, Module};
+    use candle_nn::VarMap;
 
     #[test]
     fn values_and_every_weight_gradient_equal_dense_autograd() {

@@ -15,6 +15,9 @@ use crate::perception::cloud::SceneClouds;
 use crate::perception::graph::GraphBatch as PerceptionGraphs;
 use crate::perception::OccupancyGrid;
 use crate::sim::ground_truth::complete_grid;
+use crate::sim::scene::Scene;
+use crate::observation::Observation;
+use super::cache;
 use anyhow::{anyhow, bail, Context, Result};
 use nalgebra::{Isometry3, Quaternion, Translation3, UnitQuaternion};
 use rayon::prelude::*;
@@ -22,7 +25,7 @@ use std::collections::BTreeMap;
 use std::path::Path;
 
 /// One labelled grasp graph: node 0 is the target.
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct GraphExample {
     /// Arrangement index (the split unit).
     pub arrangement: usize,
@@ -40,7 +43,7 @@ pub struct GraphExample {
 
 /// One visible object: its partial grid (from the observation) and its complete grid (the
 /// mesh at its true pose), both in the object-centred frame of the partial cloud.
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct ObjectExample {
     /// Arrangement index (the split unit).
     pub arrangement: usize,
@@ -60,7 +63,7 @@ pub struct Needs {
 }
 
 /// Everything regenerated from a dataset folder, in arrangement order.
-#[derive(Clone, Debug, Default)]
+#[derive(Clone, Debug, Default, PartialEq)]
 pub struct Examples {
     /// Grasp graphs, one per candidate.
     pub graphs: Vec<GraphExample>,
@@ -72,6 +75,8 @@ pub struct Examples {
 
 /// A dataset read from disk.
 pub struct DatasetFiles {
+    /// Its folder.
+    pub dir: std::path::PathBuf,
     /// Its manifest.
     pub manifest: Manifest,
     /// Finished arrangements, by index.
@@ -94,7 +99,7 @@ impl DatasetFiles {
             bail!("{} holds no finished arrangement; run `clutterbench collect --out {}` first", dir.display(), dir.display());
         }
         arrangements.sort_by_key(|a| a.index);
-        Ok(DatasetFiles { manifest, arrangements, candidates })
+        Ok(DatasetFiles { dir: dir.to_path_buf(), manifest, arrangements, candidates })
     }
 }
 
@@ -104,38 +109,56 @@ pub fn grasp_of(c: &CandidateRecord) -> Grasp {
     Grasp { pose: Isometry3::from_parts(Translation3::new(c.x, c.y, c.z), q), width: c.width }
 }
 
-/// Regenerates one arrangement's examples.
-pub fn arrangement_examples(files: &DatasetFiles, world: &World, blocks: &[ObjectKind], record: &ArrangementRecord, candidates: &[&CandidateRecord], needs: Needs) -> Result<Examples> {
-    let (scene, obs) = rebuild(&files.manifest.collect, world, blocks, record)?;
+/// One arrangement's examples from its scene and the observation that was labelled: every
+/// candidate's grasp graph and every visible object's partial and complete grids.
+pub fn examples_of(scene: &Scene, obs: &Observation, record: &ArrangementRecord, candidates: &[&CandidateRecord]) -> Result<Examples> {
     let mut out = Examples { arrangements: 1, ..Default::default() };
-    let clouds = SceneClouds::from_observation(&obs);
-    if needs.graphs {
-        let pairs: Vec<(Grasp, usize)> = candidates.iter().map(|c| (grasp_of(c), c.instance)).collect();
-        let batch = PerceptionGraphs::build(&clouds, &pairs);
-        for (g, c) in candidates.iter().enumerate() {
-            let view = batch.graph(g);
-            out.graphs.push(GraphExample {
-                arrangement: record.index,
-                n_objects: record.n_objects,
-                sampler: c.sampler.clone(),
-                label: c.label,
-                nodes: (0..view.num_nodes()).map(|i| sparse(view.grid(i))).collect(),
-                centres: (0..view.num_nodes()).map(|i| view.centre(i)).collect(),
-            });
-        }
+    let clouds = SceneClouds::from_observation(obs);
+    let pairs: Vec<(Grasp, usize)> = candidates.iter().map(|c| (grasp_of(c), c.instance)).collect();
+    let batch = PerceptionGraphs::build(&clouds, &pairs);
+    for (g, c) in candidates.iter().enumerate() {
+        let view = batch.graph(g);
+        out.graphs.push(GraphExample {
+            arrangement: record.index,
+            n_objects: record.n_objects,
+            sampler: c.sampler.clone(),
+            label: c.label,
+            nodes: (0..view.num_nodes()).map(|i| sparse(view.grid(i))).collect(),
+            centres: (0..view.num_nodes()).map(|i| view.centre(i)).collect(),
+        });
     }
-    if needs.objects {
-        for cloud in &obs.clouds {
-            let Some(partial) = OccupancyGrid::object_centred(&cloud.points) else { continue };
-            let complete = complete_grid(&scene, cloud.instance, partial.world_from_grid)?;
-            out.objects.push(ObjectExample { arrangement: record.index, partial: sparse(&partial.cells), complete: sparse(&complete.cells) });
-        }
+    for cloud in &obs.clouds {
+        let Some(partial) = OccupancyGrid::object_centred(&cloud.points) else { continue };
+        let complete = complete_grid(scene, cloud.instance, partial.world_from_grid)?;
+        out.objects.push(ObjectExample { arrangement: record.index, partial: sparse(&partial.cells), complete: sparse(&complete.cells) });
     }
     Ok(out)
 }
 
-/// Regenerates the examples of the first `limit` arrangements (all when `None`) with `jobs`
-/// worker threads. The result does not depend on `jobs`.
+/// One arrangement's examples: from the cache when it holds them under this record's key,
+/// else rebuilt (settled state and observation checked against the record) and cached.
+pub fn arrangement_examples(files: &DatasetFiles, world: &World, blocks: &[ObjectKind], record: &ArrangementRecord, candidates: &[&CandidateRecord]) -> Result<Examples> {
+    let dir = cache::dir_of(&files.dir);
+    let key = cache::key(&files.manifest.world, record, candidates)?;
+    if let Some(ex) = cache::load(&dir, record.index, &key) {
+        return Ok(ex);
+    }
+    let (scene, obs) = rebuild(&files.manifest.collect, world, blocks, record)?;
+    let ex = examples_of(&scene, &obs, record, candidates)?;
+    cache::store(&dir, record.index, &key, &ex)?;
+    Ok(ex)
+}
+
+/// Caches the examples of an arrangement just collected into `dataset` (the scene and the
+/// observation in hand, so nothing is rebuilt): `collect`'s hook.
+pub fn cache_collected(dataset: &Path, world: &World, scene: &Scene, obs: &Observation, record: &ArrangementRecord, candidates: &[CandidateRecord]) -> Result<()> {
+    let refs: Vec<&CandidateRecord> = candidates.iter().collect();
+    let key = cache::key(&serde_json::to_value(world)?, record, &refs)?;
+    cache::store(&cache::dir_of(dataset), record.index, &key, &examples_of(scene, obs, record, &refs)?)
+}
+
+/// Regenerates (or reads from the cache) the examples of the first `limit` arrangements (all
+/// when `None`) with `jobs` worker threads. The result does not depend on `jobs`.
 pub fn regenerate(files: &DatasetFiles, world: &World, blocks: &[ObjectKind], needs: Needs, limit: Option<usize>, jobs: usize) -> Result<Examples> {
     let mut by_arrangement: BTreeMap<usize, Vec<&CandidateRecord>> = BTreeMap::new();
     for c in &files.candidates {
@@ -152,7 +175,14 @@ pub fn regenerate(files: &DatasetFiles, world: &World, blocks: &[ObjectKind], ne
             .with_max_len(1)
             .map(|r| {
                 let cands = by_arrangement.get(&r.index).map(Vec::as_slice).unwrap_or(&[]);
-                arrangement_examples(files, world, blocks, r, cands, needs).with_context(|| format!("regenerating arrangement {}", r.index))
+                let mut ex = arrangement_examples(files, world, blocks, r, cands).with_context(|| format!("regenerating arrangement {}", r.index))?;
+                if !needs.graphs {
+                    ex.graphs = Vec::new();
+                }
+                if !needs.objects {
+                    ex.objects = Vec::new();
+                }
+                Ok(ex)
             })
             .collect::<Result<Vec<_>>>()
     })?;
@@ -163,4 +193,41 @@ pub fn regenerate(files: &DatasetFiles, world: &World, blocks: &[ObjectKind], ne
         all.arrangements += p.arrangements;
     }
     Ok(all)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::dataset::{collect, CollectConfig, Shard};
+    use crate::sim::camera::CameraConfig;
+    use crate::sim::execute::ExecConfig;
+    use crate::sim::scene::{test_kinds, SettleConfig};
+
+    #[test]
+    fn examples_cached_while_collecting_equal_the_rebuilt_ones() {
+        let blocks = test_kinds::three();
+        let world = World { camera: CameraConfig { width: 160, height: 120, ..Default::default() }, settle: SettleConfig::default(), exec: ExecConfig::default() };
+        let tmp = std::env::temp_dir().join(format!("cb_examples_{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&tmp);
+        let data = tmp.join("data");
+        let config = CollectConfig { arrangements: 2, attempts: 4, min_objects: 4, max_objects: 7, ..Default::default() };
+        let hook = |scene: &Scene, obs: &Observation, record: &ArrangementRecord, cands: &[CandidateRecord]| cache_collected(&data, &world, scene, obs, record, cands);
+        collect::run(&collect::CollectRequest { config, shard: Shard::ALL, out: data.clone(), jobs: 2, blocks: &blocks, world: world.clone(), on_collected: Some(&hook) }).unwrap();
+        let files = DatasetFiles::read(&data, &world).unwrap();
+        let dir = cache::dir_of(&data);
+        assert_eq!(std::fs::read_dir(&dir).unwrap().count(), 2, "one cache file per arrangement");
+        let all = Needs { graphs: true, objects: true };
+        let from_collect = regenerate(&files, &world, &blocks, all, None, 2).unwrap();
+        assert_eq!(from_collect.graphs.len(), files.candidates.len());
+        assert!(!from_collect.objects.is_empty());
+        // The same examples rebuilt from the seeds (no cache), and cached again by regenerate.
+        std::fs::remove_dir_all(&dir).unwrap();
+        let rebuilt = regenerate(&files, &world, &blocks, all, None, 1).unwrap();
+        assert_eq!(rebuilt, from_collect);
+        assert_eq!(std::fs::read_dir(&dir).unwrap().count(), 2, "regenerate fills the cache");
+        assert_eq!(regenerate(&files, &world, &blocks, all, None, 2).unwrap(), from_collect);
+        let only_graphs = regenerate(&files, &world, &blocks, Needs { graphs: true, objects: false }, None, 2).unwrap();
+        assert!(only_graphs.objects.is_empty() && only_graphs.graphs == from_collect.graphs);
+        let _ = std::fs::remove_dir_all(&tmp);
+    }
 }

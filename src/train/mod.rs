@@ -3,12 +3,14 @@
 //! `validation`, ROC-AUC as `val_auc`), the learning curve as CSV, and a checkpoint after every
 //! epoch (`<weights>.ckpt/`, removed when training ends) so a killed run resumes.
 //! - [`examples`]: regenerates observations, grasp graphs and object grids from the dataset;
+//! - [`cache`]: keeps them, one file per arrangement, so they are built once;
 //! - [`split`]: validation by arrangement;
 //! - [`tasks`]: what each network trains on;
 //! - [`fit`]: the shared loop (Adam, early stopping, curve, checkpoints);
 //! - [`optim`]: seeded initialisation and Adam with savable state;
 //! - [`metrics`]: ROC-AUC, accuracy, precision;
 //! - [`evaluate`]: every scorer on the same held-out candidates (`clutterbench evaluate`).
+pub mod cache;
 pub mod evaluate;
 pub mod examples;
 pub mod fit;
@@ -293,7 +295,7 @@ mod tests {
         let _ = std::fs::remove_dir_all(&tmp);
         let data = tmp.join("data");
         let config = CollectConfig { arrangements: 4, attempts: 4, min_objects: 4, max_objects: 7, ..Default::default() };
-        collect::run(&collect::CollectRequest { config, shard: Shard::ALL, out: data.clone(), jobs: 2, blocks: &blocks, world: world.clone() }).unwrap();
+        collect::run(&collect::CollectRequest { config, shard: Shard::ALL, out: data.clone(), jobs: 2, blocks: &blocks, world: world.clone(), on_collected: None }).unwrap();
         let files = DatasetFiles::read(&data, &world).unwrap();
         let split_seed = workable_split(&files, 0.5);
         let req = |net: &str| TrainRequest {
