@@ -4,9 +4,9 @@
 //! against the sparse path (`forward_sparse` / `loss_sparse`), same batches, same run. The
 //! dense reference is timed on a few steps only (it is slow).
 //!
-//! `cargo bench --bench train_speed [-- BATCH STEPS FILL DENSE_STEPS]` (defaults: batch 32,
+//! `cargo bench --bench train_speed [-- BATCH STEPS FILL DENSE_STEPS [graph]]` (defaults: batch 32,
 //! 20 sparse steps, 3 % occupied, 2 dense steps; 0 dense steps skips the dense rows, for
-//! profiling the sparse ones).
+//! profiling the sparse ones; `graph` times only the graph networks).
 use candle_core::{DType, Device, Module, Tensor};
 use candle_nn::{AdamW, Optimizer, ParamsAdamW, VarBuilder, VarMap};
 use clutterbench::nn::ops3d::{bce_with_logits, conv_transpose3d, upsample3d_2};
@@ -63,6 +63,8 @@ fn main() -> anyhow::Result<()> {
     let steps: usize = args.get(2).map(|s| s.parse()).transpose()?.unwrap_or(20);
     let fill: f64 = args.get(3).map(|s| s.parse()).transpose()?.unwrap_or(0.03);
     let dense_steps: usize = args.get(4).map(|s| s.parse()).transpose()?.unwrap_or(2);
+    // `graph` times the graph networks only.
+    let trunks = args.get(5).map(String::as_str) != Some("graph");
     let dev = Device::Cpu;
     // Distinct batches per step (cycled), labels half positive.
     let batches: Vec<Vec<SparseGrid>> = (0..steps.min(8) + 1).map(|i| random_grids(batch, fill, 100 + i as u64)).collect();
@@ -71,12 +73,21 @@ fn main() -> anyhow::Result<()> {
     let occ = batches.iter().flatten().map(|g| g.occupied.len()).sum::<usize>() as f64 / (batches.len() * batch * 32768) as f64;
     println!("threads: {}, batch {batch}, mean occupancy {:.2} %, load average {}", rayon::current_num_threads(), 100.0 * occ, load_average());
 
+    if trunks {
+        trunk_steps(batch, steps, dense_steps, &batches, &dense, &labels)?;
+    }
+    graph_steps(batch, steps)
+}
+
+/// GSP, the autoencoder and shape completion, dense against sparse.
+fn trunk_steps(batch: usize, steps: usize, dense_steps: usize, batches: &[Vec<SparseGrid>], dense: &[Tensor], labels: &Tensor) -> anyhow::Result<()> {
+    let dev = Device::Cpu;
     let vm = VarMap::new();
     let gsp = Gsp::new(VarBuilder::from_varmap(&vm, DType::F32, &dev), &GspConfig::default())?;
     let mut opt = adamw(&vm)?;
-    let d = rate(dense_steps, batch, |i| Ok(opt.backward_step(&bce_with_logits(&gsp.forward(&dense[i % dense.len()])?, &labels)?)?))?;
+    let d = rate(dense_steps, batch, |i| Ok(opt.backward_step(&bce_with_logits(&gsp.forward(&dense[i % dense.len()])?, labels)?)?))?;
     report("gsp dense step", dense_steps, d, None);
-    let s = rate(steps, batch, |i| Ok(opt.backward_step(&bce_with_logits(&gsp.forward_sparse(&batches[i % batches.len()])?, &labels)?)?))?;
+    let s = rate(steps, batch, |i| Ok(opt.backward_step(&bce_with_logits(&gsp.forward_sparse(&batches[i % batches.len()])?, labels)?)?))?;
     report("gsp sparse step", steps, s, Some(d.0));
 
     let vm = VarMap::new();
@@ -104,7 +115,12 @@ fn main() -> anyhow::Result<()> {
         Ok(opt.backward_step(&sc.loss_sparse(&batches[i], &batches[next(i)])?)?)
     })?;
     report("sc sparse", steps, s, Some(d.0));
+    Ok(())
+}
 
+/// The graph networks' training steps.
+fn graph_steps(batch: usize, steps: usize) -> anyhow::Result<()> {
+    let dev = Device::Cpu;
     // The graph networks on precomputed node features (what `train g2n2` runs): 1 to 10
     // nodes per graph, fully connected, the training loop's own Adam.
     let graphs: Vec<GraphBatch> = (0..steps.min(8) + 1)

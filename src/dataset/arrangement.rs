@@ -9,7 +9,8 @@ use crate::rng;
 use crate::sim::camera::CameraConfig;
 use crate::sim::execute::ExecConfig;
 use crate::sim::scene::{Population, Scene, SettleConfig};
-use anyhow::{bail, Result};
+use super::store::{decode_f64s, ArrangementRecord};
+use anyhow::{bail, Context, Result};
 use rand::Rng;
 use serde::{Deserialize, Serialize};
 
@@ -135,6 +136,18 @@ impl CollectConfig {
     pub fn build(&self, a: usize, blocks: &[ObjectKind], settle: &SettleConfig) -> Result<Scene> {
         let population = Population { label: LABEL.to_string(), count: self.object_count(a) };
         Scene::build_population(population, self.arrangement_seed(a), blocks.to_vec(), settle)
+    }
+
+    /// Arrangement `record.index` put straight into its recorded settled state (no settling;
+    /// see [`Scene::restore_population`]).
+    pub fn restore(&self, record: &ArrangementRecord, blocks: &[ObjectKind]) -> Result<Scene> {
+        let a = record.index;
+        if (self.arrangement_seed(a), self.object_count(a)) != (record.seed, record.n_objects) {
+            bail!("arrangement {a}: the record's seed and object count ({}, {}) are not this collection's ({}, {})", record.seed, record.n_objects, self.arrangement_seed(a), self.object_count(a));
+        }
+        let population = Population { label: LABEL.to_string(), count: record.n_objects };
+        let qpos = decode_f64s(&record.settled_qpos).with_context(|| format!("arrangement {a}: its settled_qpos"))?;
+        Scene::restore_population(population, record.seed, blocks.to_vec(), &qpos, &record.target_kind, record.target_instances.clone())
     }
 
     /// Attempts per sampler: shares rounded so they sum to `attempts` (largest remainders).

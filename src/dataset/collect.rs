@@ -302,26 +302,33 @@ impl CollectProgress {
     }
 }
 
-/// Rebuilds arrangement `record.index` from its seed and checks it against the record: the
-/// settled state bit for bit and the rendered observation's hash. This is what training
-/// relies on when it regenerates grids and graphs instead of storing them.
+/// Rebuilds arrangement `record.index` from its seed, settling it again, and checks it against
+/// the record: the settled state bit for bit and the rendered observation's hash. This is the
+/// reproducibility that the record (and [`rebuild`]) rely on.
 pub fn verify_rebuild(cfg: &CollectConfig, world: &World, blocks: &[ObjectKind], record: &ArrangementRecord) -> Result<()> {
-    rebuild(cfg, world, blocks, record).map(|_| ())
-}
-
-/// Rebuilds arrangement `record.index` (see [`verify_rebuild`]) and returns the scene and the
-/// observation that was labelled.
-pub fn rebuild(cfg: &CollectConfig, world: &World, blocks: &[ObjectKind], record: &ArrangementRecord) -> Result<(crate::sim::scene::Scene, crate::observation::Observation)> {
     let scene = cfg.build(record.index, blocks, &world.settle)?;
     if encode_f64s(&scene.settled_qpos) != record.settled_qpos {
         bail!("arrangement {}: the rebuilt settled state differs from the recorded one", record.index);
     }
+    check_observation(&scene, world, record).map(|_| ())
+}
+
+/// Arrangement `record.index` in its recorded settled state (restored, not settled again: the
+/// settling costs seconds) and the observation that was labelled, its hash checked against the
+/// record. What training regenerates its grids and graphs from.
+pub fn rebuild(cfg: &CollectConfig, world: &World, blocks: &[ObjectKind], record: &ArrangementRecord) -> Result<(crate::sim::scene::Scene, crate::observation::Observation)> {
+    let scene = cfg.restore(record, blocks)?;
+    let obs = check_observation(&scene, world, record)?;
+    Ok((scene, obs))
+}
+
+fn check_observation(scene: &Scene, world: &World, record: &ArrangementRecord) -> Result<Observation> {
     let (frame, obs) = scene.observe(&mut scene.settled_data(), &world.camera)?;
     let hash = observation_hash(&frame);
     if hash != record.observation_hash {
         bail!("arrangement {}: the rebuilt observation hashes to {hash}, the recorded one to {}", record.index, record.observation_hash);
     }
-    Ok((scene, obs))
+    Ok(obs)
 }
 
 #[cfg(test)]
@@ -365,7 +372,16 @@ mod tests {
         assert!(candidates.iter().all(|c| c.arrangement < 3 && c.label == (c.outcome == Outcome::Success) as u8));
         for a in &arrangements {
             verify_rebuild(&config, &world, &blocks, a).unwrap();
+            // The restored scene (no settling) is the settled one.
+            let (restored, _) = rebuild(&config, &world, &blocks, a).unwrap();
+            let built = config.build(a.index, &blocks, &world.settle).unwrap();
+            assert_eq!((&restored.settled_qpos, &restored.settled_ctrl, &restored.rest_poses), (&built.settled_qpos, &built.settled_ctrl, &built.rest_poses));
+            assert_eq!((restored.target_kind, &restored.target_instances), (built.target_kind, &built.target_instances));
         }
+        let mut moved = arrangements[0].clone();
+        moved.observation_hash = "0123456789abcdef".into();
+        let err = rebuild(&config, &world, &blocks, &moved).err().expect("a hash mismatch").to_string();
+        assert!(err.contains("hashes to"), "{err}");
         // Other settings into the same folder are refused, naming the field.
         let mut other = req(3, 1, "whole");
         other.config.attempts = 4;

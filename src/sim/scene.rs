@@ -164,22 +164,22 @@ fn drop_position<R: Rng>(rng: &mut R, radius: f64, placed: &[([f64; 3], f64)]) -
     [x, y, z]
 }
 
-impl Scene {
-    /// Builds and settles the scene of `scenario` with `seed` from the set's kinds.
-    pub fn build(scenario: Scenario, seed: u64, kinds: Vec<ObjectKind>, settle: &SettleConfig) -> Result<Scene> {
-        let population = Population { label: scenario.name().to_string(), count: scenario.copies() * kinds.len() };
-        Scene::build_population(population, seed, kinds, settle)
-    }
+/// A population dropped but not yet settled: the shuffled instances, the compiled model (the
+/// objects at their drop poses), and the scene's random stream where settling continues it.
+struct Dropped {
+    instances: Vec<Instance>,
+    model: Arc<MjModel>,
+    layout: Layout,
+    fragments: Vec<Fragment>,
+    rng: rand_chacha::ChaCha8Rng,
+}
 
-    /// Builds and settles `population.count` objects of the set's kinds (whole copies of the
-    /// set, shuffled, the first `count` kept) with `seed`.
-    pub fn build_population(population: Population, seed: u64, kinds: Vec<ObjectKind>, settle: &SettleConfig) -> Result<Scene> {
+impl Dropped {
+    fn new(population: &Population, seed: u64, kinds: &[ObjectKind]) -> Result<Dropped> {
         if kinds.is_empty() {
             bail!("the object set for '{}' has no objects", population.label);
         }
-        let label = population.label.as_str();
-        let t0 = Instant::now();
-        let scene_seed = rng::derive(rng::derive(seed, label), "scene");
+        let scene_seed = rng::derive(rng::derive(seed, &population.label), "scene");
         let mut rng = rng::stream(scene_seed);
         let copies = population.count.div_ceil(kinds.len());
         let mut instances: Vec<Instance> = (0..copies)
@@ -200,29 +200,86 @@ impl Scene {
             initial.push(Isometry3::from_parts(Translation3::new(p[0], p[1], p[2]), random_rotation(&mut rng)));
         }
         let fragments = mjcf::standard_fragments()?;
-        let xml = scene_xml(&fragments, &kinds, &instances, &initial, None);
+        let xml = scene_xml(&fragments, kinds, &instances, &initial, None);
         let model = MjModel::from_xml_string(&xml).map_err(|e| anyhow::anyhow!("MuJoCo rejected the scene model: {e}"))?;
         let layout = Layout::new(&model, instances.len())?;
-        let model = Arc::new(model);
+        Ok(Dropped { instances, model: Arc::new(model), layout, fragments, rng })
+    }
+}
+
+/// Fresh data with the arm at its ready pose holding it, the fingers open, objects at their
+/// drop poses.
+fn ready_data(model: &Arc<MjModel>, layout: &Layout) -> MjData<Arc<MjModel>> {
+    let mut data = MjData::new(model.clone());
+    layout.set_arm_q(&mut data, &READY_Q);
+    layout.set_arm_target(&mut data, &READY_Q, &[0.0; 7]);
+    data.qpos_mut()[layout.finger_qpos[0]] = FINGER_MAX;
+    data.qpos_mut()[layout.finger_qpos[1]] = FINGER_MAX;
+    layout.set_finger_target(&mut data, FINGER_MAX);
+    data
+}
+
+impl Scene {
+    /// Builds and settles the scene of `scenario` with `seed` from the set's kinds.
+    pub fn build(scenario: Scenario, seed: u64, kinds: Vec<ObjectKind>, settle: &SettleConfig) -> Result<Scene> {
+        let population = Population { label: scenario.name().to_string(), count: scenario.copies() * kinds.len() };
+        Scene::build_population(population, seed, kinds, settle)
+    }
+
+    /// Builds and settles `population.count` objects of the set's kinds (whole copies of the
+    /// set, shuffled, the first `count` kept) with `seed`.
+    pub fn build_population(population: Population, seed: u64, kinds: Vec<ObjectKind>, settle: &SettleConfig) -> Result<Scene> {
+        let t0 = Instant::now();
+        let Dropped { instances, model, layout, fragments, mut rng } = Dropped::new(&population, seed, &kinds)?;
         let build_s = t0.elapsed().as_secs_f64();
 
         let t1 = Instant::now();
-        let mut data = MjData::new(model.clone());
-        layout.set_arm_q(&mut data, &READY_Q);
-        layout.set_arm_target(&mut data, &READY_Q, &[0.0; 7]);
-        data.qpos_mut()[layout.finger_qpos[0]] = FINGER_MAX;
-        data.qpos_mut()[layout.finger_qpos[1]] = FINGER_MAX;
-        layout.set_finger_target(&mut data, FINGER_MAX);
+        let mut data = ready_data(&model, &layout);
         let mut stats = settle_objects(&mut data, &layout, &kinds, &instances, settle, &mut rng)?;
         stats.build_s = build_s;
         stats.settle_s = t1.elapsed().as_secs_f64();
 
-        let target_seed = rng::derive(rng::derive(seed, label), "target");
+        let target_seed = rng::derive(rng::derive(seed, &population.label), "target");
         let (target_kind, target_instances) = draw_target(&instances, &stats.off_table, &mut rng::stream(target_seed))?;
-        let rest_poses = (0..instances.len()).map(|i| layout.object_pose(&data, i)).collect();
+        Ok(Scene::assemble(population, seed, kinds, instances, (target_kind, target_instances), model, layout, &data, stats, fragments))
+    }
+
+    /// The scene `build_population` gives for this population and seed, put straight into a
+    /// settled state recorded earlier (`settled_qpos`, with its target) instead of settling
+    /// again: the same objects, model and camera-noise stream, so its observation is the
+    /// recorded one (callers check its hash). Settling statistics are not recomputed.
+    pub fn restore_population(population: Population, seed: u64, kinds: Vec<ObjectKind>, settled_qpos: &[f64], target_kind: &str, target_instances: Vec<usize>) -> Result<Scene> {
+        let Dropped { instances, model, layout, fragments, .. } = Dropped::new(&population, seed, &kinds)?;
+        let mut data = ready_data(&model, &layout);
+        if settled_qpos.len() != data.qpos().len() {
+            bail!("the recorded settled state has {} coordinates, the scene {}", settled_qpos.len(), data.qpos().len());
+        }
+        let Some(kind) = kinds.iter().position(|k| k.name == target_kind) else { bail!("the recorded target kind '{target_kind}' is not in the object set") };
+        if let Some(i) = target_instances.iter().find(|&&i| i >= instances.len() || instances[i].kind != kind) {
+            bail!("the recorded target instance {i} is not a '{target_kind}' of this scene");
+        }
+        data.qpos_mut().copy_from_slice(settled_qpos);
+        data.forward();
+        Ok(Scene::assemble(population, seed, kinds, instances, (kind, target_instances), model, layout, &data, SettleStats::default(), fragments))
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    fn assemble(
+        population: Population,
+        seed: u64,
+        kinds: Vec<ObjectKind>,
+        instances: Vec<Instance>,
+        (target_kind, target_instances): (usize, Vec<usize>),
+        model: Arc<MjModel>,
+        layout: Layout,
+        data: &MjData<Arc<MjModel>>,
+        stats: SettleStats,
+        fragments: Vec<Fragment>,
+    ) -> Scene {
+        let rest_poses = (0..instances.len()).map(|i| layout.object_pose(data, i)).collect();
         let settled_qpos = data.qpos().to_vec();
         let settled_ctrl = data.ctrl().to_vec();
-        Ok(Scene {
+        Scene {
             population,
             seed,
             kinds,
@@ -236,7 +293,7 @@ impl Scene {
             stats,
             model,
             fragments,
-        })
+        }
     }
 
     /// The observation of this scene: rendered from `data` (which must hold the settled
