@@ -65,6 +65,10 @@ fn main() -> anyhow::Result<()> {
     let dense_steps: usize = args.get(4).map(|s| s.parse()).transpose()?.unwrap_or(2);
     // `graph` times the graph networks only.
     let trunks = args.get(5).map(String::as_str) != Some("graph");
+    // As the `clutterbench` binary does (`CB_PLAIN_MALLOC=1` leaves malloc as it is).
+    if std::env::var_os("CB_PLAIN_MALLOC").is_none() {
+        clutterbench::alloc::keep_freed_memory();
+    }
     let dev = Device::Cpu;
     // Distinct batches per step (cycled), labels half positive.
     let batches: Vec<Vec<SparseGrid>> = (0..steps.min(8) + 1).map(|i| random_grids(batch, fill, 100 + i as u64)).collect();
@@ -121,10 +125,10 @@ fn trunk_steps(batch: usize, steps: usize, dense_steps: usize, batches: &[Vec<Sp
 /// The graph networks' training steps.
 fn graph_steps(batch: usize, steps: usize) -> anyhow::Result<()> {
     let dev = Device::Cpu;
-    // The graph networks on precomputed node features (what `train g2n2` runs): 1 to 10
+    // The graph networks on precomputed node features (what `train g2n2` runs): 1 to 21
     // nodes per graph, fully connected, the training loop's own Adam.
     let graphs: Vec<GraphBatch> = (0..steps.min(8) + 1)
-        .map(|i| GraphBatch::random(&(0..batch).map(|k| 1 + (k * 7 + i) % 10).collect::<Vec<_>>(), 128, 200 + i as u64, &dev))
+        .map(|i| GraphBatch::random(&(0..batch).map(|k| 1 + (k * 7 + i) % 21).collect::<Vec<_>>(), 128, 200 + i as u64, &dev))
         .collect::<candle_core::Result<_>>()?;
     let glabels: Vec<u8> = (0..batch).map(|i| (i % 2) as u8).collect();
     fn graph_step<N: GraphScorer>(name: &str, net: &N, vm: &VarMap, graphs: &[GraphBatch], labels: &[u8], steps: usize, batch: usize) -> anyhow::Result<()> {

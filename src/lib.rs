@@ -18,6 +18,7 @@
 //! - [`nn`]: the networks (candle): 3D convolutions, autoencoder, shape completion, GSP, G2N2.
 #![warn(missing_docs)]
 
+pub mod alloc;
 pub mod grasp;
 pub mod dataset;
 pub mod harness;
