@@ -35,6 +35,59 @@ pub fn key(world: &serde_json::Value, record: &ArrangementRecord, candidates: &[
     Ok(h.finalize().into())
 }
 
+/// The node features of `graphs` under the frozen encoder whose weights file is `encoder`:
+/// read from `dir` when an earlier call stored them for the same weights and the same graphs,
+/// else computed with `compute` and stored (the graph networks and `evaluate` each need
+/// them, and encoding every node grid is minutes of CPU).
+pub fn node_features(dir: &Path, encoder: &Path, graphs: &[GraphExample], compute: impl FnOnce() -> Result<Vec<Vec<f32>>>) -> Result<Vec<Vec<f32>>> {
+    let mut h = Sha256::new();
+    h.update(FORMAT.to_le_bytes());
+    h.update(std::fs::read(encoder).with_context(|| format!("reading {}", encoder.display()))?);
+    h.update((graphs.len() as u64).to_le_bytes());
+    for g in graphs {
+        h.update((g.nodes.len() as u32).to_le_bytes());
+        for n in &g.nodes {
+            h.update((n.occupied.len() as u32).to_le_bytes());
+            for v in &n.occupied {
+                h.update(v.to_le_bytes());
+            }
+        }
+    }
+    let key: [u8; 32] = h.finalize().into();
+    let hex: String = key[..8].iter().map(|b| format!("{b:02x}")).collect();
+    let path = dir.join(format!("features-{hex}.bin"));
+    let width = crate::nn::layers::FEATURES;
+    if let Ok(bytes) = std::fs::read(&path) {
+        let rows: usize = graphs.iter().map(|g| g.nodes.len()).sum();
+        if bytes.len() == 36 + 4 * rows * width && bytes[..4] == *MAGIC && bytes[4..36] == key {
+            let all: Vec<f32> = bytes[36..].chunks_exact(4).map(|c| f32::from_le_bytes([c[0], c[1], c[2], c[3]])).collect();
+            let mut at = 0;
+            return Ok(graphs
+                .iter()
+                .map(|g| {
+                    let n = g.nodes.len() * width;
+                    at += n;
+                    all[at - n..at].to_vec()
+                })
+                .collect());
+        }
+    }
+    let features = compute()?;
+    std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
+    let mut b = Vec::with_capacity(36 + 4 * features.iter().map(Vec::len).sum::<usize>());
+    b.extend_from_slice(MAGIC);
+    b.extend_from_slice(&key);
+    for f in &features {
+        for v in f {
+            b.extend_from_slice(&v.to_le_bytes());
+        }
+    }
+    let tmp = path.with_extension(format!("tmp{}", std::process::id()));
+    std::fs::write(&tmp, &b).with_context(|| format!("writing {}", tmp.display()))?;
+    std::fs::rename(&tmp, &path).with_context(|| format!("renaming {} to {}", tmp.display(), path.display()))?;
+    Ok(features)
+}
+
 fn path_of(dir: &Path, index: usize) -> PathBuf {
     dir.join(format!("{index:06}.bin"))
 }
@@ -182,6 +235,33 @@ mod tests {
         let bytes = std::fs::read(&p).unwrap();
         std::fs::write(&p, &bytes[..bytes.len() - 3]).unwrap();
         assert!(load(&dir, 7, &k).is_none());
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+
+    #[test]
+    fn node_features_are_computed_once_per_encoder_and_graphs() {
+        let dir = std::env::temp_dir().join(format!("cb_features_{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&dir);
+        std::fs::create_dir_all(&dir).unwrap();
+        let encoder = dir.join("encoder.safetensors");
+        std::fs::write(&encoder, b"weights one").unwrap();
+        let graph = |nodes: usize, v: u32| GraphExample { arrangement: 0, n_objects: 3, sampler: "uniform".into(), label: 0, nodes: vec![SparseGrid { occupied: vec![v] }; nodes], centres: vec![[0.0; 3]; nodes] };
+        let graphs = vec![graph(2, 1), graph(1, 2)];
+        let w = crate::nn::layers::FEATURES;
+        let calls = std::cell::Cell::new(0);
+        let compute = |gs: &[GraphExample]| {
+            calls.set(calls.get() + 1);
+            Ok(gs.iter().enumerate().map(|(i, g)| (0..g.nodes.len() * w).map(|k| (i * 1000 + k) as f32 * 0.5).collect()).collect())
+        };
+        let first = node_features(&dir, &encoder, &graphs, || compute(&graphs)).unwrap();
+        let again = node_features(&dir, &encoder, &graphs, || compute(&graphs)).unwrap();
+        assert_eq!((calls.get(), &first), (1, &again), "the second call reads the cache");
+        let other = vec![graph(2, 1), graph(1, 3)];
+        node_features(&dir, &encoder, &other, || compute(&other)).unwrap();
+        assert_eq!(calls.get(), 2, "other graphs are encoded anew");
+        std::fs::write(&encoder, b"weights two").unwrap();
+        node_features(&dir, &encoder, &graphs, || compute(&graphs)).unwrap();
+        assert_eq!(calls.get(), 3, "another encoder is encoded anew");
         let _ = std::fs::remove_dir_all(&dir);
     }
 }

@@ -55,14 +55,17 @@ fn sigmoid(v: Vec<f32>) -> Vec<f32> {
     v.into_iter().map(|x| 1.0 / (1.0 + (-x).exp())).collect()
 }
 
-/// Success probabilities of a graph scorer on `graphs`, 256 graphs per batch.
-fn graph_scores<N: GraphScorer>(net: &N, encoder: &SparseEncoder, graphs: &[GraphExample]) -> Result<Vec<f32>> {
+/// Success probabilities of a graph scorer on `graphs` with node features `features` (the
+/// frozen encoder's, see [`super::tasks::encode_nodes`]), 256 graphs per batch.
+fn graph_scores<N: GraphScorer>(net: &N, graphs: &[GraphExample], features: &[Vec<f32>]) -> Result<Vec<f32>> {
     let mut out = Vec::with_capacity(graphs.len());
-    for chunk in graphs.chunks(256) {
-        let grids: Vec<_> = chunk.iter().flat_map(|g| g.nodes.iter().cloned()).collect();
+    for (chunk, feats) in graphs.chunks(256).zip(features.chunks(256)) {
+        let x: Vec<f32> = feats.concat();
         let centres: Vec<[f32; 3]> = chunk.iter().flat_map(|g| g.centres.iter().copied()).collect();
         let counts: Vec<usize> = chunk.iter().map(|g| g.nodes.len()).collect();
-        out.extend(net.score_graphs(&GraphBatch::from_grids(encoder, &grids, centres, &counts)?)?);
+        let n = centres.len();
+        let x = Tensor::from_vec(x, (n, crate::nn::layers::FEATURES), &Device::Cpu)?;
+        out.extend(net.score_graphs(&GraphBatch::fully_connected(x, centres, &counts)?)?);
     }
     Ok(out)
 }
@@ -93,20 +96,29 @@ pub fn run(req: &EvalRequest<'_>) -> Result<Vec<EvalRow>> {
     let mut samplers: Vec<String> = ex.graphs.iter().map(|g| g.sampler.clone()).collect();
     samplers.sort();
     samplers.dedup();
-    let encoder = || -> Result<SparseEncoder> {
+    // Node features for the graph networks: encoded once (and cached), on first need.
+    let features = std::cell::OnceCell::new();
+    let features = || -> Result<&Vec<Vec<f32>>> {
+        if let Some(f) = features.get() {
+            return Ok(f);
+        }
         if !req.encoder.exists() {
             bail!("{} does not exist: the graph networks need the trained autoencoder (`clutterbench train autoencoder`) or --encoder", req.encoder.display());
         }
-        Ok(SparseEncoder::new(&load::<VoxelAutoencoder>(&req.encoder)?.encoder)?)
+        let f = super::cache::node_features(&super::cache::dir_of(&req.data), &req.encoder, &ex.graphs, || {
+            let encoder = SparseEncoder::new(&load::<VoxelAutoencoder>(&req.encoder)?.encoder)?;
+            Ok(super::tasks::encode_nodes(&encoder, &ex.graphs)?)
+        })?;
+        Ok(features.get_or_init(|| f))
     };
     let mut rows = Vec::new();
     for (name, path) in &req.nets {
         let scores = match name.as_str() {
             "gsp" => gsp_scores(&load::<Gsp>(path)?, &ex.graphs)?,
-            "g2n2" => graph_scores(&load::<G2N2>(path)?, &encoder()?, &ex.graphs)?,
-            "g2n2-nomsg" => graph_scores(&load::<NoMsg>(path)?, &encoder()?, &ex.graphs)?,
-            "g2n2-fcn" => graph_scores(&load::<Fcn>(path)?, &encoder()?, &ex.graphs)?,
-            "g2n2-gcn" => graph_scores(&load::<Gcn>(path)?, &encoder()?, &ex.graphs)?,
+            "g2n2" => graph_scores(&load::<G2N2>(path)?, &ex.graphs, features()?)?,
+            "g2n2-nomsg" => graph_scores(&load::<NoMsg>(path)?, &ex.graphs, features()?)?,
+            "g2n2-fcn" => graph_scores(&load::<Fcn>(path)?, &ex.graphs, features()?)?,
+            "g2n2-gcn" => graph_scores(&load::<Gcn>(path)?, &ex.graphs, features()?)?,
             other => bail!("--nets: '{other}' is not a scorer (gsp, g2n2, g2n2-nomsg, g2n2-fcn, g2n2-gcn)"),
         };
         // Per sampler too: the samplers' success rates differ, so a scorer that only told them

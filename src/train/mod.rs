@@ -191,9 +191,11 @@ fn encoded(req: &TrainRequest<'_>, ex: &Examples) -> Result<Vec<Vec<f32>>> {
             req.data.display()
         );
     }
-    let (ae, _, _) = checkpoint::load::<VoxelAutoencoder>(&req.encoder, &Device::Cpu)?;
-    let encoder = SparseEncoder::new(&ae.encoder)?;
-    Ok(tasks::encode_nodes(&encoder, &ex.graphs)?)
+    cache::node_features(&cache::dir_of(&req.data), &req.encoder, &ex.graphs, || {
+        let (ae, _, _) = checkpoint::load::<VoxelAutoencoder>(&req.encoder, &Device::Cpu)?;
+        let encoder = SparseEncoder::new(&ae.encoder)?;
+        Ok(tasks::encode_nodes(&encoder, &ex.graphs)?)
+    })
 }
 
 /// A graph network at the paper's sizes (its config's `Default`) on precomputed features.
