@@ -82,9 +82,7 @@ pub fn node_features(dir: &Path, encoder: &Path, graphs: &[GraphExample], comput
             b.extend_from_slice(&v.to_le_bytes());
         }
     }
-    let tmp = path.with_extension(format!("tmp{}", std::process::id()));
-    std::fs::write(&tmp, &b).with_context(|| format!("writing {}", tmp.display()))?;
-    std::fs::rename(&tmp, &path).with_context(|| format!("renaming {} to {}", tmp.display(), path.display()))?;
+    crate::report::write_atomic(&path, &b)?;
     Ok(features)
 }
 
@@ -120,10 +118,7 @@ pub fn store(dir: &Path, index: usize, key: &[u8; 32], ex: &Examples) -> Result<
         put_grid(&mut b, &o.partial);
         put_grid(&mut b, &o.complete);
     }
-    let path = path_of(dir, index);
-    let tmp = path.with_extension(format!("tmp{}", std::process::id()));
-    std::fs::write(&tmp, &b).with_context(|| format!("writing {}", tmp.display()))?;
-    std::fs::rename(&tmp, &path).with_context(|| format!("renaming {} to {}", tmp.display(), path.display()))
+    Ok(crate::report::write_atomic(&path_of(dir, index), &b)?)
 }
 
 /// One arrangement's examples when the cache holds them under `key`; `None` when it does not
