@@ -7,7 +7,7 @@ use super::metrics::{evaluate as metrics_of, Metrics};
 use super::split::is_validation;
 use crate::dataset::arrangement::World;
 use crate::nn::checkpoint::{self, Network};
-use crate::nn::{Fcn, Gcn, GraphBatch, GraphScorer, Gsp, NoMsg, SparseEncoder, VoxelAutoencoder, G2N2};
+use crate::nn::{Fcn, Gcn, GraphScorer, Gsp, NoMsg, SparseEncoder, VoxelAutoencoder, G2N2};
 use crate::objects::ObjectKind;
 use anyhow::{bail, Context, Result};
 use candle_core::{Device, Tensor};
@@ -59,13 +59,9 @@ fn sigmoid(v: Vec<f32>) -> Vec<f32> {
 /// frozen encoder's, see [`super::tasks::encode_nodes`]), 256 graphs per batch.
 fn graph_scores<N: GraphScorer>(net: &N, graphs: &[GraphExample], features: &[Vec<f32>]) -> Result<Vec<f32>> {
     let mut out = Vec::with_capacity(graphs.len());
-    for (chunk, feats) in graphs.chunks(256).zip(features.chunks(256)) {
-        let x: Vec<f32> = feats.concat();
-        let centres: Vec<[f32; 3]> = chunk.iter().flat_map(|g| g.centres.iter().copied()).collect();
-        let counts: Vec<usize> = chunk.iter().map(|g| g.nodes.len()).collect();
-        let n = centres.len();
-        let x = Tensor::from_vec(x, (n, crate::nn::layers::FEATURES), &Device::Cpu)?;
-        out.extend(net.score_graphs(&GraphBatch::fully_connected(x, centres, &counts)?)?);
+    for start in (0..graphs.len()).step_by(256) {
+        let items = start..(start + 256).min(graphs.len());
+        out.extend(net.score_graphs(&super::tasks::feature_batch(graphs, features, items)?)?);
     }
     Ok(out)
 }

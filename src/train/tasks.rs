@@ -181,19 +181,25 @@ pub struct GraphTask<'a, N: GraphScorer> {
     pub features: &'a [Vec<f32>],
 }
 
+/// The batch of graphs `items` with their precomputed node features: the bridge from the
+/// regenerated grasp graphs to a graph network, for training and for `evaluate`.
+pub fn feature_batch(graphs: &[GraphExample], features: &[Vec<f32>], items: impl IntoIterator<Item = usize>) -> Result<GraphBatch> {
+    let mut x = Vec::new();
+    let mut centres = Vec::new();
+    let mut counts = Vec::new();
+    for i in items {
+        x.extend_from_slice(&features[i]);
+        centres.extend_from_slice(&graphs[i].centres);
+        counts.push(graphs[i].nodes.len());
+    }
+    let n = centres.len();
+    GraphBatch::fully_connected(Tensor::from_vec(x, (n, crate::nn::layers::FEATURES), &Device::Cpu)?, centres, &counts)
+}
+
 impl<N: GraphScorer> GraphTask<'_, N> {
-    /// The batch of graphs `items`, the bridge from the regenerated grasp graphs to the network.
+    /// The batch of graphs `items` (see [`feature_batch`]).
     pub fn batch(&self, items: &[usize]) -> Result<GraphBatch> {
-        let mut x = Vec::new();
-        let mut centres = Vec::new();
-        let mut counts = Vec::with_capacity(items.len());
-        for &i in items {
-            x.extend_from_slice(&self.features[i]);
-            centres.extend_from_slice(&self.graphs[i].centres);
-            counts.push(self.graphs[i].nodes.len());
-        }
-        let n = centres.len();
-        GraphBatch::fully_connected(Tensor::from_vec(x, (n, crate::nn::layers::FEATURES), &Device::Cpu)?, centres, &counts)
+        feature_batch(self.graphs, self.features, items.iter().copied())
     }
 }
 
