@@ -94,6 +94,23 @@ pub struct TrialRecord {
     pub arrived: Option<u8>,
     /// The sampler that proposed the executed candidate.
     pub sampler: Option<String>,
+    /// Planning time drawing candidates, ms (see [`crate::planner::PlanTimes`]).
+    pub plan_sampling_ms: Option<f64>,
+    /// Planning time in shape completion, ms.
+    pub plan_completion_ms: Option<f64>,
+    /// Planning time building grasp graphs and grasp-frame grids, ms.
+    pub plan_graphs_ms: Option<f64>,
+    /// Planning time in network forward passes, ms.
+    pub plan_network_ms: Option<f64>,
+    /// Planning time in collision checking, ms.
+    pub plan_collision_ms: Option<f64>,
+    /// Mean displacement of the bystanders (every object but the one aimed at and the one
+    /// held) from settled to the end of the hold, mm (see [`crate::sim::disturbance`]).
+    pub disturb_mean_mm: Option<f64>,
+    /// Largest bystander displacement, mm.
+    pub disturb_max_mm: Option<f64>,
+    /// Bystanders displaced more than 1 cm.
+    pub disturb_moved: Option<usize>,
 }
 
 impl TrialRecord {
@@ -140,6 +157,14 @@ impl TrialRecord {
             tcp_error_deg: None,
             arrived: None,
             sampler: None,
+            plan_sampling_ms: None,
+            plan_completion_ms: None,
+            plan_graphs_ms: None,
+            plan_network_ms: None,
+            plan_collision_ms: None,
+            disturb_mean_mm: None,
+            disturb_max_mm: None,
+            disturb_moved: None,
         }
     }
 
@@ -292,7 +317,7 @@ mod tests {
         assert_eq!((rows[0].outcome, rows[0].scene_at_rest, rows[0].arrived), (Outcome::NoGrasp, None, None));
         let err = TrialWriter::open(&path).err().expect("an old header is refused").to_string();
         assert!(err.contains("older version") && err.contains("--out"), "{err}");
-        assert!(trials_header().ends_with("held_instance,scene_at_rest,still_moving,redrops,off_table,exec_qw,exec_qx,exec_qy,exec_qz,tcp_error_mm,tcp_error_deg,arrived,sampler"));
+        assert!(trials_header().ends_with("held_instance,scene_at_rest,still_moving,redrops,off_table,exec_qw,exec_qx,exec_qy,exec_qz,tcp_error_mm,tcp_error_deg,arrived,sampler,plan_sampling_ms,plan_completion_ms,plan_graphs_ms,plan_network_ms,plan_collision_ms,disturb_mean_mm,disturb_max_mm,disturb_moved"));
         let log = dir.join("errors.log");
         append_error(&log, 3, 99, "settling\ndiverged").unwrap();
         append_error(&log, 4, 100, "again").unwrap();

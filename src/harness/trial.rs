@@ -9,7 +9,8 @@
 use super::records::TrialRecord;
 use crate::math::{pos, quat_wxyz};
 use crate::objects::ObjectKind;
-use crate::planner::{PlanConfig, PlanInput, Planner, Privileged};
+use crate::planner::{PlanConfig, PlanInput, PlanTimes, Planner, Privileged};
+use crate::sim::disturbance::disturbance;
 use crate::rng;
 use crate::sim::camera::CameraConfig;
 use crate::sim::execute::{ExecConfig, Outcome};
@@ -59,9 +60,10 @@ pub fn run_trial(ctx: &TrialContext<'_>, index: u64) -> Result<TrialRecord> {
     let t1 = Instant::now();
     let privileged = ctx.planner.privileged().then_some(Privileged { scene: &scene, exec: &ctx.exec });
     let mut planner_rng = rng::stream(rng::derive(seed, "planner"));
+    let mut times = PlanTimes::default();
     let candidates = ctx
         .planner
-        .plan(PlanInput { obs: &obs, config: ctx.plan, privileged }, &mut planner_rng)
+        .plan(PlanInput { obs: &obs, config: ctx.plan, privileged, times: &mut times }, &mut planner_rng)
         .with_context(|| format!("planner '{}' failed on trial {index}", ctx.planner.name()))?;
     let plan_ms = t1.elapsed().as_secs_f64() * 1e3;
 
@@ -101,9 +103,16 @@ pub fn run_trial(ctx: &TrialContext<'_>, index: u64) -> Result<TrialRecord> {
         rec.tcp_error_mm = d.tcp_error_m.map(|m| m * 1e3);
         rec.tcp_error_deg = d.tcp_error_rad.map(f64::to_degrees);
         rec.arrived = d.arrived.map(u8::from);
+        let after: Vec<_> = (0..scene.instances.len()).map(|i| scene.layout.object_pose(rehearsal.data(), i)).collect();
+        let mut exclude: Vec<usize> = scene.stats.off_table.clone();
+        exclude.extend([Some(c.instance), e.held_instance].into_iter().flatten());
+        let moved = disturbance(&scene.rest_poses, &after, &exclude);
+        (rec.disturb_mean_mm, rec.disturb_max_mm, rec.disturb_moved) = (Some(moved.mean * 1e3), Some(moved.max * 1e3), Some(moved.moved));
         break;
     }
     rec.plan_ms = plan_ms;
+    let ms = |s: f64| Some(s * 1e3);
+    (rec.plan_sampling_ms, rec.plan_completion_ms, rec.plan_graphs_ms, rec.plan_network_ms, rec.plan_collision_ms) = (ms(times.sampling), ms(times.completion), ms(times.graphs), ms(times.network), ms(times.collision));
     rec.sim_ms = t2.elapsed().as_secs_f64() * 1e3;
     rec.settle_ms = settle_ms;
     if let Some(dir) = &ctx.save_candidates {

@@ -12,7 +12,7 @@
 //! voxels (what the camera saw is occupied whatever the completion says).
 use super::sampling::{sample_instance, SamplerKind};
 use super::spec::{load_weights, PlannerSpec};
-use super::{Candidate, PlanInput, Planner};
+use super::{Candidate, Lap, PlanInput, PlanTimes, Planner};
 use crate::grasp::{Grasp, HandGeometry, NormalSampler, NormalSamplerConfig};
 use crate::nn::checkpoint::Network;
 use crate::nn::{bridge, Fcn, Gcn, GraphScorer, NoMsg, ShapeCompletion, SparseEncoder, SparseGrid, VoxelAutoencoder, G2N2};
@@ -98,17 +98,31 @@ impl G2N2Planner {
         Ok(Some(grid))
     }
 
-    fn sample(&self, obs: &Observation, instance: usize, k: usize, seed: u64) -> Result<(Vec<Grasp>, &'static str)> {
+    fn sample(&self, obs: &Observation, instance: usize, k: usize, seed: u64, lap: &mut Lap, times: &mut PlanTimes) -> Result<(Vec<Grasp>, &'static str)> {
         match &self.completion {
-            None => Ok((sample_instance(SamplerKind::Uniform, obs, None, instance, k, seed)?, SamplerKind::Uniform.name())),
+            None => {
+                let grasps = sample_instance(SamplerKind::Uniform, obs, None, instance, k, seed)?;
+                lap.lap(&mut times.sampling);
+                Ok((grasps, SamplerKind::Uniform.name()))
+            }
             Some(net) => {
-                let Some(grid) = Self::completed_grid(net, obs, instance)? else { return Ok((Vec::new(), COMPLETED)) };
+                let grid = Self::completed_grid(net, obs, instance)?;
+                lap.lap(&mut times.completion);
+                let Some(grid) = grid else { return Ok((Vec::new(), COMPLETED)) };
                 let sampler = NormalSampler::new(NormalSamplerConfig { k, table_height: Some(obs.table_height), ..Default::default() }, HandGeometry::default());
-                Ok((sampler.sample(&grid, instance, seed).grasps, COMPLETED))
+                let grasps = sampler.sample(&grid, instance, seed).grasps;
+                lap.lap(&mut times.sampling);
+                Ok((grasps, COMPLETED))
             }
         }
     }
 }
+
+/// Candidates scored per forward pass. One pass over all of a trial's candidates (500 in
+/// dense clutter, 66k edges) makes tensors of hundreds of MB that the allocator maps and the
+/// kernel zeroes anew for every op; chunks this size stay in the heap and in cache. Every
+/// graph is scored on its own, so the chunking does not change a score.
+const SCORE_CHUNK: usize = 32;
 
 impl Planner for G2N2Planner {
     fn name(&self) -> &str {
@@ -116,21 +130,25 @@ impl Planner for G2N2Planner {
     }
 
     fn plan(&self, input: PlanInput<'_>, rng: &mut ChaCha8Rng) -> Result<Vec<Candidate>> {
-        let obs = input.obs;
+        let (obs, times) = (input.obs, input.times);
+        let mut lap = Lap::start();
         let mut pairs: Vec<(Grasp, usize)> = Vec::new();
         let mut sampler = SamplerKind::Uniform.name();
         for &inst in &obs.target_instances {
             let seed: u64 = rng.gen();
-            let (grasps, s) = self.sample(obs, inst, input.config.candidates_per_instance, seed)?;
+            let (grasps, s) = self.sample(obs, inst, input.config.candidates_per_instance, seed, &mut lap, times)?;
             sampler = s;
             pairs.extend(grasps.into_iter().map(|g| (g, inst)));
         }
-        if pairs.is_empty() {
-            return Ok(Vec::new());
-        }
         let clouds = SceneClouds::from_observation(obs);
-        let graphs = GraphBatch::build(&clouds, &pairs);
-        let scores = self.scorer.as_dyn().score_graphs(&bridge::encode_graphs(&self.encoder, &graphs)?)?;
+        lap.lap(&mut times.graphs);
+        let mut scores = Vec::with_capacity(pairs.len());
+        for chunk in pairs.chunks(SCORE_CHUNK) {
+            let graphs = GraphBatch::build(&clouds, chunk);
+            lap.lap(&mut times.graphs);
+            scores.extend(self.scorer.as_dyn().score_graphs(&bridge::encode_graphs(&self.encoder, &graphs)?)?);
+            lap.lap(&mut times.network);
+        }
         let mut out: Vec<Candidate> =
             pairs.iter().zip(scores).map(|((g, inst), s)| Candidate { pose: g.pose, width: g.width, score: s as f64, instance: *inst, sampler, collides: None }).collect();
         // Stable: equal scores keep the sampling order.

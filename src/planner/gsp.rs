@@ -7,7 +7,7 @@
 //! it alone.
 use super::sampling::{sample_instance, SamplerKind};
 use super::spec::{load_weights, PlannerSpec};
-use super::{Candidate, PlanInput, Planner};
+use super::{Candidate, Lap, PlanInput, Planner};
 use crate::grasp::{Grasp, HandGeometry};
 use crate::nn::{bridge, Gsp, SparseEncoder};
 use crate::observation::Observation;
@@ -59,8 +59,10 @@ impl Planner for GspPlanner {
     }
 
     fn plan(&self, input: PlanInput<'_>, rng: &mut ChaCha8Rng) -> Result<Vec<Candidate>> {
-        let obs = input.obs;
+        let (obs, times) = (input.obs, input.times);
+        let mut lap = Lap::start();
         let clouds = SceneClouds::from_observation(obs);
+        lap.lap(&mut times.graphs);
         let targets: Vec<usize> = if self.analytic_search {
             let scores = clutteredness(&clouds, &obs.target_instances, obs.table_height, &ClutterConfig::default());
             least_cluttered(&scores).into_iter().collect()
@@ -72,12 +74,15 @@ impl Planner for GspPlanner {
             let seed: u64 = rng.gen();
             pairs.extend(sample_instance(SamplerKind::Uniform, obs, None, inst, input.config.candidates_per_instance, seed)?.into_iter().map(|g| (g, inst)));
         }
+        lap.lap(&mut times.sampling);
         if pairs.is_empty() {
             return Ok(Vec::new());
         }
         let graphs = GraphBatch::build(&clouds, &pairs);
+        lap.lap(&mut times.graphs);
         let logits = self.net.head_logits(&self.encoder.encode(&bridge::target_grids(&graphs))?)?;
         let scores: Vec<f32> = candle_nn::ops::sigmoid(&logits)?.to_vec1()?;
+        lap.lap(&mut times.network);
         let collider = scene_collider(obs)?;
         let hand = HandGeometry::default();
         let mut out: Vec<Candidate> = pairs
@@ -85,6 +90,7 @@ impl Planner for GspPlanner {
             .zip(scores)
             .map(|((g, inst), s)| Candidate { pose: g.pose, width: g.width, score: s as f64, instance: *inst, sampler: SamplerKind::Uniform.name(), collides: Some(collider.collides(&hand, g)) })
             .collect();
+        lap.lap(&mut times.collision);
         collision_free_first(&mut out);
         Ok(out)
     }

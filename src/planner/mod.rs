@@ -17,6 +17,7 @@ use crate::observation::Observation;
 use anyhow::{bail, Result};
 use rand_chacha::ChaCha8Rng;
 use std::path::PathBuf;
+use std::time::Instant;
 
 mod g2n2;
 mod gsp;
@@ -71,6 +72,46 @@ pub struct Privileged<'a> {
     pub exec: &'a crate::sim::execute::ExecConfig,
 }
 
+/// Where one trial's planning time went, seconds per phase. A planner adds to the phases it
+/// has; the harness records the rest of the planning time as `other`.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct PlanTimes {
+    /// Drawing candidates (samplers; clutteredness for `gsp-as`).
+    pub sampling: f64,
+    /// Shape completion of the target instances.
+    pub completion: f64,
+    /// Grasp graphs and grasp-frame grids of the candidates.
+    pub graphs: f64,
+    /// Network forward passes, the encoder included.
+    pub network: f64,
+    /// Collision checking, the scene reconstruction included.
+    pub collision: f64,
+}
+
+impl PlanTimes {
+    /// Sum of the phases, seconds.
+    pub fn total(&self) -> f64 {
+        self.sampling + self.completion + self.graphs + self.network + self.collision
+    }
+}
+
+/// A stopwatch that books the time since its last lap to a phase.
+pub struct Lap(Instant);
+
+impl Lap {
+    /// Starts timing.
+    pub fn start() -> Lap {
+        Lap(Instant::now())
+    }
+
+    /// Adds the seconds since the last lap (or the start) to `slot`.
+    pub fn lap(&mut self, slot: &mut f64) {
+        let now = Instant::now();
+        *slot += (now - self.0).as_secs_f64();
+        self.0 = now;
+    }
+}
+
 /// What a planner receives for one trial.
 pub struct PlanInput<'a> {
     /// The observation.
@@ -79,6 +120,8 @@ pub struct PlanInput<'a> {
     pub config: PlanConfig,
     /// Simulator access; `Some` only for privileged planners.
     pub privileged: Option<Privileged<'a>>,
+    /// Where the planner books its time.
+    pub times: &'a mut PlanTimes,
 }
 
 /// A grasp planner.

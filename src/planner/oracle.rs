@@ -5,7 +5,7 @@
 //! succeeds. Its success rate bounds what any scorer could reach with those samplers and
 //! this execution, so it measures the hand and the physics, not a planner.
 use super::sampling::{round_robin, sample_all, SamplerKind};
-use super::{Candidate, PlanInput, Planner};
+use super::{Candidate, Lap, PlanInput, Planner};
 use crate::sim::execute::{ExecConfig, Outcome};
 use crate::sim::rehearsal::Rehearsal;
 use anyhow::{anyhow, Result};
@@ -40,7 +40,10 @@ impl Planner for OraclePlanner {
     fn plan(&self, input: PlanInput<'_>, rng: &mut ChaCha8Rng) -> Result<Vec<Candidate>> {
         let sim = input.privileged.ok_or_else(|| anyhow!("oracle needs privileged simulator access"))?;
         let seed: u64 = rng.gen();
+        let mut lap = Lap::start();
         let all = sample_all(&SamplerKind::ALL, input.obs, Some(sim.scene), input.config.candidates_per_instance, seed)?;
+        // The rehearsals that follow are the oracle's own phase (recorded as `other`).
+        lap.lap(&mut input.times.sampling);
         // A rehearsal stops once no target is between the pads (it cannot succeed then).
         let mut rehearsal = Rehearsal::new(sim.scene, ExecConfig { stop_when_hopeless: true, ..*sim.exec })?;
         let mut tried = 0;

@@ -3,7 +3,7 @@
 //! opening); their random scores make the executed one a uniformly random pick among the
 //! reachable ones.
 use super::sampling::{uniform_candidates, sort_best_first};
-use super::{Candidate, PlanInput, Planner};
+use super::{Candidate, Lap, PlanInput, Planner};
 use anyhow::Result;
 use rand_chacha::ChaCha8Rng;
 
@@ -16,8 +16,10 @@ impl Planner for RandomPlanner {
     }
 
     fn plan(&self, input: PlanInput<'_>, rng: &mut ChaCha8Rng) -> Result<Vec<Candidate>> {
+        let mut lap = Lap::start();
         let mut c = uniform_candidates(input.obs, input.config.candidates_per_instance, rng);
         sort_best_first(&mut c);
+        lap.lap(&mut input.times.sampling);
         Ok(c)
     }
 }
