@@ -23,7 +23,7 @@ fn main() -> anyhow::Result<()> {
         let config = CollectConfig { arrangements, shortcut, sleep, ..Default::default() };
         let out = tmp.join(variant);
         let _ = std::fs::remove_dir_all(&out);
-        let s = collect::run(&CollectRequest { config, shard: Shard::ALL, out, jobs, blocks: &blocks, world: world.clone(), on_collected: None })?;
+        let s = collect::run(&CollectRequest { config, shard: Shard::ALL, out, jobs, blocks: &blocks, world: world.clone(), on_collected: None, completion: None })?;
         let rate = s.new_candidates as f64 / s.seconds;
         rates.push((variant, rate));
         println!("{variant}: {} grasps in {:.1} s = {rate:.2} grasps/s on {jobs} workers, {} positive", s.new_candidates, s.seconds, s.positives);

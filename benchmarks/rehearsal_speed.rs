@@ -3,7 +3,7 @@
 //! the same plans; plus the cost of the restore and of the allocation alone. Writes
 //! results/bench/rehearsal_speed.csv. Run: `cargo bench --bench rehearsal_speed`.
 use clutterbench::objects::{library_dir, load_set};
-use clutterbench::planner::sampling::{sample_all, SamplerKind};
+use clutterbench::planner::sampling::{sample_all, SamplerKind, Sources};
 use clutterbench::sim::camera::{self, CameraConfig};
 use clutterbench::sim::execute::{self, ExecConfig};
 use clutterbench::sim::rehearsal::Rehearsal;
@@ -22,7 +22,7 @@ fn main() -> anyhow::Result<()> {
         let mut rehearsal = Rehearsal::new(&scene, exec)?;
         let frame = camera::render(rehearsal.data_mut(), &scene.layout, &CameraConfig::default(), &mut clutterbench::rng::stream(0))?;
         let obs = camera::observation(&frame, &scene.target_instances, TABLE_HEIGHT);
-        let plans: Vec<_> = sample_all(&[SamplerKind::Uniform], &obs, None, 20, 7)?
+        let plans: Vec<_> = sample_all(&[SamplerKind::Uniform], &obs, Sources::NONE, 20, 7)?
             .into_iter()
             .filter_map(|(_, _, g)| rehearsal.plan(&g.pose).map(|p| (p, g.width)))
             .take(12)

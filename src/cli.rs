@@ -1,6 +1,6 @@
 //! Command-line interface: clap derive types and dispatch. No logic lives here beyond
 //! turning arguments into library calls.
-use anyhow::{Context, Result};
+use anyhow::{bail, Context, Result};
 use clap::{Args, Parser, Subcommand};
 use clutterbench::sim::camera::{CameraConfig, DepthNoise};
 use clutterbench::sim::scenario::Scenario;
@@ -247,9 +247,13 @@ pub enum Command {
         #[arg(long, default_value = "10-35")]
         objects_per_scene: String,
         /// Samplers and their shares of the attempts, NAME=SHARE,... (uniform, normal_partial,
-        /// normal_truth).
+        /// normal_truth, normal_completed).
         #[arg(long, default_value = "uniform=0.5,normal_truth=0.5")]
         samplers: String,
+        /// Shape-completion weights of the normal_completed sampler [default:
+        /// weights/shape-completion.safetensors]; its sha256 goes into the manifest.
+        #[arg(long)]
+        completion: Option<PathBuf>,
         /// Execute every attempt in full (no stop once no target is between the pads).
         #[arg(long)]
         no_shortcut: bool,
@@ -273,9 +277,10 @@ pub enum Command {
     Train {
         /// autoencoder, shape-completion, gsp, g2n2, g2n2-nomsg, g2n2-fcn or g2n2-gcn.
         net: String,
-        /// Dataset folder (from `clutterbench collect`).
+        /// Dataset folder (from `clutterbench collect`); repeat it to train on several as one
+        /// set (a collection and its bootstrap round).
         #[arg(long, default_value = "data/train-blocks")]
-        data: PathBuf,
+        data: Vec<PathBuf>,
         /// Weights file to write [default: weights/<NET>.safetensors].
         #[arg(long)]
         out: Option<PathBuf>,
@@ -285,6 +290,10 @@ pub enum Command {
         /// The trained autoencoder, whose frozen encoder gives the graph networks' node features.
         #[arg(long, default_value = "weights/autoencoder.safetensors")]
         encoder: PathBuf,
+        /// Start from these weights of the same network (e.g. the first round's, for the
+        /// bootstrap round) instead of the seeded initialisation.
+        #[arg(long)]
+        init: Option<PathBuf>,
         /// Most epochs.
         #[arg(long, default_value_t = 30)]
         epochs: usize,
@@ -319,9 +328,9 @@ pub enum Command {
     /// The trained scorers on the same held-out candidates (the validation arrangements of
     /// training's split): ROC-AUC, accuracy and precision, overall and in dense clutter.
     Evaluate {
-        /// Dataset folder.
+        /// Dataset folder; repeat it to pool several (their held-out arrangements).
         #[arg(long, default_value = "data/train-blocks")]
-        data: PathBuf,
+        data: Vec<PathBuf>,
         /// Scorers, comma separated (gsp, g2n2, g2n2-nomsg, g2n2-fcn, g2n2-gcn), each loaded from
         /// weights/<net>.safetensors.
         #[arg(long, default_value = "gsp,g2n2,g2n2-nomsg,g2n2-fcn,g2n2-gcn")]
@@ -372,28 +381,47 @@ fn parse_shares(s: &str, flag: &str) -> Result<Vec<(String, f64)>> {
         .collect()
 }
 
+/// The shape-completion weights at `path` and their record for a collection's manifest.
+fn load_completion(path: &std::path::Path) -> Result<(clutterbench::dataset::WeightsRef, clutterbench::nn::ShapeCompletion)> {
+    if !path.exists() {
+        bail!("--completion {}: no such file; train it with `clutterbench train shape-completion` (or `make weights`)", path.display());
+    }
+    let (net, _, _) = clutterbench::nn::checkpoint::load::<clutterbench::nn::ShapeCompletion>(path, &candle_core::Device::Cpu)
+        .map_err(|e| anyhow::anyhow!("--completion {}: {e} (are these the weights of `clutterbench train shape-completion`?)", path.display()))?;
+    let sha256 = clutterbench::harness::manifest::weights_sha256(&[path.to_path_buf()])?.into_values().next().unwrap_or_default();
+    Ok((clutterbench::dataset::WeightsRef { path: path.display().to_string(), sha256 }, net))
+}
+
 pub fn run(cli: Cli) -> Result<()> {
     match cli.command {
-        Command::Collect { out, arrangements, attempts, seed, objects_per_scene, samplers, no_shortcut, no_sleep, verify_shortcut, shard, jobs, world } => {
+        Command::Collect { out, arrangements, attempts, seed, objects_per_scene, samplers, completion, no_shortcut, no_sleep, verify_shortcut, shard, jobs, world } => {
             use clutterbench::dataset::{collect, CollectConfig, Shard};
             let (min_objects, max_objects) = parse_range(&objects_per_scene, "--objects-per-scene")?;
+            let samplers = parse_shares(&samplers, "--samplers")?;
+            // The bootstrap sampler runs the trained shape completion; others need no network.
+            let completion = match (samplers.iter().any(|s| s.0 == "normal_completed"), completion) {
+                (true, path) => Some(load_completion(&path.unwrap_or_else(|| clutterbench::planner::spec::committed_weights("shape-completion")))?),
+                (false, Some(p)) => bail!("--completion {}: no sampler in --samplers uses it (add normal_completed=SHARE)", p.display()),
+                (false, None) => None,
+            };
             let config = CollectConfig {
                 seed,
                 arrangements,
                 attempts,
                 min_objects,
                 max_objects,
-                samplers: parse_shares(&samplers, "--samplers")?,
+                samplers,
                 shortcut: !no_shortcut,
                 sleep: !no_sleep,
                 verify_shortcut,
+                completion: completion.as_ref().map(|c| c.0.clone()),
             };
             let (blocks, world) = (world.blocks()?, world.world());
             // Each arrangement's training examples are cached as it finishes, so `train`
             // need not rebuild and settle it again.
             let (cache_dir, cache_world) = (out.clone(), world.clone());
             let cache = move |scene: &_, obs: &_, record: &_, cands: &[_]| clutterbench::train::examples::cache_collected(&cache_dir, &cache_world, scene, obs, record, cands);
-            let req = collect::CollectRequest { config, shard: Shard::parse(&shard)?, out: out.clone(), jobs, blocks: &blocks, world, on_collected: Some(&cache) };
+            let req = collect::CollectRequest { config, shard: Shard::parse(&shard)?, out: out.clone(), jobs, blocks: &blocks, world, on_collected: Some(&cache), completion: completion.as_ref().map(|c| &c.1) };
             let s = collect::run(&req)?;
             println!(
                 "{} arrangements, {} attempts, {} positive ({:.1}%) in {}; this run: {} attempts in {:.0} s ({:.2} grasps/s)",
@@ -419,7 +447,7 @@ pub fn run(cli: Cli) -> Result<()> {
             clutterbench::dataset::stats::run(&dir)?;
             Ok(())
         }
-        Command::Train { net, data, out, report_dir, encoder, epochs, batch_size, lr, patience, val_fraction, seed, max_arrangements, max_examples, jobs, world } => {
+        Command::Train { net, data, out, report_dir, encoder, init, epochs, batch_size, lr, patience, val_fraction, seed, max_arrangements, max_examples, jobs, world } => {
             use clutterbench::train;
             let (blocks, world) = (world.blocks()?, world.world());
             let fit = train::fit::FitConfig { epochs, batch_size, lr, patience, seed, val_fraction, ..Default::default() };
@@ -429,6 +457,7 @@ pub fn run(cli: Cli) -> Result<()> {
                 net,
                 data,
                 encoder,
+                init,
                 fit,
                 max_arrangements,
                 max_examples,

@@ -4,7 +4,8 @@
 use crate::grasp::Grasp;
 use crate::objects::ObjectKind;
 use crate::observation::Observation;
-use crate::planner::sampling::{round_robin, sample_all, SamplerKind};
+use crate::nn::ShapeCompletion;
+use crate::planner::sampling::{round_robin, sample_all, SamplerKind, Sources};
 use crate::rng;
 use crate::sim::camera::CameraConfig;
 use crate::sim::execute::ExecConfig;
@@ -40,6 +41,20 @@ pub struct CollectConfig {
     pub sleep: bool,
     /// Also execute every attempt in full and record both labels.
     pub verify_shortcut: bool,
+    /// The shape-completion weights the `normal_completed` sampler runs (the bootstrap
+    /// round); absent when no sampler needs them.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub completion: Option<WeightsRef>,
+}
+
+/// A weights file as a collection records it: where it was read, and its sha256 (a resume
+/// with other weights is refused).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct WeightsRef {
+    /// Path as given.
+    pub path: String,
+    /// sha256 of the file, lowercase hex.
+    pub sha256: String,
 }
 
 impl Default for CollectConfig {
@@ -54,6 +69,7 @@ impl Default for CollectConfig {
             shortcut: true,
             sleep: true,
             verify_shortcut: false,
+            completion: None,
         }
     }
 }
@@ -114,9 +130,12 @@ impl CollectConfig {
             bail!("--samplers: name at least one sampler");
         }
         for (name, share) in &self.samplers {
-            sampler_by_name(name)?;
+            let sampler = sampler_by_name(name)?;
             if !(*share > 0.0) {
                 bail!("--samplers: share of '{name}' must be positive");
+            }
+            if sampler == SamplerKind::NormalCompleted && self.completion.is_none() {
+                bail!("--samplers: '{name}' samples on the shape-completion network's output; name its weights with --completion PATH");
             }
         }
         Ok(())
@@ -170,14 +189,18 @@ impl CollectConfig {
 
     /// The candidate stream of arrangement `a`, per sampler: (attempts wanted, candidates),
     /// oversampled (4x) so that candidates IK cannot reach can be skipped; round-robin over
-    /// the target instances.
-    pub fn candidate_pool(&self, a: usize, scene: &Scene, obs: &Observation) -> Result<Vec<(usize, Vec<(SamplerKind, usize, Grasp)>)>> {
+    /// the target instances. `completion` is the network of [`CollectConfig::completion`].
+    pub fn candidate_pool(&self, a: usize, scene: &Scene, obs: &Observation, completion: Option<&ShapeCompletion>) -> Result<Vec<(usize, Vec<(SamplerKind, usize, Grasp)>)>> {
         let visible = obs.target_instances.iter().filter(|&&i| obs.cloud(i).is_some()).count().max(1);
         let mut out = Vec::new();
         for (sampler, n) in self.attempts_per_sampler()? {
             let per_instance = (4 * n).div_ceil(visible);
             let seed = rng::derive(self.arrangement_seed(a), sampler.name());
-            out.push((n, round_robin(sample_all(&[sampler], obs, Some(scene), per_instance, seed)?)));
+            if sampler == SamplerKind::NormalCompleted && completion.is_none() {
+                bail!("arrangement {a}: the normal_completed sampler needs the shape-completion network");
+            }
+            let sources = Sources { scene: Some(scene), completion };
+            out.push((n, round_robin(sample_all(&[sampler], obs, sources, per_instance, seed)?)));
         }
         Ok(out)
     }
@@ -208,5 +231,7 @@ mod tests {
         let counts: Vec<usize> = (0..200).map(|a| cfg.object_count(a)).collect();
         assert!(counts.iter().all(|&n| (10..=35).contains(&n)) && counts.contains(&10) && counts.contains(&35));
         assert!(CollectConfig { samplers: vec![("vae".into(), 1.0)], ..Default::default() }.validate().unwrap_err().to_string().contains("--samplers"));
+        let err = CollectConfig { samplers: vec![("normal_completed".into(), 1.0)], ..Default::default() }.validate().unwrap_err().to_string();
+        assert!(err.contains("--completion"), "{err}");
     }
 }

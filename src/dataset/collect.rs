@@ -7,6 +7,7 @@
 use super::arrangement::{CollectConfig, Shard, World};
 use super::store::{encode_f64s, ArrangementRecord, CandidateRecord, Dataset};
 use crate::math::{pos, quat_wxyz};
+use crate::nn::ShapeCompletion;
 use crate::objects::ObjectKind;
 use crate::rng;
 use crate::observation::Observation;
@@ -40,6 +41,8 @@ pub struct CollectRequest<'a> {
     /// Called with each finished arrangement's scene and observation before it is appended
     /// (the CLI caches the training examples there, so `train` need not rebuild them).
     pub on_collected: Option<&'a OnCollected<'a>>,
+    /// The shape-completion network of [`CollectConfig::completion`] (loaded from that file).
+    pub completion: Option<&'a ShapeCompletion>,
 }
 
 /// What [`CollectRequest::on_collected`] is given: the settled scene, the observation that
@@ -131,7 +134,7 @@ pub fn observation_hash(frame: &Frame) -> String {
 
 /// Collects arrangement `a`: the scene, its observation and every attempt; `hook` (if any)
 /// sees them before they are returned.
-pub fn collect_arrangement(cfg: &CollectConfig, world: &World, blocks: &[ObjectKind], a: usize, hook: Option<&OnCollected<'_>>) -> Result<(ArrangementRecord, Vec<CandidateRecord>, PhaseTimes)> {
+pub fn collect_arrangement(cfg: &CollectConfig, world: &World, blocks: &[ObjectKind], a: usize, completion: Option<&ShapeCompletion>, hook: Option<&OnCollected<'_>>) -> Result<(ArrangementRecord, Vec<CandidateRecord>, PhaseTimes)> {
     let mut times = PhaseTimes::default();
     let mut clock = Instant::now();
     let mut lap = |slot: &mut f64| {
@@ -147,7 +150,7 @@ pub fn collect_arrangement(cfg: &CollectConfig, world: &World, blocks: &[ObjectK
     // Rendered from the plain model: sleeping must not touch the observation.
     let (frame, obs) = scene.observe(&mut scene.settled_data(), &world.camera)?;
     lap(&mut times.render);
-    let pools = cfg.candidate_pool(a, &scene, &obs)?;
+    let pools = cfg.candidate_pool(a, &scene, &obs, completion)?;
     lap(&mut times.sample);
     let mut records = Vec::new();
     let mut unreachable = 0;
@@ -229,7 +232,7 @@ pub fn run(req: &CollectRequest<'_>) -> Result<CollectSummary> {
     let pool = rayon::ThreadPoolBuilder::new().num_threads(req.jobs).build().map_err(|e| anyhow!("starting {} worker threads: {e}", req.jobs))?;
     pool.install(|| {
         todo.par_iter().with_max_len(1).try_for_each(|&a| -> Result<()> {
-            let (arr, cands, t) = collect_arrangement(&req.config, &req.world, req.blocks, a, req.on_collected)?;
+            let (arr, cands, t) = collect_arrangement(&req.config, &req.world, req.blocks, a, req.completion, req.on_collected)?;
             times.lock().map_err(|_| anyhow!("a worker panicked"))?.merge(&t);
             let (n, pos) = (cands.len() as u64, cands.iter().filter(|c| c.label == 1).count() as u64);
             sink.lock().map_err(|_| anyhow!("a worker panicked"))?.append(arr, cands)?;
@@ -352,6 +355,7 @@ mod tests {
             blocks: &blocks,
             world: world.clone(),
             on_collected: None,
+            completion: None,
         };
         // In one go, and in two goes with a crash's leftovers in between.
         let whole = run(&req(3, 2, "whole")).unwrap();
@@ -387,6 +391,33 @@ mod tests {
         other.config.attempts = 4;
         let err = run(&other).unwrap_err().to_string();
         assert!(err.contains("collect.attempts"), "{err}");
+        let _ = std::fs::remove_dir_all(&tmp);
+    }
+
+    #[test]
+    fn the_bootstrap_sampler_runs_the_shape_completion_it_records() {
+        use crate::dataset::arrangement::WeightsRef;
+        let blocks = test_kinds::three();
+        let world = World { camera: CameraConfig { width: 160, height: 120, ..Default::default() }, settle: SettleConfig::default(), exec: ExecConfig::default() };
+        let varmap = candle_nn::VarMap::new();
+        let net = ShapeCompletion::new(crate::train::optim::SeededInit::var_builder(&varmap, 3, &candle_core::Device::Cpu), &Default::default()).unwrap();
+        let weights = WeightsRef { path: "sc.safetensors".into(), sha256: "ab".into() };
+        let config = CollectConfig { arrangements: 1, attempts: 4, min_objects: 4, max_objects: 6, samplers: vec![("normal_completed".into(), 1.0)], completion: Some(weights), ..Default::default() };
+        let tmp = std::env::temp_dir().join(format!("cb_collect_sc_{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&tmp);
+        let req = |config: CollectConfig, completion| CollectRequest { config, shard: Shard::ALL, out: tmp.clone(), jobs: 1, blocks: &blocks, world: world.clone(), on_collected: None, completion };
+        let s = run(&req(config.clone(), Some(&net))).unwrap();
+        let (manifest, _, candidates) = super::super::store::read(&tmp).unwrap();
+        assert_eq!(manifest.collect.completion.as_ref().map(|w| w.sha256.as_str()), Some("ab"));
+        assert!(s.candidates > 0 && candidates.iter().all(|c| c.sampler == "normal_completed"), "{candidates:?}");
+        // Other weights are another collection; no network is an error, not an empty pool.
+        let mut other = config.clone();
+        other.completion = Some(WeightsRef { path: "sc.safetensors".into(), sha256: "cd".into() });
+        let err = run(&req(other, Some(&net))).unwrap_err().to_string();
+        assert!(err.contains("collect.completion"), "{err}");
+        let more = CollectConfig { arrangements: 2, ..config };
+        let err = format!("{:#}", run(&req(more, None)).unwrap_err());
+        assert!(err.contains("shape-completion network"), "{err}");
         let _ = std::fs::remove_dir_all(&tmp);
     }
 }

@@ -2,7 +2,7 @@
 //! flags, as a CSV and as pictures a person can check (candidates over the RGB image, one
 //! candidate's hand outline, its grasp-frame voxel grids as slices).
 use crate::grasp::{Grasp, HandGeometry};
-use crate::planner::sampling::{sample_all, SamplerKind};
+use crate::planner::sampling::{sample_all, SamplerKind, Sources};
 use crate::imaging;
 use crate::math::{pos, quat_wxyz};
 use crate::perception::overlay;
@@ -21,7 +21,7 @@ pub fn inspect(scene: &Scene, cam: &CameraConfig, k: usize, dir: &Path) -> Resul
     crate::sim::export::write_scene_dir(scene, cam, dir)?;
     let mut data = scene.settled_data();
     let (frame, obs) = scene.observe(&mut data, cam)?;
-    let candidates = sample_all(&SamplerKind::ALL, &obs, Some(scene), k, rng::derive(scene.seed, "inspect"))?;
+    let candidates = sample_all(&SamplerKind::GEOMETRIC, &obs, Sources::scene(scene), k, rng::derive(scene.seed, "inspect"))?;
     let hand = HandGeometry::default();
     let t = Instant::now();
     // The same reconstruction and checker the object-centric planners use.

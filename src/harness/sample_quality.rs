@@ -3,7 +3,7 @@
 //! the figure the paper's normal-constrained, shape-completion-assisted sampler is meant to
 //! raise. Writes candidates.csv (one row per candidate) and summary.csv (per sampler).
 use crate::objects::ObjectKind;
-use crate::planner::sampling::{sample_all, SamplerKind};
+use crate::planner::sampling::{sample_all, SamplerKind, Sources};
 use crate::report::table::SummaryRow;
 use crate::rng;
 use crate::sim::camera::{self, CameraConfig};
@@ -43,7 +43,7 @@ pub fn run(scenario: Scenario, kinds: &[ObjectKind], scenes: usize, seed: u64, k
         let mut data = scene.settled_data();
         let frame = camera::render(&mut data, &scene.layout, &CameraConfig::default(), &mut rng::stream(0))?;
         let obs = camera::observation(&frame, &scene.target_instances, TABLE_HEIGHT);
-        let candidates = sample_all(&SamplerKind::ALL, &obs, Some(&scene), k, scene_seed)?;
+        let candidates = sample_all(&SamplerKind::GEOMETRIC, &obs, Sources::scene(&scene), k, scene_seed)?;
         let results: Vec<SampleOutcome> = pool.install(|| {
             candidates
                 .par_iter()
@@ -66,7 +66,7 @@ pub fn run(scenario: Scenario, kinds: &[ObjectKind], scenes: usize, seed: u64, k
     std::fs::write(out.join("candidates.csv"), csv)?;
     let mut summary = String::from("sampler,candidates,reachable,successes,success_pct,ci95_low,ci95_high,success_pct_of_reachable\n");
     let mut rows = Vec::new();
-    for sampler in SamplerKind::ALL {
+    for sampler in SamplerKind::GEOMETRIC {
         let rs: Vec<_> = all.iter().filter(|r| r.sampler == sampler).collect();
         let reach = rs.iter().filter(|r| r.reachable).count() as u64;
         let succ = rs.iter().filter(|r| r.outcome == Outcome::Success).count() as u64;

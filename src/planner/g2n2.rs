@@ -10,22 +10,21 @@
 //!
 //! The completed grid is the network's output thresholded at 0.5, united with the observed
 //! voxels (what the camera saw is occupied whatever the completion says).
-use super::sampling::{sample_instance, SamplerKind};
+use super::sampling::{completed_grid, sample_instance, sample_normal, SamplerKind, Sources};
 use super::spec::{load_weights, PlannerSpec};
 use super::{Candidate, Lap, PlanInput, PlanTimes, Planner};
-use crate::grasp::{Grasp, HandGeometry, NormalSampler, NormalSamplerConfig};
+use crate::grasp::Grasp;
 use crate::nn::checkpoint::Network;
-use crate::nn::{bridge, Fcn, Gcn, GraphScorer, NoMsg, ShapeCompletion, SparseEncoder, SparseGrid, VoxelAutoencoder, G2N2};
+use crate::nn::{bridge, Fcn, Gcn, GraphScorer, NoMsg, ShapeCompletion, SparseEncoder, VoxelAutoencoder, G2N2};
 use crate::observation::Observation;
-use crate::perception::{GraphBatch, OccupancyGrid, SceneClouds};
+use crate::perception::{GraphBatch, SceneClouds};
 use anyhow::{bail, Result};
-use candle_core::Device;
 use rand::Rng;
 use rand_chacha::ChaCha8Rng;
 use std::path::PathBuf;
 
 /// The sampler name of candidates drawn on the completed shape.
-pub const COMPLETED: &str = "normal_completed";
+const COMPLETED: &str = SamplerKind::NormalCompleted.name();
 
 /// A graph scorer of any of the four kinds.
 enum Scorer {
@@ -85,32 +84,18 @@ impl G2N2Planner {
         Ok(G2N2Planner { name, scorer, encoder, completion, weights: files })
     }
 
-    /// The completed grid of one instance (network output at 0.5, united with the observed
-    /// voxels), in the object-centred frame of its cloud; None when it is not visible.
-    pub fn completed_grid(net: &ShapeCompletion, obs: &Observation, instance: usize) -> Result<Option<OccupancyGrid>> {
-        let Some(partial) = obs.cloud(instance).and_then(|c| OccupancyGrid::object_centred(&c.points)) else { return Ok(None) };
-        let x = SparseGrid::batch_tensor(&[bridge::sparse_grid(&partial.cells)], &Device::Cpu)?;
-        let p: Vec<f32> = candle_nn::ops::sigmoid(&net.forward(&x)?)?.flatten_all()?.to_vec1()?;
-        let mut grid = OccupancyGrid::from_probabilities(partial.world_from_grid, &p, 0.5);
-        for (c, o) in grid.cells.iter_mut().zip(&partial.cells) {
-            *c |= *o;
-        }
-        Ok(Some(grid))
-    }
-
     fn sample(&self, obs: &Observation, instance: usize, k: usize, seed: u64, lap: &mut Lap, times: &mut PlanTimes) -> Result<(Vec<Grasp>, &'static str)> {
         match &self.completion {
             None => {
-                let grasps = sample_instance(SamplerKind::Uniform, obs, None, instance, k, seed)?;
+                let grasps = sample_instance(SamplerKind::Uniform, obs, Sources::NONE, instance, k, seed)?;
                 lap.lap(&mut times.sampling);
                 Ok((grasps, SamplerKind::Uniform.name()))
             }
             Some(net) => {
-                let grid = Self::completed_grid(net, obs, instance)?;
+                let grid = completed_grid(net, obs, instance)?;
                 lap.lap(&mut times.completion);
                 let Some(grid) = grid else { return Ok((Vec::new(), COMPLETED)) };
-                let sampler = NormalSampler::new(NormalSamplerConfig { k, table_height: Some(obs.table_height), ..Default::default() }, HandGeometry::default());
-                let grasps = sampler.sample(&grid, instance, seed).grasps;
+                let grasps = sample_normal(&grid, obs, instance, k, seed);
                 lap.lap(&mut times.sampling);
                 Ok((grasps, COMPLETED))
             }

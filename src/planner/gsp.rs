@@ -5,7 +5,7 @@
 //! the best collision-free candidate goes first, the colliding ones after it (best first).
 //! `gsp-as` first picks the least cluttered target instance (analytic search) and samples on
 //! it alone.
-use super::sampling::{sample_instance, SamplerKind};
+use super::sampling::{sample_instance, SamplerKind, Sources};
 use super::spec::{load_weights, PlannerSpec};
 use super::{Candidate, Lap, PlanInput, Planner};
 use crate::grasp::{Grasp, HandGeometry};
@@ -72,7 +72,7 @@ impl Planner for GspPlanner {
         let mut pairs: Vec<(Grasp, usize)> = Vec::new();
         for &inst in &targets {
             let seed: u64 = rng.gen();
-            pairs.extend(sample_instance(SamplerKind::Uniform, obs, None, inst, input.config.candidates_per_instance, seed)?.into_iter().map(|g| (g, inst)));
+            pairs.extend(sample_instance(SamplerKind::Uniform, obs, Sources::NONE, inst, input.config.candidates_per_instance, seed)?.into_iter().map(|g| (g, inst)));
         }
         lap.lap(&mut times.sampling);
         if pairs.is_empty() {

@@ -4,7 +4,7 @@
 //! simulation (the same [`Rehearsal`] the harness executes with) and returns the first that
 //! succeeds. Its success rate bounds what any scorer could reach with those samplers and
 //! this execution, so it measures the hand and the physics, not a planner.
-use super::sampling::{round_robin, sample_all, SamplerKind};
+use super::sampling::{round_robin, sample_all, SamplerKind, Sources};
 use super::{Candidate, Lap, PlanInput, Planner};
 use crate::sim::execute::{ExecConfig, Outcome};
 use crate::sim::rehearsal::Rehearsal;
@@ -41,7 +41,7 @@ impl Planner for OraclePlanner {
         let sim = input.privileged.ok_or_else(|| anyhow!("oracle needs privileged simulator access"))?;
         let seed: u64 = rng.gen();
         let mut lap = Lap::start();
-        let all = sample_all(&SamplerKind::ALL, input.obs, Some(sim.scene), input.config.candidates_per_instance, seed)?;
+        let all = sample_all(&SamplerKind::GEOMETRIC, input.obs, Sources::scene(sim.scene), input.config.candidates_per_instance, seed)?;
         // The rehearsals that follow are the oracle's own phase (recorded as `other`).
         lap.lap(&mut input.times.sampling);
         // A rehearsal stops once no target is between the pads (it cannot succeed then).

@@ -16,8 +16,8 @@ use std::path::{Path, PathBuf};
 
 /// An evaluation request.
 pub struct EvalRequest<'a> {
-    /// Dataset folder.
-    pub data: PathBuf,
+    /// Dataset folders (their held-out arrangements are pooled).
+    pub data: Vec<PathBuf>,
     /// (scorer name, weights) pairs; scorer names as in `train`.
     pub nets: Vec<(String, PathBuf)>,
     /// The autoencoder whose encoder makes the graph networks' node features.
@@ -80,19 +80,24 @@ fn gsp_scores(net: &Gsp, graphs: &[GraphExample]) -> Result<Vec<f32>> {
 
 /// Scores every named network on the held-out candidates; writes nothing.
 pub fn run(req: &EvalRequest<'_>) -> Result<Vec<EvalRow>> {
-    let mut files = DatasetFiles::read(&req.data, &req.world)?;
-    files.arrangements.retain(|a| is_validation(req.split_seed, a.index, req.val_fraction));
-    if files.arrangements.is_empty() {
-        bail!("{} has no held-out arrangement under this split; collect more", req.data.display());
+    // Per folder: its held-out arrangements' examples; the graph networks' node features are
+    // encoded once per folder (and cached there) on first need.
+    let mut parts = Vec::new();
+    for dir in &req.data {
+        let mut files = DatasetFiles::read(dir, &req.world)?;
+        files.arrangements.retain(|a| is_validation(req.split_seed, a.index, req.val_fraction));
+        if files.arrangements.is_empty() {
+            bail!("{} has no held-out arrangement under this split; collect more", dir.display());
+        }
+        let ex = examples::regenerate(&files, &req.world, req.blocks, Needs { graphs: true, objects: false }, None, req.jobs)?;
+        parts.push((dir, ex));
     }
-    let ex = examples::regenerate(&files, &req.world, req.blocks, Needs { graphs: true, objects: false }, None, req.jobs)?;
-    let n_objects: std::collections::BTreeMap<usize, usize> = files.arrangements.iter().map(|a| (a.index, a.n_objects)).collect();
-    let labels: Vec<u8> = ex.graphs.iter().map(|g| g.label).collect();
-    let dense: Vec<bool> = ex.graphs.iter().map(|g| n_objects[&g.arrangement] >= req.dense_min_objects).collect();
-    let mut samplers: Vec<String> = ex.graphs.iter().map(|g| g.sampler.clone()).collect();
+    let graphs: Vec<GraphExample> = parts.iter().flat_map(|(_, ex)| ex.graphs.iter().cloned()).collect();
+    let labels: Vec<u8> = graphs.iter().map(|g| g.label).collect();
+    let dense: Vec<bool> = graphs.iter().map(|g| g.n_objects >= req.dense_min_objects).collect();
+    let mut samplers: Vec<String> = graphs.iter().map(|g| g.sampler.clone()).collect();
     samplers.sort();
     samplers.dedup();
-    // Node features for the graph networks: encoded once (and cached), on first need.
     let features = std::cell::OnceCell::new();
     let features = || -> Result<&Vec<Vec<f32>>> {
         if let Some(f) = features.get() {
@@ -101,28 +106,29 @@ pub fn run(req: &EvalRequest<'_>) -> Result<Vec<EvalRow>> {
         if !req.encoder.exists() {
             bail!("{} does not exist: the graph networks need the trained autoencoder (`clutterbench train autoencoder`) or --encoder", req.encoder.display());
         }
-        let f = super::cache::node_features(&super::cache::dir_of(&req.data), &req.encoder, &ex.graphs, || {
-            let encoder = SparseEncoder::new(&load::<VoxelAutoencoder>(&req.encoder)?.encoder)?;
-            Ok(super::tasks::encode_nodes(&encoder, &ex.graphs)?)
-        })?;
-        Ok(features.get_or_init(|| f))
+        let encoder = SparseEncoder::new(&load::<VoxelAutoencoder>(&req.encoder)?.encoder)?;
+        let mut all = Vec::new();
+        for (dir, ex) in &parts {
+            all.extend(super::cache::node_features(&super::cache::dir_of(dir), &req.encoder, &ex.graphs, || Ok(super::tasks::encode_nodes(&encoder, &ex.graphs)?))?);
+        }
+        Ok(features.get_or_init(|| all))
     };
     let mut rows = Vec::new();
     for (name, path) in &req.nets {
         let scores = match name.as_str() {
-            "gsp" => gsp_scores(&load::<Gsp>(path)?, &ex.graphs)?,
-            "g2n2" => graph_scores(&load::<G2N2>(path)?, &ex.graphs, features()?)?,
-            "g2n2-nomsg" => graph_scores(&load::<NoMsg>(path)?, &ex.graphs, features()?)?,
-            "g2n2-fcn" => graph_scores(&load::<Fcn>(path)?, &ex.graphs, features()?)?,
-            "g2n2-gcn" => graph_scores(&load::<Gcn>(path)?, &ex.graphs, features()?)?,
+            "gsp" => gsp_scores(&load::<Gsp>(path)?, &graphs)?,
+            "g2n2" => graph_scores(&load::<G2N2>(path)?, &graphs, features()?)?,
+            "g2n2-nomsg" => graph_scores(&load::<NoMsg>(path)?, &graphs, features()?)?,
+            "g2n2-fcn" => graph_scores(&load::<Fcn>(path)?, &graphs, features()?)?,
+            "g2n2-gcn" => graph_scores(&load::<Gcn>(path)?, &graphs, features()?)?,
             other => bail!("--nets: '{other}' is not a scorer (gsp, g2n2, g2n2-nomsg, g2n2-fcn, g2n2-gcn)"),
         };
         // Per sampler too: the samplers' success rates differ, so a scorer that only told them
         // apart would rank the mixture well; within one sampler it cannot.
         let mut subsets = vec![("all".to_string(), vec![true; scores.len()]), ("dense".to_string(), dense.clone())];
         for s in &samplers {
-            subsets.push((s.clone(), ex.graphs.iter().map(|g| &g.sampler == s).collect()));
-            subsets.push((format!("dense/{s}"), ex.graphs.iter().zip(&dense).map(|(g, d)| *d && &g.sampler == s).collect()));
+            subsets.push((s.clone(), graphs.iter().map(|g| &g.sampler == s).collect()));
+            subsets.push((format!("dense/{s}"), graphs.iter().zip(&dense).map(|(g, d)| *d && &g.sampler == s).collect()));
         }
         for (subset, keep) in subsets {
             let s: Vec<f32> = scores.iter().zip(&keep).filter(|p| *p.1).map(|p| *p.0).collect();

@@ -73,6 +73,15 @@ pub struct Examples {
     pub arrangements: usize,
 }
 
+impl Examples {
+    /// Appends `other`'s examples after these.
+    pub fn append(&mut self, other: Examples) {
+        self.graphs.extend(other.graphs);
+        self.objects.extend(other.objects);
+        self.arrangements += other.arrangements;
+    }
+}
+
 /// A dataset read from disk.
 pub struct DatasetFiles {
     /// Its folder.
@@ -188,9 +197,7 @@ pub fn regenerate(files: &DatasetFiles, world: &World, blocks: &[ObjectKind], ne
     })?;
     let mut all = Examples::default();
     for p in parts {
-        all.graphs.extend(p.graphs);
-        all.objects.extend(p.objects);
-        all.arrangements += p.arrangements;
+        all.append(p);
     }
     Ok(all)
 }
@@ -212,7 +219,7 @@ mod tests {
         let data = tmp.join("data");
         let config = CollectConfig { arrangements: 2, attempts: 4, min_objects: 4, max_objects: 7, ..Default::default() };
         let hook = |scene: &Scene, obs: &Observation, record: &ArrangementRecord, cands: &[CandidateRecord]| cache_collected(&data, &world, scene, obs, record, cands);
-        collect::run(&collect::CollectRequest { config, shard: Shard::ALL, out: data.clone(), jobs: 2, blocks: &blocks, world: world.clone(), on_collected: Some(&hook) }).unwrap();
+        collect::run(&collect::CollectRequest { config, shard: Shard::ALL, out: data.clone(), jobs: 2, blocks: &blocks, world: world.clone(), on_collected: Some(&hook), completion: None }).unwrap();
         let files = DatasetFiles::read(&data, &world).unwrap();
         let dir = cache::dir_of(&data);
         assert_eq!(std::fs::read_dir(&dir).unwrap().count(), 2, "one cache file per arrangement");

@@ -37,17 +37,21 @@ pub const NETS: [&str; 7] = ["autoencoder", "shape-completion", "gsp", "g2n2", "
 pub struct TrainRequest<'a> {
     /// Network name (one of [`NETS`]).
     pub net: String,
-    /// Dataset folder.
-    pub data: PathBuf,
+    /// Dataset folders (one collection, or it and its bootstrap round), trained on as one
+    /// set. An arrangement's split side is a function of its index, whichever folder holds it.
+    pub data: Vec<PathBuf>,
     /// Weights file to write.
     pub out: PathBuf,
     /// Folder for the learning curve and the summary.
     pub report_dir: PathBuf,
     /// The frozen encoder's weights (the autoencoder), for the graph networks.
     pub encoder: PathBuf,
+    /// Start from these weights of the same network instead of the seeded initialisation
+    /// (the bootstrap round continues the first round's training).
+    pub init: Option<PathBuf>,
     /// Training settings.
     pub fit: FitConfig,
-    /// Use only the first N arrangements of the dataset.
+    /// Use only the first N arrangements of each dataset folder.
     pub max_arrangements: Option<usize>,
     /// Use at most N examples (every k-th, in dataset order).
     pub max_examples: Option<usize>,
@@ -87,9 +91,22 @@ pub fn run(req: &TrainRequest<'_>) -> Result<TrainSummary> {
     if !NETS.contains(&req.net.as_str()) {
         bail!("unknown network '{}'; train one of: {}", req.net, NETS.join(", "));
     }
-    let files = DatasetFiles::read(&req.data, &req.world)?;
+    if req.data.is_empty() {
+        bail!("--data: name at least one dataset folder");
+    }
     let needs = Needs { graphs: req.net != "shape-completion", objects: req.net == "shape-completion" };
-    let mut ex = examples::regenerate(&files, &req.world, req.blocks, needs, req.max_arrangements, req.jobs)?;
+    let is_graph_net = req.net.starts_with("g2n2");
+    // Per folder: its examples, and for the graph networks its node features (cached in the
+    // folder, keyed by its own graphs, so adding a folder does not re-encode the others).
+    let (mut ex, mut features) = (Examples::default(), Vec::new());
+    for dir in &req.data {
+        let files = DatasetFiles::read(dir, &req.world)?;
+        let part = examples::regenerate(&files, &req.world, req.blocks, needs, req.max_arrangements, req.jobs)?;
+        if is_graph_net {
+            features.extend(encoded(req, dir, &part)?);
+        }
+        ex.append(part);
+    }
     let regenerate_seconds = t0.elapsed().as_secs_f64();
     if req.net != "autoencoder" {
         let keep = thin(if needs.objects { ex.objects.len() } else { ex.graphs.len() }, req.max_examples);
@@ -97,6 +114,9 @@ pub fn run(req: &TrainRequest<'_>) -> Result<TrainSummary> {
             ex.objects = keep.iter().map(|&i| ex.objects[i].clone()).collect();
         } else {
             ex.graphs = keep.iter().map(|&i| ex.graphs[i].clone()).collect();
+            if is_graph_net {
+                features = keep.iter().map(|&i| std::mem::take(&mut features[i])).collect();
+            }
         }
     }
     let dev = Device::Cpu;
@@ -119,6 +139,7 @@ pub fn run(req: &TrainRequest<'_>) -> Result<TrainSummary> {
     let report = match req.net.as_str() {
         "autoencoder" => {
             let net = VoxelAutoencoder::new(vb, &Default::default())?;
+            start_from::<VoxelAutoencoder>(&varmap, req)?;
             let all: Vec<(usize, &crate::nn::SparseGrid)> = ex.graphs.iter().flat_map(|g| g.nodes.iter().map(move |n| (g.arrangement, n))).collect();
             let grids = thin(all.len(), req.max_examples).into_iter().map(|i| all[i]).collect::<Vec<_>>();
             let r = fit_with(&tasks::AutoencoderTask { net: &net, grids })?;
@@ -127,18 +148,19 @@ pub fn run(req: &TrainRequest<'_>) -> Result<TrainSummary> {
         }
         "shape-completion" => {
             let net = ShapeCompletion::new(vb, &Default::default())?;
+            start_from::<ShapeCompletion>(&varmap, req)?;
             let r = fit_with(&tasks::ShapeCompletionTask { net: &net, objects: &ex.objects })?;
             save::<ShapeCompletion>(&varmap, req, &r)?;
             r
         }
         "gsp" => {
             let net = Gsp::new(vb, &Default::default())?;
+            start_from::<Gsp>(&varmap, req)?;
             let r = fit_with(&tasks::GspTask { net: &net, graphs: &ex.graphs })?;
             save::<Gsp>(&varmap, req, &r)?;
             r
         }
         graph => {
-            let features = encoded(req, &ex)?;
             match graph {
                 "g2n2" => graph_net::<G2N2>(vb, &varmap, req, &ex, &features, &fit_with)?,
                 "g2n2-nomsg" => graph_net::<NoMsg>(vb, &varmap, req, &ex, &features, &fit_with)?,
@@ -182,20 +204,37 @@ fn write_curve_png(path: &Path, net: &str, curve: &[fit::CurveRow]) -> Result<()
     write_panels(path, "epoch", &panels)
 }
 
-/// Node features of every graph from the frozen encoder of the trained autoencoder.
-fn encoded(req: &TrainRequest<'_>, ex: &Examples) -> Result<Vec<Vec<f32>>> {
+/// Node features of every graph of one dataset folder's examples from the frozen encoder of
+/// the trained autoencoder (cached in the folder).
+fn encoded(req: &TrainRequest<'_>, dir: &Path, ex: &Examples) -> Result<Vec<Vec<f32>>> {
     if !req.encoder.exists() {
         bail!(
             "{} does not exist: the graph networks use the frozen encoder of the trained autoencoder; run `clutterbench train autoencoder --data {}` first (or pass --encoder)",
             req.encoder.display(),
-            req.data.display()
+            dir.display()
         );
     }
-    cache::node_features(&cache::dir_of(&req.data), &req.encoder, &ex.graphs, || {
+    cache::node_features(&cache::dir_of(dir), &req.encoder, &ex.graphs, || {
         let (ae, _, _) = checkpoint::load::<VoxelAutoencoder>(&req.encoder, &Device::Cpu)?;
         let encoder = SparseEncoder::new(&ae.encoder)?;
         Ok(tasks::encode_nodes(&encoder, &ex.graphs)?)
     })
+}
+
+/// Overwrites the freshly initialised variables with those of `req.init` (when given),
+/// which must be weights of the same network at the same sizes.
+fn start_from<N: Network>(varmap: &VarMap, req: &TrainRequest<'_>) -> Result<()> {
+    let Some(path) = &req.init else { return Ok(()) };
+    let (_, init, _) = checkpoint::load::<N>(path, &Device::Cpu).map_err(|e| anyhow::anyhow!("--init {}: {e} (are these `{}` weights?)", path.display(), req.net))?;
+    let from = init.data().lock().map_err(|_| anyhow::anyhow!("a poisoned lock"))?;
+    for (name, var) in varmap.data().lock().map_err(|_| anyhow::anyhow!("a poisoned lock"))?.iter() {
+        let Some(src) = from.get(name) else { bail!("--init {}: has no variable '{name}'", path.display()) };
+        if src.shape() != var.shape() {
+            bail!("--init {}: variable '{name}' is {:?}, the network's is {:?}", path.display(), src.shape().dims(), var.shape().dims());
+        }
+        var.set(src.as_tensor())?;
+    }
+    Ok(())
 }
 
 /// A graph network at the paper's sizes (its config's `Default`) on precomputed features.
@@ -212,6 +251,7 @@ where
 {
     let cfg = N::Config::default();
     let net = N::build(vb, &cfg)?;
+    start_from::<N>(varmap, req)?;
     let r = fit_with(&tasks::GraphTask { net: &net, graphs: &ex.graphs, features })?;
     save_with::<N>(varmap, &cfg, req, &r)?;
     Ok(r)
@@ -239,10 +279,12 @@ fn save_with<N: Network>(varmap: &VarMap, cfg: &N::Config, req: &TrainRequest<'_
         validation.insert("val_positives".to_string(), m.positives as f64);
     }
     if let Some(m) = r.untrained_metrics {
+        // Before training: the seeded initialisation, or the --init weights.
+        let before = if req.init.is_some() { "init" } else { "untrained" };
         if let Some(a) = m.auc {
-            validation.insert("untrained_val_auc".to_string(), a);
+            validation.insert(format!("{before}_val_auc"), a);
         }
-        validation.insert("untrained_val_accuracy".to_string(), m.accuracy);
+        validation.insert(format!("{before}_val_accuracy"), m.accuracy);
     }
     if let Some(row) = r.curve.iter().find(|c| c.epoch == r.best_epoch) {
         validation.insert("val_loss".to_string(), row.val_loss);
@@ -297,15 +339,16 @@ mod tests {
         let _ = std::fs::remove_dir_all(&tmp);
         let data = tmp.join("data");
         let config = CollectConfig { arrangements: 4, attempts: 4, min_objects: 4, max_objects: 7, ..Default::default() };
-        collect::run(&collect::CollectRequest { config, shard: Shard::ALL, out: data.clone(), jobs: 2, blocks: &blocks, world: world.clone(), on_collected: None }).unwrap();
+        collect::run(&collect::CollectRequest { config, shard: Shard::ALL, out: data.clone(), jobs: 2, blocks: &blocks, world: world.clone(), on_collected: None, completion: None }).unwrap();
         let files = DatasetFiles::read(&data, &world).unwrap();
         let split_seed = workable_split(&files, 0.5);
         let req = |net: &str| TrainRequest {
             net: net.into(),
-            data: data.clone(),
+            data: vec![data.clone()],
             out: tmp.join(format!("w/{net}.safetensors")),
             report_dir: tmp.join(format!("r/{net}")),
             encoder: tmp.join("w/autoencoder.safetensors"),
+            init: None,
             fit: FitConfig { epochs: 2, batch_size: 4, patience: 5, val_fraction: 0.5, split_seed, ..Default::default() },
             max_arrangements: None,
             max_examples: Some(8),
@@ -338,6 +381,15 @@ mod tests {
             let classifier = !matches!(net, "autoencoder" | "shape-completion");
             assert_eq!(side.provenance.validation.contains_key("val_auc"), classifier, "{net}: {:?}", side.provenance.validation);
         }
+        // The bootstrap round: two folders as one set, starting from the first round's weights.
+        let round2 = |init: &Path| TrainRequest { data: vec![data.clone(), data.clone()], init: Some(init.to_path_buf()), out: tmp.join("w2/gsp.safetensors"), report_dir: tmp.join("r2/gsp"), max_examples: None, ..req("gsp") };
+        let s = run(&round2(&req("gsp").out)).unwrap();
+        let one = examples::regenerate(&DatasetFiles::read(&data, &world).unwrap(), &world, &blocks, Needs { graphs: true, objects: false }, None, 1).unwrap();
+        assert_eq!(s.report.examples.0 + s.report.examples.1, 2 * one.graphs.len(), "both folders are used");
+        let side = checkpoint::load::<Gsp>(&tmp.join("w2/gsp.safetensors"), &Device::Cpu).unwrap().2;
+        assert!(side.provenance.validation.contains_key("init_val_auc") && !side.provenance.validation.contains_key("untrained_val_auc"), "{:?}", side.provenance.validation);
+        let err = run(&round2(&req("g2n2").out)).err().expect("g2n2 weights are not gsp's").to_string();
+        assert!(err.contains("--init") && err.contains("gsp"), "{err}");
         let _ = std::fs::remove_dir_all(&tmp);
     }
 
