@@ -24,14 +24,15 @@ fn err(out: Output) -> String {
 
 const HEADER: &str = "scenario,planner,trial,seed,target_kind,n_objects,n_target_instances,chosen_instance,success,outcome,score,x,y,z,qw,qx,qy,qz,width,plan_ms,sim_ms,\
 settle_ms,settle_steps,exec_steps,candidates,ik_tried,visible_targets,held_instance,\
-scene_at_rest,still_moving,redrops,off_table,exec_qw,exec_qx,exec_qy,exec_qz,tcp_error_mm,tcp_error_deg,arrived,sampler";
+scene_at_rest,still_moving,redrops,off_table,exec_qw,exec_qx,exec_qy,exec_qz,tcp_error_mm,tcp_error_deg,arrived,sampler,\
+plan_sampling_ms,plan_completion_ms,plan_graphs_ms,plan_network_ms,plan_collision_ms,disturb_mean_mm,disturb_max_mm,disturb_moved";
 const OUTCOMES: [&str; 7] = ["success", "wrong_object", "empty", "ik_failed", "slipped", "sim_error", "no_grasp"];
 
 /// The columns that must not depend on --jobs or on reruns, per row, sorted by trial.
 fn outcome_columns(dir: &Path) -> Vec<Vec<String>> {
     let mut rdr = csv::Reader::from_path(dir.join("trials.csv")).unwrap();
     let headers = rdr.headers().unwrap().clone();
-    let idx: Vec<usize> = ["trial", "seed", "target_kind", "n_objects", "chosen_instance", "success", "outcome", "x", "qw", "width", "scene_at_rest", "still_moving", "redrops", "off_table"]
+    let idx: Vec<usize> = ["trial", "seed", "target_kind", "n_objects", "chosen_instance", "success", "outcome", "x", "qw", "width", "scene_at_rest", "still_moving", "redrops", "off_table", "disturb_mean_mm", "disturb_max_mm", "disturb_moved"]
         .iter()
         .map(|c| headers.iter().position(|h| h == *c).unwrap())
         .collect();
