@@ -501,6 +501,16 @@ pub fn run(cli: Cli) -> Result<()> {
             for p in clutterbench::report::write_all(&table, &out, &name)? {
                 println!("wrote {}", p.display());
             }
+            // Beside the success table: outcomes, planning time per phase, disturbance, and
+            // g2n2 against every other planner on the same trials.
+            use clutterbench::harness::cells;
+            let runs = cells::read_runs(&runs, &order)?;
+            let all: Vec<cells::Cell> = runs.iter().filter_map(|r| cells::Cell::of(r)).collect();
+            let comparisons = cells::against(&runs, "g2n2")?;
+            for (file, text) in [(format!("{name}-cells.csv"), cells::cells_csv(&all)), (format!("{name}-details.md"), cells::cells_markdown(&all, &comparisons))] {
+                clutterbench::report::write_atomic(&out.join(&file), text.as_bytes())?;
+                println!("wrote {}", out.join(&file).display());
+            }
             Ok(())
         }
         Command::GenObjects { out } => {

@@ -1,6 +1,7 @@
 //! The experiment harness: one trial, the parallel resumable runner, its result files and
 //! its manifest.
 pub mod collect;
+pub mod cells;
 pub mod compare;
 pub mod inspect;
 pub mod manifest;

@@ -32,6 +32,9 @@ pub enum Outcome {
 }
 
 impl Outcome {
+    /// Every outcome, in report order.
+    pub const ALL: [Outcome; 7] = [Outcome::Success, Outcome::WrongObject, Outcome::Empty, Outcome::IkFailed, Outcome::Slipped, Outcome::SimError, Outcome::NoGrasp];
+
     /// The CSV name.
     pub fn name(self) -> &'static str {
         match self {
@@ -47,9 +50,7 @@ impl Outcome {
 
     /// Parses a CSV name.
     pub fn parse(s: &str) -> Option<Outcome> {
-        [Outcome::Success, Outcome::WrongObject, Outcome::Empty, Outcome::IkFailed, Outcome::Slipped, Outcome::SimError, Outcome::NoGrasp]
-            .into_iter()
-            .find(|o| o.name() == s)
+        Outcome::ALL.into_iter().find(|o| o.name() == s)
     }
 }
 
