@@ -151,3 +151,43 @@ fn bad_input_names_what_to_fix() {
     let planners = ok(bin().arg("planners").output().unwrap());
     assert!(planners.contains("random") && planners.contains("oracle"));
 }
+
+/// Every learned planner with the committed weights, 3 trials of block-normal through the CLI
+/// (small images and 10 candidates per instance, so it takes seconds): the rows are
+/// well formed, the candidates file ranks as the planner says (g2n2 family: by score; gsp
+/// family: collision-free first, then by score), and every g2n2 candidate but g2n2-nosc's was
+/// drawn on the completed shape.
+#[test]
+fn every_learned_planner_runs_on_block_normal_with_the_committed_weights() {
+    let root = temp_dir("learned");
+    for planner in ["gsp", "gsp-as", "g2n2", "g2n2-nosc", "g2n2-nomsg", "g2n2-fcn", "g2n2-gcn"] {
+        let out = root.join(planner);
+        ok(bin()
+            .args(["run", "--planner", planner, "--scenario", "block-normal", "--trials", "3", "--candidates", "10", "--width", "160", "--height", "120", "--jobs", "2", "--save-candidates", "--out"])
+            .arg(&out)
+            .output()
+            .unwrap());
+        let rows = outcome_columns(&out);
+        assert_eq!(rows.len(), 3, "{planner}");
+        let run_json = std::fs::read_to_string(out.join("run.json")).unwrap();
+        assert!(run_json.contains(".safetensors"), "{planner}: run.json records no weights");
+        for t in 0..3 {
+            let text = std::fs::read_to_string(out.join(format!("candidates/trial_{t:04}.csv"))).unwrap();
+            let mut rdr = csv::Reader::from_reader(text.as_bytes());
+            let h = rdr.headers().unwrap().clone();
+            let col = |name: &str| h.iter().position(|x| x == name).unwrap();
+            let (score, collides, sampler) = (col("score"), col("collides"), col("sampler"));
+            let cands: Vec<csv::StringRecord> = rdr.records().map(Result::unwrap).collect();
+            assert!(!cands.is_empty(), "{planner} trial {t}: no candidates");
+            // The key a planner sorts by: (collides, -score) for gsp, -score for g2n2.
+            let key = |r: &csv::StringRecord| ((&r[collides] == "1") as u8, -r[score].parse::<f64>().unwrap());
+            assert!(cands.windows(2).all(|w| key(&w[0]) <= key(&w[1])), "{planner} trial {t}: candidates are not in the planner's order");
+            if planner.starts_with("gsp") {
+                assert!(cands.iter().all(|r| !r[collides].is_empty()), "{planner}: a candidate without a collision verdict");
+            }
+            let want = if planner.starts_with("gsp") || planner == "g2n2-nosc" { "uniform" } else { "normal_completed" };
+            assert!(cands.iter().all(|r| &r[sampler] == want), "{planner}: candidates not from {want}");
+        }
+    }
+    let _ = std::fs::remove_dir_all(&root);
+}

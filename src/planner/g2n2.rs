@@ -149,3 +149,33 @@ impl Planner for G2N2Planner {
         self.weights.clone()
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::planner::{PlanConfig, PlanInput, PlanTimes};
+    use crate::sim::camera::CameraConfig;
+    use crate::sim::scenario::Scenario;
+    use crate::sim::scene::{test_kinds, Scene, SettleConfig};
+
+    /// The planner's ranking is the network's scores on its candidates: scored here again in
+    /// one batch (the planner scores chunks of 32), every score agrees and the order follows.
+    #[test]
+    fn the_ranking_is_the_networks_scores_on_the_same_candidates() {
+        let planner = G2N2Planner::from_spec(&PlannerSpec::parse("g2n2").unwrap()).unwrap();
+        let scene = Scene::build(Scenario::BlockNormal, 11, test_kinds::three(), &SettleConfig::default()).unwrap();
+        let (_, obs) = scene.observe(&mut scene.settled_data(), &CameraConfig { width: 160, height: 120, ..Default::default() }).unwrap();
+        let mut times = PlanTimes::default();
+        let input = PlanInput { obs: &obs, config: PlanConfig { candidates_per_instance: 40 }, privileged: None, times: &mut times };
+        let ranked = planner.plan(input, &mut crate::rng::stream(5)).unwrap();
+        assert!(ranked.len() > SCORE_CHUNK, "{} candidates: too few to span two chunks", ranked.len());
+        assert!(times.completion > 0.0 && times.network > 0.0 && times.sampling > 0.0, "{times:?}");
+        let pairs: Vec<(Grasp, usize)> = ranked.iter().map(|c| (Grasp { pose: c.pose, width: c.width }, c.instance)).collect();
+        let graphs = GraphBatch::build(&SceneClouds::from_observation(&obs), &pairs);
+        let again = planner.scorer.as_dyn().score_graphs(&bridge::encode_graphs(&planner.encoder, &graphs).unwrap()).unwrap();
+        for (c, s) in ranked.iter().zip(&again) {
+            assert!((c.score - *s as f64).abs() < 1e-5, "planner {} vs network {s}", c.score);
+        }
+        assert!(ranked.windows(2).all(|w| w[0].score >= w[1].score));
+    }
+}
