@@ -57,6 +57,7 @@ pub mod bridge;
 pub mod checkpoint;
 pub mod fcn;
 pub mod g2n2;
+pub mod point_ops;
 pub mod gcn;
 pub mod graph;
 pub mod gsp;
