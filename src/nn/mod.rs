@@ -58,6 +58,7 @@ pub mod checkpoint;
 pub mod fcn;
 pub mod g2n2;
 pub mod point_ops;
+pub mod pointnet;
 pub mod gcn;
 pub mod graph;
 pub mod gsp;
