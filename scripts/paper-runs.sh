@@ -1,0 +1,20 @@
+#!/usr/bin/env bash
+# The 101-trial runs of the planners issue (results/runs/<planner>/<scenario>/, seed 1):
+# random, oracle, gsp, gsp-as and g2n2 on the six scenarios, and the four ablations on
+# block-dense, with the committed weights. Every run resumes where it stopped. PLANNERS and
+# SCENARIOS (space separated) narrow it; JOBS (default: all cores) sets the workers.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+BIN="${BIN:-target/release/clutterbench}"
+JOBS="${JOBS:-$(nproc)}"
+ALL_SCENARIOS="block-dense block-normal block-medium novel-single novel-medium novel-dense"
+SCENARIOS="${SCENARIOS:-$ALL_SCENARIOS}"
+PLANNERS="${PLANNERS:-g2n2 gsp gsp-as g2n2-nosc g2n2-nomsg g2n2-fcn g2n2-gcn random oracle}"
+for s in $SCENARIOS; do
+  for p in $PLANNERS; do
+    # The ablations are compared on block-dense only, as in the paper.
+    case "$p" in g2n2-*) [ "$s" = block-dense ] || continue ;; esac
+    "$BIN" run --planner "$p" --scenario "$s" --trials 101 --seed 1 --jobs "$JOBS" --out "results/runs/$p/$s"
+  done
+done
+"$BIN" table --runs results/runs --out results/tables --name paper-runs --order random,oracle,gsp,gsp-as,g2n2,g2n2-nosc,g2n2-nomsg,g2n2-fcn,g2n2-gcn
