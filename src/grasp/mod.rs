@@ -13,6 +13,7 @@
 use crate::math::Pose;
 
 pub mod fit;
+pub mod gripper_points;
 pub mod hand;
 pub mod sampler_normal;
 pub mod sampler_uniform;

@@ -57,6 +57,7 @@ pub mod bridge;
 pub mod checkpoint;
 pub mod fcn;
 pub mod g2n2;
+pub mod graspnet;
 pub mod point_ops;
 pub mod pointnet;
 pub mod gcn;

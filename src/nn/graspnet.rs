@@ -1,0 +1,288 @@
+//! The 6-DoF GraspNet baseline's networks (Mousavian et al. 2019), on the PointNet++ backbone
+//! of [`super::pointnet`]: a variational grasp sampler and a grasp evaluator.
+//!
+//! Frames: the object's cloud centred on its mean (the object frame has the world's
+//! orientation); a grasp is the TCP pose in that frame (rotation `[B, 3, 3]`, translation
+//! `[B, 3]`; +z approach, +y closing axis).
+//! - [`GraspVae`]: the encoder sees the cloud with the flattened 4x4 grasp pose tiled on every
+//!   point (19 features per point), giving mu and log-variance of a latent of size 2; the
+//!   decoder sees the cloud with z tiled (5 features) and gives a unit quaternion (w, x, y, z)
+//!   and a translation. Loss: L1 between the control points of the predicted and the true
+//!   grasp (the smaller of the two finger orders: the hand is symmetric), plus 0.01 x KL to
+//!   the standard normal (the public weights).
+//! - [`GraspEvaluator`]: the cloud united with the hand's surface points placed at the grasp,
+//!   each point flagged 1 (object) or 0 (hand) beside its position (4 features), giving a
+//!   success logit. Differentiable in the grasp, for refinement.
+//!
+//! Left out of the public design: the confidence heads of both networks (they only weigh the
+//! losses) and batch norm (see [`super::pointnet`]).
+use super::layers::linear;
+use super::pointnet::{PointNet, PointNetConfig};
+use crate::grasp::gripper_points::{control_points, surface_points, swap_fingers};
+use crate::grasp::HandGeometry;
+use candle_core::{DType, Device, Module, Result, Tensor, D};
+use candle_nn::{Linear, VarBuilder};
+use serde::{Deserialize, Serialize};
+
+/// Weight of the KL term in the sampler's loss (the public default).
+pub const KL_WEIGHT: f64 = 0.01;
+
+/// Rotation matrices `[B, 3, 3]` of quaternions `[B, 4]` (w, x, y, z; normalised here).
+pub fn quat_to_rotation(q: &Tensor) -> Result<Tensor> {
+    let b = q.dim(0)?;
+    let q = q.broadcast_div(&q.sqr()?.sum_keepdim(1)?.sqrt()?)?;
+    let c = |i: usize| q.narrow(1, i, 1);
+    let (w, x, y, z) = (c(0)?, c(1)?, c(2)?, c(3)?);
+    let two = |a: &Tensor, b: &Tensor| (a * b)? * 2.0;
+    let one = Tensor::ones((b, 1), DType::F32, q.device())?;
+    let rows = [
+        ((&one - two(&y, &y)?)? - two(&z, &z)?)?,
+        (two(&x, &y)? - two(&z, &w)?)?,
+        (two(&x, &z)? + two(&y, &w)?)?,
+        (two(&x, &y)? + two(&z, &w)?)?,
+        ((&one - two(&x, &x)?)? - two(&z, &z)?)?,
+        (two(&y, &z)? - two(&x, &w)?)?,
+        (two(&x, &z)? - two(&y, &w)?)?,
+        (two(&y, &z)? + two(&x, &w)?)?,
+        ((&one - two(&x, &x)?)? - two(&y, &y)?)?,
+    ];
+    Tensor::cat(&rows, 1)?.reshape((b, 3, 3))
+}
+
+/// Points `[P, 3]` (a fixed set in the TCP frame) placed at grasps: `[B, P, 3]`.
+pub fn place(points: &Tensor, rotation: &Tensor, translation: &Tensor) -> Result<Tensor> {
+    let b = rotation.dim(0)?;
+    let p = points.dim(0)?;
+    // x_world = R x + t, as x^T R^T for row vectors.
+    points.unsqueeze(0)?.broadcast_as((b, p, 3))?.matmul(&rotation.transpose(1, 2)?)?.broadcast_add(&translation.unsqueeze(1)?)
+}
+
+fn tiled(x: &Tensor, n: usize) -> Result<Tensor> {
+    let (b, c) = x.dims2()?;
+    x.unsqueeze(1)?.broadcast_as((b, n, c))?.contiguous()
+}
+
+/// Sizes of both networks.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct GraspNetConfig {
+    /// Latent size of the sampler (public default 2).
+    pub latent: usize,
+    /// The backbones' levels and fully connected widths (the per-point features are each
+    /// network's own).
+    pub backbone: PointNetConfig,
+}
+
+impl Default for GraspNetConfig {
+    /// The public sizes.
+    fn default() -> Self {
+        Self { latent: 2, backbone: PointNetConfig::graspnet(0) }
+    }
+}
+
+impl GraspNetConfig {
+    fn backbone(&self, in_features: usize) -> PointNetConfig {
+        PointNetConfig { in_features, ..self.backbone.clone() }
+    }
+}
+
+/// The variational grasp sampler. Weights `encoder.*`, `mu`, `logvar`, `decoder.*`, `q`, `t`.
+#[derive(Debug, Clone)]
+pub struct GraspVae {
+    encoder: PointNet,
+    mu: Linear,
+    logvar: Linear,
+    decoder: PointNet,
+    q: Linear,
+    t: Linear,
+    latent: usize,
+    control: Tensor,
+    control_swapped: Tensor,
+}
+
+impl GraspVae {
+    /// Builds (or loads, depending on `vb`) the weights.
+    pub fn new(vb: VarBuilder, cfg: &GraspNetConfig) -> Result<Self> {
+        let enc = cfg.backbone(3 + 16);
+        let dec = cfg.backbone(3 + cfg.latent);
+        let w = enc.out_width();
+        let dev = vb.device().clone();
+        let cp = control_points(&HandGeometry::default());
+        let flat = |p: [[f32; 3]; 5]| Tensor::from_iter(p.into_iter().flatten(), &dev)?.reshape((5, 3));
+        Ok(Self {
+            encoder: PointNet::new(vb.pp("encoder"), &enc)?,
+            mu: linear(vb.pp("mu"), w, cfg.latent)?,
+            logvar: linear(vb.pp("logvar"), w, cfg.latent)?,
+            decoder: PointNet::new(vb.pp("decoder"), &dec)?,
+            q: linear(vb.pp("q"), dec.out_width(), 4)?,
+            t: linear(vb.pp("t"), dec.out_width(), 3)?,
+            latent: cfg.latent,
+            control: flat(cp)?,
+            control_swapped: flat(swap_fingers(&cp))?,
+        })
+    }
+
+    /// Latent size.
+    pub fn latent(&self) -> usize {
+        self.latent
+    }
+
+    /// `(mu, logvar)` `[B, latent]` of clouds `[B, N, 3]` and grasps.
+    pub fn encode(&self, xyz: &Tensor, rotation: &Tensor, translation: &Tensor) -> Result<(Tensor, Tensor)> {
+        let (b, n, _) = xyz.dims3()?;
+        let pose = Tensor::cat(&[Tensor::cat(&[rotation, &translation.unsqueeze(2)?], 2)?, Tensor::new(&[[[0f32, 0., 0., 1.]]], xyz.device())?.broadcast_as((b, 1, 4))?], 1)?.reshape((b, 16))?;
+        let h = self.encoder.forward(xyz, &Tensor::cat(&[xyz, &tiled(&pose, n)?], 2)?)?;
+        Ok((self.mu.forward(&h)?, self.logvar.forward(&h)?))
+    }
+
+    /// Grasps `(rotation [B, 3, 3], translation [B, 3])` decoded from latents `[B, latent]`.
+    pub fn decode(&self, xyz: &Tensor, z: &Tensor) -> Result<(Tensor, Tensor)> {
+        let n = xyz.dim(1)?;
+        let h = self.decoder.forward(xyz, &Tensor::cat(&[xyz, &tiled(z, n)?], 2)?)?;
+        Ok((quat_to_rotation(&self.q.forward(&h)?)?, self.t.forward(&h)?))
+    }
+
+    /// Mean control-point L1 (the nearer finger order per grasp) of predicted against true grasps.
+    pub fn control_point_loss(&self, pred: (&Tensor, &Tensor), truth: (&Tensor, &Tensor)) -> Result<Tensor> {
+        let p = place(&self.control, pred.0, pred.1)?;
+        let a = (&p - place(&self.control, truth.0, truth.1)?)?.abs()?.mean((1, 2))?;
+        let b = (&p - place(&self.control_swapped, truth.0, truth.1)?)?.abs()?.mean((1, 2))?;
+        a.minimum(&b)?.mean_all()
+    }
+
+    /// The training loss on clouds and their successful grasps; `eps [B, latent]` is the
+    /// standard-normal noise of the reparameterisation (the caller's seeded draw).
+    pub fn loss(&self, xyz: &Tensor, rotation: &Tensor, translation: &Tensor, eps: &Tensor) -> Result<Tensor> {
+        let (mu, logvar) = self.encode(xyz, rotation, translation)?;
+        let z = (&mu + (eps * (&logvar * 0.5)?.exp()?)?)?;
+        let (r, t) = self.decode(xyz, &z)?;
+        let recon = self.control_point_loss((&r, &t), (rotation, translation))?;
+        // KL(N(mu, sigma) || N(0, 1)) summed over the latent, mean over the batch.
+        let kl = ((mu.sqr()? + logvar.exp()?)? - logvar)?.affine(1.0, -1.0)?.sum(D::Minus1)?.mean_all()? * 0.5;
+        recon + (kl? * KL_WEIGHT)?
+    }
+}
+
+/// The grasp evaluator. Weights `backbone.*`, `logit`.
+#[derive(Debug, Clone)]
+pub struct GraspEvaluator {
+    backbone: PointNet,
+    logit: Linear,
+    hand: Tensor,
+}
+
+impl GraspEvaluator {
+    /// Builds (or loads, depending on `vb`) the weights.
+    pub fn new(vb: VarBuilder, cfg: &GraspNetConfig) -> Result<Self> {
+        let cfg = cfg.backbone(4);
+        let pts = surface_points(&HandGeometry::default());
+        let n = pts.len();
+        Ok(Self {
+            backbone: PointNet::new(vb.pp("backbone"), &cfg)?,
+            logit: linear(vb.pp("logit"), cfg.out_width(), 1)?,
+            hand: Tensor::from_iter(pts.into_iter().flatten(), vb.device())?.reshape((n, 3))?,
+        })
+    }
+
+    /// Success logits `[B]` of grasps on clouds `[B, N, 3]`.
+    pub fn logits(&self, xyz: &Tensor, rotation: &Tensor, translation: &Tensor) -> Result<Tensor> {
+        let (b, n, _) = xyz.dims3()?;
+        let hand = place(&self.hand, rotation, translation)?;
+        let g = hand.dim(1)?;
+        let pts = Tensor::cat(&[xyz, &hand], 1)?;
+        let dev = xyz.device();
+        let flag = Tensor::cat(&[Tensor::ones((b, n, 1), DType::F32, dev)?, Tensor::zeros((b, g, 1), DType::F32, dev)?], 1)?;
+        let h = self.backbone.forward(&pts, &Tensor::cat(&[&pts, &flag], 2)?)?;
+        self.logit.forward(&h)?.squeeze(1)
+    }
+}
+
+/// `[B, 3, 3]` and `[B, 3]` tensors of grasps given as (rotation rows, translation).
+pub fn grasp_tensors(grasps: &[([[f32; 3]; 3], [f32; 3])], dev: &Device) -> Result<(Tensor, Tensor)> {
+    let b = grasps.len();
+    let r = Tensor::from_iter(grasps.iter().flat_map(|g| g.0.into_iter().flatten()), dev)?.reshape((b, 3, 3))?;
+    let t = Tensor::from_iter(grasps.iter().flat_map(|g| g.1), dev)?.reshape((b, 3))?;
+    Ok((r, t))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::nn::pointnet::{points_tensor, SaConfig};
+
+    /// Small backbones, so the tests take seconds.
+    fn small() -> GraspNetConfig {
+        GraspNetConfig {
+            latent: 2,
+            backbone: PointNetConfig {
+                in_features: 0,
+                levels: vec![SaConfig { npoint: Some(16), radius: 0.03, nsample: 16, mlp: vec![32, 64] }, SaConfig { npoint: None, radius: 0.0, nsample: 0, mlp: vec![64, 128] }],
+                fc: vec![128],
+            },
+        }
+    }
+    use candle_nn::{Optimizer, VarMap};
+    use rand::{Rng, SeedableRng};
+
+    #[test]
+    fn quaternions_give_rotations() {
+        let dev = Device::Cpu;
+        let q = Tensor::new(&[[1f32, 0., 0., 0.], [0.7071068, 0., 0., 0.7071068], [2.0, 0., 0., 0.]], &dev).unwrap();
+        let r = quat_to_rotation(&q).unwrap().to_vec3::<f32>().unwrap();
+        let close = |a: &[Vec<f32>], b: [[f32; 3]; 3]| a.iter().zip(b).all(|(x, y)| x.iter().zip(y).all(|(u, v)| (u - v).abs() < 1e-5));
+        assert!(close(&r[0], [[1., 0., 0.], [0., 1., 0.], [0., 0., 1.]]));
+        assert!(close(&r[1], [[0., -1., 0.], [1., 0., 0.], [0., 0., 1.]]), "90 degrees about z: {:?}", r[1]);
+        assert!(close(&r[2], [[1., 0., 0.], [0., 1., 0.], [0., 0., 1.]]), "normalised first");
+    }
+
+    fn cloud(seed: u64) -> Vec<[f32; 3]> {
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
+        (0..128).map(|_| [rng.gen_range(-0.03..0.03), rng.gen_range(-0.02..0.02), rng.gen_range(-0.025..0.025)]).collect()
+    }
+
+    fn down(t: [f32; 3]) -> ([[f32; 3]; 3], [f32; 3]) {
+        // Approach -z (from above), closing along y.
+        ([[1., 0., 0.], [0., -1., 0.], [0., 0., -1.]], t)
+    }
+
+    #[test]
+    fn the_evaluator_overfits_a_tiny_batch() {
+        let dev = Device::Cpu;
+        let vm = VarMap::new();
+        let net = GraspEvaluator::new(crate::train::optim::SeededInit::var_builder(&vm, 1, &dev), &small()).unwrap();
+        // Good grasps sit on the object, bad ones 8 cm beside it.
+        let grasps: Vec<_> = (0..6).map(|i| down([if i % 2 == 0 { 0.0 } else { 0.08 }, 0.0, 0.0])).collect();
+        let labels = Tensor::new(&[1f32, 0., 1., 0., 1., 0.], &dev).unwrap();
+        let xyz = points_tensor(&(0..6).map(|i| cloud(i as u64)).collect::<Vec<_>>(), &dev).unwrap();
+        let (r, t) = grasp_tensors(&grasps, &dev).unwrap();
+        let loss = || crate::nn::ops3d::bce_with_logits(&net.logits(&xyz, &r, &t).unwrap(), &labels).unwrap();
+        let mut opt = candle_nn::AdamW::new(vm.all_vars(), candle_nn::ParamsAdamW { lr: 3e-3, weight_decay: 0.0, ..Default::default() }).unwrap();
+        let first = loss().to_scalar::<f32>().unwrap();
+        for _ in 0..150 {
+            opt.backward_step(&loss()).unwrap();
+        }
+        let last = loss().to_scalar::<f32>().unwrap();
+        assert!(last < 0.05 && last < first / 5.0, "loss {first} -> {last}");
+    }
+
+    #[test]
+    fn the_sampler_overfits_a_tiny_batch_and_its_loss_ignores_the_finger_order() {
+        let dev = Device::Cpu;
+        let vm = VarMap::new();
+        let net = GraspVae::new(crate::train::optim::SeededInit::var_builder(&vm, 2, &dev), &small()).unwrap();
+        let grasps: Vec<_> = (0..4).map(|i| down([0.01 * i as f32, 0.0, 0.02])).collect();
+        let xyz = points_tensor(&(0..4).map(|i| cloud(10 + i as u64)).collect::<Vec<_>>(), &dev).unwrap();
+        let (r, t) = grasp_tensors(&grasps, &dev).unwrap();
+        // The same grasp rolled by 180 degrees about the approach costs nothing.
+        let rolled = grasp_tensors(&grasps.iter().map(|g| ([[-1., 0., 0.], [0., 1., 0.], [0., 0., -1.]], g.1)).collect::<Vec<_>>(), &dev).unwrap();
+        let zero = net.control_point_loss((&rolled.0, &rolled.1), (&r, &t)).unwrap().to_scalar::<f32>().unwrap();
+        assert!(zero < 1e-6, "{zero}");
+        let eps = Tensor::zeros((4, 2), DType::F32, &dev).unwrap();
+        let mut opt = candle_nn::AdamW::new(vm.all_vars(), candle_nn::ParamsAdamW { lr: 3e-3, weight_decay: 0.0, ..Default::default() }).unwrap();
+        let first = net.loss(&xyz, &r, &t, &eps).unwrap().to_scalar::<f32>().unwrap();
+        for _ in 0..150 {
+            opt.backward_step(&net.loss(&xyz, &r, &t, &eps).unwrap()).unwrap();
+        }
+        let last = net.loss(&xyz, &r, &t, &eps).unwrap().to_scalar::<f32>().unwrap();
+        assert!(last < first / 4.0, "loss {first} -> {last}");
+    }
+}
