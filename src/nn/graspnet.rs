@@ -196,6 +196,104 @@ impl GraspEvaluator {
     }
 }
 
+/// Refinement settings (the public defaults).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct RefineConfig {
+    /// Gradient steps.
+    pub steps: usize,
+    /// Largest translation of one step, metres.
+    pub max_translation_step: f32,
+}
+
+impl Default for RefineConfig {
+    fn default() -> Self {
+        Self { steps: 10, max_translation_step: 0.01 }
+    }
+}
+
+/// What refinement kept for each grasp: the best grasp of its trajectory (the start
+/// included), its success probability and the start's.
+#[derive(Debug, Clone)]
+pub struct Refined {
+    /// Rotations, row-major.
+    pub rotation: Vec<[[f32; 3]; 3]>,
+    /// Translations.
+    pub translation: Vec<[f32; 3]>,
+    /// Success probability of the kept grasp.
+    pub score: Vec<f32>,
+    /// Success probability before refinement.
+    pub start_score: Vec<f32>,
+    /// Largest translation step taken, metres.
+    pub largest_step: f32,
+}
+
+/// Rotation matrix of a rotation vector (Rodrigues).
+fn exp_so3(w: [f32; 3]) -> [[f32; 3]; 3] {
+    let v = nalgebra::Vector3::new(w[0] as f64, w[1] as f64, w[2] as f64);
+    let r = nalgebra::Rotation3::new(v);
+    let m = r.matrix();
+    std::array::from_fn(|i| std::array::from_fn(|j| m[(i, j)] as f32))
+}
+
+fn mat3(a: &[[f32; 3]; 3], b: &[[f32; 3]; 3]) -> [[f32; 3]; 3] {
+    std::array::from_fn(|i| std::array::from_fn(|j| (0..3).map(|k| a[i][k] * b[k][j]).sum()))
+}
+
+impl GraspEvaluator {
+    /// Success probabilities of grasps on clouds (no gradient kept).
+    pub fn scores(&self, xyz: &Tensor, rotation: &Tensor, translation: &Tensor) -> Result<Vec<f32>> {
+        candle_nn::ops::sigmoid(&self.logits(xyz, rotation, translation)?)?.to_vec1()
+    }
+
+    /// Gradient ascent of the success probability over each grasp's translation and a
+    /// rotation increment applied in the grasp's own frame (R <- R Exp(w), the gradient taken
+    /// at w = 0 through R (I + [w]x)). Each step is the gradient scaled by
+    /// min(1, max_translation_step / |grad_t|), so no step moves a grasp further than the cap.
+    pub fn refine(&self, xyz: &Tensor, grasps: &[([[f32; 3]; 3], [f32; 3])], cfg: &RefineConfig) -> Result<Refined> {
+        let dev = xyz.device().clone();
+        let b = grasps.len();
+        let (mut rot, mut tr): (Vec<[[f32; 3]; 3]>, Vec<[f32; 3]>) = grasps.iter().copied().unzip();
+        let (r0, t0) = grasp_tensors(grasps, &dev)?;
+        let start = self.scores(xyz, &r0, &t0)?;
+        let mut out = Refined { rotation: rot.clone(), translation: tr.clone(), score: start.clone(), start_score: start, largest_step: 0.0 };
+        let zeros = Tensor::zeros((b, 3), DType::F32, &dev)?;
+        for step in 0..=cfg.steps {
+            let (r, t) = grasp_tensors(&rot.iter().copied().zip(tr.iter().copied()).collect::<Vec<_>>(), &dev)?;
+            let (tv, wv) = (candle_core::Var::from_tensor(&t)?, candle_core::Var::from_tensor(&zeros)?);
+            // R (I + [w]x), [w]x = [[0, -wz, wy], [wz, 0, -wx], [-wy, wx, 0]].
+            let w = wv.as_tensor();
+            let c = |k: usize| w.narrow(1, k, 1);
+            let z1 = Tensor::zeros((b, 1), DType::F32, &dev)?;
+            let skew = Tensor::cat(&[&z1, &c(2)?.neg()?, &c(1)?, &c(2)?, &z1, &c(0)?.neg()?, &c(1)?.neg()?, &c(0)?, &z1], 1)?.reshape((b, 3, 3))?;
+            let eye = Tensor::eye(3, DType::F32, &dev)?.unsqueeze(0)?.broadcast_as((b, 3, 3))?;
+            let rw = r.matmul(&(eye + skew)?)?;
+            let p = candle_nn::ops::sigmoid(&self.logits(xyz, &rw, tv.as_tensor())?)?;
+            let pv: Vec<f32> = p.to_vec1()?;
+            for k in 0..b {
+                if pv[k] > out.score[k] {
+                    (out.score[k], out.rotation[k], out.translation[k]) = (pv[k], rot[k], tr[k]);
+                }
+            }
+            if step == cfg.steps {
+                break;
+            }
+            let grads = p.sum_all()?.backward()?;
+            let gt: Vec<Vec<f32>> = grads.get(tv.as_tensor()).map(|g| g.to_vec2()).transpose()?.unwrap_or_else(|| vec![vec![0.0; 3]; b]);
+            let gw: Vec<Vec<f32>> = grads.get(w).map(|g| g.to_vec2()).transpose()?.unwrap_or_else(|| vec![vec![0.0; 3]; b]);
+            for k in 0..b {
+                let norm = gt[k].iter().map(|x| x * x).sum::<f32>().sqrt();
+                let alpha = if norm > 0.0 { (cfg.max_translation_step / norm).min(1.0) } else { 1.0 };
+                for a in 0..3 {
+                    tr[k][a] += alpha * gt[k][a];
+                }
+                out.largest_step = out.largest_step.max(alpha * norm);
+                rot[k] = mat3(&rot[k], &exp_so3([alpha * gw[k][0], alpha * gw[k][1], alpha * gw[k][2]]));
+            }
+        }
+        Ok(out)
+    }
+}
+
 /// `[B, 3, 3]` and `[B, 3]` tensors of grasps given as (rotation rows, translation).
 pub fn grasp_tensors(grasps: &[([[f32; 3]; 3], [f32; 3])], dev: &Device) -> Result<(Tensor, Tensor)> {
     let b = grasps.len();
@@ -284,5 +382,28 @@ mod tests {
         }
         let last = net.loss(&xyz, &r, &t, &eps).unwrap().to_scalar::<f32>().unwrap();
         assert!(last < first / 4.0, "loss {first} -> {last}");
+    }
+
+    #[test]
+    fn refinement_keeps_the_best_of_each_trajectory_and_caps_the_steps() {
+        let dev = Device::Cpu;
+        let vm = VarMap::new();
+        let net = GraspEvaluator::new(crate::train::optim::SeededInit::var_builder(&vm, 5, &dev), &small()).unwrap();
+        let xyz = points_tensor(&(0..3).map(|i| cloud(20 + i as u64)).collect::<Vec<_>>(), &dev).unwrap();
+        let grasps: Vec<_> = (0..3).map(|i| down([0.02 * i as f32, -0.01, 0.01])).collect();
+        let cfg = RefineConfig { steps: 5, max_translation_step: 0.01 };
+        let r = net.refine(&xyz, &grasps, &cfg).unwrap();
+        assert!(r.largest_step <= 0.01 + 1e-6, "a step of {} m", r.largest_step);
+        for k in 0..3 {
+            assert!(r.score[k] >= r.start_score[k], "grasp {k}: {} < {}", r.score[k], r.start_score[k]);
+            // The kept grasp scores what refinement says it scores.
+            let (rt, tt) = grasp_tensors(&[(r.rotation[k], r.translation[k])], &dev).unwrap();
+            let again = net.scores(&xyz.narrow(0, k, 1).unwrap(), &rt, &tt).unwrap()[0];
+            assert!((again - r.score[k]).abs() < 1e-5);
+            // Kept rotations stay rotations.
+            let m = r.rotation[k];
+            let det = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
+            assert!((det - 1.0).abs() < 1e-4);
+        }
     }
 }
