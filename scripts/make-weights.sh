@@ -17,7 +17,7 @@ BIN=target/release/clutterbench
 ARRANGEMENTS="${ARRANGEMENTS:-3000}"
 DATA=data/train-blocks
 BOOT=data/train-blocks-bootstrap
-BOOT_ARRANGEMENTS="${BOOT_ARRANGEMENTS:-BOOT_N}"
+BOOT_ARRANGEMENTS="${BOOT_ARRANGEMENTS:-200}"
 
 echo "== dataset: $ARRANGEMENTS arrangements x 32 attempts ($DATA)"
 "$BIN" collect --out "$DATA" --arrangements "$ARRANGEMENTS" --jobs "$(nproc)"
@@ -73,10 +73,10 @@ echo "== bootstrap dataset: $BOOT_ARRANGEMENTS arrangements x 32 attempts on nor
 "$BIN" collect --out "$BOOT" --seed 2 --arrangements "$BOOT_ARRANGEMENTS" --samplers normal_completed=1 --completion weights/shape-completion.safetensors --jobs "$(nproc)"
 "$BIN" dataset-stats "$BOOT"
 both=(--data "$DATA" --data "$BOOT")
-train g2n2 weights results/training "${both[@]}" --init "$R1/g2n2.safetensors" --epochs ROUND2_EPOCHS --patience 2 &
+train g2n2 weights results/training "${both[@]}" --init "$R1/g2n2.safetensors" --epochs 2 --patience 2 &
 g2n2=$!
 for net in gsp g2n2-nomsg g2n2-gcn g2n2-fcn; do
-  train "$net" weights results/training "${both[@]}" --init "$R1/$net.safetensors" --epochs ROUND2_EPOCHS --patience 2
+  train "$net" weights results/training "${both[@]}" --init "$R1/$net.safetensors" --epochs 2 --patience 2
 done
 wait "$g2n2"
 

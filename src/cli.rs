@@ -474,7 +474,8 @@ pub fn run(cli: Cli) -> Result<()> {
             }
             let show = |m: &clutterbench::train::metrics::Metrics| format!("AUC {} accuracy {:.3} precision {}", m.auc.map(|a| format!("{a:.3}")).unwrap_or("-".into()), m.accuracy, m.precision.map(|p| format!("{p:.3}")).unwrap_or("-".into()));
             if let (Some(b), Some(u)) = (&r.best_metrics, &r.untrained_metrics) {
-                println!("validation (threshold 0.5): trained {}; untrained {}", show(b), show(u));
+                let before = if req.init.is_some() { "the --init weights" } else { "untrained" };
+                println!("validation (threshold 0.5): trained {}; {before} {}", show(b), show(u));
             }
             println!("weights: {}; curve: {}", req.out.display(), req.report_dir.join("curve.csv").display());
             Ok(())
