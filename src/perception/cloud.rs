@@ -105,3 +105,51 @@ mod tests {
         assert!(sc.get(2).is_none());
     }
 }
+
+/// An object's cloud as the point networks take it: exactly `n` points drawn from `points`
+/// (without replacement when there are enough, else every point and then random repeats;
+/// seeded), centred on their mean. Returns (mean, centred points). Empty input gives an
+/// empty cloud at the origin.
+pub fn subsample_centred(points: &[Point3<f64>], n: usize, seed: u64) -> ([f64; 3], Vec<[f32; 3]>) {
+    use rand::seq::SliceRandom;
+    use rand::Rng;
+    if points.is_empty() || n == 0 {
+        return ([0.0; 3], Vec::new());
+    }
+    let mut rng = crate::rng::stream(seed);
+    let picked: Vec<usize> = if points.len() >= n {
+        rand::seq::index::sample(&mut rng, points.len(), n).into_vec()
+    } else {
+        let mut all: Vec<usize> = (0..points.len()).collect();
+        all.extend((points.len()..n).map(|_| rng.gen_range(0..points.len())));
+        all.shuffle(&mut rng);
+        all
+    };
+    let mean = picked.iter().fold(Vector3::zeros(), |s, &i| s + points[i].coords) / n as f64;
+    let centred = picked.iter().map(|&i| {
+        let d = points[i].coords - mean;
+        [d.x as f32, d.y as f32, d.z as f32]
+    });
+    ([mean.x, mean.y, mean.z], centred.collect())
+}
+
+#[cfg(test)]
+mod subsample_tests {
+    use super::*;
+
+    #[test]
+    fn subsampled_clouds_have_n_centred_points_and_repeat_with_their_seed() {
+        let pts: Vec<Point3<f64>> = (0..50).map(|i| Point3::new(1.0 + 0.001 * i as f64, 2.0, 0.5 + 0.002 * (i % 7) as f64)).collect();
+        for n in [20, 50, 80] {
+            let (mean, c) = subsample_centred(&pts, n, 3);
+            assert_eq!(c.len(), n);
+            let m: [f64; 3] = std::array::from_fn(|a| c.iter().map(|p| p[a] as f64).sum::<f64>() / n as f64);
+            assert!(m.iter().all(|v| v.abs() < 1e-6) && (mean[0] - 1.0).abs() < 0.05, "{m:?} {mean:?}");
+            assert_eq!(subsample_centred(&pts, n, 3), (mean, c.clone()));
+        }
+        let (_, a) = subsample_centred(&pts, 20, 3);
+        let (_, b) = subsample_centred(&pts, 20, 4);
+        assert_ne!(a, b, "the seed decides the draw");
+        assert!(subsample_centred(&[], 10, 1).1.is_empty());
+    }
+}

@@ -5,7 +5,7 @@
 //! the world and collection settings, the arrangement record and its candidate rows. Change
 //! any of those, or the regeneration code (bump [`FORMAT`]), and the entry is rebuilt.
 //! Delete the folder to start over; nothing else reads it.
-use super::examples::{Examples, GraphExample, ObjectExample};
+use super::examples::{CloudExample, Examples, GraphExample, ObjectExample};
 use crate::dataset::store::{ArrangementRecord, CandidateRecord};
 use crate::nn::SparseGrid;
 use anyhow::{bail, Context, Result};
@@ -13,7 +13,11 @@ use sha2::{Digest, Sha256};
 use std::path::{Path, PathBuf};
 
 /// Version of what the cache holds; bump it when the regenerated examples change.
-pub const FORMAT: u32 = 1;
+/// 2: target clouds (6gn) added.
+pub const FORMAT: u32 = 2;
+/// Version of the node-features files (their graphs are keyed themselves, so they outlive
+/// changes to the rest of the cache).
+const FEATURES_FORMAT: u32 = 1;
 const MAGIC: &[u8; 4] = b"CBEX";
 
 /// The cache folder of a dataset folder.
@@ -41,7 +45,7 @@ pub fn key(world: &serde_json::Value, record: &ArrangementRecord, candidates: &[
 /// them, and encoding every node grid is minutes of CPU).
 pub fn node_features(dir: &Path, encoder: &Path, graphs: &[GraphExample], compute: impl FnOnce() -> Result<Vec<Vec<f32>>>) -> Result<Vec<Vec<f32>>> {
     let mut h = Sha256::new();
-    h.update(FORMAT.to_le_bytes());
+    h.update(FEATURES_FORMAT.to_le_bytes());
     h.update(std::fs::read(encoder).with_context(|| format!("reading {}", encoder.display()))?);
     h.update((graphs.len() as u64).to_le_bytes());
     for g in graphs {
@@ -118,6 +122,20 @@ pub fn store(dir: &Path, index: usize, key: &[u8; 32], ex: &Examples) -> Result<
         put_grid(&mut b, &o.partial);
         put_grid(&mut b, &o.complete);
     }
+    put_u32(&mut b, ex.clouds.len());
+    for c in &ex.clouds {
+        put_u32(&mut b, c.arrangement);
+        put_u32(&mut b, c.instance);
+        for v in c.mean {
+            b.extend_from_slice(&v.to_le_bytes());
+        }
+        put_u32(&mut b, c.points.len());
+        for p in &c.points {
+            for v in p {
+                b.extend_from_slice(&v.to_le_bytes());
+            }
+        }
+    }
     Ok(crate::report::write_atomic(&path_of(dir, index), &b)?)
 }
 
@@ -151,6 +169,13 @@ fn parse(bytes: &[u8], key: &[u8; 32]) -> Result<Examples> {
     for _ in 0..r.u32()? {
         let arrangement = r.u32()?;
         ex.objects.push(ObjectExample { arrangement, partial: r.grid()?, complete: r.grid()? });
+    }
+    for _ in 0..r.u32()? {
+        let (arrangement, instance) = (r.u32()?, r.u32()?);
+        let mean = [r.f64()?, r.f64()?, r.f64()?];
+        let n = r.u32()?;
+        let points = (0..n).map(|_| Ok([r.f32()?, r.f32()?, r.f32()?])).collect::<Result<Vec<_>>>()?;
+        ex.clouds.push(CloudExample { arrangement, instance, mean, points });
     }
     if r.at != bytes.len() {
         bail!("trailing bytes");
@@ -187,6 +212,9 @@ impl Reader<'_> {
     fn f32(&mut self) -> Result<f32> {
         Ok(f32::from_le_bytes(self.take(4)?.try_into()?))
     }
+    fn f64(&mut self) -> Result<f64> {
+        Ok(f64::from_le_bytes(self.take(8)?.try_into()?))
+    }
     fn grid(&mut self) -> Result<SparseGrid> {
         let n = self.u32()?;
         let s = self.take(2 * n)?;
@@ -212,6 +240,7 @@ mod tests {
                 centres: vec![[0.0, 0.0, 0.0], [0.01, -0.02, 0.125]],
             }],
             objects: vec![ObjectExample { arrangement: 7, partial: grid(&[3]), complete: grid(&[3, 4, 100]) }],
+            clouds: vec![CloudExample { arrangement: 7, instance: 2, mean: [0.5, -0.25, 0.0625], points: vec![[0.01, -0.02, 0.03]; 3] }],
             arrangements: 1,
         };
         let dir = std::env::temp_dir().join(format!("cb_cache_{}", std::process::id()));
@@ -223,6 +252,7 @@ mod tests {
         let (a, b) = (&ex.graphs[0], &back.graphs[0]);
         assert_eq!((a.arrangement, a.n_objects, &a.sampler, a.label, &a.nodes, &a.centres), (b.arrangement, b.n_objects, &b.sampler, b.label, &b.nodes, &b.centres));
         assert_eq!((back.objects[0].partial.clone(), back.objects[0].complete.clone()), (ex.objects[0].partial.clone(), ex.objects[0].complete.clone()));
+        assert_eq!(back.clouds, ex.clouds);
         assert!(load(&dir, 7, &[8u8; 32]).is_none(), "another key is a miss");
         assert!(load(&dir, 8, &k).is_none(), "another arrangement is a miss");
         // A damaged file is a miss, not an error.

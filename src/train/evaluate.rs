@@ -89,7 +89,7 @@ pub fn run(req: &EvalRequest<'_>) -> Result<Vec<EvalRow>> {
         if files.arrangements.is_empty() {
             bail!("{} has no held-out arrangement under this split; collect more", dir.display());
         }
-        let ex = examples::regenerate(&files, &req.world, req.blocks, Needs { graphs: true, objects: false }, None, req.jobs)?;
+        let ex = examples::regenerate(&files, &req.world, req.blocks, Needs::GRAPHS, None, req.jobs)?;
         parts.push((dir, ex));
     }
     let graphs: Vec<GraphExample> = parts.iter().flat_map(|(_, ex)| ex.graphs.iter().cloned()).collect();

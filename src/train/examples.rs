@@ -11,7 +11,7 @@ use crate::grasp::Grasp;
 use crate::nn::bridge::sparse_grid as sparse;
 use crate::nn::SparseGrid;
 use crate::objects::ObjectKind;
-use crate::perception::cloud::SceneClouds;
+use crate::perception::cloud::{subsample_centred, SceneClouds};
 use crate::perception::graph::GraphBatch as PerceptionGraphs;
 use crate::perception::OccupancyGrid;
 use crate::sim::ground_truth::complete_grid;
@@ -53,6 +53,23 @@ pub struct ObjectExample {
     pub complete: SparseGrid,
 }
 
+/// Points of an object cloud for the 6gn networks (the public 6-DoF GraspNet size).
+pub const CLOUD_POINTS: usize = 1024;
+
+/// One visible target instance's cloud for the 6gn networks: [`CLOUD_POINTS`] points drawn
+/// (seeded by the arrangement and the instance) from its observed cloud, centred on their mean.
+#[derive(Clone, Debug, PartialEq)]
+pub struct CloudExample {
+    /// Arrangement index (the split unit).
+    pub arrangement: usize,
+    /// Target instance.
+    pub instance: usize,
+    /// Mean of the drawn points (world, metres): the object frame's origin.
+    pub mean: [f64; 3],
+    /// The drawn points minus the mean.
+    pub points: Vec<[f32; 3]>,
+}
+
 /// What to regenerate.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Needs {
@@ -60,6 +77,13 @@ pub struct Needs {
     pub graphs: bool,
     /// Partial / complete object grids.
     pub objects: bool,
+    /// Target clouds (6gn).
+    pub clouds: bool,
+}
+
+impl Needs {
+    /// Only the grasp graphs.
+    pub const GRAPHS: Needs = Needs { graphs: true, objects: false, clouds: false };
 }
 
 /// Everything regenerated from a dataset folder, in arrangement order.
@@ -69,6 +93,8 @@ pub struct Examples {
     pub graphs: Vec<GraphExample>,
     /// Object grids, one per visible object.
     pub objects: Vec<ObjectExample>,
+    /// Target clouds, one per visible target instance.
+    pub clouds: Vec<CloudExample>,
     /// Arrangements used.
     pub arrangements: usize,
 }
@@ -78,6 +104,7 @@ impl Examples {
     pub fn append(&mut self, other: Examples) {
         self.graphs.extend(other.graphs);
         self.objects.extend(other.objects);
+        self.clouds.extend(other.clouds);
         self.arrangements += other.arrangements;
     }
 }
@@ -140,6 +167,10 @@ pub fn examples_of(scene: &Scene, obs: &Observation, record: &ArrangementRecord,
         let Some(partial) = OccupancyGrid::object_centred(&cloud.points) else { continue };
         let complete = complete_grid(scene, cloud.instance, partial.world_from_grid)?;
         out.objects.push(ObjectExample { arrangement: record.index, partial: sparse(&partial.cells), complete: sparse(&complete.cells) });
+        if record.target_instances.contains(&cloud.instance) {
+            let (mean, points) = subsample_centred(&cloud.points, CLOUD_POINTS, crate::rng::derive_index(record.seed, cloud.instance as u64));
+            out.clouds.push(CloudExample { arrangement: record.index, instance: cloud.instance, mean, points });
+        }
     }
     Ok(out)
 }
@@ -191,6 +222,9 @@ pub fn regenerate(files: &DatasetFiles, world: &World, blocks: &[ObjectKind], ne
                 if !needs.objects {
                     ex.objects = Vec::new();
                 }
+                if !needs.clouds {
+                    ex.clouds = Vec::new();
+                }
                 Ok(ex)
             })
             .collect::<Result<Vec<_>>>()
@@ -223,18 +257,22 @@ mod tests {
         let files = DatasetFiles::read(&data, &world).unwrap();
         let dir = cache::dir_of(&data);
         assert_eq!(std::fs::read_dir(&dir).unwrap().count(), 2, "one cache file per arrangement");
-        let all = Needs { graphs: true, objects: true };
+        let all = Needs { graphs: true, objects: true, clouds: true };
         let from_collect = regenerate(&files, &world, &blocks, all, None, 2).unwrap();
         assert_eq!(from_collect.graphs.len(), files.candidates.len());
         assert!(!from_collect.objects.is_empty());
+        // A cloud per visible target instance, of the networks' size.
+        let visible: usize = files.arrangements.iter().map(|a| a.visible_targets).sum();
+        assert_eq!(from_collect.clouds.len(), visible);
+        assert!(from_collect.clouds.iter().all(|c| c.points.len() == CLOUD_POINTS));
         // The same examples rebuilt from the seeds (no cache), and cached again by regenerate.
         std::fs::remove_dir_all(&dir).unwrap();
         let rebuilt = regenerate(&files, &world, &blocks, all, None, 1).unwrap();
         assert_eq!(rebuilt, from_collect);
         assert_eq!(std::fs::read_dir(&dir).unwrap().count(), 2, "regenerate fills the cache");
         assert_eq!(regenerate(&files, &world, &blocks, all, None, 2).unwrap(), from_collect);
-        let only_graphs = regenerate(&files, &world, &blocks, Needs { graphs: true, objects: false }, None, 2).unwrap();
-        assert!(only_graphs.objects.is_empty() && only_graphs.graphs == from_collect.graphs);
+        let only_graphs = regenerate(&files, &world, &blocks, Needs::GRAPHS, None, 2).unwrap();
+        assert!(only_graphs.objects.is_empty() && only_graphs.clouds.is_empty() && only_graphs.graphs == from_collect.graphs);
         let _ = std::fs::remove_dir_all(&tmp);
     }
 }

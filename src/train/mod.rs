@@ -94,7 +94,7 @@ pub fn run(req: &TrainRequest<'_>) -> Result<TrainSummary> {
     if req.data.is_empty() {
         bail!("--data: name at least one dataset folder");
     }
-    let needs = Needs { graphs: req.net != "shape-completion", objects: req.net == "shape-completion" };
+    let needs = Needs { graphs: req.net != "shape-completion", objects: req.net == "shape-completion", clouds: false };
     let is_graph_net = req.net.starts_with("g2n2");
     // Per folder: its examples, and for the graph networks its node features (cached in the
     // folder, keyed by its own graphs, so adding a folder does not re-encode the others).
@@ -384,7 +384,7 @@ mod tests {
         // The bootstrap round: two folders as one set, starting from the first round's weights.
         let round2 = |init: &Path| TrainRequest { data: vec![data.clone(), data.clone()], init: Some(init.to_path_buf()), out: tmp.join("w2/gsp.safetensors"), report_dir: tmp.join("r2/gsp"), max_examples: None, ..req("gsp") };
         let s = run(&round2(&req("gsp").out)).unwrap();
-        let one = examples::regenerate(&DatasetFiles::read(&data, &world).unwrap(), &world, &blocks, Needs { graphs: true, objects: false }, None, 1).unwrap();
+        let one = examples::regenerate(&DatasetFiles::read(&data, &world).unwrap(), &world, &blocks, Needs::GRAPHS, None, 1).unwrap();
         assert_eq!(s.report.examples.0 + s.report.examples.1, 2 * one.graphs.len(), "both folders are used");
         let side = checkpoint::load::<Gsp>(&tmp.join("w2/gsp.safetensors"), &Device::Cpu).unwrap().2;
         assert!(side.provenance.validation.contains_key("init_val_auc") && !side.provenance.validation.contains_key("untrained_val_auc"), "{:?}", side.provenance.validation);
