@@ -126,6 +126,8 @@ macro_rules! network {
 }
 network!(VoxelAutoencoder, AutoencoderConfig, "autoencoder");
 network!(ShapeCompletion, ShapeCompletionConfig, "shape_completion");
+network!(super::graspnet::GraspEvaluator, super::graspnet::GraspNetConfig, "6gn_evaluator");
+network!(super::graspnet::GraspVae, super::graspnet::GraspNetConfig, "6gn_sampler");
 network!(Gsp, GspConfig, "gsp");
 network!(G2N2, G2N2Config, "g2n2");
 network!(NoMsg, NoMsgConfig, "nomsg");

@@ -57,6 +57,27 @@ impl PointNetConfig {
         }
     }
 
+    /// Multiply-adds of one forward pass on `n` points (the shared MLPs and the FC layers;
+    /// gathers and max pooling are not counted).
+    pub fn macs(&self, n: usize) -> u64 {
+        let (mut total, mut points, mut c) = (0u64, n, self.in_features);
+        for l in &self.levels {
+            // A level's MLP runs on every grouped point; the group-all level groups them all.
+            let rows = l.npoint.map(|m| m * l.nsample).unwrap_or(points) as u64;
+            let mut i = 3 + c;
+            for &o in &l.mlp {
+                total += rows * (i * o) as u64;
+                i = o;
+            }
+            (points, c) = (l.npoint.unwrap_or(1), i);
+        }
+        for &o in &self.fc {
+            total += (c * o) as u64;
+            c = o;
+        }
+        total
+    }
+
     /// Width of the output vector.
     pub fn out_width(&self) -> usize {
         self.fc.last().copied().or_else(|| self.levels.last().and_then(|l| l.mlp.last().copied())).unwrap_or(self.in_features)

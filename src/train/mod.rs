@@ -9,18 +9,21 @@
 //! - [`fit`]: the shared loop (Adam, early stopping, curve, checkpoints);
 //! - [`optim`]: seeded initialisation and Adam with savable state;
 //! - [`metrics`]: ROC-AUC, accuracy, precision;
-//! - [`evaluate`]: every scorer on the same held-out candidates (`clutterbench evaluate`).
+//! - [`evaluate`]: every scorer on the same held-out candidates (`clutterbench evaluate`);
+//! - [`sixdof`]: the 6gn evaluator and sampler on target clouds.
 pub mod cache;
 pub mod evaluate;
 pub mod examples;
 pub mod fit;
 pub mod metrics;
 pub mod optim;
+pub mod sixdof;
 pub mod split;
 pub mod tasks;
 
 use crate::dataset::arrangement::World;
 use crate::nn::checkpoint::{self, Network, Provenance};
+use crate::nn::graspnet::{GraspEvaluator, GraspVae};
 use crate::nn::{Fcn, Gcn, GraphScorer, Gsp, NoMsg, ShapeCompletion, SparseEncoder, VoxelAutoencoder, G2N2};
 use crate::objects::ObjectKind;
 use anyhow::{bail, Context, Result};
@@ -31,7 +34,7 @@ use fit::{Checkpoint, FitConfig, FitReport, Task};
 use std::path::{Path, PathBuf};
 
 /// The networks `train` knows, by their command-line names.
-pub const NETS: [&str; 7] = ["autoencoder", "shape-completion", "gsp", "g2n2", "g2n2-nomsg", "g2n2-fcn", "g2n2-gcn"];
+pub const NETS: [&str; 9] = ["autoencoder", "shape-completion", "gsp", "g2n2", "g2n2-nomsg", "g2n2-fcn", "g2n2-gcn", "6gn-evaluator", "6gn-sampler"];
 
 /// A training request.
 pub struct TrainRequest<'a> {
@@ -94,21 +97,27 @@ pub fn run(req: &TrainRequest<'_>) -> Result<TrainSummary> {
     if req.data.is_empty() {
         bail!("--data: name at least one dataset folder");
     }
-    let needs = Needs { graphs: req.net != "shape-completion", objects: req.net == "shape-completion", clouds: false };
+    let six = req.net.starts_with("6gn");
+    let needs = Needs { graphs: !six && req.net != "shape-completion", objects: req.net == "shape-completion", clouds: six };
     let is_graph_net = req.net.starts_with("g2n2");
     // Per folder: its examples, and for the graph networks its node features (cached in the
     // folder, keyed by its own graphs, so adding a folder does not re-encode the others).
-    let (mut ex, mut features) = (Examples::default(), Vec::new());
+    let (mut ex, mut features, mut grasps) = (Examples::default(), Vec::new(), Vec::new());
     for dir in &req.data {
         let files = DatasetFiles::read(dir, &req.world)?;
         let part = examples::regenerate(&files, &req.world, req.blocks, needs, req.max_arrangements, req.jobs)?;
         if is_graph_net {
             features.extend(encoded(req, dir, &part)?);
         }
+        if six {
+            grasps.extend(sixdof::grasp_items(&files.candidates, &part.clouds, ex.clouds.len()));
+        }
         ex.append(part);
     }
     let regenerate_seconds = t0.elapsed().as_secs_f64();
-    if req.net != "autoencoder" {
+    if six {
+        grasps = thin(grasps.len(), req.max_examples).into_iter().map(|i| grasps[i].clone()).collect();
+    } else if req.net != "autoencoder" {
         let keep = thin(if needs.objects { ex.objects.len() } else { ex.graphs.len() }, req.max_examples);
         if needs.objects {
             ex.objects = keep.iter().map(|&i| ex.objects[i].clone()).collect();
@@ -158,6 +167,21 @@ pub fn run(req: &TrainRequest<'_>) -> Result<TrainSummary> {
             start_from::<Gsp>(&varmap, req)?;
             let r = fit_with(&tasks::GspTask { net: &net, graphs: &ex.graphs })?;
             save::<Gsp>(&varmap, req, &r)?;
+            r
+        }
+        "6gn-evaluator" => {
+            let net = GraspEvaluator::new(vb, &Default::default())?;
+            start_from::<GraspEvaluator>(&varmap, req)?;
+            let r = fit_with(&sixdof::EvaluatorTask { net: &net, items: &grasps, clouds: &ex.clouds })?;
+            save::<GraspEvaluator>(&varmap, req, &r)?;
+            r
+        }
+        "6gn-sampler" => {
+            let net = GraspVae::new(vb, &Default::default())?;
+            start_from::<GraspVae>(&varmap, req)?;
+            let items = grasps.iter().filter(|g| g.label == 1).collect();
+            let r = fit_with(&sixdof::SamplerTask { net: &net, items, clouds: &ex.clouds, seed: req.fit.seed })?;
+            save::<GraspVae>(&varmap, req, &r)?;
             r
         }
         graph => {
@@ -375,10 +399,12 @@ mod tests {
                 "g2n2" => checkpoint::load::<G2N2>(&r.out, &dev).map(|x| x.2),
                 "g2n2-nomsg" => checkpoint::load::<NoMsg>(&r.out, &dev).map(|x| x.2),
                 "g2n2-fcn" => checkpoint::load::<Fcn>(&r.out, &dev).map(|x| x.2),
-                _ => checkpoint::load::<Gcn>(&r.out, &dev).map(|x| x.2),
+                "g2n2-gcn" => checkpoint::load::<Gcn>(&r.out, &dev).map(|x| x.2),
+                "6gn-evaluator" => checkpoint::load::<GraspEvaluator>(&r.out, &dev).map(|x| x.2),
+                _ => checkpoint::load::<GraspVae>(&r.out, &dev).map(|x| x.2),
             }
             .unwrap_or_else(|e| panic!("{net}: weights do not load: {e}"));
-            let classifier = !matches!(net, "autoencoder" | "shape-completion");
+            let classifier = !matches!(net, "autoencoder" | "shape-completion" | "6gn-sampler");
             assert_eq!(side.provenance.validation.contains_key("val_auc"), classifier, "{net}: {:?}", side.provenance.validation);
         }
         // The bootstrap round: two folders as one set, starting from the first round's weights.
