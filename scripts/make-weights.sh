@@ -19,8 +19,24 @@ DATA=data/train-blocks
 BOOT=data/train-blocks-bootstrap
 BOOT_ARRANGEMENTS="${BOOT_ARRANGEMENTS:-200}"
 
+# The committed weights were trained on the committed datasets (a collection stopped at 1,185
+# of its 3,000 arrangements, and the bootstrap): while every final weights file is there, the
+# datasets are left as they are, so the weights keep matching them.
+final_weights_exist() {
+  for net in autoencoder shape-completion gsp g2n2 g2n2-nomsg g2n2-fcn g2n2-gcn; do
+    [ -f "weights/$net.safetensors" ] || return 1
+  done
+}
+collect() {
+  if final_weights_exist; then
+    echo "== $1: every final weights file exists, the dataset is kept as it is (delete weights/ to redo everything)"
+    return
+  fi
+  "$BIN" collect --out "$@" --jobs "$(nproc)"
+}
+
 echo "== dataset: $ARRANGEMENTS arrangements x 32 attempts ($DATA)"
-"$BIN" collect --out "$DATA" --arrangements "$ARRANGEMENTS" --jobs "$(nproc)"
+collect "$DATA" --arrangements "$ARRANGEMENTS"
 "$BIN" dataset-stats "$DATA"
 
 # train NET OUT_DIR REPORT_DIR [ARGS...]: one training, one thread, skipped when its weights exist.
@@ -70,7 +86,7 @@ wait "$g2n2" "$sc"
 # trained shape completion's output (the distribution the g2n2 planner ranks), then every
 # scorer continues from its round-1 weights on both folders.
 echo "== bootstrap dataset: $BOOT_ARRANGEMENTS arrangements x 32 attempts on normal_completed ($BOOT)"
-"$BIN" collect --out "$BOOT" --seed 2 --arrangements "$BOOT_ARRANGEMENTS" --samplers normal_completed=1 --completion weights/shape-completion.safetensors --jobs "$(nproc)"
+collect "$BOOT" --seed 2 --arrangements "$BOOT_ARRANGEMENTS" --samplers normal_completed=1 --completion weights/shape-completion.safetensors
 "$BIN" dataset-stats "$BOOT"
 both=(--data "$DATA" --data "$BOOT")
 train g2n2 weights results/training "${both[@]}" --init "$R1/g2n2.safetensors" --epochs 2 --patience 2 &
