@@ -191,3 +191,52 @@ fn every_learned_planner_runs_on_block_normal_with_the_committed_weights() {
     }
     let _ = std::fs::remove_dir_all(&root);
 }
+
+/// `6gn` through the CLI on block-normal (3 trials), on seeded small networks (the committed
+/// weights come with the 6gn training): rows are well formed, every candidate was sampled by
+/// the VAE and checked for collisions, and the ranking puts collision-free candidates scoring
+/// at least 0.8 first, then the rest, best first.
+#[test]
+fn sixdof_graspnet_runs_on_block_normal() {
+    use clutterbench::nn::checkpoint::{save, Provenance};
+    use clutterbench::nn::graspnet::{GraspEvaluator, GraspNetConfig, GraspVae};
+    use clutterbench::nn::pointnet::{PointNetConfig, SaConfig};
+    let root = temp_dir("sixdof");
+    std::fs::create_dir_all(&root).unwrap();
+    let cfg = GraspNetConfig {
+        latent: 2,
+        backbone: PointNetConfig { in_features: 0, levels: vec![SaConfig { npoint: Some(8), radius: 0.03, nsample: 8, mlp: vec![16] }, SaConfig { npoint: None, radius: 0.0, nsample: 0, mlp: vec![32] }], fc: vec![32] },
+    };
+    let dev = candle_core::Device::Cpu;
+    let (vm1, vm2) = (candle_nn::VarMap::new(), candle_nn::VarMap::new());
+    GraspVae::new(clutterbench::train::optim::SeededInit::var_builder(&vm1, 1, &dev), &cfg).unwrap();
+    GraspEvaluator::new(clutterbench::train::optim::SeededInit::var_builder(&vm2, 2, &dev), &cfg).unwrap();
+    save::<GraspVae>(&vm1, &cfg, &Provenance::default(), &root.join("s.safetensors")).unwrap();
+    save::<GraspEvaluator>(&vm2, &cfg, &Provenance::default(), &root.join("e.safetensors")).unwrap();
+    let spec = format!("6gn:sampler={},evaluator={},refine=3", root.join("s.safetensors").display(), root.join("e.safetensors").display());
+    let out = root.join("run");
+    ok(bin()
+        .args(["run", "--planner", &spec, "--scenario", "block-normal", "--trials", "3", "--candidates", "6", "--width", "160", "--height", "120", "--save-candidates", "--out"])
+        .arg(&out)
+        .output()
+        .unwrap());
+    assert_eq!(outcome_columns(&out).len(), 3);
+    for t in 0..3 {
+        let text = std::fs::read_to_string(out.join(format!("candidates/trial_{t:04}.csv"))).unwrap();
+        let mut rdr = csv::Reader::from_reader(text.as_bytes());
+        let h = rdr.headers().unwrap().clone();
+        let col = |name: &str| h.iter().position(|x| x == name).unwrap();
+        let (score, collides, sampler) = (col("score"), col("collides"), col("sampler"));
+        let cands: Vec<csv::StringRecord> = rdr.records().map(Result::unwrap).collect();
+        assert!(!cands.is_empty());
+        let key = |r: &csv::StringRecord| {
+            let s: f64 = r[score].parse().unwrap();
+            (!(&r[collides] == "0" && s >= 0.8) as u8, -s)
+        };
+        assert!(cands.windows(2).all(|w| key(&w[0]) <= key(&w[1])), "trial {t}: not in 6gn's order");
+        assert!(cands.iter().all(|r| &r[sampler] == "6gn_vae" && !r[collides].is_empty()));
+    }
+    let e = err(bin().args(["run", "--planner", "6gn:refine=0", "--scenario", "block-normal", "--out"]).arg(root.join("bad")).output().unwrap());
+    assert!(e.contains("6gn") && (e.contains("refine") || e.contains("train 6gn")), "{e}");
+    let _ = std::fs::remove_dir_all(&root);
+}

@@ -24,12 +24,14 @@ mod gsp;
 mod oracle;
 mod random;
 pub mod sampling;
+mod sixdof;
 pub mod spec;
 
 pub use g2n2::G2N2Planner;
 pub use gsp::{collision_free_first, scene_collider, GspPlanner};
 pub use oracle::OraclePlanner;
 pub use random::RandomPlanner;
+pub use sixdof::SixDofPlanner;
 pub use spec::PlannerSpec;
 
 /// One grasp candidate: a TCP pose in the world (+z = approach, +y = finger closing axis),
@@ -146,7 +148,7 @@ pub trait Planner: Send + Sync {
 }
 
 /// Every planner: (name, one-line description).
-pub const PLANNERS: [(&str, &str); 9] = [
+pub const PLANNERS: [(&str, &str); 10] = [
     ("random", "floor: uniform (GSP-sampler) 6-DoF candidates on the target clouds, one picked at random"),
     ("oracle", "ceiling: every sampler's candidates rehearsed in a copy of the simulation (PRIVILEGED)"),
     ("gsp", "GSP: uniform candidates, GSP score of the target's grasp-frame grid, best collision-free first"),
@@ -156,6 +158,7 @@ pub const PLANNERS: [(&str, &str); 9] = [
     ("g2n2-nomsg", "ablation noMsg: g2n2 with message passing switched off"),
     ("g2n2-fcn", "ablation FCN: g2n2 with fully connected layers instead of the graph network"),
     ("g2n2-gcn", "ablation GCN: g2n2 with GCN layers instead of GENConv"),
+    ("6gn", "6-DoF GraspNet-style: VAE samples on the target cloud, evaluator refinement, best collision-free first"),
 ];
 
 /// Builds a planner from a spec, `NAME[:KEY=VALUE,...]` (see [`spec`]): learned planners
@@ -174,6 +177,7 @@ pub fn by_name(spec: &str) -> Result<Box<dyn Planner>> {
         "gsp" => Box::new(GspPlanner::from_spec(&spec, false)?),
         "gsp-as" => Box::new(GspPlanner::from_spec(&spec, true)?),
         n if G2N2Planner::NAMES.contains(&n) => Box::new(G2N2Planner::from_spec(&spec)?),
+        "6gn" => Box::new(SixDofPlanner::from_spec(&spec)?),
         name => bail!(
             "unknown planner '{name}' (--planner); known: {}",
             PLANNERS.iter().map(|p| p.0).collect::<Vec<_>>().join(", ")
