@@ -41,6 +41,16 @@ fn outcome_columns(dir: &Path) -> Vec<Vec<String>> {
     rows
 }
 
+/// Trial `t`'s saved candidates file of run `out`: the columns (score, collides, sampler) and
+/// the rows in the planner's order.
+fn saved_candidates(out: &Path, t: usize) -> ([usize; 3], Vec<csv::StringRecord>) {
+    let text = std::fs::read_to_string(out.join(format!("candidates/trial_{t:04}.csv"))).unwrap();
+    let mut rdr = csv::Reader::from_reader(text.as_bytes());
+    let h = rdr.headers().unwrap().clone();
+    let col = |name: &str| h.iter().position(|x| x == name).unwrap();
+    ([col("score"), col("collides"), col("sampler")], rdr.records().map(Result::unwrap).collect())
+}
+
 #[test]
 fn scenarios_lists_six_with_counts() {
     let text = ok(bin().arg("scenarios").output().unwrap());
@@ -172,12 +182,7 @@ fn every_learned_planner_runs_on_block_normal_with_the_committed_weights() {
         let run_json = std::fs::read_to_string(out.join("run.json")).unwrap();
         assert!(run_json.contains(".safetensors"), "{planner}: run.json records no weights");
         for t in 0..3 {
-            let text = std::fs::read_to_string(out.join(format!("candidates/trial_{t:04}.csv"))).unwrap();
-            let mut rdr = csv::Reader::from_reader(text.as_bytes());
-            let h = rdr.headers().unwrap().clone();
-            let col = |name: &str| h.iter().position(|x| x == name).unwrap();
-            let (score, collides, sampler) = (col("score"), col("collides"), col("sampler"));
-            let cands: Vec<csv::StringRecord> = rdr.records().map(Result::unwrap).collect();
+            let ([score, collides, sampler], cands) = saved_candidates(&out, t);
             assert!(!cands.is_empty(), "{planner} trial {t}: no candidates");
             // The key a planner sorts by: (collides, -score) for gsp, -score for g2n2.
             let key = |r: &csv::StringRecord| ((&r[collides] == "1") as u8, -r[score].parse::<f64>().unwrap());
@@ -222,12 +227,7 @@ fn sixdof_graspnet_runs_on_block_normal() {
         .unwrap());
     assert_eq!(outcome_columns(&out).len(), 3);
     for t in 0..3 {
-        let text = std::fs::read_to_string(out.join(format!("candidates/trial_{t:04}.csv"))).unwrap();
-        let mut rdr = csv::Reader::from_reader(text.as_bytes());
-        let h = rdr.headers().unwrap().clone();
-        let col = |name: &str| h.iter().position(|x| x == name).unwrap();
-        let (score, collides, sampler) = (col("score"), col("collides"), col("sampler"));
-        let cands: Vec<csv::StringRecord> = rdr.records().map(Result::unwrap).collect();
+        let ([score, collides, sampler], cands) = saved_candidates(&out, t);
         assert!(!cands.is_empty());
         let key = |r: &csv::StringRecord| {
             let s: f64 = r[score].parse().unwrap();
