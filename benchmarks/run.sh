@@ -4,6 +4,9 @@
 # results/ comes from this script. Resumable: finished trials in results/runs and a finished
 # sample-quality study are kept; delete a folder under results/ to recompute it.
 #   TRIALS (default 20) and JOBS (default: all cores) may be set to change the run size.
+# The planner suites run into their own folder, RUNS (default out/bench/runs, ignored by git):
+# they resume only their own earlier trials, and the committed results/runs (made by
+# scripts/paper-runs.sh at recorded commits) are never resumed into or changed.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BIN=target/release/clutterbench
@@ -11,6 +14,7 @@ TRIALS="${TRIALS:-20}"
 JOBS="${JOBS:-$(nproc)}"
 SCENARIOS="block-normal block-medium block-dense novel-single novel-medium novel-dense"
 PLANNERS="random oracle"
+RUNS="${RUNS:-out/bench/runs}"
 
 echo "== simulator, perception and network speed (results/bench/)"
 cargo bench --bench sim_speed
@@ -28,10 +32,10 @@ for s in $SCENARIOS; do
   "$BIN" scene --scenario "$s" --seed 1 --out "results/scenes/$s"
 done
 
-echo "== suites: $PLANNERS x $SCENARIOS, $TRIALS trials each (results/runs/)"
+echo "== suites: $PLANNERS x $SCENARIOS, $TRIALS trials each ($RUNS/)"
 for p in $PLANNERS; do
   for s in $SCENARIOS; do
-    "$BIN" run --planner "$p" --scenario "$s" --trials "$TRIALS" --seed 1 --jobs "$JOBS" --out "results/runs/$p/$s"
+    "$BIN" run --planner "$p" --scenario "$s" --trials "$TRIALS" --seed 1 --jobs "$JOBS" --out "$RUNS/$p/$s"
   done
 done
 
@@ -40,6 +44,6 @@ echo "== candidates and collision flags of one scene (results/inspect/), sample 
 [ -f results/sample_quality/block-dense/summary.csv ] ||
   "$BIN" sample-quality --scenario block-dense --scenes 5 --seed 1 --candidates 10 --jobs "$JOBS" --out results/sample_quality/block-dense
 
-echo "== tables (results/tables/, results/bench/trial_breakdown.md)"
-"$BIN" table --runs results/runs --out results/tables --name baselines --order "$(echo $PLANNERS | tr ' ' ,)"
+echo "== tables ($RUNS/../tables/, results/bench/trial_breakdown.md)"
+"$BIN" table --runs "$RUNS" --out "$RUNS/../tables" --name baselines --order "$(echo $PLANNERS | tr ' ' ,)"
 python3 benchmarks/trial_breakdown.py
