@@ -294,6 +294,15 @@ impl GraspEvaluator {
     }
 }
 
+/// `[rows, cols]` standard-normal draws from a stream seeded by `seed` (candle's own
+/// generator cannot be seeded): the VAE's prior latents and its reparameterisation noise.
+pub fn standard_normal(seed: u64, rows: usize, cols: usize) -> Result<Tensor> {
+    use rand_distr::{Distribution, StandardNormal};
+    let mut rng = crate::rng::stream(seed);
+    let v: Vec<f32> = (0..rows * cols).map(|_| StandardNormal.sample(&mut rng)).collect();
+    Tensor::from_vec(v, (rows, cols), &Device::Cpu)
+}
+
 /// `[B, 3, 3]` and `[B, 3]` tensors of grasps given as (rotation rows, translation).
 pub fn grasp_tensors(grasps: &[([[f32; 3]; 3], [f32; 3])], dev: &Device) -> Result<(Tensor, Tensor)> {
     let b = grasps.len();

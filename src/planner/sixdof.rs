@@ -14,12 +14,12 @@
 use super::spec::{load_weights, PlannerSpec};
 use super::{scene_collider, Candidate, Lap, PlanInput, Planner};
 use crate::grasp::{opening_for, Grasp, HandGeometry, WidthFit, MAX_WIDTH};
-use crate::nn::graspnet::{grasp_tensors, GraspEvaluator, GraspVae, RefineConfig};
+use crate::nn::graspnet::{grasp_tensors, standard_normal, GraspEvaluator, GraspVae, RefineConfig};
 use crate::nn::pointnet::points_tensor;
 use crate::perception::cloud::subsample_centred;
 use crate::train::examples::CLOUD_POINTS;
 use anyhow::{bail, Result};
-use candle_core::{Device, Tensor};
+use candle_core::Device;
 use nalgebra::{Isometry3, Matrix3, Point3, Rotation3, Translation3, UnitQuaternion};
 use rand::Rng;
 use rand_chacha::ChaCha8Rng;
@@ -75,38 +75,31 @@ impl Planner for SixDofPlanner {
             }
             let (mean, pts) = subsample_centred(&cloud.points, CLOUD_POINTS, crate::rng::derive(seed, "cloud"));
             let xyz = points_tensor(&vec![pts; k], &dev)?;
-            // Latents from the prior, drawn from the trial's stream (candle's generator cannot be seeded).
-            let z = {
-                use rand_distr::{Distribution, StandardNormal};
-                let mut r = crate::rng::stream(crate::rng::derive(seed, "latent"));
-                let v: Vec<f32> = (0..k * self.sampler.latent()).map(|_| StandardNormal.sample(&mut r)).collect();
-                Tensor::from_vec(v, (k, self.sampler.latent()), &dev)?
-            };
+            // Latents from the prior, drawn from the trial's stream.
+            let z = standard_normal(crate::rng::derive(seed, "latent"), k, self.sampler.latent())?;
             let (r, t) = self.sampler.decode(&xyz, &z)?;
             let (r, t): (Vec<Vec<Vec<f32>>>, Vec<Vec<f32>>) = (r.to_vec3()?, t.to_vec2()?);
             let mut grasps: Vec<([[f32; 3]; 3], [f32; 3])> = r.iter().zip(&t).map(|(r, t)| (std::array::from_fn(|i| [r[i][0], r[i][1], r[i][2]]), [t[0], t[1], t[2]])).collect();
             lap.lap(&mut times.sampling);
-            // Which samples to refine: all, or the K best by the evaluator's first score.
-            let order: Vec<usize> = match self.refine_best {
-                None => (0..k).collect(),
+            // Which samples to refine: all, or the K best by the evaluator's first score (the
+            // others keep that score).
+            let (order, mut scores): (Vec<usize>, Vec<f32>) = match self.refine_best {
+                None => ((0..k).collect(), vec![0.0; k]),
                 Some(best) => {
                     let (rt, tt) = grasp_tensors(&grasps, &dev)?;
                     let s = self.evaluator.scores(&xyz, &rt, &tt)?;
                     let mut ix: Vec<usize> = (0..k).collect();
                     ix.sort_by(|&a, &b| s[b].total_cmp(&s[a]));
                     ix.truncate(best.min(k));
-                    ix
+                    (ix, s)
                 }
             };
             let chosen: Vec<_> = order.iter().map(|&i| grasps[i]).collect();
             let refined = self.evaluator.refine(&xyz.narrow(0, 0, chosen.len())?, &chosen, &self.refine)?;
             for (j, &i) in order.iter().enumerate() {
                 grasps[i] = (refined.rotation[j], refined.translation[j]);
+                scores[i] = refined.score[j];
             }
-            let scores: Vec<f32> = {
-                let (rt, tt) = grasp_tensors(&grasps, &dev)?;
-                self.evaluator.scores(&xyz, &rt, &tt)?
-            };
             lap.lap(&mut times.network);
             for (g, s) in grasps.iter().zip(scores) {
                 let m = Matrix3::from_fn(|i, j| g.0[i][j] as f64);

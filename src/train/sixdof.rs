@@ -6,9 +6,9 @@
 //!   so a resumed training repeats it; validation uses the posterior mean (no noise).
 use super::examples::CloudExample;
 use super::fit::{EvalOut, Objective, Task};
-use super::tasks::weighted_bce;
+use super::tasks::{Classifier, Labelled};
 use crate::dataset::store::CandidateRecord;
-use crate::nn::graspnet::{grasp_tensors, GraspEvaluator, GraspVae};
+use crate::nn::graspnet::{grasp_tensors, standard_normal, GraspEvaluator, GraspVae};
 use crate::nn::pointnet::points_tensor;
 use candle_core::{DType, Device, Result, Tensor};
 use nalgebra::{Quaternion, UnitQuaternion};
@@ -49,10 +49,12 @@ pub fn grasp_items(candidates: &[CandidateRecord], clouds: &[CloudExample], offs
     out
 }
 
-fn batch(items: &[&GraspItem], clouds: &[CloudExample], dev: &Device) -> Result<(Tensor, Tensor, Tensor)> {
-    let pts: Vec<Vec<[f32; 3]>> = items.iter().map(|g| clouds[g.cloud].points.clone()).collect();
-    let (r, t) = grasp_tensors(&items.iter().map(|g| (g.rotation, g.translation)).collect::<Vec<_>>(), dev)?;
-    Ok((points_tensor(&pts, dev)?, r, t))
+/// Clouds `[B, N, 3]`, rotations and translations of the attempts `items`.
+fn batch<'g>(items: impl Iterator<Item = &'g GraspItem>, clouds: &[CloudExample]) -> Result<(Tensor, Tensor, Tensor)> {
+    let dev = Device::Cpu;
+    let (pts, grasps): (Vec<Vec<[f32; 3]>>, Vec<_>) = items.map(|g| (clouds[g.cloud].points.clone(), (g.rotation, g.translation))).unzip();
+    let (r, t) = grasp_tensors(&grasps, &dev)?;
+    Ok((points_tensor(&pts, &dev)?, r, t))
 }
 
 /// The evaluator on every attempt.
@@ -65,33 +67,23 @@ pub struct EvaluatorTask<'a> {
     pub clouds: &'a [CloudExample],
 }
 
-impl EvaluatorTask<'_> {
-    fn logits(&self, items: &[usize]) -> Result<Tensor> {
-        let sel: Vec<&GraspItem> = items.iter().map(|&i| &self.items[i]).collect();
-        let (x, r, t) = batch(&sel, self.clouds, &Device::Cpu)?;
-        self.net.logits(&x, &r, &t)
+impl Labelled for GraspItem {
+    fn arrangement(&self) -> usize {
+        self.arrangement
+    }
+    fn label(&self) -> u8 {
+        self.label
     }
 }
 
-impl Task for EvaluatorTask<'_> {
-    fn objective(&self) -> Objective {
-        Objective::Classify
+impl Classifier for EvaluatorTask<'_> {
+    type Example = GraspItem;
+    fn examples(&self) -> &[GraspItem] {
+        self.items
     }
-    fn len(&self) -> usize {
-        self.items.len()
-    }
-    fn arrangement(&self, i: usize) -> usize {
-        self.items[i].arrangement
-    }
-    fn label(&self, i: usize) -> u8 {
-        self.items[i].label
-    }
-    fn loss(&self, items: &[usize], w: (f64, f64)) -> Result<Tensor> {
-        let labels: Vec<u8> = items.iter().map(|&i| self.items[i].label).collect();
-        weighted_bce(&self.logits(items)?, &labels, w)
-    }
-    fn eval(&self, items: &[usize]) -> Result<EvalOut> {
-        Ok(EvalOut::Logits(self.logits(items)?.detach().to_dtype(DType::F32)?.to_vec1()?))
+    fn logits(&self, items: &[usize]) -> Result<Tensor> {
+        let (x, r, t) = batch(items.iter().map(|&i| &self.items[i]), self.clouds)?;
+        self.net.logits(&x, &r, &t)
     }
 }
 
@@ -109,12 +101,12 @@ pub struct SamplerTask<'a> {
 
 impl SamplerTask<'_> {
     fn noise(&self, items: &[usize]) -> Result<Tensor> {
-        use rand_distr::{Distribution, StandardNormal};
         let key = items.iter().fold(crate::rng::derive(self.seed, "vae-noise"), |h, &i| crate::rng::mix64(h ^ i as u64));
-        let mut rng = crate::rng::stream(key);
-        let z = self.net.latent();
-        let v: Vec<f32> = (0..items.len() * z).map(|_| StandardNormal.sample(&mut rng)).collect();
-        Tensor::from_vec(v, (items.len(), z), &Device::Cpu)
+        standard_normal(key, items.len(), self.net.latent())
+    }
+
+    fn batch(&self, items: &[usize]) -> Result<(Tensor, Tensor, Tensor)> {
+        batch(items.iter().map(|&i| self.items[i]), self.clouds)
     }
 }
 
@@ -132,13 +124,11 @@ impl Task for SamplerTask<'_> {
         1
     }
     fn loss(&self, items: &[usize], _w: (f64, f64)) -> Result<Tensor> {
-        let sel: Vec<&GraspItem> = items.iter().map(|&i| self.items[i]).collect();
-        let (x, r, t) = batch(&sel, self.clouds, &Device::Cpu)?;
+        let (x, r, t) = self.batch(items)?;
         self.net.loss(&x, &r, &t, &self.noise(items)?)
     }
     fn eval(&self, items: &[usize]) -> Result<EvalOut> {
-        let sel: Vec<&GraspItem> = items.iter().map(|&i| self.items[i]).collect();
-        let (x, r, t) = batch(&sel, self.clouds, &Device::Cpu)?;
+        let (x, r, t) = self.batch(items)?;
         let zero = Tensor::zeros((items.len(), self.net.latent()), DType::F32, &Device::Cpu)?;
         Ok(EvalOut::LossSum(self.net.loss(&x, &r, &t, &zero)?.to_scalar::<f32>()? as f64 * items.len() as f64))
     }

@@ -20,29 +20,48 @@ pub fn weighted_bce(logits: &Tensor, labels: &[u8], (w_pos, w_neg): (f64, f64)) 
     (per * w)?.mean_all()
 }
 
-/// A scorer of labelled grasp graphs: everything a classifier task needs but its logits.
-pub trait GraphClassifier {
-    /// The labelled graphs.
-    fn graphs(&self) -> &[GraphExample];
-    /// Success logits `[B]` of graphs `items`.
+/// An example a classifier learns from: its split unit and its label.
+pub trait Labelled {
+    /// Arrangement (the split unit).
+    fn arrangement(&self) -> usize;
+    /// 1 = success.
+    fn label(&self) -> u8;
+}
+
+impl Labelled for GraphExample {
+    fn arrangement(&self) -> usize {
+        self.arrangement
+    }
+    fn label(&self) -> u8 {
+        self.label
+    }
+}
+
+/// A scorer of labelled examples: everything a classifier task needs but its logits.
+pub trait Classifier {
+    /// The example type.
+    type Example: Labelled;
+    /// The labelled examples.
+    fn examples(&self) -> &[Self::Example];
+    /// Success logits `[B]` of examples `items`.
     fn logits(&self, items: &[usize]) -> Result<Tensor>;
 }
 
-impl<T: GraphClassifier> Task for T {
+impl<T: Classifier> Task for T {
     fn objective(&self) -> Objective {
         Objective::Classify
     }
     fn len(&self) -> usize {
-        self.graphs().len()
+        self.examples().len()
     }
     fn arrangement(&self, i: usize) -> usize {
-        self.graphs()[i].arrangement
+        self.examples()[i].arrangement()
     }
     fn label(&self, i: usize) -> u8 {
-        self.graphs()[i].label
+        self.examples()[i].label()
     }
     fn loss(&self, items: &[usize], w: (f64, f64)) -> Result<Tensor> {
-        let labels: Vec<u8> = items.iter().map(|&i| self.graphs()[i].label).collect();
+        let labels: Vec<u8> = items.iter().map(|&i| self.examples()[i].label()).collect();
         weighted_bce(&self.logits(items)?, &labels, w)
     }
     fn eval(&self, items: &[usize]) -> Result<EvalOut> {
@@ -134,8 +153,9 @@ pub struct GspTask<'a> {
     pub graphs: &'a [GraphExample],
 }
 
-impl GraphClassifier for GspTask<'_> {
-    fn graphs(&self) -> &[GraphExample] {
+impl Classifier for GspTask<'_> {
+    type Example = GraphExample;
+    fn examples(&self) -> &[GraphExample] {
         self.graphs
     }
     fn logits(&self, items: &[usize]) -> Result<Tensor> {
@@ -203,8 +223,9 @@ impl<N: GraphScorer> GraphTask<'_, N> {
     }
 }
 
-impl<N: GraphScorer> GraphClassifier for GraphTask<'_, N> {
-    fn graphs(&self) -> &[GraphExample] {
+impl<N: GraphScorer> Classifier for GraphTask<'_, N> {
+    type Example = GraphExample;
+    fn examples(&self) -> &[GraphExample] {
         self.graphs
     }
     fn logits(&self, items: &[usize]) -> Result<Tensor> {
