@@ -10,6 +10,8 @@ pub fn keep_freed_memory() {
     // start allocating.
     unsafe {
         libc::mallopt(libc::M_MMAP_THRESHOLD, 32 << 20);
+        // Blocks above the threshold would still be mapped anew each time: no mmap at all.
+        libc::mallopt(libc::M_MMAP_MAX, 0);
         libc::mallopt(libc::M_TRIM_THRESHOLD, 1 << 30);
         libc::mallopt(libc::M_TOP_PAD, 256 << 20);
     }

@@ -275,7 +275,7 @@ pub enum Command {
     /// Train one network on a collected dataset (resumable per epoch): weights/<NET>.safetensors
     /// with its sidecar, and the learning curve in --report-dir.
     Train {
-        /// autoencoder, shape-completion, gsp, g2n2, g2n2-nomsg, g2n2-fcn or g2n2-gcn.
+        /// autoencoder, shape-completion, gsp, g2n2, g2n2-nomsg, g2n2-fcn, g2n2-gcn, 6gn-evaluator or 6gn-sampler.
         net: String,
         /// Dataset folder (from `clutterbench collect`); repeat it to train on several as one
         /// set (a collection and its bootstrap round).
