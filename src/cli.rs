@@ -356,6 +356,38 @@ pub enum Command {
         #[command(flatten)]
         world: TrainingWorldArgs,
     },
+    /// The trained 6gn networks on the held-out arrangements: the evaluator's AUC on every
+    /// attempt, the sampler's coverage of the successful ones (1 cm, 15 degrees) and the
+    /// evaluator's mean score before and after refinement.
+    #[command(name = "evaluate-6gn")]
+    EvaluateSixDof {
+        /// Dataset folder; repeat it to pool several (their held-out arrangements).
+        #[arg(long, default_value = "data/train-blocks")]
+        data: Vec<PathBuf>,
+        /// Sampler weights.
+        #[arg(long, default_value = "weights/6gn-sampler.safetensors")]
+        sampler: PathBuf,
+        /// Evaluator weights.
+        #[arg(long, default_value = "weights/6gn-evaluator.safetensors")]
+        evaluator: PathBuf,
+        /// Validation share, as in training.
+        #[arg(long, default_value_t = 0.1)]
+        val_fraction: f64,
+        /// Grasps sampled per held-out cloud.
+        #[arg(long, default_value_t = 100)]
+        samples: usize,
+        /// Clouds whose samples are refined.
+        #[arg(long, default_value_t = 10)]
+        refine_clouds: usize,
+        /// Write the metrics here as CSV.
+        #[arg(long, default_value = "results/training/6gn-heldout.csv")]
+        out: PathBuf,
+        /// Worker threads for regenerating the examples.
+        #[arg(long, default_value_t = 1)]
+        jobs: usize,
+        #[command(flatten)]
+        world: TrainingWorldArgs,
+    },
     /// Arrangements, attempts and positives per sampler and per density of a dataset folder
     /// (printed and written to DIR/stats.csv).
     DatasetStats {
@@ -488,11 +520,16 @@ pub fn run(cli: Cli) -> Result<()> {
             let rows = evaluate::run(&evaluate::EvalRequest { data, nets, encoder, split_seed, val_fraction, dense_min_objects, jobs, blocks: &blocks, world })?;
             let text = evaluate::csv(&rows);
             print!("{text}");
-            if let Some(dir) = out.parent().filter(|d| !d.as_os_str().is_empty()) {
-                std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
-            }
-            clutterbench::report::write_atomic(&out, text.as_bytes())?;
-            Ok(())
+            write_creating_parent(&out, &text)
+        }
+        Command::EvaluateSixDof { data, sampler, evaluator, val_fraction, samples, refine_clouds, out, jobs, world } => {
+            use clutterbench::train::sixdof_eval;
+            let (blocks, world) = (world.blocks()?, world.world());
+            let split_seed = clutterbench::train::fit::FitConfig::default().split_seed;
+            let e = sixdof_eval::run(&sixdof_eval::SixDofEvalRequest { data, sampler, evaluator, split_seed, val_fraction, samples, refine_clouds, jobs, blocks: &blocks, world })?;
+            let text = sixdof_eval::csv(&e);
+            print!("{text}");
+            write_creating_parent(&out, &text)
         }
         Command::Table { runs, out, name, order } => {
             use clutterbench::harness::collect;
@@ -608,4 +645,12 @@ pub fn run(cli: Cli) -> Result<()> {
             Ok(())
         }
     }
+}
+
+/// Writes `text` to `out` (atomically), creating its folder.
+fn write_creating_parent(out: &std::path::Path, text: &str) -> Result<()> {
+    if let Some(dir) = out.parent().filter(|d| !d.as_os_str().is_empty()) {
+        std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
+    }
+    Ok(clutterbench::report::write_atomic(out, text.as_bytes())?)
 }

@@ -9,8 +9,11 @@
 //! other candidate, best first (so the harness executes the best collision-free grasp above
 //! the threshold, else the best remaining one, colliding or not).
 //!
-//! Option `refine=K` refines only the K best (by the evaluator's first score) of each
-//! instance's samples; the default refines all of them, as published.
+//! Option `refine=K` refines only the trial's K best samples (by the evaluator's first score,
+//! over every target instance); the default refines all of them, as published. Refinement is
+//! 10 forward and backward passes of a 0.77 GFLOP network per grasp, so refining all 100
+//! samples of each of block-dense's ~5 target instances costs ~12 TFLOP a trial on this CPU;
+//! the suites use `refine=10` (see the README).
 use super::spec::{load_weights, PlannerSpec};
 use super::{scene_collider, Candidate, Lap, PlanInput, Planner};
 use crate::grasp::{opening_for, Grasp, HandGeometry, WidthFit, MAX_WIDTH};
@@ -38,7 +41,7 @@ pub struct SixDofPlanner {
 }
 
 impl SixDofPlanner {
-    /// From a spec: options `sampler`, `evaluator` (weights) and `refine` (K best refined).
+    /// From a spec: options `sampler`, `evaluator` (weights) and `refine` (the trial's K best refined).
     pub fn from_spec(spec: &PlannerSpec) -> Result<SixDofPlanner> {
         spec.only(&["sampler", "evaluator", "refine"])?;
         let (sp, ep) = (spec.weights("sampler", "6gn-sampler"), spec.weights("evaluator", "6gn-evaluator"));
@@ -66,52 +69,70 @@ impl Planner for SixDofPlanner {
         let dev = Device::Cpu;
         let hand = HandGeometry::default();
         let k = input.config.candidates_per_instance;
-        let mut out = Vec::new();
+        // Per visible target instance: its cloud (mean, centred points as a batch of k) and
+        // its k decoded grasps with the evaluator's first score.
+        struct Instance {
+            inst: usize,
+            mean: [f64; 3],
+            xyz: candle_core::Tensor,
+            grasps: Vec<([[f32; 3]; 3], [f32; 3])>,
+            scores: Vec<f32>,
+        }
+        let mut instances = Vec::new();
         for &inst in &obs.target_instances {
             let seed: u64 = rng.gen();
-            let Some(cloud) = obs.cloud(inst) else { continue };
-            if k == 0 {
+            if obs.cloud(inst).is_none() || k == 0 {
                 continue;
             }
+            let cloud = obs.cloud(inst).expect("checked");
             let (mean, pts) = subsample_centred(&cloud.points, CLOUD_POINTS, crate::rng::derive(seed, "cloud"));
             let xyz = points_tensor(&vec![pts; k], &dev)?;
             // Latents from the prior, drawn from the trial's stream.
             let z = standard_normal(crate::rng::derive(seed, "latent"), k, self.sampler.latent())?;
             let (r, t) = self.sampler.decode(&xyz, &z)?;
             let (r, t): (Vec<Vec<Vec<f32>>>, Vec<Vec<f32>>) = (r.to_vec3()?, t.to_vec2()?);
-            let mut grasps: Vec<([[f32; 3]; 3], [f32; 3])> = r.iter().zip(&t).map(|(r, t)| (std::array::from_fn(|i| [r[i][0], r[i][1], r[i][2]]), [t[0], t[1], t[2]])).collect();
+            let grasps: Vec<([[f32; 3]; 3], [f32; 3])> = r.iter().zip(&t).map(|(r, t)| (std::array::from_fn(|i| [r[i][0], r[i][1], r[i][2]]), [t[0], t[1], t[2]])).collect();
             lap.lap(&mut times.sampling);
-            // Which samples to refine: all, or the K best by the evaluator's first score (the
-            // others keep that score).
-            let (order, mut scores): (Vec<usize>, Vec<f32>) = match self.refine_best {
-                None => ((0..k).collect(), vec![0.0; k]),
-                Some(best) => {
-                    let (rt, tt) = grasp_tensors(&grasps, &dev)?;
-                    let s = self.evaluator.scores(&xyz, &rt, &tt)?;
-                    let mut ix: Vec<usize> = (0..k).collect();
-                    ix.sort_by(|&a, &b| s[b].total_cmp(&s[a]));
-                    ix.truncate(best.min(k));
-                    (ix, s)
-                }
-            };
-            let chosen: Vec<_> = order.iter().map(|&i| grasps[i]).collect();
-            let refined = self.evaluator.refine(&xyz.narrow(0, 0, chosen.len())?, &chosen, &self.refine)?;
-            for (j, &i) in order.iter().enumerate() {
-                grasps[i] = (refined.rotation[j], refined.translation[j]);
-                scores[i] = refined.score[j];
-            }
+            let (rt, tt) = grasp_tensors(&grasps, &dev)?;
+            let scores = self.evaluator.scores(&xyz, &rt, &tt)?;
             lap.lap(&mut times.network);
-            for (g, s) in grasps.iter().zip(scores) {
+            instances.push(Instance { inst, mean, xyz, grasps, scores });
+        }
+        // Which samples to refine: all, or the trial's K best by the first score (the others
+        // keep it); refinement runs per instance on its cloud.
+        let mut ranked: Vec<(usize, usize)> = instances.iter().enumerate().flat_map(|(a, i)| (0..i.grasps.len()).map(move |j| (a, j))).collect();
+        if let Some(best) = self.refine_best {
+            ranked.sort_by(|&(a, i), &(b, j)| instances[b].scores[j].total_cmp(&instances[a].scores[i]).then((a, i).cmp(&(b, j))));
+            ranked.truncate(best);
+        }
+        for inst in instances.iter_mut().enumerate() {
+            let (a, inst) = inst;
+            let order: Vec<usize> = ranked.iter().filter(|p| p.0 == a).map(|p| p.1).collect();
+            if order.is_empty() {
+                continue;
+            }
+            let chosen: Vec<_> = order.iter().map(|&i| inst.grasps[i]).collect();
+            let refined = self.evaluator.refine(&inst.xyz.narrow(0, 0, chosen.len())?, &chosen, &self.refine)?;
+            for (j, &i) in order.iter().enumerate() {
+                inst.grasps[i] = (refined.rotation[j], refined.translation[j]);
+                inst.scores[i] = refined.score[j];
+            }
+        }
+        lap.lap(&mut times.network);
+        let mut out = Vec::new();
+        for inst in &instances {
+            let cloud = obs.cloud(inst.inst).expect("kept only instances with a cloud");
+            for (g, &s) in inst.grasps.iter().zip(&inst.scores) {
                 let m = Matrix3::from_fn(|i, j| g.0[i][j] as f64);
                 // Re-orthonormalise the decoded rotation (f32 round-off) before it becomes a pose.
                 let rot = UnitQuaternion::from_rotation_matrix(&Rotation3::from_matrix(&m));
-                let pose = Isometry3::from_parts(Translation3::new(g.1[0] as f64 + mean[0], g.1[1] as f64 + mean[1], g.1[2] as f64 + mean[2]), rot);
+                let pose = Isometry3::from_parts(Translation3::new(g.1[0] as f64 + inst.mean[0], g.1[1] as f64 + inst.mean[1], g.1[2] as f64 + inst.mean[2]), rot);
                 let local: Vec<Point3<f64>> = cloud.points.iter().map(|p| pose.inverse_transform_point(p)).collect();
                 let width = opening_for(&local, &hand, &WidthFit::default()).unwrap_or(MAX_WIDTH);
-                out.push(Candidate { pose, width, score: s as f64, instance: inst, sampler: "6gn_vae", collides: None });
+                out.push(Candidate { pose, width, score: s as f64, instance: inst.inst, sampler: "6gn_vae", collides: None });
             }
-            lap.lap(&mut times.graphs);
         }
+        lap.lap(&mut times.graphs);
         if !out.is_empty() {
             let collider = scene_collider(obs)?;
             for c in &mut out {

@@ -38,7 +38,7 @@ impl Exporter for LatexExporter {
 
     fn render(&self, table: &ResultTable) -> Result<String, ReportError> {
         let mut out = String::from(
-            "% Success rate in % with its 95% Wilson score interval; best per scenario in bold.\n",
+            "% Success rate in % with its 95% Wilson score interval; best method per scenario in bold (the oracle, a ground-truth reference, is not marked).\n",
         );
         out += &format!(
             "\\begin{{tabular}}{{l{}}}\n\\toprule\nMethod",
@@ -72,7 +72,7 @@ mod tests {
 
     #[test]
     fn snapshot() {
-        let expected = r"% Success rate in % with its 95% Wilson score interval; best per scenario in bold.
+        let expected = r"% Success rate in % with its 95% Wilson score interval; best method per scenario in bold (the oracle, a ground-truth reference, is not marked).
 \begin{tabular}{lcc}
 \toprule
 Method & Block\_Dense & Novel-Single \\

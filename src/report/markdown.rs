@@ -47,7 +47,7 @@ impl Exporter for MarkdownExporter {
             out += "\n";
         }
         out += "\nSuccess rate in % with its 95% Wilson score interval; \
-                best per scenario in bold; `-`: not run.\n";
+                best method per scenario in bold (the oracle, a ground-truth reference, is not marked); `-`: not run.\n";
         Ok(out)
     }
 }
@@ -66,7 +66,7 @@ mod tests {
 | GSP+AS | 60.0 [50.2, 69.1] | - |
 | 6GN & 10% refine | - | **50.0 [40.4, 59.6]** |
 
-Success rate in % with its 95% Wilson score interval; best per scenario in bold; `-`: not run.
+Success rate in % with its 95% Wilson score interval; best method per scenario in bold (the oracle, a ground-truth reference, is not marked); `-`: not run.
 ";
         assert_eq!(MarkdownExporter.render(&sample_table()).unwrap(), expected);
     }

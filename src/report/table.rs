@@ -159,13 +159,16 @@ impl ResultTable {
     }
 
     /// Whether cell (planner, scenario) has the highest success rate of its scenario column
-    /// (ties: every tied cell is best). Rates are compared exactly on the counts, not on
-    /// rounded percentages. Cells without trials, and columns whose best rate is zero, have
-    /// no best cell.
+    /// among the methods (ties: every tied cell is best). Rates are compared exactly on the
+    /// counts, not on rounded percentages. Cells without trials, columns whose best rate is
+    /// zero, and reference planners (see [`is_reference`]) have no best cell.
     pub fn is_best(&self, planner: usize, scenario: usize) -> bool {
         let Some(row) = self.cell(planner, scenario) else {
             return false;
         };
+        if is_reference(&row.planner) {
+            return false;
+        }
         if row.trials == 0 || row.successes == 0 {
             return false;
         }
@@ -175,7 +178,7 @@ impl ResultTable {
         };
         (0..self.planners.len())
             .filter_map(|p| self.cell(p, scenario))
-            .filter(|other| other.trials > 0)
+            .filter(|other| other.trials > 0 && !is_reference(&other.planner))
             .all(|other| at_least(row, other))
     }
 
@@ -194,6 +197,16 @@ impl ResultTable {
 
 /// What a missing cell shows.
 pub const MISSING: &str = "-";
+
+/// Planners that are references, not methods: the oracle rehearses candidates in a copy of
+/// the simulator (ground truth no method has), so it bounds the others from above. They are
+/// shown but never marked best.
+pub const REFERENCE_PLANNERS: [&str; 1] = ["oracle"];
+
+/// Whether `planner` (a label, or a spec `NAME:OPTIONS`) is a reference planner.
+pub fn is_reference(planner: &str) -> bool {
+    REFERENCE_PLANNERS.contains(&planner.split(':').next().unwrap_or(planner))
+}
 
 #[cfg(test)]
 pub(crate) mod tests {
@@ -273,6 +286,17 @@ pub(crate) mod tests {
         let t = sample_table();
         assert!(t.is_best(0, 0) && !t.is_best(1, 0) && !t.is_best(2, 0));
         assert!(t.is_best(0, 1) && t.is_best(2, 1) && !t.is_best(1, 1));
+    }
+
+    #[test]
+    fn the_oracle_is_shown_but_never_marked_best() {
+        let t = ResultTable::from_rows([
+            SummaryRow::from_counts("block-dense", "oracle", 101, 101, 1.0),
+            SummaryRow::from_counts("block-dense", "g2n2", 99, 101, 1.0),
+            SummaryRow::from_counts("block-dense", "oracle:rehearsals=5", 101, 101, 1.0),
+        ])
+        .unwrap();
+        assert!(!t.is_best(0, 0) && t.is_best(1, 0) && !t.is_best(2, 0));
     }
 
     #[test]

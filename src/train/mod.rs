@@ -10,7 +10,8 @@
 //! - [`optim`]: seeded initialisation and Adam with savable state;
 //! - [`metrics`]: ROC-AUC, accuracy, precision;
 //! - [`evaluate`]: every scorer on the same held-out candidates (`clutterbench evaluate`);
-//! - [`sixdof`]: the 6gn evaluator and sampler on target clouds.
+//! - [`sixdof`]: the 6gn evaluator and sampler on target clouds; [`sixdof_eval`] their
+//!   held-out AUC, coverage and refinement.
 pub mod cache;
 pub mod evaluate;
 pub mod examples;
@@ -18,6 +19,7 @@ pub mod fit;
 pub mod metrics;
 pub mod optim;
 pub mod sixdof;
+pub mod sixdof_eval;
 pub mod split;
 pub mod tasks;
 

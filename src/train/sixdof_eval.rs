@@ -1,0 +1,188 @@
+//! `clutterbench evaluate-6gn`: the trained 6gn networks on held-out arrangements (the
+//! validation side of the training split):
+//! - the evaluator's ROC-AUC, accuracy and precision on every held-out attempt;
+//! - the sampler's coverage: the share of held-out successful grasps within 1 cm and 15
+//!   degrees (either finger order) of at least one of `samples` grasps drawn from the prior
+//!   on their cloud (the public paper's coverage measure);
+//! - refinement: the evaluator's mean success probability of sampled grasps before and after
+//!   refinement (the kept grasp of each trajectory), on the first `refine_clouds` clouds.
+use super::examples::{self, DatasetFiles, Needs};
+use super::metrics::{evaluate as metrics_of, Metrics};
+use super::sixdof::{grasp_items, GraspItem};
+use super::split::is_validation;
+use crate::dataset::arrangement::World;
+use crate::nn::checkpoint;
+use crate::nn::graspnet::{grasp_tensors, standard_normal, GraspEvaluator, GraspVae, RefineConfig};
+use crate::nn::pointnet::points_tensor;
+use crate::objects::ObjectKind;
+use anyhow::{bail, Context, Result};
+use candle_core::Device;
+use std::fmt::Write as _;
+use std::path::PathBuf;
+
+/// Distance within which a sample covers a grasp, metres.
+pub const COVER_DISTANCE: f64 = 0.01;
+/// Angle within which a sample covers a grasp, degrees.
+pub const COVER_ANGLE_DEG: f64 = 15.0;
+/// Attempts scored per evaluator forward pass.
+const BATCH: usize = 16;
+
+/// An evaluation request.
+pub struct SixDofEvalRequest<'a> {
+    /// Dataset folders (their held-out arrangements are pooled).
+    pub data: Vec<PathBuf>,
+    /// Sampler weights.
+    pub sampler: PathBuf,
+    /// Evaluator weights.
+    pub evaluator: PathBuf,
+    /// Split seed and validation share (as in training).
+    pub split_seed: u64,
+    /// Validation share.
+    pub val_fraction: f64,
+    /// Samples drawn per cloud for coverage and refinement.
+    pub samples: usize,
+    /// Clouds whose samples are refined (refinement costs 10 forward and backward passes).
+    pub refine_clouds: usize,
+    /// Worker threads for regeneration.
+    pub jobs: usize,
+    /// The training blocks.
+    pub blocks: &'a [ObjectKind],
+    /// The world the dataset was collected in.
+    pub world: World,
+}
+
+/// What the evaluation found.
+#[derive(Clone, Debug)]
+pub struct SixDofEval {
+    /// The evaluator on every held-out attempt (threshold 0.5).
+    pub evaluator: Metrics,
+    /// Held-out clouds with at least one successful attempt.
+    pub clouds: usize,
+    /// Their successful attempts.
+    pub positives: usize,
+    /// Of those, covered by a sample.
+    pub covered: usize,
+    /// Clouds refined, and the grasps refined on them.
+    pub refined_clouds: usize,
+    /// Grasps refined.
+    pub refined: usize,
+    /// Mean success probability of the samples before refinement.
+    pub mean_before: f64,
+    /// Mean success probability of the kept grasps.
+    pub mean_after: f64,
+    /// Share of refined grasps whose score rose.
+    pub improved: f64,
+    /// Largest translation step refinement took, metres.
+    pub largest_step: f64,
+}
+
+/// Rotation angle between two rotations, radians.
+fn angle_between(a: &[[f32; 3]; 3], b: &[[f32; 3]; 3]) -> f64 {
+    // trace(a^T b) = sum of the element-wise products.
+    let tr: f64 = (0..3).flat_map(|i| (0..3).map(move |j| (i, j))).map(|(i, j)| a[i][j] as f64 * b[i][j] as f64).sum();
+    ((tr - 1.0) / 2.0).clamp(-1.0, 1.0).acos()
+}
+
+/// `g` with its fingers swapped: turned by pi about its approach (z) axis.
+fn flipped(r: &[[f32; 3]; 3]) -> [[f32; 3]; 3] {
+    std::array::from_fn(|i| [-r[i][0], -r[i][1], r[i][2]])
+}
+
+/// Whether `sample` covers `grasp` (1 cm, 15 degrees, either finger order).
+pub fn covers(sample: &([[f32; 3]; 3], [f32; 3]), grasp: &([[f32; 3]; 3], [f32; 3])) -> bool {
+    let d = (0..3).map(|k| (sample.1[k] - grasp.1[k]) as f64).map(|x| x * x).sum::<f64>().sqrt();
+    let limit = COVER_ANGLE_DEG.to_radians();
+    d <= COVER_DISTANCE && (angle_between(&sample.0, &grasp.0) <= limit || angle_between(&flipped(&sample.0), &grasp.0) <= limit)
+}
+
+/// Runs the evaluation; writes nothing.
+pub fn run(req: &SixDofEvalRequest<'_>) -> Result<SixDofEval> {
+    let dev = Device::Cpu;
+    let load_err = |p: &PathBuf, net: &str| format!("loading {} (make it with `clutterbench train {net}`)", p.display());
+    let sampler = checkpoint::load::<GraspVae>(&req.sampler, &dev).with_context(|| load_err(&req.sampler, "6gn-sampler"))?.0;
+    let evaluator = checkpoint::load::<GraspEvaluator>(&req.evaluator, &dev).with_context(|| load_err(&req.evaluator, "6gn-evaluator"))?.0;
+    let (mut clouds, mut items): (Vec<examples::CloudExample>, Vec<GraspItem>) = (Vec::new(), Vec::new());
+    for dir in &req.data {
+        let mut files = DatasetFiles::read(dir, &req.world)?;
+        files.arrangements.retain(|a| is_validation(req.split_seed, a.index, req.val_fraction));
+        if files.arrangements.is_empty() {
+            bail!("{} has no held-out arrangement under this split; collect more", dir.display());
+        }
+        let ex = examples::regenerate(&files, &req.world, req.blocks, Needs { graphs: false, objects: false, clouds: true }, None, req.jobs)?;
+        items.extend(grasp_items(&files.candidates, &ex.clouds, clouds.len()));
+        clouds.extend(ex.clouds);
+    }
+    // The evaluator on every held-out attempt.
+    let mut scores = Vec::with_capacity(items.len());
+    for chunk in items.chunks(BATCH) {
+        let pts: Vec<Vec<[f32; 3]>> = chunk.iter().map(|g| clouds[g.cloud].points.clone()).collect();
+        let (r, t) = grasp_tensors(&chunk.iter().map(|g| (g.rotation, g.translation)).collect::<Vec<_>>(), &dev)?;
+        scores.extend(evaluator.scores(&points_tensor(&pts, &dev)?, &r, &t)?);
+    }
+    let labels: Vec<u8> = items.iter().map(|g| g.label).collect();
+    let mut out = SixDofEval { evaluator: metrics_of(&scores, &labels, 0.5), clouds: 0, positives: 0, covered: 0, refined_clouds: 0, refined: 0, mean_before: 0.0, mean_after: 0.0, improved: 0.0, largest_step: 0.0 };
+    // Coverage and refinement per cloud with a successful attempt.
+    let (mut before, mut after, mut up) = (0.0, 0.0, 0usize);
+    for (ci, cloud) in clouds.iter().enumerate() {
+        let wins: Vec<_> = items.iter().filter(|g| g.cloud == ci && g.label == 1).map(|g| (g.rotation, g.translation)).collect();
+        if wins.is_empty() || req.samples == 0 {
+            continue;
+        }
+        let xyz = points_tensor(&vec![cloud.points.clone(); req.samples], &dev)?;
+        let seed = crate::rng::derive_index(crate::rng::derive(req.split_seed, "6gn-coverage"), ci as u64);
+        let (r, t) = sampler.decode(&xyz, &standard_normal(seed, req.samples, sampler.latent())?)?;
+        let (r, t): (Vec<Vec<Vec<f32>>>, Vec<Vec<f32>>) = (r.to_vec3()?, t.to_vec2()?);
+        let samples: Vec<([[f32; 3]; 3], [f32; 3])> = r.iter().zip(&t).map(|(r, t)| (std::array::from_fn(|i| [r[i][0], r[i][1], r[i][2]]), [t[0], t[1], t[2]])).collect();
+        out.clouds += 1;
+        out.positives += wins.len();
+        out.covered += wins.iter().filter(|w| samples.iter().any(|s| covers(s, w))).count();
+        if out.refined_clouds < req.refine_clouds {
+            let refined = evaluator.refine(&xyz, &samples, &RefineConfig::default())?;
+            out.refined_clouds += 1;
+            out.refined += samples.len();
+            before += refined.start_score.iter().map(|&s| s as f64).sum::<f64>();
+            after += refined.score.iter().map(|&s| s as f64).sum::<f64>();
+            up += refined.score.iter().zip(&refined.start_score).filter(|(a, b)| a > b).count();
+            out.largest_step = out.largest_step.max(refined.largest_step as f64);
+        }
+    }
+    if out.refined > 0 {
+        let n = out.refined as f64;
+        (out.mean_before, out.mean_after, out.improved) = (before / n, after / n, up as f64 / n);
+    }
+    Ok(out)
+}
+
+/// The result as CSV, one metric a row.
+pub fn csv(e: &SixDofEval) -> String {
+    let m = &e.evaluator;
+    let f = |x: Option<f64>| x.map(|v| format!("{v:.4}")).unwrap_or_default();
+    let mut s = String::from("metric,value\n");
+    let _ = writeln!(s, "evaluator_attempts,{}\nevaluator_positives,{}\nevaluator_auc,{}\nevaluator_accuracy,{:.4}\nevaluator_precision,{}\nevaluator_recall,{}", m.n, m.positives, f(m.auc), m.accuracy, f(m.precision), f(m.recall));
+    let share = if e.positives > 0 { e.covered as f64 / e.positives as f64 } else { f64::NAN };
+    let _ = writeln!(s, "coverage_clouds,{}\ncoverage_positives,{}\ncoverage_covered,{}\ncoverage,{share:.4}", e.clouds, e.positives, e.covered);
+    let _ = writeln!(s, "refine_clouds,{}\nrefine_grasps,{}\nrefine_mean_before,{:.4}\nrefine_mean_after,{:.4}\nrefine_improved_share,{:.4}\nrefine_largest_step_m,{:.5}", e.refined_clouds, e.refined, e.mean_before, e.mean_after, e.improved, e.largest_step);
+    s
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn coverage_takes_distance_angle_and_the_finger_swap() {
+        let eye = [[1f32, 0., 0.], [0., 1., 0.], [0., 0., 1.]];
+        let g = (eye, [0f32, 0., 0.]);
+        assert!(covers(&(eye, [0.009, 0., 0.]), &g));
+        assert!(!covers(&(eye, [0.011, 0., 0.]), &g), "too far");
+        let turn = |deg: f32| {
+            let (c, s) = (deg.to_radians().cos(), deg.to_radians().sin());
+            [[c, -s, 0.], [s, c, 0.], [0., 0., 1.]]
+        };
+        assert!(covers(&(turn(14.0), [0.; 3]), &g));
+        assert!(!covers(&(turn(16.0), [0.; 3]), &g), "turned too far");
+        assert!(covers(&(turn(180.0), [0.; 3]), &g), "the fingers swapped: the same grasp");
+        assert!(covers(&(turn(170.0), [0.; 3]), &g));
+        assert!(!covers(&(turn(90.0), [0.; 3]), &g));
+    }
+}
