@@ -376,6 +376,9 @@ pub enum Command {
         /// Grasps sampled per held-out cloud.
         #[arg(long, default_value_t = 100)]
         samples: usize,
+        /// Held-out clouds sampled for coverage (the first ones with a successful attempt).
+        #[arg(long, default_value_t = 100)]
+        max_clouds: usize,
         /// Clouds whose samples are refined.
         #[arg(long, default_value_t = 10)]
         refine_clouds: usize,
@@ -522,11 +525,11 @@ pub fn run(cli: Cli) -> Result<()> {
             print!("{text}");
             write_creating_parent(&out, &text)
         }
-        Command::EvaluateSixDof { data, sampler, evaluator, val_fraction, samples, refine_clouds, out, jobs, world } => {
+        Command::EvaluateSixDof { data, sampler, evaluator, val_fraction, samples, max_clouds, refine_clouds, out, jobs, world } => {
             use clutterbench::train::sixdof_eval;
             let (blocks, world) = (world.blocks()?, world.world());
             let split_seed = clutterbench::train::fit::FitConfig::default().split_seed;
-            let e = sixdof_eval::run(&sixdof_eval::SixDofEvalRequest { data, sampler, evaluator, split_seed, val_fraction, samples, refine_clouds, jobs, blocks: &blocks, world })?;
+            let e = sixdof_eval::run(&sixdof_eval::SixDofEvalRequest { data, sampler, evaluator, split_seed, val_fraction, samples, max_clouds, refine_clouds, jobs, blocks: &blocks, world })?;
             let text = sixdof_eval::csv(&e);
             print!("{text}");
             write_creating_parent(&out, &text)

@@ -3,7 +3,7 @@
 //! - the evaluator's ROC-AUC, accuracy and precision on every held-out attempt;
 //! - the sampler's coverage: the share of held-out successful grasps within 1 cm and 15
 //!   degrees (either finger order) of at least one of `samples` grasps drawn from the prior
-//!   on their cloud (the public paper's coverage measure);
+//!   on their cloud (the public paper's coverage measure), on the first `max_clouds` clouds;
 //! - refinement: the evaluator's mean success probability of sampled grasps before and after
 //!   refinement (the kept grasp of each trajectory), on the first `refine_clouds` clouds.
 use super::examples::{self, DatasetFiles, Needs};
@@ -41,6 +41,8 @@ pub struct SixDofEvalRequest<'a> {
     pub val_fraction: f64,
     /// Samples drawn per cloud for coverage and refinement.
     pub samples: usize,
+    /// Clouds sampled for coverage (the first ones with a successful attempt, in dataset order).
+    pub max_clouds: usize,
     /// Clouds whose samples are refined (refinement costs 10 forward and backward passes).
     pub refine_clouds: usize,
     /// Worker threads for regeneration.
@@ -125,7 +127,7 @@ pub fn run(req: &SixDofEvalRequest<'_>) -> Result<SixDofEval> {
     let (mut before, mut after, mut up) = (0.0, 0.0, 0usize);
     for (ci, cloud) in clouds.iter().enumerate() {
         let wins: Vec<_> = items.iter().filter(|g| g.cloud == ci && g.label == 1).map(|g| (g.rotation, g.translation)).collect();
-        if wins.is_empty() || req.samples == 0 {
+        if wins.is_empty() || req.samples == 0 || out.clouds == req.max_clouds {
             continue;
         }
         let xyz = points_tensor(&vec![cloud.points.clone(); req.samples], &dev)?;
