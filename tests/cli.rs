@@ -200,7 +200,8 @@ fn every_learned_planner_runs_on_block_normal_with_the_committed_weights() {
 /// `6gn` through the CLI on block-normal (3 trials), on seeded small networks (the committed
 /// weights come with the 6gn training): rows are well formed, every candidate was sampled by
 /// the VAE and checked for collisions, and the ranking puts collision-free candidates scoring
-/// at least 0.8 first, then the rest, best first.
+/// at least 0.8 first, then the other collision-free ones, then the colliding ones, each tier
+/// best first.
 #[test]
 fn sixdof_graspnet_runs_on_block_normal() {
     use clutterbench::nn::checkpoint::{save, Provenance};
@@ -231,7 +232,8 @@ fn sixdof_graspnet_runs_on_block_normal() {
         assert!(!cands.is_empty());
         let key = |r: &csv::StringRecord| {
             let s: f64 = r[score].parse().unwrap();
-            (!(&r[collides] == "0" && s >= 0.8) as u8, -s)
+            let free = &r[collides] == "0";
+            (if free && s >= 0.8 { 0 } else if free { 1 } else { 2 }, -s)
         };
         assert!(cands.windows(2).all(|w| key(&w[0]) <= key(&w[1])), "trial {t}: not in 6gn's order");
         assert!(cands.iter().all(|r| &r[sampler] == "6gn_vae" && !r[collides].is_empty()));

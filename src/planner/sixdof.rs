@@ -5,9 +5,10 @@
 //! trajectory kept), the opening fitted to the observed cloud, and the GSP planners' collision
 //! check (the scene mesh reconstructed from the depth image).
 //!
-//! Ranking: the collision-free candidates scoring at least 0.8 first, best first; then every
-//! other candidate, best first (so the harness executes the best collision-free grasp above
-//! the threshold, else the best remaining one, colliding or not).
+//! Ranking: the collision-free candidates scoring at least 0.8 first, best first; then the
+//! other collision-free ones, best first; then the colliding ones. So the harness executes the
+//! best collision-free grasp above the threshold, else the best collision-free one (an
+//! evaluator that never reaches 0.8 still has its collision filter), else the best of all.
 //!
 //! Option `refine=K` refines only the trial's K best samples (by the evaluator's first score,
 //! over every target instance); the default refines all of them, as published. Refinement is
@@ -140,8 +141,13 @@ impl Planner for SixDofPlanner {
             }
             lap.lap(&mut times.collision);
         }
-        let first = |c: &Candidate| !(c.collides == Some(false) && c.score >= THRESHOLD);
-        out.sort_by(|a, b| first(a).cmp(&first(b)).then(b.score.total_cmp(&a.score)));
+        // Tier 0: collision-free at or above the threshold; 1: other collision-free; 2: the rest.
+        let tier = |c: &Candidate| match (c.collides == Some(false), c.score >= THRESHOLD) {
+            (true, true) => 0,
+            (true, false) => 1,
+            (false, _) => 2,
+        };
+        out.sort_by(|a, b| tier(a).cmp(&tier(b)).then(b.score.total_cmp(&a.score)));
         Ok(out)
     }
 
