@@ -2,7 +2,8 @@
 //! turning arguments into library calls.
 use anyhow::{bail, Context, Result};
 use clap::{Args, Parser, Subcommand};
-use clutterbench::sim::camera::{CameraConfig, DepthNoise};
+use clutterbench::sim::camera::CameraConfig;
+use clutterbench::sim::depth_noise::DepthNoise;
 use clutterbench::sim::scenario::Scenario;
 use clutterbench::sim::scene::{Scene, SettleConfig};
 use std::path::PathBuf;
@@ -52,19 +53,27 @@ pub struct CameraArgs {
     /// Image height in pixels.
     #[arg(long, default_value_t = 480, value_parser = clap::value_parser!(u32).range(16..=4096))]
     pub height: u32,
-    /// Add depth noise (Gaussian growing with z^2, plus dropout at depth edges).
-    #[arg(long)]
+    /// Add depth noise (Gaussian growing with z^2, plus dropout at depth edges): the same as
+    /// --noise-model d415.
+    #[arg(long, conflicts_with = "noise_model")]
     pub noise: bool,
+    /// Depth-noise model: none, d415 (as --noise) or giga (Dex-Net / GIGA: the image scaled by
+    /// one Gamma(1000, 0.001) factor, plus spatially correlated noise of 5 mm).
+    #[arg(long, value_name = "MODEL", value_parser = |s: &str| DepthNoise::by_name(s).map(NoiseArg).map_err(|e| e.to_string()))]
+    pub noise_model: Option<NoiseArg>,
 }
+
+/// A parsed --noise-model (None: no noise).
+#[derive(Clone, Debug)]
+pub struct NoiseArg(Option<DepthNoise>);
 
 impl CameraArgs {
     fn config(&self) -> CameraConfig {
-        CameraConfig {
-            width: self.width as usize,
-            height: self.height as usize,
-            noise: self.noise.then(DepthNoise::default),
-            ..CameraConfig::default()
-        }
+        let noise = match &self.noise_model {
+            Some(NoiseArg(model)) => *model,
+            None => self.noise.then(|| DepthNoise::D415(Default::default())),
+        };
+        CameraConfig { width: self.width as usize, height: self.height as usize, noise, ..CameraConfig::default() }
     }
 }
 

@@ -1,6 +1,8 @@
 //! The single-view depth camera, by ray casting (`mj_multiRay`; no OpenGL, no display):
 //! z-depth, geom ids (hence perfect instance masks), a Lambert-shaded RGB image from geom
-//! colours for people to look at, an optional depth-noise model, and back-projection.
+//! colours for people to look at, an optional depth-noise model ([`super::depth_noise`]), and
+//! back-projection.
+use super::depth_noise::DepthNoise;
 use super::world::Layout;
 use crate::math::{pose_from_pos_mat, Pose};
 use crate::observation::{Intrinsics, Observation, NO_INSTANCE};
@@ -9,27 +11,7 @@ use mujoco_rs::prelude::*;
 use mujoco_rs::wrappers::mj_model::traits::ModelType;
 use nalgebra::{Matrix3, Vector3};
 use rand::Rng;
-use rand_distr::{Distribution, Normal};
 use serde::Serialize;
-
-/// Depth noise: Gaussian with a depth-squared standard deviation (structured-light sensors'
-/// error grows with z^2), plus dropout of pixels at depth edges.
-#[derive(Clone, Copy, Debug, Serialize)]
-pub struct DepthNoise {
-    /// Standard deviation at 1 m, metres (sigma(z) = sigma_at_1m * z^2).
-    pub sigma_at_1m: f64,
-    /// Depth jump to a 4-neighbour that marks an edge pixel, metres.
-    pub edge_jump: f64,
-    /// Probability that an edge pixel returns no depth.
-    pub edge_dropout: f64,
-}
-
-impl Default for DepthNoise {
-    fn default() -> Self {
-        // About 1.5 mm at the workspace's 0.8 m range, like a D415 at close range.
-        DepthNoise { sigma_at_1m: 0.0025, edge_jump: 0.01, edge_dropout: 0.5 }
-    }
-}
 
 /// Camera settings.
 #[derive(Clone, Copy, Debug, Serialize)]
@@ -38,7 +20,7 @@ pub struct CameraConfig {
     pub width: usize,
     /// Image height, pixels.
     pub height: usize,
-    /// Optional depth noise.
+    /// Optional depth noise (none, d415 or giga).
     pub noise: Option<DepthNoise>,
     /// Farthest depth returned, metres.
     pub max_depth: f64,
@@ -136,41 +118,9 @@ pub fn render<M: ModelType, R: Rng>(data: &mut MjData<M>, layout: &Layout, cfg: 
         }
     }
     if let Some(noise) = cfg.noise {
-        apply_noise(&mut depth, k.width, k.height, &noise, rng);
+        noise.apply(&mut depth, k.width, k.height, rng);
     }
     Ok(Frame { intrinsics: k, world_from_camera, depth, instance_mask, geom, rgb })
-}
-
-/// Gaussian depth noise plus edge dropout, in place.
-pub fn apply_noise<R: Rng>(depth: &mut [f32], width: usize, height: usize, noise: &DepthNoise, rng: &mut R) {
-    let clean = depth.to_vec();
-    let unit = Normal::new(0.0, 1.0).expect("valid normal");
-    for v in 0..height {
-        for u in 0..width {
-            let i = v * width + u;
-            let z = clean[i];
-            if z <= 0.0 {
-                continue;
-            }
-            let mut edge = false;
-            for (du, dv) in [(-1i64, 0i64), (1, 0), (0, -1), (0, 1)] {
-                let (uu, vv) = (u as i64 + du, v as i64 + dv);
-                if uu < 0 || vv < 0 || uu >= width as i64 || vv >= height as i64 {
-                    continue;
-                }
-                let zn = clean[vv as usize * width + uu as usize];
-                if zn <= 0.0 || (zn - z).abs() as f64 > noise.edge_jump {
-                    edge = true;
-                }
-            }
-            if edge && rng.gen::<f64>() < noise.edge_dropout {
-                depth[i] = 0.0;
-                continue;
-            }
-            let sigma = noise.sigma_at_1m * (z as f64).powi(2);
-            depth[i] = (z as f64 + sigma * unit.sample(rng)).max(0.0) as f32;
-        }
-    }
 }
 
 /// The planner's view of a frame.

@@ -3,6 +3,7 @@
 pub mod mjcf;
 pub mod world;
 pub mod camera;
+pub mod depth_noise;
 pub mod disturbance;
 pub mod error;
 pub mod execute;
