@@ -2,6 +2,7 @@
 //! turning arguments into library calls.
 use anyhow::{bail, Context, Result};
 use clap::{Args, Parser, Subcommand};
+use clutterbench::harness::object_source::ObjectSource;
 use clutterbench::sim::camera::CameraConfig;
 use clutterbench::sim::depth_noise::DepthNoise;
 use clutterbench::sim::scenario::Scenario;
@@ -25,22 +26,12 @@ pub struct ObjectArgs {
 }
 
 impl ObjectArgs {
-    fn root(&self) -> PathBuf {
-        self.objects.clone().unwrap_or_else(clutterbench::objects::library_dir)
-    }
-
-    /// The set folder as recorded in run manifests: relative to the shipped library when it is
-    /// the shipped one, so a run folder resumes from any clone.
-    fn manifest_dir(&self, scenario: Scenario) -> PathBuf {
-        match &self.objects {
-            None => PathBuf::from("objects").join(scenario.object_set()),
-            Some(root) => std::path::absolute(root).unwrap_or_else(|_| root.clone()).join(scenario.object_set()),
-        }
+    fn source(&self) -> ObjectSource {
+        ObjectSource { root: self.objects.clone() }
     }
 
     fn load(&self, scenario: Scenario) -> Result<Vec<clutterbench::objects::ObjectKind>> {
-        let dir = self.root().join(scenario.object_set());
-        Ok(clutterbench::objects::load_set(&dir).with_context(|| format!("loading the '{}' object set (--objects)", scenario.object_set()))?)
+        self.source().load(scenario)
     }
 }
 
@@ -202,6 +193,10 @@ pub enum Command {
         /// weights/<net>.safetensors unless e.g. `g2n2:weights=PATH,encoder=PATH,completion=PATH`.
         #[arg(long)]
         planner: String,
+        /// The planner's name in trials.csv, summary.csv and tables [default: its own name]
+        /// (e.g. to tell two weights of one planner apart).
+        #[arg(long)]
+        label: Option<String>,
         /// Scenario name (see `clutterbench scenarios`).
         #[arg(long)]
         scenario: Scenario,
@@ -504,22 +499,9 @@ pub fn run(cli: Cli) -> Result<()> {
             Ok(())
         }
         Command::Table { runs, out, name, order } => {
-            use clutterbench::harness::collect;
-            let files = collect::find_summaries(&runs)?;
-            let table = collect::table(collect::read_summaries(&files)?, &order)?;
-            std::fs::create_dir_all(&out).with_context(|| format!("creating {}", out.display()))?;
-            for p in clutterbench::report::write_all(&table, &out, &name)? {
+            let names = clutterbench::harness::collect::TableNames::stem(&name);
+            for p in clutterbench::harness::collect::write_tables(&runs, &out, &names, &order)? {
                 println!("wrote {}", p.display());
-            }
-            // Beside the success table: outcomes, planning time per phase, disturbance, and
-            // g2n2 against every other planner on the same trials.
-            use clutterbench::harness::cells;
-            let runs = cells::read_runs(&runs, &order)?;
-            let all: Vec<cells::Cell> = runs.iter().filter_map(|r| cells::Cell::of(r)).collect();
-            let comparisons = cells::against(&runs, "g2n2")?;
-            for (file, text) in [(format!("{name}-cells.csv"), cells::cells_csv(&all)), (format!("{name}-details.md"), cells::cells_markdown(&all, &comparisons))] {
-                clutterbench::report::write_atomic(&out.join(&file), text.as_bytes())?;
-                println!("wrote {}", out.join(&file).display());
             }
             Ok(())
         }
@@ -564,13 +546,14 @@ pub fn run(cli: Cli) -> Result<()> {
             }
             Ok(())
         }
-        Command::Run { planner, scenario, trials, seed, out, jobs, candidates, objects, camera, force_resume, save_candidates } => {
+        Command::Run { planner, label, scenario, trials, seed, out, jobs, candidates, objects, camera, force_resume, save_candidates } => {
             let planner = clutterbench::planner::by_name(&planner)?;
             let kinds = objects.load(scenario)?;
             let req = clutterbench::harness::runner::RunRequest {
                 planner: planner.as_ref(),
+                label,
                 scenario,
-                trials,
+                trials: clutterbench::harness::trial_set::TrialSet::all(trials),
                 seed,
                 out: out.clone(),
                 jobs,
@@ -579,7 +562,7 @@ pub fn run(cli: Cli) -> Result<()> {
                 settle: SettleConfig::default(),
                 exec: clutterbench::sim::execute::ExecConfig::default(),
                 kinds: &kinds,
-                objects_dir: objects.manifest_dir(scenario),
+                objects_dir: objects.source().manifest_dir(scenario),
                 force_resume,
                 save_candidates,
             };

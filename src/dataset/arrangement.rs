@@ -111,6 +111,21 @@ impl Shard {
         Ok(Shard { index: k, count: n })
     }
 
+    /// Parses `K/N` with K counted from 1, as a cluster job array numbers its tasks
+    /// (`clutterbench suite --shard`); the slice is the same as `parse` of `K-1/N`.
+    pub fn parse_one_based(s: &str) -> Result<Shard> {
+        let parsed = s.split_once('/').and_then(|(k, n)| Some((k.trim().parse::<usize>().ok()?, n.trim().parse::<usize>().ok()?)));
+        match parsed {
+            Some((k, n)) if n > 0 && (1..=n).contains(&k) => Ok(Shard { index: k - 1, count: n }),
+            _ => bail!("--shard '{s}': expected K/N with 1 <= K <= N, e.g. 1/16"),
+        }
+    }
+
+    /// `K/N` with K counted from 1 (what `parse_one_based` reads).
+    pub fn one_based(&self) -> String {
+        format!("{}/{}", self.index + 1, self.count)
+    }
+
     /// True when arrangement `a` belongs to this shard.
     pub fn contains(&self, a: usize) -> bool {
         a % self.count == self.index
@@ -228,6 +243,9 @@ mod tests {
             assert_eq!(shards.iter().filter(|s| s.contains(a)).count(), 1);
         }
         assert!(Shard::parse("3/3").is_err() && Shard::parse("x").is_err() && Shard::parse("1/0").is_err());
+        assert_eq!(Shard::parse_one_based("3/3").unwrap(), Shard::parse("2/3").unwrap());
+        assert_eq!(Shard::parse_one_based("1/16").unwrap().one_based(), "1/16");
+        assert!(Shard::parse_one_based("0/3").is_err() && Shard::parse_one_based("4/3").is_err() && Shard::parse_one_based("1/0").is_err());
         let counts: Vec<usize> = (0..200).map(|a| cfg.object_count(a)).collect();
         assert!(counts.iter().all(|&n| (10..=35).contains(&n)) && counts.contains(&10) && counts.contains(&35));
         assert!(CollectConfig { samplers: vec![("vae".into(), 1.0)], ..Default::default() }.validate().unwrap_err().to_string().contains("--samplers"));

@@ -1,10 +1,14 @@
-//! Gathers the summary.csv of many run folders into one result table.
+//! Gathers the summary.csv of many run folders into one result table, and writes every table
+//! of a set of runs ([`write_tables`]: the `table` command's, a suite's and a merge's).
+use super::cells;
 use crate::report::table::{ResultTable, SummaryRow};
 use crate::sim::scenario::Scenario;
 use anyhow::{bail, Context, Result};
 use std::path::{Path, PathBuf};
 
-/// Every summary.csv below `root` (any depth), in sorted path order.
+/// Every run folder's summary.csv below `root` (any depth), in sorted path order. A run
+/// folder holds trials.csv beside it; other summary.csv files (a suite folder's table,
+/// sample-quality's) are not runs.
 pub fn find_summaries(root: &Path) -> Result<Vec<PathBuf>> {
     let mut out = Vec::new();
     let mut stack = vec![root.to_path_buf()];
@@ -14,7 +18,7 @@ pub fn find_summaries(root: &Path) -> Result<Vec<PathBuf>> {
             let p = e?.path();
             if p.is_dir() {
                 stack.push(p);
-            } else if p.file_name().is_some_and(|n| n == "summary.csv") {
+            } else if p.file_name().is_some_and(|n| n == "summary.csv") && p.with_file_name("trials.csv").exists() {
                 out.push(p);
             }
         }
@@ -54,4 +58,40 @@ pub fn table(rows: Vec<SummaryRow>, planner_order: &[String]) -> Result<ResultTa
         }
     }
     Ok(ResultTable::with_order(planners, scenarios, rows)?)
+}
+
+/// File names of the tables [`write_tables`] writes into one folder.
+pub struct TableNames {
+    /// Stem of the success tables (STEM.md, STEM.tex) and of the details (STEM-cells.csv,
+    /// STEM-details.md).
+    pub stem: String,
+    /// File name of the success table as CSV: STEM.csv for `table`, summary.csv in a suite
+    /// folder.
+    pub csv: String,
+}
+
+impl TableNames {
+    /// STEM.csv, STEM.md, STEM.tex, STEM-cells.csv, STEM-details.md.
+    pub fn stem(stem: &str) -> TableNames {
+        TableNames { stem: stem.to_string(), csv: format!("{stem}.csv") }
+    }
+}
+
+/// Writes every table of the runs below `runs` into `out` (created if missing): the success
+/// table in CSV, Markdown and LaTeX; beside it the outcome counts, planning time per phase,
+/// disturbance, and g2n2 against every other planner on the same trials. Planners in `order`
+/// come first. Returns the files written.
+pub fn write_tables(runs: &Path, out: &Path, names: &TableNames, order: &[String]) -> Result<Vec<PathBuf>> {
+    let table = table(read_summaries(&find_summaries(runs)?)?, order)?;
+    std::fs::create_dir_all(out).with_context(|| format!("creating {}", out.display()))?;
+    let ext_path = |ext: &str| if ext == "csv" { out.join(&names.csv) } else { out.join(format!("{}.{ext}", names.stem)) };
+    let mut written = crate::report::write_all_named(&table, ext_path)?;
+    let runs = cells::read_runs(runs, order)?;
+    let all: Vec<cells::Cell> = runs.iter().filter_map(|r| cells::Cell::of(r)).collect();
+    let comparisons = cells::against(&runs, "g2n2")?;
+    for (file, text) in [(format!("{}-cells.csv", names.stem), cells::cells_csv(&all)), (format!("{}-details.md", names.stem), cells::cells_markdown(&all, &comparisons))] {
+        crate::report::write_atomic(&out.join(&file), text.as_bytes())?;
+        written.push(out.join(file));
+    }
+    Ok(written)
 }

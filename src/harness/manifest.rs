@@ -31,12 +31,20 @@ pub struct Manifest {
     pub planner: String,
     /// The planner's own settings (`Planner::config`; null when it has none).
     pub planner_config: Value,
+    /// The name the rows and tables give the planner when it is not `planner` (a suite's
+    /// label, `run --label`); absent otherwise.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub label: Option<String>,
     /// sha256 of each weights file the planner loads, by file name.
     pub weights: BTreeMap<String, String>,
     /// Scenario name.
     pub scenario: String,
     /// Base seed S0.
     pub seed: u64,
+    /// The slice of the trials the folder holds, `K/N` with K from 1 (`suite --shard`);
+    /// absent for a whole run.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub shard: Option<String>,
     /// Candidates per target instance.
     pub candidates: usize,
     /// Object set folder.
@@ -56,6 +64,23 @@ pub struct Manifest {
     /// Resumes forced past a difference, oldest first. Not compared.
     #[serde(default)]
     pub forced_resumes: Vec<ForcedResume>,
+    /// The shard folders `merge` joined into this one, in shard order. Not compared.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub merged_shards: Vec<MergedShard>,
+}
+
+/// Fields of the manifest that are history, not configuration: never compared.
+const HISTORY: [&str; 2] = ["forced_resumes", "merged_shards"];
+
+/// One shard folder that `merge` took a run's rows from.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct MergedShard {
+    /// `K/N`, K from 1.
+    pub shard: String,
+    /// The shard's suite folder, as given to `merge`.
+    pub folder: String,
+    /// Rows taken from it.
+    pub trials: usize,
 }
 
 /// One `--force-resume` past a differing manifest.
@@ -105,19 +130,27 @@ pub enum Admission {
         differences: Vec<String>,
         /// The folder's earlier forced resumes (empty for an old-format run.json).
         earlier: Vec<ForcedResume>,
+        /// The shards the folder was merged from (kept: its rows still come from them).
+        merged: Vec<MergedShard>,
     },
 }
 
 /// The field-by-field differences between the folder's manifest and the command's, nested
 /// objects compared key by key ("exec.t_close: folder has 0.5, command asks 0.8").
-/// `forced_resumes` is history, not configuration, and is skipped.
+/// `forced_resumes` and `merged_shards` are history, not configuration, and are skipped.
 pub fn differences(folder: &Value, command: &Value) -> Vec<String> {
+    differences_between(folder, command, ("folder has", "command asks"))
+}
+
+/// [`differences`] worded with other names for the two sides, e.g. ("shard 1/2 has",
+/// "shard 2/2 has"): "seed: shard 1/2 has 1, shard 2/2 has 2".
+pub fn differences_between(a: &Value, b: &Value, words: (&str, &str)) -> Vec<String> {
     let mut out = Vec::new();
-    diff_into("", folder, command, &mut out);
+    diff_into("", a, b, words, &mut out);
     out
 }
 
-fn diff_into(at: &str, a: &Value, b: &Value, out: &mut Vec<String>) {
+fn diff_into(at: &str, a: &Value, b: &Value, words: (&str, &str), out: &mut Vec<String>) {
     match (a, b) {
         (Value::Object(x), Value::Object(y)) => {
             let keys: std::collections::BTreeSet<&String> = x.keys().chain(y.keys()).collect();
@@ -125,17 +158,17 @@ fn diff_into(at: &str, a: &Value, b: &Value, out: &mut Vec<String>) {
             let mut ordered: Vec<&String> = y.keys().collect();
             ordered.extend(keys.into_iter().filter(|k| !y.contains_key(*k)));
             for k in ordered {
-                if at.is_empty() && k == "forced_resumes" {
+                if at.is_empty() && HISTORY.contains(&k.as_str()) {
                     continue;
                 }
                 let path = if at.is_empty() { k.clone() } else { format!("{at}.{k}") };
                 match (x.get(k), y.get(k)) {
-                    (Some(va), Some(vb)) => diff_into(&path, va, vb, out),
-                    (va, vb) => out.push(format!("{path}: folder has {}, command asks {}", shown(va), shown(vb))),
+                    (Some(va), Some(vb)) => diff_into(&path, va, vb, words, out),
+                    (va, vb) => out.push(format!("{path}: {} {}, {} {}", words.0, shown(va), words.1, shown(vb))),
                 }
             }
         }
-        _ if a != b => out.push(format!("{at}: folder has {a}, command asks {b}")),
+        _ if a != b => out.push(format!("{at}: {} {a}, {} {b}", words.0, words.1)),
         _ => {}
     }
 }
@@ -159,14 +192,14 @@ pub fn admit(path: &Path, want: &Manifest, force: bool) -> Result<Admission> {
     // Both sides through the same text form, so a float parsed back compares equal.
     let command: Value = serde_json::from_str(&serde_json::to_string(want)?)?;
     let diffs = differences(&folder, &command);
-    let earlier = match serde_json::from_value::<Manifest>(folder) {
-        Ok(m) => m.forced_resumes,
-        Err(_) if force => Vec::new(),
+    let (earlier, merged) = match serde_json::from_value::<Manifest>(folder) {
+        Ok(m) => (m.forced_resumes, m.merged_shards),
+        Err(_) if force => (Vec::new(), Vec::new()),
         Err(_) => return Err(ResumeError::OldFormat { dir }.into()),
     };
     match (diffs.is_empty(), force) {
         (true, _) => Ok(Admission::Same),
-        (false, true) => Ok(Admission::Forced { differences: diffs, earlier }),
+        (false, true) => Ok(Admission::Forced { differences: diffs, earlier, merged }),
         (false, false) => Err(ResumeError::Differs { dir, differences: diffs }.into()),
     }
 }
@@ -178,13 +211,24 @@ pub fn record(path: &Path, want: &Manifest, admission: Admission, kept_trials: u
     let manifest = match admission {
         Admission::Same => return Ok(()),
         Admission::New => want.clone(),
-        Admission::Forced { differences, mut earlier } => {
+        Admission::Forced { differences, mut earlier, merged } => {
             earlier.push(ForcedResume { commit: GIT_COMMIT.into(), dirty: git_dirty(), at_utc: utc_now(), kept_trials, differences });
-            Manifest { forced_resumes: earlier, ..want.clone() }
+            Manifest { forced_resumes: earlier, merged_shards: merged, ..want.clone() }
         }
     };
-    crate::report::write_atomic(path, (serde_json::to_string_pretty(&manifest)? + "\n").as_bytes())?;
+    write(path, &manifest)
+}
+
+/// Writes `manifest` to `path` (run.json) atomically.
+pub fn write(path: &Path, manifest: &Manifest) -> Result<()> {
+    crate::report::write_atomic(path, (serde_json::to_string_pretty(manifest)? + "\n").as_bytes())?;
     Ok(())
+}
+
+/// Reads a run folder's run.json.
+pub fn read(path: &Path) -> Result<Manifest> {
+    let text = std::fs::read_to_string(path).with_context(|| format!("reading {}", path.display()))?;
+    serde_json::from_str(&text).with_context(|| format!("{} is not a run manifest of this clutterbench", path.display()))
 }
 
 /// sha256 (lowercase hex) of each file, by file name. Two files with the same name are an
@@ -194,12 +238,16 @@ pub fn weights_sha256(paths: &[PathBuf]) -> Result<BTreeMap<String, String>> {
     for p in paths {
         let name = p.file_name().map(|n| n.to_string_lossy().to_string()).unwrap_or_else(|| p.display().to_string());
         let bytes = std::fs::read(p).with_context(|| format!("reading weights file {}", p.display()))?;
-        let hex: String = Sha256::digest(&bytes).iter().map(|b| format!("{b:02x}")).collect();
-        if out.insert(name.clone(), hex).is_some() {
+        if out.insert(name.clone(), sha256_hex(&bytes)).is_some() {
             anyhow::bail!("two weights files are named '{name}'; rename one so run.json can tell them apart");
         }
     }
     Ok(out)
+}
+
+/// sha256 of `bytes`, lowercase hex.
+pub fn sha256_hex(bytes: &[u8]) -> String {
+    Sha256::digest(bytes).iter().map(|b| format!("{b:02x}")).collect()
 }
 
 /// Now, UTC, as RFC 3339 with seconds ("2025-01-31T12:00:00Z").

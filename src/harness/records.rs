@@ -1,5 +1,6 @@
 //! trials.csv rows, errors.log lines and summary.csv. One row per trial, appended and flushed
 //! as each trial finishes; summary.csv is derived from the rows and rewritten after every trial.
+use super::trial_set::TrialSet;
 use crate::report::table::SummaryRow;
 use crate::sim::execute::Outcome;
 use anyhow::{bail, Context, Result};
@@ -244,10 +245,11 @@ impl TrialWriter {
     }
 }
 
-/// The summary of trials 0..n of one scenario and planner (rows beyond n, from a longer
-/// earlier run into the same folder, are left out): Wilson 95% interval in percent.
-pub fn summarize(scenario: &str, planner: &str, rows: &[TrialRecord], n: u64) -> SummaryRow {
-    let rows: Vec<&TrialRecord> = rows.iter().filter(|r| r.trial < n).collect();
+/// The summary of the trials in `set` of one scenario and planner (other rows, e.g. from a
+/// longer earlier run into the same folder, are left out): Wilson 95% interval in percent.
+/// The runner and `merge` both summarise with it, so a merged summary equals a whole run's.
+pub fn summarize(scenario: &str, planner: &str, rows: &[TrialRecord], set: &TrialSet) -> SummaryRow {
+    let rows: Vec<&TrialRecord> = rows.iter().filter(|r| set.contains(r.trial)).collect();
     let successes = rows.iter().filter(|r| r.outcome == Outcome::Success).count() as u64;
     let mean_plan = if rows.is_empty() { 0.0 } else { rows.iter().map(|r| r.plan_ms).sum::<f64>() / rows.len() as f64 };
     SummaryRow::from_counts(scenario, planner, successes, rows.len() as u64, mean_plan)
@@ -259,6 +261,45 @@ pub fn write_summary(path: &Path, row: &SummaryRow) -> Result<()> {
     w.serialize(row)?;
     let bytes = w.into_inner().map_err(|e| anyhow::anyhow!("{e}"))?;
     crate::report::write_atomic(path, &bytes)?;
+    Ok(())
+}
+
+/// Writes a whole trials.csv atomically, rows in the order given: the bytes [`TrialWriter`]
+/// would have appended for them (`merge` writes its joined runs with it).
+pub fn write_trials(path: &Path, rows: &[TrialRecord]) -> Result<()> {
+    let mut w = csv::Writer::from_writer(Vec::new());
+    for r in rows {
+        w.serialize(r)?;
+    }
+    let bytes = w.into_inner().map_err(|e| anyhow::anyhow!("{e}"))?;
+    crate::report::write_atomic(path, &bytes)?;
+    Ok(())
+}
+
+/// The lines of an errors.log (header dropped), each with its trial index; none when the
+/// file does not exist.
+pub fn read_errors(path: &Path) -> Result<Vec<(u64, String)>> {
+    if !path.exists() {
+        return Ok(Vec::new());
+    }
+    let text = std::fs::read_to_string(path).with_context(|| format!("reading {}", path.display()))?;
+    let mut out = Vec::new();
+    for (k, line) in text.lines().enumerate().skip(1) {
+        let trial = line.split('\t').next().and_then(|t| t.parse().ok());
+        let trial = trial.with_context(|| format!("{}: line {} does not start with a trial index", path.display(), k + 1))?;
+        out.push((trial, line.to_string()));
+    }
+    Ok(out)
+}
+
+/// Writes a whole errors.log atomically from lines [`read_errors`] returned.
+pub fn write_errors(path: &Path, lines: &[(u64, String)]) -> Result<()> {
+    let mut text = String::from("trial\tseed\tmessage\n");
+    for (_, line) in lines {
+        text.push_str(line);
+        text.push('\n');
+    }
+    crate::report::write_atomic(path, text.as_bytes())?;
     Ok(())
 }
 

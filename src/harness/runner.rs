@@ -1,6 +1,7 @@
 //! The runner: trials in parallel (rayon, one MjData per worker), appended to trials.csv as
 //! they finish, summary.csv rewritten after every trial, and resume: rerunning the same
-//! command into the same folder keeps finished trials and runs only the missing ones.
+//! command into the same folder keeps finished trials and runs only the missing ones. A run
+//! covers a [`TrialSet`]: trials 0..n, or one shard's slice of them (`suite --shard`).
 //!
 //! A trial whose simulation fails ([`SimError`]: a diverging settle, a MuJoCo instability
 //! warning) is a `sim_error` row with its message in errors.log, and the run goes on. Any
@@ -9,6 +10,7 @@ use super::manifest::{self, Manifest};
 use super::progress::Progress;
 use super::records::{append_error, read_trials, summarize, write_summary, TrialRecord, TrialWriter};
 use super::trial::{run_trial, trial_seed, TrialContext};
+use super::trial_set::TrialSet;
 use crate::objects::ObjectKind;
 use crate::planner::{PlanConfig, Planner};
 use crate::report::table::SummaryRow;
@@ -26,10 +28,13 @@ use std::sync::Mutex;
 pub struct RunRequest<'a> {
     /// The planner.
     pub planner: &'a dyn Planner,
+    /// The planner's name in trials.csv, summary.csv and tables when not its own (a suite's
+    /// label, `run --label`).
+    pub label: Option<String>,
     /// Scenario.
     pub scenario: Scenario,
-    /// Trials 0..n.
-    pub trials: u64,
+    /// The trials: 0..n, or a shard's slice of them.
+    pub trials: TrialSet,
     /// Base seed.
     pub seed: u64,
     /// Output folder.
@@ -55,14 +60,21 @@ pub struct RunRequest<'a> {
 }
 
 impl RunRequest<'_> {
+    /// The planner's name in the rows: the label, or the planner's own name.
+    pub fn row_name(&self) -> &str {
+        self.label.as_deref().unwrap_or(self.planner.name())
+    }
+
     /// The manifest this request would write.
     pub fn manifest(&self) -> Result<Manifest> {
         Ok(Manifest {
             planner: self.planner.name().to_string(),
             planner_config: self.planner.config(),
+            label: Some(self.row_name()).filter(|l| *l != self.planner.name()).map(str::to_string),
             weights: manifest::weights_sha256(&self.planner.weights())?,
             scenario: self.scenario.name().to_string(),
             seed: self.seed,
+            shard: self.trials.is_shard().then(|| self.trials.shard.one_based()),
             candidates: self.plan.candidates_per_instance,
             objects: self.objects_dir.display().to_string(),
             camera: serde_json::to_value(self.camera)?,
@@ -72,6 +84,7 @@ impl RunRequest<'_> {
             commit: manifest::GIT_COMMIT.to_string(),
             dirty: manifest::git_dirty(),
             forced_resumes: Vec::new(),
+            merged_shards: Vec::new(),
         })
     }
 }
@@ -82,7 +95,7 @@ fn trial_row(ctx: &TrialContext<'_>, i: u64) -> Result<(TrialRecord, Option<Stri
         Ok(rec) if rec.outcome == Outcome::SimError => Ok((rec, Some("MuJoCo flagged an instability while executing the grasp".to_string()))),
         Ok(rec) => Ok((rec, None)),
         Err(e) if e.downcast_ref::<SimError>().is_some() => {
-            let mut rec = TrialRecord::new(ctx.scenario.name(), ctx.planner.name(), i, trial_seed(ctx.base_seed, ctx.scenario, i));
+            let mut rec = TrialRecord::new(ctx.scenario.name(), ctx.label, i, trial_seed(ctx.base_seed, ctx.scenario, i));
             rec.set_outcome(Outcome::SimError);
             Ok((rec, Some(format!("{e:#}"))))
         }
@@ -90,7 +103,7 @@ fn trial_row(ctx: &TrialContext<'_>, i: u64) -> Result<(TrialRecord, Option<Stri
     }
 }
 
-/// Runs (or resumes) the trials and returns the summary of trials 0..`trials`.
+/// Runs (or resumes) the trials and returns the summary of the request's trial set.
 pub fn run(req: &RunRequest<'_>) -> Result<SummaryRow> {
     if req.jobs == 0 {
         bail!("--jobs must be at least 1");
@@ -106,13 +119,14 @@ pub fn run(req: &RunRequest<'_>) -> Result<SummaryRow> {
     let writer = TrialWriter::open(&trials_path)?;
     manifest::record(&manifest_path, &want, admission, existing.len())?;
     let done: std::collections::BTreeSet<u64> = existing.iter().map(|r| r.trial).collect();
-    let todo: Vec<u64> = (0..req.trials).filter(|i| !done.contains(i)).collect();
+    let todo: Vec<u64> = req.trials.iter().filter(|i| !done.contains(i)).collect();
 
     let ctx = TrialContext {
         scenario: req.scenario,
         base_seed: req.seed,
         kinds: req.kinds,
         planner: req.planner,
+        label: req.row_name(),
         plan: req.plan,
         camera: req.camera,
         settle: req.settle,
@@ -122,18 +136,18 @@ pub fn run(req: &RunRequest<'_>) -> Result<SummaryRow> {
     if let Some(dir) = &ctx.save_candidates {
         std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
     }
-    let label = format!("{} on {}", req.planner.name(), req.scenario);
-    let in_range = existing.iter().filter(|r| r.trial < req.trials);
-    let progress = Progress::new(label, req.trials, in_range.clone().count() as u64, in_range.filter(|r| r.success == 1).count() as u64);
+    let label = format!("{} on {}", req.row_name(), req.scenario);
+    let in_range = existing.iter().filter(|r| req.trials.contains(r.trial));
+    let progress = Progress::new(label, req.trials.len(), in_range.clone().count() as u64, in_range.filter(|r| r.success == 1).count() as u64);
     struct Sink {
         writer: TrialWriter,
         rows: Vec<TrialRecord>,
         progress: Progress,
     }
     let sink = Mutex::new(Sink { writer, rows: existing, progress });
-    let (scenario, planner) = (req.scenario.name(), req.planner.name());
+    let (scenario, planner) = (req.scenario.name(), req.row_name());
     if let Ok(s) = sink.lock() {
-        write_summary(&summary_path, &summarize(scenario, planner, &s.rows, req.trials))?;
+        write_summary(&summary_path, &summarize(scenario, planner, &s.rows, &req.trials))?;
     }
     let pool = rayon::ThreadPoolBuilder::new().num_threads(req.jobs).build().map_err(|e| anyhow!("starting {} worker threads: {e}", req.jobs))?;
     pool.install(|| {
@@ -147,14 +161,14 @@ pub fn run(req: &RunRequest<'_>) -> Result<SummaryRow> {
             s.writer.append(&rec)?;
             let ok = rec.outcome == Outcome::Success;
             s.rows.push(rec);
-            write_summary(&summary_path, &summarize(scenario, planner, &s.rows, req.trials))?;
+            write_summary(&summary_path, &summarize(scenario, planner, &s.rows, &req.trials))?;
             s.progress.finish_trial(ok);
             Ok(())
         })
     })?;
     let s = sink.into_inner().map_err(|_| anyhow!("a worker panicked"))?;
     s.progress.finish();
-    Ok(summarize(scenario, planner, &s.rows, req.trials))
+    Ok(summarize(scenario, planner, &s.rows, &req.trials))
 }
 
 #[cfg(test)]
@@ -167,8 +181,9 @@ mod tests {
     fn request<'a>(planner: &'a dyn Planner, kinds: &'a [ObjectKind], out: &Path, trials: u64, jobs: usize) -> RunRequest<'a> {
         RunRequest {
             planner,
+            label: None,
             scenario: Scenario::BlockNormal,
-            trials,
+            trials: TrialSet::all(trials),
             seed: 7,
             out: out.to_path_buf(),
             jobs,

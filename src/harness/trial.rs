@@ -30,6 +30,8 @@ pub struct TrialContext<'a> {
     pub kinds: &'a [ObjectKind],
     /// The planner.
     pub planner: &'a dyn Planner,
+    /// The planner's name in the rows (its own name, or a suite's label).
+    pub label: &'a str,
     /// Planner settings.
     pub plan: PlanConfig,
     /// Camera settings.
@@ -68,7 +70,7 @@ pub fn run_trial(ctx: &TrialContext<'_>, index: u64) -> Result<TrialRecord> {
     let plan_ms = t1.elapsed().as_secs_f64() * 1e3;
 
     let t2 = Instant::now();
-    let mut rec = TrialRecord::new(ctx.scenario.name(), ctx.planner.name(), index, seed);
+    let mut rec = TrialRecord::new(ctx.scenario.name(), ctx.label, index, seed);
     rec.target_kind = scene.target_kind_name().to_string();
     rec.n_objects = scene.instances.len();
     rec.n_target_instances = scene.target_instances.len();

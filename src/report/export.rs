@@ -82,15 +82,19 @@ pub fn write_atomic(path: &Path, contents: &[u8]) -> Result<(), ReportError> {
 /// [`ReportError::Csv`] when rendering fails, [`ReportError::Io`] naming the file that could
 /// not be written.
 pub fn write_all(table: &ResultTable, dir: &Path, stem: &str) -> Result<Vec<PathBuf>, ReportError> {
+    write_all_named(table, |ext| dir.join(format!("{stem}.{ext}")))
+}
+
+/// [`write_all`] into the path `path_of(extension)` gives each format (a suite folder names
+/// its CSV summary.csv beside table.md and table.tex).
+///
+/// # Errors
+/// As [`write_all`].
+pub fn write_all_named(table: &ResultTable, path_of: impl Fn(&str) -> PathBuf) -> Result<Vec<PathBuf>, ReportError> {
     let exporters: [&dyn Exporter; 3] = [&CsvExporter, &MarkdownExporter, &LatexExporter];
     let rendered = exporters
         .iter()
-        .map(|e| {
-            Ok((
-                dir.join(format!("{stem}.{}", e.extension())),
-                e.render(table)?,
-            ))
-        })
+        .map(|e| Ok((path_of(e.extension()), e.render(table)?)))
         .collect::<Result<Vec<_>, ReportError>>()?;
     for (path, text) in &rendered {
         write_atomic(path, text.as_bytes())?;

@@ -5,7 +5,7 @@
 //! - [`export`]: the [`Exporter`] trait and atomic writing of every format.
 //! - [`markdown`], [`latex`], [`csv_export`]: one exporter per format.
 pub use error::ReportError;
-pub use export::{write_all, write_atomic, Exporter};
+pub use export::{write_all, write_all_named, write_atomic, Exporter};
 pub use table::{ResultTable, SummaryRow};
 
 pub mod csv_export;
