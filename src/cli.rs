@@ -187,6 +187,39 @@ pub enum Command {
         #[arg(long, value_delimiter = ',')]
         order: Vec<String>,
     },
+    /// Run (or resume) every (planner, scenario) pair of a suite file into
+    /// OUT/runs/LABEL/SCENARIO (as `run` would), then write OUT/table.md, table.tex and
+    /// summary.csv. Every planner is built before the first trial.
+    Suite {
+        /// The suite file (TOML; see benchmarks/suites/).
+        file: PathBuf,
+        /// Suite folder (rerunning resumes).
+        #[arg(long)]
+        out: PathBuf,
+        /// Worker threads (trials of one pair in parallel). Never changes an outcome.
+        #[arg(long, default_value_t = 1)]
+        jobs: usize,
+        /// Run only the K-th of N disjoint slices of every pair's trials (K from 1: trial i
+        /// goes to shard i mod N + 1); join the shard folders with `merge`. No tables.
+        #[arg(long, value_name = "K/N")]
+        shard: Option<String>,
+        /// Resume past a changed suite file or run.json (recorded in run.json).
+        #[arg(long)]
+        force_resume: bool,
+        #[command(flatten)]
+        objects: ObjectArgs,
+    },
+    /// Join the shard folders of one suite into the folder one unsharded run writes, tables
+    /// included; refuses shards of different suites, code, weights or settings, and missing
+    /// or overlapping trials.
+    Merge {
+        /// The shard folders (`suite --shard K/N --out DIR`), every K once.
+        #[arg(required = true)]
+        shards: Vec<PathBuf>,
+        /// Output folder.
+        #[arg(long)]
+        out: PathBuf,
+    },
     /// Run (or resume) N trials of one planner on one scenario into DIR.
     Run {
         /// Planner spec NAME[:KEY=VALUE,...] (see `clutterbench planners`); learned planners load
@@ -396,6 +429,13 @@ fn load_completion(path: &std::path::Path) -> Result<(clutterbench::dataset::Wei
     Ok((clutterbench::dataset::WeightsRef { path: path.display().to_string(), sha256 }, net))
 }
 
+/// One line per (planner, scenario) summary.
+fn print_summaries(rows: &[clutterbench::report::SummaryRow]) {
+    for s in rows {
+        println!("{} on {}: {}/{} successes = {:.1}% (95% Wilson CI {:.1}-{:.1})", s.planner, s.scenario, s.successes, s.trials, s.success_pct, s.ci95_low, s.ci95_high);
+    }
+}
+
 pub fn run(cli: Cli) -> Result<()> {
     match cli.command {
         Command::Collect { out, arrangements, attempts, seed, objects_per_scene, samplers, completion, no_shortcut, no_sleep, verify_shortcut, shard, jobs, world } => {
@@ -544,6 +584,25 @@ pub fn run(cli: Cli) -> Result<()> {
             for (name, what) in clutterbench::planner::PLANNERS {
                 println!("{name:<10} {what}");
             }
+            Ok(())
+        }
+        Command::Suite { file, out, jobs, shard, force_resume, objects } => {
+            use clutterbench::harness::suite_run;
+            let suite = clutterbench::harness::suite::Suite::load(&file)?;
+            let shard = shard.as_deref().map(clutterbench::dataset::Shard::parse_one_based).transpose()?.unwrap_or(clutterbench::dataset::Shard::ALL);
+            let rows = suite_run::run(&suite_run::SuiteRequest { suite: &suite, out: out.clone(), jobs, shard, force_resume, objects: objects.source() })?;
+            print_summaries(&rows);
+            if shard.count > 1 {
+                println!("shard {} of {} in {}; join the shards with `clutterbench merge`", shard.one_based(), file.display(), out.display());
+            } else {
+                println!("tables: {}", ["table.md", "table.tex", "summary.csv"].map(|f| out.join(f).display().to_string()).join(", "));
+            }
+            Ok(())
+        }
+        Command::Merge { shards, out } => {
+            let rows = clutterbench::harness::merge::merge(&shards, &out)?;
+            print_summaries(&rows);
+            println!("merged {} shards into {}; tables: {}", shards.len(), out.display(), out.join("table.md").display());
             Ok(())
         }
         Command::Run { planner, label, scenario, trials, seed, out, jobs, candidates, objects, camera, force_resume, save_candidates } => {

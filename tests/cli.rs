@@ -1,45 +1,14 @@
 //! The command line, end to end, on tiny runs.
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+mod common;
 
-fn bin() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_clutterbench"))
-}
-
-fn temp_dir(tag: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("clutterbench-cli-{tag}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    d
-}
-
-fn ok(out: Output) -> String {
-    assert!(out.status.success(), "command failed: {}\n{}", String::from_utf8_lossy(&out.stdout), String::from_utf8_lossy(&out.stderr));
-    String::from_utf8(out.stdout).unwrap()
-}
-
-fn err(out: Output) -> String {
-    assert!(!out.status.success(), "command should have failed");
-    String::from_utf8(out.stderr).unwrap()
-}
+use common::{bin, err, ok, outcome_columns, temp_dir};
+use std::path::Path;
 
 const HEADER: &str = "scenario,planner,trial,seed,target_kind,n_objects,n_target_instances,chosen_instance,success,outcome,score,x,y,z,qw,qx,qy,qz,width,plan_ms,sim_ms,\
 settle_ms,settle_steps,exec_steps,candidates,ik_tried,visible_targets,held_instance,\
 scene_at_rest,still_moving,redrops,off_table,exec_qw,exec_qx,exec_qy,exec_qz,tcp_error_mm,tcp_error_deg,arrived,sampler,\
 plan_sampling_ms,plan_completion_ms,plan_graphs_ms,plan_network_ms,plan_collision_ms,disturb_mean_mm,disturb_max_mm,disturb_moved";
 const OUTCOMES: [&str; 7] = ["success", "wrong_object", "empty", "ik_failed", "slipped", "sim_error", "no_grasp"];
-
-/// The columns that must not depend on --jobs or on reruns, per row, sorted by trial.
-fn outcome_columns(dir: &Path) -> Vec<Vec<String>> {
-    let mut rdr = csv::Reader::from_path(dir.join("trials.csv")).unwrap();
-    let headers = rdr.headers().unwrap().clone();
-    let idx: Vec<usize> = ["trial", "seed", "target_kind", "n_objects", "chosen_instance", "success", "outcome", "x", "qw", "width", "scene_at_rest", "still_moving", "redrops", "off_table", "disturb_mean_mm", "disturb_max_mm", "disturb_moved"]
-        .iter()
-        .map(|c| headers.iter().position(|h| h == *c).unwrap())
-        .collect();
-    let mut rows: Vec<Vec<String>> = rdr.records().map(|r| { let r = r.unwrap(); idx.iter().map(|&i| r[i].to_string()).collect() }).collect();
-    rows.sort_by_key(|r| r[0].parse::<u64>().unwrap());
-    rows
-}
 
 /// Trial `t`'s saved candidates file of run `out`: the columns (score, collides, sampler) and
 /// the rows in the planner's order.

@@ -1,0 +1,154 @@
+//! Runs a suite into a folder:
+//! - DIR/runs/LABEL/SCENARIO/: every (planner, scenario) pair, by the runner, exactly as
+//!   `clutterbench run` with the suite's settings (and `--label LABEL` where the label is not
+//!   the planner's name) would write it; trial seeds depend only on (seed, scenario, trial),
+//!   so every planner meets the same scenes and targets;
+//! - DIR/suite.toml, a copy of the suite file, and DIR/suite.json, its hash and the shard;
+//! - for a whole (unsharded) suite, the tables in DIR ([`write_suite_tables`]).
+//!
+//! Every planner is built (its weights loaded) and every object set read before the first
+//! trial, so a mistake fails in seconds, not hours. Rerunning resumes, pair by pair.
+use super::collect::{write_tables, TableNames};
+use super::object_source::ObjectSource;
+use super::runner::{self, RunRequest};
+use super::suite::Suite;
+use super::trial_set::TrialSet;
+use crate::dataset::Shard;
+use crate::planner::PlanConfig;
+use crate::report::table::SummaryRow;
+use crate::sim::execute::ExecConfig;
+use crate::sim::scenario::Scenario;
+use crate::sim::scene::SettleConfig;
+use anyhow::{bail, Context, Result};
+use serde::{Deserialize, Serialize};
+use std::path::{Path, PathBuf};
+
+/// What made a suite folder (DIR/suite.json).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct SuiteRecord {
+    /// sha256 of the suite file; DIR/suite.toml is a copy of it.
+    pub suite_sha256: String,
+    /// The suite file as named on the command line.
+    pub source: String,
+    /// The slice of every pair's trials the folder holds, `K/N` with K from 1; absent for a
+    /// whole suite.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub shard: Option<String>,
+    /// The shard folders `merge` joined into this one, in shard order.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub merged_from: Vec<String>,
+}
+
+impl SuiteRecord {
+    /// Reads DIR/suite.json; an error says the folder is not a suite folder.
+    pub fn read(dir: &Path) -> Result<SuiteRecord> {
+        let path = dir.join("suite.json");
+        let text = std::fs::read_to_string(&path).with_context(|| format!("{} is not a suite folder (no suite.json)", dir.display()))?;
+        serde_json::from_str(&text).with_context(|| format!("{} is not a suite record", path.display()))
+    }
+
+    /// Writes DIR/suite.json and DIR/suite.toml (the suite's text).
+    pub fn write(&self, dir: &Path, suite_text: &str) -> Result<()> {
+        crate::report::write_atomic(&dir.join("suite.toml"), suite_text.as_bytes())?;
+        crate::report::write_atomic(&dir.join("suite.json"), (serde_json::to_string_pretty(self)? + "\n").as_bytes())?;
+        Ok(())
+    }
+}
+
+/// The run folder of one pair in a suite folder.
+pub fn run_dir(dir: &Path, label: &str, scenario: Scenario) -> PathBuf {
+    dir.join("runs").join(label).join(scenario.name())
+}
+
+/// A suite folder's tables: table.md, table.tex and summary.csv (every cell), with
+/// table-cells.csv and table-details.md beside them, planners in the suite's order.
+pub fn write_suite_tables(dir: &Path, suite: &Suite) -> Result<Vec<PathBuf>> {
+    let names = TableNames { stem: "table".into(), csv: "summary.csv".into() };
+    write_tables(&dir.join("runs"), dir, &names, &suite.labels())
+}
+
+/// A suite request.
+pub struct SuiteRequest<'a> {
+    /// The checked suite.
+    pub suite: &'a Suite,
+    /// The suite folder.
+    pub out: PathBuf,
+    /// Worker threads (trials of one pair in parallel).
+    pub jobs: usize,
+    /// The slice of every pair's trials to run.
+    pub shard: Shard,
+    /// Resume past a changed suite file or run.json (recorded in each run.json).
+    pub force_resume: bool,
+    /// Where the object sets come from.
+    pub objects: ObjectSource,
+}
+
+/// Runs (or resumes) the suite; returns every pair's summary in suite order (planner-major).
+pub fn run(req: &SuiteRequest<'_>) -> Result<Vec<SummaryRow>> {
+    let suite = req.suite;
+    let planners = suite.build_planners()?;
+    let mut kinds = Vec::new();
+    for &s in &suite.scenarios {
+        kinds.push(req.objects.load(s)?);
+    }
+    std::fs::create_dir_all(&req.out).with_context(|| format!("creating {}", req.out.display()))?;
+    let want = SuiteRecord {
+        suite_sha256: suite.sha256.clone(),
+        source: suite.path.display().to_string(),
+        shard: (req.shard.count > 1).then(|| req.shard.one_based()),
+        merged_from: Vec::new(),
+    };
+    admit(&req.out, &want, suite, req.force_resume)?;
+
+    let trials = TrialSet { count: suite.trials, shard: req.shard };
+    let mut summaries = Vec::new();
+    for (p, planner) in suite.planners.iter().zip(&planners) {
+        for (&scenario, kinds) in suite.scenarios.iter().zip(&kinds) {
+            let run = RunRequest {
+                planner: planner.as_ref(),
+                label: Some(p.label.clone()),
+                scenario,
+                trials,
+                seed: suite.seed,
+                out: run_dir(&req.out, &p.label, scenario),
+                jobs: req.jobs,
+                plan: PlanConfig { candidates_per_instance: suite.candidates },
+                camera: suite.camera,
+                settle: SettleConfig::default(),
+                exec: ExecConfig::default(),
+                kinds,
+                objects_dir: req.objects.manifest_dir(scenario),
+                force_resume: req.force_resume,
+                save_candidates: false,
+            };
+            summaries.push(runner::run(&run).with_context(|| format!("{} on {} (suite {})", p.label, scenario, suite.path.display()))?);
+        }
+    }
+    if !trials.is_shard() {
+        write_suite_tables(&req.out, suite)?;
+    }
+    Ok(summaries)
+}
+
+/// Refuses a folder made by another suite file or another shard unless `force`; writes
+/// suite.toml and suite.json for a new or forced folder.
+fn admit(dir: &Path, want: &SuiteRecord, suite: &Suite, force: bool) -> Result<()> {
+    if dir.join("suite.json").exists() {
+        let have = SuiteRecord::read(dir)?;
+        let mut differs = Vec::new();
+        if have.suite_sha256 != want.suite_sha256 {
+            differs.push(format!("suite file: folder has sha256 {} (from {}; see {}), command has {} ({})", have.suite_sha256, have.source, dir.join("suite.toml").display(), want.suite_sha256, want.source));
+        }
+        if have.shard != want.shard {
+            let shown = |s: &Option<String>| s.clone().unwrap_or_else(|| "the whole suite".into());
+            differs.push(format!("shard: folder has {}, command asks {}", shown(&have.shard), shown(&want.shard)));
+        }
+        if differs.is_empty() {
+            return Ok(());
+        }
+        if !force {
+            bail!("{} holds a run of another suite or shard ({}); rerun with the same suite file and --shard, choose another --out, or pass --force-resume", dir.display(), differs.join("; "));
+        }
+    }
+    want.write(dir, &suite.text)
+}

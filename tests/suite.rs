@@ -1,0 +1,224 @@
+//! Suites, shards and merge through the command line, on a tiny suite (random and oracle,
+//! 3 trials, small images): a few seconds per run.
+mod common;
+
+use common::{bin, err, ok, outcome_columns, temp_dir};
+use std::path::{Path, PathBuf};
+use std::sync::OnceLock;
+
+const PLANNERS: [&str; 2] = ["random", "oracle"];
+const SCENARIOS: [&str; 2] = ["block-normal", "novel-single"];
+
+/// The tiny suite: both planners on both scenarios, 3 trials, with the GIGA noise model.
+const TINY: &str = r#"# Tests' tiny suite.
+trials = 3
+seed = 1
+candidates = 10
+noise = "giga"
+width = 160
+height = 120
+scenarios = ["block-normal", "novel-single"]
+
+[[planners]]
+spec = "random"
+
+[[planners]]
+spec = "oracle"
+"#;
+
+/// A scratch folder holding `tiny.toml`.
+fn suite_file(tag: &str, text: &str) -> (PathBuf, PathBuf) {
+    let dir = temp_dir(tag);
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("tiny.toml");
+    std::fs::write(&file, text).unwrap();
+    (dir, file)
+}
+
+fn suite(file: &Path, out: &Path, extra: &[&str]) -> std::process::Command {
+    let mut c = bin();
+    c.arg("suite").arg(file).arg("--out").arg(out).args(["--jobs", "2"]).args(extra);
+    c
+}
+
+/// The tiny suite run whole, once for every test of this file: (suite file, suite folder).
+fn whole() -> &'static (PathBuf, PathBuf) {
+    static WHOLE: OnceLock<(PathBuf, PathBuf)> = OnceLock::new();
+    WHOLE.get_or_init(|| {
+        let (dir, file) = suite_file("suite-whole", TINY);
+        let out = dir.join("out");
+        ok(suite(&file, &out, &[]).output().unwrap());
+        (file, out)
+    })
+}
+
+fn json(path: &Path) -> serde_json::Value {
+    serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
+}
+
+/// summary.csv rows as string fields.
+fn summary_rows(path: &Path) -> Vec<Vec<String>> {
+    csv::Reader::from_path(path).unwrap().records().map(|r| r.unwrap().iter().map(str::to_string).collect()).collect()
+}
+
+/// A run folder's trial rows as (header, rows).
+fn trial_rows(dir: &Path) -> (csv::StringRecord, Vec<csv::StringRecord>) {
+    let mut rdr = csv::Reader::from_path(dir.join("trials.csv")).unwrap();
+    (rdr.headers().unwrap().clone(), rdr.records().map(Result::unwrap).collect())
+}
+
+#[test]
+fn a_tiny_suite_runs_every_pair_and_its_summary_is_its_trials() {
+    let (file, out) = whole();
+    for f in ["table.md", "table.tex", "summary.csv", "table-cells.csv", "table-details.md"] {
+        assert!(out.join(f).exists(), "{f} missing");
+    }
+    assert_eq!(std::fs::read_to_string(out.join("suite.toml")).unwrap(), TINY, "suite.toml is a copy of the suite file");
+    let record = json(&out.join("suite.json"));
+    let sha = clutterbench::harness::manifest::sha256_hex(TINY.as_bytes());
+    assert_eq!(record["suite_sha256"], sha.as_str());
+    assert!(record.get("shard").is_none());
+    let table = std::fs::read_to_string(out.join("table.md")).unwrap();
+    assert!(table.contains("| random |") && table.contains("| oracle |") && table.contains("novel-single"), "{table}");
+
+    // Every pair's folder is a run folder, and the suite's summary.csv is exactly what its
+    // trials give: counts, Wilson interval, mean planning time.
+    let rows = summary_rows(&out.join("summary.csv"));
+    assert_eq!(rows.len(), 4);
+    for p in PLANNERS {
+        for s in SCENARIOS {
+            let run = out.join("runs").join(p).join(s);
+            let m = json(&run.join("run.json"));
+            assert_eq!((m["planner"].as_str(), m["scenario"].as_str(), m["seed"].as_u64(), m["candidates"].as_u64()), (Some(p), Some(s), Some(1), Some(10)));
+            assert_eq!(m["camera"]["noise"]["model"], "giga", "run.json records the noise model");
+            assert_eq!(m["camera"]["noise"]["sigma"], 0.005);
+            assert!(m.get("shard").is_none() && m.get("label").is_none(), "a whole run's run.json is `run`'s");
+            let (h, trials) = trial_rows(&run);
+            let col = |name: &str| h.iter().position(|x| x == name).unwrap();
+            assert_eq!(trials.len(), 3);
+            let successes = trials.iter().filter(|r| &r[col("outcome")] == "success").count() as u64;
+            let mean_plan = trials.iter().map(|r| r[col("plan_ms")].parse::<f64>().unwrap()).sum::<f64>() / 3.0;
+            let want = clutterbench::report::SummaryRow::from_counts(s, p, successes, 3, mean_plan);
+            let row = rows.iter().find(|r| r[0] == s && r[1] == p).unwrap_or_else(|| panic!("no summary row for {p} on {s}"));
+            let got: Vec<f64> = row[2..].iter().map(|x| x.parse().unwrap()).collect();
+            let expect = [want.trials as f64, want.successes as f64, want.success_pct, want.ci95_low, want.ci95_high, want.mean_plan_ms];
+            assert!(got.iter().zip(expect).all(|(a, b)| (a - b).abs() <= 1e-9 * b.abs().max(1.0)), "{p} on {s}: summary {got:?}, trials give {expect:?}");
+            assert_eq!(summary_rows(&run.join("summary.csv"))[0], *row, "the suite's summary.csv and the run's disagree");
+        }
+    }
+    // The same command again resumes: nothing is added.
+    let before = outcome_columns(&out.join("runs/oracle/novel-single"));
+    ok(suite(file, out, &[]).output().unwrap());
+    assert_eq!(outcome_columns(&out.join("runs/oracle/novel-single")), before);
+}
+
+#[test]
+fn shards_merged_equal_the_whole_run() {
+    let (file, whole) = whole();
+    let dir = temp_dir("suite-shards");
+    let shards: Vec<PathBuf> = (1..=2).map(|k| dir.join(format!("shard{k}"))).collect();
+    for (k, out) in shards.iter().enumerate() {
+        ok(suite(file, out, &["--shard", &format!("{}/2", k + 1)]).output().unwrap());
+        assert!(!out.join("table.md").exists(), "a shard writes no tables");
+        assert_eq!(json(&out.join("runs/random/block-normal/run.json"))["shard"], format!("{}/2", k + 1));
+    }
+    // Trial i ran in shard i mod 2 + 1.
+    let trials_of = |d: &Path| outcome_columns(&d.join("runs/oracle/block-normal")).iter().map(|r| r[0].clone()).collect::<Vec<_>>();
+    assert_eq!((trials_of(&shards[0]), trials_of(&shards[1])), (vec!["0".to_string(), "2".into()], vec!["1".to_string()]));
+
+    let merged = dir.join("merged");
+    ok(bin().arg("merge").arg(&shards[1]).arg(&shards[0]).arg("--out").arg(&merged).output().unwrap());
+    for p in PLANNERS {
+        for s in SCENARIOS {
+            let (a, b) = (whole.join("runs").join(p).join(s), merged.join("runs").join(p).join(s));
+            assert_eq!(outcome_columns(&a), outcome_columns(&b), "{p} on {s}: merged shards differ from the whole run");
+            let (_, rows) = trial_rows(&b);
+            assert!(rows.windows(2).all(|w| w[0][2].parse::<u64>().unwrap() < w[1][2].parse::<u64>().unwrap()), "{p} on {s}: merged rows not sorted by trial");
+            // run.json: the whole run's, plus the record of the merged shards.
+            let (mut ja, mut jb) = (json(&a.join("run.json")), json(&b.join("run.json")));
+            let record = jb.as_object_mut().unwrap().remove("merged_shards").expect("merged_shards recorded");
+            assert_eq!(record.as_array().unwrap().iter().map(|m| m["shard"].as_str().unwrap()).collect::<Vec<_>>(), ["1/2", "2/2"]);
+            ja.as_object_mut().unwrap().remove("merged_shards");
+            assert_eq!(ja, jb, "{p} on {s}: run.json differs beyond merged_shards");
+        }
+    }
+    // summary.csv: every column equal but the planning time (wall clock, never the same twice),
+    // which is the merged trials' own mean.
+    let (sa, sb) = (summary_rows(&whole.join("summary.csv")), summary_rows(&merged.join("summary.csv")));
+    let outcomes = |rows: &[Vec<String>]| rows.iter().map(|r| r[..7].to_vec()).collect::<Vec<_>>();
+    assert_eq!(outcomes(&sa), outcomes(&sb));
+    for row in &sb {
+        let (h, rows) = trial_rows(&merged.join("runs").join(&row[1]).join(&row[0]));
+        let col = h.iter().position(|x| x == "plan_ms").unwrap();
+        let mean = rows.iter().map(|r| r[col].parse::<f64>().unwrap()).sum::<f64>() / rows.len() as f64;
+        assert!((row[7].parse::<f64>().unwrap() - mean).abs() < 1e-9 * mean.max(1.0), "{row:?}");
+    }
+    for f in ["table.md", "table.tex", "suite.toml"] {
+        assert!(merged.join(f).exists(), "{f} missing");
+    }
+    assert_eq!(std::fs::read_to_string(merged.join("table.md")).unwrap(), std::fs::read_to_string(whole.join("table.md")).unwrap());
+    assert_eq!(json(&merged.join("suite.json"))["suite_sha256"], json(&whole.join("suite.json"))["suite_sha256"]);
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn a_bad_suite_file_names_its_line_and_runs_nothing() {
+    let cases = [
+        (TINY.replace("seed = 1", "seed = 1\ntrails = 3"), "tiny.toml:4:", "unknown field `trails`"),
+        (TINY.replace("spec = \"oracle\"", "spec = \"orakel\""), "tiny.toml:14:", "unknown planner 'orakel'"),
+        (TINY.replace("spec = \"oracle\"", "spec = \"6gn:sampler=/nonexistent/s.safetensors\""), "tiny.toml:14:", "/nonexistent/s.safetensors does not exist"),
+    ];
+    for (k, (text, line, what)) in cases.iter().enumerate() {
+        let (dir, file) = suite_file(&format!("suite-bad{k}"), text);
+        let out = dir.join("out");
+        let e = err(suite(&file, &out, &[]).output().unwrap());
+        assert!(e.contains(&format!("{}", file.display()).replace("tiny.toml", line)) && e.contains(what), "{e}\n(wanted {line} {what})");
+        assert!(!out.exists(), "a bad suite must fail before it writes anything");
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+}
+
+#[test]
+fn merge_refuses_shards_of_two_suites_and_missing_shards() {
+    let one = "trials = 2\nseed = 1\ncandidates = 10\nwidth = 160\nheight = 120\nscenarios = [\"block-normal\"]\n\n[[planners]]\nspec = \"random\"\n";
+    let (dir, a) = suite_file("suite-two", one);
+    let b = dir.join("other.toml");
+    std::fs::write(&b, one.replace("seed = 1", "seed = 2")).unwrap();
+    ok(suite(&a, &dir.join("a1"), &["--shard", "1/2"]).output().unwrap());
+    ok(suite(&b, &dir.join("b2"), &["--shard", "2/2"]).output().unwrap());
+    let merge = |shards: &[&str]| {
+        let mut c = bin();
+        c.arg("merge");
+        for s in shards {
+            c.arg(dir.join(s));
+        }
+        c.arg("--out").arg(dir.join("merged"));
+        err(c.output().unwrap())
+    };
+    let e = merge(&["a1", "b2"]);
+    assert!(e.contains("different suites") && e.contains("a1") && e.contains("b2"), "{e}");
+    let e = merge(&["a1"]);
+    assert!(e.contains("shard 2/2") && e.contains("missing"), "{e}");
+    let e = merge(&["a1", "a1"]);
+    assert!(e.contains("given twice"), "{e}");
+    // Shards of one suite made by other code are refused, naming the field; so are
+    // unfinished ones.
+    ok(suite(&a, &dir.join("a2"), &["--shard", "2/2"]).output().unwrap());
+    let run_json = dir.join("a2/runs/random/block-normal/run.json");
+    let mut m = json(&run_json);
+    m["commit"] = "0000000000000000000000000000000000000000".into();
+    std::fs::write(&run_json, serde_json::to_string_pretty(&m).unwrap()).unwrap();
+    let e = merge(&["a2", "a1"]);
+    assert!(e.contains("random on block-normal") && e.contains("commit: shard 1/2") && e.contains("\"0000000000000000000000000000000000000000\""), "{e}");
+    ok(suite(&a, &dir.join("a2"), &["--shard", "2/2", "--force-resume"]).output().unwrap());
+    let trials = dir.join("a2/runs/random/block-normal/trials.csv");
+    let text = std::fs::read_to_string(&trials).unwrap();
+    std::fs::write(&trials, text.lines().next().unwrap().to_string() + "\n").unwrap();
+    let e = merge(&["a1", "a2"]);
+    assert!(e.contains("1 of 2 trials are in no shard: 1 (shard 2/2)"), "{e}");
+    assert!(!dir.join("merged").exists());
+    // A shard folder resumed as another shard is refused, naming both.
+    let e = err(suite(&a, &dir.join("a1"), &["--shard", "2/2"]).output().unwrap());
+    assert!(e.contains("shard: folder has 1/2, command asks 2/2"), "{e}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
