@@ -2,7 +2,9 @@
 //! turning arguments into library calls.
 use anyhow::{bail, Context, Result};
 use clap::{Args, Parser, Subcommand};
-use clutterbench::sim::camera::{CameraConfig, DepthNoise};
+use clutterbench::harness::object_source::ObjectSource;
+use clutterbench::sim::camera::CameraConfig;
+use clutterbench::sim::depth_noise::DepthNoise;
 use clutterbench::sim::scenario::Scenario;
 use clutterbench::sim::scene::{Scene, SettleConfig};
 use std::path::PathBuf;
@@ -24,22 +26,12 @@ pub struct ObjectArgs {
 }
 
 impl ObjectArgs {
-    fn root(&self) -> PathBuf {
-        self.objects.clone().unwrap_or_else(clutterbench::objects::library_dir)
-    }
-
-    /// The set folder as recorded in run manifests: relative to the shipped library when it is
-    /// the shipped one, so a run folder resumes from any clone.
-    fn manifest_dir(&self, scenario: Scenario) -> PathBuf {
-        match &self.objects {
-            None => PathBuf::from("objects").join(scenario.object_set()),
-            Some(root) => std::path::absolute(root).unwrap_or_else(|_| root.clone()).join(scenario.object_set()),
-        }
+    fn source(&self) -> ObjectSource {
+        ObjectSource { root: self.objects.clone() }
     }
 
     fn load(&self, scenario: Scenario) -> Result<Vec<clutterbench::objects::ObjectKind>> {
-        let dir = self.root().join(scenario.object_set());
-        Ok(clutterbench::objects::load_set(&dir).with_context(|| format!("loading the '{}' object set (--objects)", scenario.object_set()))?)
+        self.source().load(scenario)
     }
 }
 
@@ -52,19 +44,27 @@ pub struct CameraArgs {
     /// Image height in pixels.
     #[arg(long, default_value_t = 480, value_parser = clap::value_parser!(u32).range(16..=4096))]
     pub height: u32,
-    /// Add depth noise (Gaussian growing with z^2, plus dropout at depth edges).
-    #[arg(long)]
+    /// Add depth noise (Gaussian growing with z^2, plus dropout at depth edges): the same as
+    /// --noise-model d415.
+    #[arg(long, conflicts_with = "noise_model")]
     pub noise: bool,
+    /// Depth-noise model: none, d415 (as --noise) or giga (Dex-Net / GIGA: the image scaled by
+    /// one Gamma(1000, 0.001) factor, plus spatially correlated noise of 5 mm).
+    #[arg(long, value_name = "MODEL", value_parser = |s: &str| DepthNoise::by_name(s).map(NoiseArg).map_err(|e| e.to_string()))]
+    pub noise_model: Option<NoiseArg>,
 }
+
+/// A parsed --noise-model (None: no noise).
+#[derive(Clone, Debug)]
+pub struct NoiseArg(Option<DepthNoise>);
 
 impl CameraArgs {
     fn config(&self) -> CameraConfig {
-        CameraConfig {
-            width: self.width as usize,
-            height: self.height as usize,
-            noise: self.noise.then(DepthNoise::default),
-            ..CameraConfig::default()
-        }
+        let noise = match &self.noise_model {
+            Some(NoiseArg(model)) => *model,
+            None => self.noise.then(|| DepthNoise::D415(Default::default())),
+        };
+        CameraConfig { width: self.width as usize, height: self.height as usize, noise, ..CameraConfig::default() }
     }
 }
 
@@ -187,12 +187,49 @@ pub enum Command {
         #[arg(long, value_delimiter = ',')]
         order: Vec<String>,
     },
+    /// Run (or resume) every (planner, scenario) pair of a suite file into
+    /// OUT/runs/LABEL/SCENARIO (as `run` would), then write OUT/table.md, table.tex and
+    /// summary.csv. Every planner is built before the first trial.
+    Suite {
+        /// The suite file (TOML; see benchmarks/suites/).
+        file: PathBuf,
+        /// Suite folder (rerunning resumes).
+        #[arg(long)]
+        out: PathBuf,
+        /// Worker threads (trials of one pair in parallel). Never changes an outcome.
+        #[arg(long, default_value_t = 1)]
+        jobs: usize,
+        /// Run only the K-th of N disjoint slices of every pair's trials (K from 1: trial i
+        /// goes to shard i mod N + 1); join the shard folders with `merge`. No tables.
+        #[arg(long, value_name = "K/N")]
+        shard: Option<String>,
+        /// Resume past a changed suite file or run.json (recorded in run.json).
+        #[arg(long)]
+        force_resume: bool,
+        #[command(flatten)]
+        objects: ObjectArgs,
+    },
+    /// Join the shard folders of one suite into the folder one unsharded run writes, tables
+    /// included; refuses shards of different suites, code, weights or settings, and missing
+    /// or overlapping trials.
+    Merge {
+        /// The shard folders (`suite --shard K/N --out DIR`), every K once.
+        #[arg(required = true)]
+        shards: Vec<PathBuf>,
+        /// Output folder.
+        #[arg(long)]
+        out: PathBuf,
+    },
     /// Run (or resume) N trials of one planner on one scenario into DIR.
     Run {
         /// Planner spec NAME[:KEY=VALUE,...] (see `clutterbench planners`); learned planners load
         /// weights/<net>.safetensors unless e.g. `g2n2:weights=PATH,encoder=PATH,completion=PATH`.
         #[arg(long)]
         planner: String,
+        /// The planner's name in trials.csv, summary.csv and tables [default: its own name]
+        /// (e.g. to tell two weights of one planner apart).
+        #[arg(long)]
+        label: Option<String>,
         /// Scenario name (see `clutterbench scenarios`).
         #[arg(long)]
         scenario: Scenario,
@@ -427,6 +464,13 @@ fn load_completion(path: &std::path::Path) -> Result<(clutterbench::dataset::Wei
     Ok((clutterbench::dataset::WeightsRef { path: path.display().to_string(), sha256 }, net))
 }
 
+/// One line per (planner, scenario) summary.
+fn print_summaries(rows: &[clutterbench::report::SummaryRow]) {
+    for s in rows {
+        println!("{} on {}: {}/{} successes = {:.1}% (95% Wilson CI {:.1}-{:.1})", s.planner, s.scenario, s.successes, s.trials, s.success_pct, s.ci95_low, s.ci95_high);
+    }
+}
+
 pub fn run(cli: Cli) -> Result<()> {
     match cli.command {
         Command::Collect { out, arrangements, attempts, seed, objects_per_scene, samplers, completion, no_shortcut, no_sleep, verify_shortcut, shard, jobs, world } => {
@@ -535,22 +579,9 @@ pub fn run(cli: Cli) -> Result<()> {
             write_creating_parent(&out, &text)
         }
         Command::Table { runs, out, name, order } => {
-            use clutterbench::harness::collect;
-            let files = collect::find_summaries(&runs)?;
-            let table = collect::table(collect::read_summaries(&files)?, &order)?;
-            std::fs::create_dir_all(&out).with_context(|| format!("creating {}", out.display()))?;
-            for p in clutterbench::report::write_all(&table, &out, &name)? {
+            let names = clutterbench::harness::collect::TableNames::stem(&name);
+            for p in clutterbench::harness::collect::write_tables(&runs, &out, &names, &order)? {
                 println!("wrote {}", p.display());
-            }
-            // Beside the success table: outcomes, planning time per phase, disturbance, and
-            // g2n2 against every other planner on the same trials.
-            use clutterbench::harness::cells;
-            let runs = cells::read_runs(&runs, &order)?;
-            let all: Vec<cells::Cell> = runs.iter().filter_map(|r| cells::Cell::of(r)).collect();
-            let comparisons = cells::against(&runs, "g2n2")?;
-            for (file, text) in [(format!("{name}-cells.csv"), cells::cells_csv(&all)), (format!("{name}-details.md"), cells::cells_markdown(&all, &comparisons))] {
-                clutterbench::report::write_atomic(&out.join(&file), text.as_bytes())?;
-                println!("wrote {}", out.join(&file).display());
             }
             Ok(())
         }
@@ -595,13 +626,33 @@ pub fn run(cli: Cli) -> Result<()> {
             }
             Ok(())
         }
-        Command::Run { planner, scenario, trials, seed, out, jobs, candidates, objects, camera, force_resume, save_candidates } => {
+        Command::Suite { file, out, jobs, shard, force_resume, objects } => {
+            use clutterbench::harness::suite_run;
+            let suite = clutterbench::harness::suite::Suite::load(&file)?;
+            let shard = shard.as_deref().map(clutterbench::dataset::Shard::parse_one_based).transpose()?.unwrap_or(clutterbench::dataset::Shard::ALL);
+            let rows = suite_run::run(&suite_run::SuiteRequest { suite: &suite, out: out.clone(), jobs, shard, force_resume, objects: objects.source() })?;
+            print_summaries(&rows);
+            if shard.count > 1 {
+                println!("shard {} of {} in {}; join the shards with `clutterbench merge`", shard.one_based(), file.display(), out.display());
+            } else {
+                println!("tables: {}", ["table.md", "table.tex", "summary.csv"].map(|f| out.join(f).display().to_string()).join(", "));
+            }
+            Ok(())
+        }
+        Command::Merge { shards, out } => {
+            let rows = clutterbench::harness::merge::merge(&shards, &out)?;
+            print_summaries(&rows);
+            println!("merged {} shards into {}; tables: {}", shards.len(), out.display(), out.join("table.md").display());
+            Ok(())
+        }
+        Command::Run { planner, label, scenario, trials, seed, out, jobs, candidates, objects, camera, force_resume, save_candidates } => {
             let planner = clutterbench::planner::by_name(&planner)?;
             let kinds = objects.load(scenario)?;
             let req = clutterbench::harness::runner::RunRequest {
                 planner: planner.as_ref(),
+                label,
                 scenario,
-                trials,
+                trials: clutterbench::harness::trial_set::TrialSet::all(trials),
                 seed,
                 out: out.clone(),
                 jobs,
@@ -610,7 +661,7 @@ pub fn run(cli: Cli) -> Result<()> {
                 settle: SettleConfig::default(),
                 exec: clutterbench::sim::execute::ExecConfig::default(),
                 kinds: &kinds,
-                objects_dir: objects.manifest_dir(scenario),
+                objects_dir: objects.source().manifest_dir(scenario),
                 force_resume,
                 save_candidates,
             };
