@@ -23,9 +23,12 @@ fn main() {
     embed_git_state();
 }
 
-/// Runs git in the crate folder; None when git is missing or this is not a checkout.
+/// Runs git in the crate folder; None when git is missing or this is not a checkout. The
+/// folder is read when the script runs, not when it was compiled: a build folder copied to
+/// another checkout must describe that checkout.
 fn git(args: &[&str]) -> Option<String> {
-    let out = Command::new("git").args(args).current_dir(env!("CARGO_MANIFEST_DIR")).output().ok()?;
+    let dir = std::env::var("CARGO_MANIFEST_DIR").ok()?;
+    let out = Command::new("git").args(args).current_dir(dir).output().ok()?;
     out.status.success().then(|| String::from_utf8_lossy(&out.stdout).trim_end().to_string())
 }
 
