@@ -32,6 +32,12 @@ use std::path::PathBuf;
 /// Evaluator score a grasp needs to go first (the public threshold).
 pub const THRESHOLD: f64 = 0.8;
 
+/// Grasps per network pass. One pass over an instance's 100 samples makes activations of
+/// ~400 MB each (100 x 4,096 grouped points x 256 channels), 10 GB for two workers; 25 at a
+/// time gives the same grasps (no op mixes batch entries; scores agree to float round-off) in a
+/// quarter of the memory.
+const CHUNK: usize = 25;
+
 /// The planner.
 pub struct SixDofPlanner {
     sampler: GraspVae,
@@ -70,7 +76,7 @@ impl Planner for SixDofPlanner {
         let dev = Device::Cpu;
         let hand = HandGeometry::default();
         let k = input.config.candidates_per_instance;
-        // Per visible target instance: its cloud (mean, centred points as a batch of k) and
+        // Per visible target instance: its cloud (mean, centred points as a batch of CHUNK) and
         // its k decoded grasps with the evaluator's first score.
         struct Instance {
             inst: usize,
@@ -87,15 +93,22 @@ impl Planner for SixDofPlanner {
             }
             let cloud = obs.cloud(inst).expect("checked");
             let (mean, pts) = subsample_centred(&cloud.points, CLOUD_POINTS, crate::rng::derive(seed, "cloud"));
-            let xyz = points_tensor(&vec![pts; k], &dev)?;
+            let xyz = points_tensor(&vec![pts; k.min(CHUNK)], &dev)?;
             // Latents from the prior, drawn from the trial's stream.
             let z = standard_normal(crate::rng::derive(seed, "latent"), k, self.sampler.latent())?;
-            let (r, t) = self.sampler.decode(&xyz, &z)?;
-            let (r, t): (Vec<Vec<Vec<f32>>>, Vec<Vec<f32>>) = (r.to_vec3()?, t.to_vec2()?);
-            let grasps: Vec<([[f32; 3]; 3], [f32; 3])> = r.iter().zip(&t).map(|(r, t)| (std::array::from_fn(|i| [r[i][0], r[i][1], r[i][2]]), [t[0], t[1], t[2]])).collect();
+            let mut grasps: Vec<([[f32; 3]; 3], [f32; 3])> = Vec::with_capacity(k);
+            for start in (0..k).step_by(CHUNK) {
+                let n = CHUNK.min(k - start);
+                let (r, t) = self.sampler.decode(&xyz.narrow(0, 0, n)?, &z.narrow(0, start, n)?)?;
+                let (r, t): (Vec<Vec<Vec<f32>>>, Vec<Vec<f32>>) = (r.to_vec3()?, t.to_vec2()?);
+                grasps.extend(r.iter().zip(&t).map(|(r, t)| (std::array::from_fn(|i| [r[i][0], r[i][1], r[i][2]]), [t[0], t[1], t[2]])));
+            }
             lap.lap(&mut times.sampling);
-            let (rt, tt) = grasp_tensors(&grasps, &dev)?;
-            let scores = self.evaluator.scores(&xyz, &rt, &tt)?;
+            let mut scores = Vec::with_capacity(k);
+            for chunk in grasps.chunks(CHUNK) {
+                let (rt, tt) = grasp_tensors(chunk, &dev)?;
+                scores.extend(self.evaluator.scores(&xyz.narrow(0, 0, chunk.len())?, &rt, &tt)?);
+            }
             lap.lap(&mut times.network);
             instances.push(Instance { inst, mean, xyz, grasps, scores });
         }
@@ -112,11 +125,13 @@ impl Planner for SixDofPlanner {
             if order.is_empty() {
                 continue;
             }
-            let chosen: Vec<_> = order.iter().map(|&i| inst.grasps[i]).collect();
-            let refined = self.evaluator.refine(&inst.xyz.narrow(0, 0, chosen.len())?, &chosen, &self.refine)?;
-            for (j, &i) in order.iter().enumerate() {
-                inst.grasps[i] = (refined.rotation[j], refined.translation[j]);
-                inst.scores[i] = refined.score[j];
+            for part in order.chunks(CHUNK) {
+                let chosen: Vec<_> = part.iter().map(|&i| inst.grasps[i]).collect();
+                let refined = self.evaluator.refine(&inst.xyz.narrow(0, 0, chosen.len())?, &chosen, &self.refine)?;
+                for (j, &i) in part.iter().enumerate() {
+                    inst.grasps[i] = (refined.rotation[j], refined.translation[j]);
+                    inst.scores[i] = refined.score[j];
+                }
             }
         }
         lap.lap(&mut times.network);
