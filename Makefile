@@ -2,7 +2,7 @@
 CARGO ?= cargo
 MUJOCO_LIB := third_party/mujoco/lib/libmujoco.so
 
-.PHONY: all build test bench weights mujoco clean
+.PHONY: all build test bench bench-quick publish speed weights mujoco clean
 
 all: build
 
@@ -17,7 +17,20 @@ build: $(MUJOCO_LIB)
 test: $(MUJOCO_LIB)
 	$(CARGO) test --release
 
+# The main job: the paper-sim and ablation suites at full size into out/ (see README).
 bench: build
+	./scripts/bench.sh
+
+# Every planner on the six scenarios, 10 trials: a first look.
+bench-quick: build
+	SUITES=quick ./scripts/bench.sh
+
+# Copies finished suites from out/ to results/ (the committed results change only here).
+publish:
+	./scripts/publish.sh
+
+# Speed and quality measurements of the parts (results/bench/, results/scenes/ ...).
+speed: build
 	./benchmarks/run.sh
 
 weights: build

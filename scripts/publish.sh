@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# `make publish`: copy finished suites from out/<suite>/ to results/<suite>/, the only way the
+# committed suite results change. Refuses a suite that is unfinished (no table.md: the suite
+# writes its tables after its last trial) or whose runs were made by code other than this
+# checkout's HEAD, or by uncommitted code. Commit results/<suite>/ afterwards.
+#   SUITES (default "paper-sim ablation"), OUT (default out).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+SUITES="${SUITES:-paper-sim ablation}"
+OUT="${OUT:-out}"
+head=$(git rev-parse HEAD)
+for s in $SUITES; do
+  src="$OUT/$s"
+  [ -f "$src/table.md" ] || { echo "$src: not a finished suite (no table.md); run SUITES=$s make bench first" >&2; exit 1; }
+  while IFS= read -r f; do
+    python3 - "$f" "$head" <<'PY' || exit 1
+import json, sys
+path, head = sys.argv[1], sys.argv[2]
+m = json.load(open(path))
+if m.get("commit") != head or m.get("dirty") is not False:
+    sys.exit(f"{path}: made by commit {m.get('commit')} (dirty: {m.get('dirty')}), not this checkout's HEAD {head}; rerun the suite with the committed code")
+PY
+  done < <(find "$src/runs" -name run.json)
+  rm -rf "results/$s.tmp" && cp -r "$src" "results/$s.tmp"
+  rm -rf "results/$s" && mv "results/$s.tmp" "results/$s"
+  echo "published $src -> results/$s (git add results/$s && git commit)"
+done
