@@ -55,9 +55,32 @@ pub fn apply(pose: &Pose, p: [f64; 3]) -> [f64; 3] {
     [q.x, q.y, q.z]
 }
 
+/// The OpenCV camera pose at `eye` looking at `target`, with world +z towards
+/// the image top (world -x when looking straight down).
+pub fn look_at(eye: Point3<f64>, target: Point3<f64>) -> Pose {
+    let z = (target - eye).normalize();
+    let up = if z.z.abs() > 0.99 { Vector3::x() } else { Vector3::z() };
+    let x = z.cross(&up).normalize();
+    let y = z.cross(&x);
+    let m = Matrix3::from_columns(&[x, y, z]);
+    Pose::from_parts(Translation3::from(eye.coords), UnitQuaternion::from_rotation_matrix(&Rotation3::from_matrix_unchecked(m)))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn look_at_is_a_right_handed_camera_looking_at_the_target() {
+        let cam = look_at(Point3::new(1.05, 0.0, 0.62), Point3::new(0.5, 0.0, 0.0));
+        let m = cam.rotation.to_rotation_matrix();
+        assert!((m.matrix().determinant() - 1.0).abs() < 1e-12);
+        let p = cam.inverse() * Point3::new(0.5, 0.0, 0.0);
+        assert!(p.x.abs() < 1e-12 && p.y.abs() < 1e-12 && p.z > 0.0);
+        // World up appears towards the image top (-y).
+        let up = cam.inverse() * Point3::new(0.5, 0.0, 0.1);
+        assert!(up.y < 0.0);
+    }
 
     #[test]
     fn quat_round_trip_matches_mujoco_order() {

@@ -1,6 +1,7 @@
 //! Synthetic views without a simulator, for unit tests and the perception benchmark: spheres
-//! (and a table plane) rendered analytically into z-depth and instance masks, and a look-at
-//! camera pose.
+//! (and a table plane) rendered analytically into z-depth and instance masks, and the look-at
+//! camera pose they are seen from.
+pub use crate::math::look_at;
 use crate::math::Pose;
 use crate::observation::{Intrinsics, NO_INSTANCE};
 use nalgebra::{Point3, Vector3};
@@ -55,33 +56,3 @@ pub fn render_spheres(
     (depth, mask)
 }
 
-/// The OpenCV camera pose at `eye` looking at `target`, with world +z towards
-/// the image top (world -x when looking straight down).
-pub fn look_at(eye: Point3<f64>, target: Point3<f64>) -> Pose {
-    let z = (target - eye).normalize();
-    let up = if z.z.abs() > 0.99 { Vector3::x() } else { Vector3::z() };
-    let x = z.cross(&up).normalize();
-    let y = z.cross(&x);
-    let m = nalgebra::Matrix3::from_columns(&[x, y, z]);
-    Pose::from_parts(
-        nalgebra::Translation3::from(eye.coords),
-        nalgebra::UnitQuaternion::from_rotation_matrix(&nalgebra::Rotation3::from_matrix_unchecked(m)),
-    )
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn look_at_is_a_right_handed_camera_looking_at_the_target() {
-        let cam = look_at(Point3::new(1.05, 0.0, 0.62), Point3::new(0.5, 0.0, 0.0));
-        let m = cam.rotation.to_rotation_matrix();
-        assert!((m.matrix().determinant() - 1.0).abs() < 1e-12);
-        let p = cam.inverse() * Point3::new(0.5, 0.0, 0.0);
-        assert!(p.x.abs() < 1e-12 && p.y.abs() < 1e-12 && p.z > 0.0);
-        // World up appears towards the image top (-y).
-        let up = cam.inverse() * Point3::new(0.5, 0.0, 0.1);
-        assert!(up.y < 0.0);
-    }
-}

@@ -10,11 +10,11 @@ use mujoco_rs::wrappers::mj_model::traits::ModelType;
 use nalgebra::{Matrix3, Vector3};
 use rand::Rng;
 use rand_distr::{Distribution, Normal};
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 /// Depth noise: Gaussian with a depth-squared standard deviation (structured-light sensors'
 /// error grows with z^2), plus dropout of pixels at depth edges.
-#[derive(Clone, Copy, Debug, Serialize)]
+#[derive(Clone, Copy, Debug, Serialize, Deserialize)]
 pub struct DepthNoise {
     /// Standard deviation at 1 m, metres (sigma(z) = sigma_at_1m * z^2).
     pub sigma_at_1m: f64,
@@ -32,7 +32,7 @@ impl Default for DepthNoise {
 }
 
 /// Camera settings.
-#[derive(Clone, Copy, Debug, Serialize)]
+#[derive(Clone, Copy, Debug, Serialize, Deserialize)]
 pub struct CameraConfig {
     /// Image width, pixels.
     pub width: usize,
@@ -90,6 +90,13 @@ pub fn camera_pose<M: ModelType>(data: &MjData<M>, layout: &Layout, cfg: &Camera
 /// Renders depth, masks and colour. `rng` drives the noise model (unused without noise).
 pub fn render<M: ModelType, R: Rng>(data: &mut MjData<M>, layout: &Layout, cfg: &CameraConfig, rng: &mut R) -> Result<Frame> {
     let (world_from_camera, k) = camera_pose(data, layout, cfg)?;
+    Ok(render_view(data, layout, &world_from_camera, &k, cfg, rng))
+}
+
+/// Renders like [`render`] from any OpenCV-frame camera pose with intrinsics `k` (e.g. a side
+/// view for replays); `cfg` gives the range and the noise model, not the resolution.
+pub fn render_view<M: ModelType, R: Rng>(data: &mut MjData<M>, layout: &Layout, world_from_camera: &Pose, k: &Intrinsics, cfg: &CameraConfig, rng: &mut R) -> Frame {
+    let (world_from_camera, k) = (*world_from_camera, *k);
     let rot = world_from_camera.rotation.to_rotation_matrix();
     let n = k.width * k.height;
     let mut dirs = Vec::with_capacity(n);
@@ -138,7 +145,7 @@ pub fn render<M: ModelType, R: Rng>(data: &mut MjData<M>, layout: &Layout, cfg: 
     if let Some(noise) = cfg.noise {
         apply_noise(&mut depth, k.width, k.height, &noise, rng);
     }
-    Ok(Frame { intrinsics: k, world_from_camera, depth, instance_mask, geom, rgb })
+    Frame { intrinsics: k, world_from_camera, depth, instance_mask, geom, rgb }
 }
 
 /// Gaussian depth noise plus edge dropout, in place.
