@@ -7,17 +7,19 @@
 //! A simulation failure while settling is returned as a [`crate::sim::error::SimError`] (in
 //! the error chain); the runner turns it into a `sim_error` row.
 use super::records::TrialRecord;
-use crate::math::{pos, quat_wxyz};
+use crate::math::{pos, quat_wxyz, Pose};
 use crate::objects::ObjectKind;
 use crate::planner::{PlanConfig, PlanInput, PlanTimes, Planner, Privileged};
 use crate::sim::disturbance::disturbance;
 use crate::rng;
 use crate::sim::camera::CameraConfig;
-use crate::sim::execute::{ExecConfig, Outcome};
+use crate::sim::execute::{ExecConfig, Outcome, StepObserver};
 use crate::sim::rehearsal::Rehearsal;
 use crate::sim::scenario::Scenario;
 use crate::sim::scene::{Scene, SettleConfig};
 use anyhow::{Context, Result};
+use mujoco_rs::prelude::MjModel;
+use std::sync::Arc;
 use std::time::Instant;
 
 /// Everything a trial needs besides its index; shared by all workers.
@@ -83,31 +85,12 @@ pub fn run_trial(ctx: &TrialContext<'_>, index: u64) -> Result<TrialRecord> {
     let mut executed = None;
     for (rank, c) in candidates.iter().enumerate() {
         rec.ik_tried += 1;
-        let Some(plan) = rehearsal.plan(&c.pose) else { continue };
+        if !execute_recorded(&mut rehearsal, &c.pose, c.width, c.instance, &mut rec, &mut |_, _| {}) {
+            continue;
+        }
         executed = Some(rank);
-        let e = rehearsal.execute(&plan, c.width);
-        let p = pos(&c.pose);
-        let q = quat_wxyz(&c.pose);
-        rec.chosen_instance = Some(c.instance);
         rec.score = Some(c.score);
-        (rec.x, rec.y, rec.z) = (Some(p[0]), Some(p[1]), Some(p[2]));
-        (rec.qw, rec.qx, rec.qy, rec.qz) = (Some(q[0]), Some(q[1]), Some(q[2]), Some(q[3]));
-        rec.width = Some(c.width);
-        rec.set_outcome(e.outcome);
-        rec.held_instance = e.held_instance;
-        rec.exec_steps = e.steps;
         rec.sampler = Some(c.sampler.to_string());
-        let eq = quat_wxyz(&plan.tcp);
-        (rec.exec_qw, rec.exec_qx, rec.exec_qy, rec.exec_qz) = (Some(eq[0]), Some(eq[1]), Some(eq[2]), Some(eq[3]));
-        let d = e.diagnostics;
-        rec.tcp_error_mm = d.tcp_error_m.map(|m| m * 1e3);
-        rec.tcp_error_deg = d.tcp_error_rad.map(f64::to_degrees);
-        rec.arrived = d.arrived.map(u8::from);
-        let after: Vec<_> = (0..scene.instances.len()).map(|i| scene.layout.object_pose(rehearsal.data(), i)).collect();
-        let mut exclude: Vec<usize> = scene.stats.off_table.clone();
-        exclude.extend([Some(c.instance), e.held_instance].into_iter().flatten());
-        let moved = disturbance(&scene.rest_poses, &after, &exclude);
-        (rec.disturb_mean_mm, rec.disturb_max_mm, rec.disturb_moved) = (Some(moved.mean * 1e3), Some(moved.max * 1e3), Some(moved.moved));
         break;
     }
     rec.plan_ms = plan_ms;
@@ -119,6 +102,37 @@ pub fn run_trial(ctx: &TrialContext<'_>, index: u64) -> Result<TrialRecord> {
         write_candidates(&dir.join(format!("trial_{index:04}.csv")), &candidates, rec.ik_tried, executed)?;
     }
     Ok(rec)
+}
+
+/// Plans the grasp (`pose`, opening `width`, aimed at `instance`) with IK and, when it is
+/// reachable, executes it from the settled state and writes into `rec` what a trial records
+/// of it: the grasp, the outcome, the held object, the arm's fidelity and the bystanders'
+/// disturbance. False, with `rec` untouched, when IK cannot reach it. Trials and replays
+/// both execute through here, so a replay repeats the trial's execution exactly.
+pub fn execute_recorded(rehearsal: &mut Rehearsal<'_>, pose: &Pose, width: f64, instance: usize, rec: &mut TrialRecord, observer: &mut StepObserver<'_, Arc<MjModel>>) -> bool {
+    let Some(plan) = rehearsal.plan(pose) else { return false };
+    let e = rehearsal.execute_observed(&plan, width, observer);
+    let scene = rehearsal.scene();
+    let (p, q) = (pos(pose), quat_wxyz(pose));
+    rec.chosen_instance = Some(instance);
+    (rec.x, rec.y, rec.z) = (Some(p[0]), Some(p[1]), Some(p[2]));
+    (rec.qw, rec.qx, rec.qy, rec.qz) = (Some(q[0]), Some(q[1]), Some(q[2]), Some(q[3]));
+    rec.width = Some(width);
+    rec.set_outcome(e.outcome);
+    rec.held_instance = e.held_instance;
+    rec.exec_steps = e.steps;
+    let eq = quat_wxyz(&plan.tcp);
+    (rec.exec_qw, rec.exec_qx, rec.exec_qy, rec.exec_qz) = (Some(eq[0]), Some(eq[1]), Some(eq[2]), Some(eq[3]));
+    let d = e.diagnostics;
+    rec.tcp_error_mm = d.tcp_error_m.map(|m| m * 1e3);
+    rec.tcp_error_deg = d.tcp_error_rad.map(f64::to_degrees);
+    rec.arrived = d.arrived.map(u8::from);
+    let after: Vec<_> = (0..scene.instances.len()).map(|i| scene.layout.object_pose(rehearsal.data(), i)).collect();
+    let mut exclude: Vec<usize> = scene.stats.off_table.clone();
+    exclude.extend([Some(instance), e.held_instance].into_iter().flatten());
+    let moved = disturbance(&scene.rest_poses, &after, &exclude);
+    (rec.disturb_mean_mm, rec.disturb_max_mm, rec.disturb_moved) = (Some(moved.mean * 1e3), Some(moved.max * 1e3), Some(moved.moved));
+    true
 }
 
 /// One trial's candidates as the planner ranked them: rank, instance, sampler, score, the

@@ -61,7 +61,7 @@ impl fmt::Display for Outcome {
 }
 
 /// Phase durations, distances and tolerances.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct ExecConfig {
     /// Pre-grasp stand-off along the approach axis, metres.
     pub pregrasp_distance: f64,
@@ -320,14 +320,19 @@ fn unstable<M: ModelType>(data: &MjData<M>) -> bool {
     w[MjtWarning::mjWARN_BADQACC as usize].number > 0 || data.qpos().iter().any(|v| !v.is_finite())
 }
 
+/// Called with the simulation before the first step (step 0) and after every step (its
+/// count), e.g. to render frames of a replay. It must leave the state as it found it.
+pub type StepObserver<'o, M> = dyn FnMut(&mut MjData<M>, usize) + 'o;
+
 /// The stepping loop of one execution: arm servo targets with velocity feed-forward, the
-/// instability check, and the fidelity monitor.
-struct Stepper<'d, M: ModelType> {
+/// instability check, the fidelity monitor and the caller's observer.
+struct Stepper<'d, 'o, M: ModelType> {
     data: &'d mut MjData<M>,
     layout: &'d Layout,
     dt: f64,
     steps: usize,
     mon: Monitor,
+    observer: &'d mut StepObserver<'o, M>,
     /// The finger servo's target now, and where it is heading at [`FINGER_COMMAND_SPEED`].
     finger_cmd: f64,
     finger_goal: f64,
@@ -336,7 +341,7 @@ struct Stepper<'d, M: ModelType> {
 /// The simulation became unstable.
 struct Unstable;
 
-impl<M: ModelType> Stepper<'_, M> {
+impl<M: ModelType> Stepper<'_, '_, M> {
     /// One step towards arm target `q` moving at `qdot`.
     fn step(&mut self, q: &[f64; 7], qdot: &[f64; 7]) -> Result<(), Unstable> {
         self.layout.set_arm_target(self.data, q, qdot);
@@ -346,6 +351,7 @@ impl<M: ModelType> Stepper<'_, M> {
         self.data.step();
         self.steps += 1;
         self.mon.observe(self.data, self.layout);
+        (self.observer)(self.data, self.steps);
         if self.steps % 25 == 0 && unstable(self.data) {
             return Err(Unstable);
         }
@@ -425,11 +431,27 @@ pub fn execute<M: ModelType>(
     targets: &[usize],
     cfg: &ExecConfig,
 ) -> Execution {
+    execute_observed(data, layout, plan, width, rest_heights, targets, cfg, &mut |_, _| {})
+}
+
+/// [`execute`], showing the simulation to `observer` before the first step and after each.
+#[allow(clippy::too_many_arguments)]
+pub fn execute_observed<M: ModelType>(
+    data: &mut MjData<M>,
+    layout: &Layout,
+    plan: &ArmPlan,
+    width: f64,
+    rest_heights: &[f64],
+    targets: &[usize],
+    cfg: &ExecConfig,
+    observer: &mut StepObserver<'_, M>,
+) -> Execution {
     let dt = data.model().opt().timestep;
     let start = layout.arm_q(data);
     let open = ((width + cfg.open_margin) / 2.0).min(FINGER_MAX);
     let finger_cmd = data.ctrl()[layout.finger_act];
-    let mut run = Stepper { data, layout, dt, steps: 0, mon: Monitor::default(), finger_cmd, finger_goal: open };
+    observer(data, 0);
+    let mut run = Stepper { data, layout, dt, steps: 0, mon: Monitor::default(), finger_cmd, finger_goal: open, observer };
     let result = (|| -> Result<(Outcome, Option<usize>), Unstable> {
         let pregrasp_tcp = offset_along_approach(&plan.tcp, cfg.pregrasp_distance);
         run.follow(cfg.t_move, |s| lerp(&start, &plan.pregrasp, smoothstep(s)))?;

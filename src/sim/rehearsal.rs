@@ -89,9 +89,14 @@ impl<'s> Rehearsal<'s> {
 
     /// Restores the settled state and executes `plan` with opening `width`.
     pub fn execute(&mut self, plan: &ArmPlan, width: f64) -> Execution {
+        self.execute_observed(plan, width, &mut |_, _| {})
+    }
+
+    /// [`Rehearsal::execute`], showing every step to `observer` (a replay's frames).
+    pub fn execute_observed(&mut self, plan: &ArmPlan, width: f64, observer: &mut execute::StepObserver<'_, Arc<MjModel>>) -> Execution {
         self.restore();
         let s = self.scene;
-        let e = execute::execute(&mut self.data, &s.layout, plan, width, &self.rest_heights, &s.target_instances, &self.exec);
+        let e = execute::execute_observed(&mut self.data, &s.layout, plan, width, &self.rest_heights, &s.target_instances, &self.exec, observer);
         self.times.add(&self.data);
         e
     }
