@@ -356,6 +356,26 @@ pub enum Command {
         #[command(flatten)]
         world: TrainingWorldArgs,
     },
+    /// Simulate one recorded trial again (its scene from the recorded seed, then the recorded
+    /// executed grasp, not a new plan) and film it: OUT/frames/{camera,side}_NNNN.png,
+    /// OUT/{camera,side}.mp4 when ffmpeg is on PATH, and OUT/replay.json with the replayed
+    /// outcome and disturbance beside the recorded ones. Fails when they differ.
+    Replay {
+        /// Run folder (holding run.json and trials.csv).
+        run: PathBuf,
+        /// Trial index.
+        #[arg(long)]
+        trial: u64,
+        /// Output folder.
+        #[arg(long)]
+        out: PathBuf,
+        /// A frame every N simulation steps (20 steps of 2 ms: 25 frames per simulated second).
+        #[arg(long, default_value_t = 20, value_parser = clap::value_parser!(u64).range(1..=100000))]
+        every: u64,
+        /// Frame width in pixels [default: the run's camera width]; the height keeps the aspect.
+        #[arg(long, value_parser = clap::value_parser!(u32).range(16..=4096))]
+        width: Option<u32>,
+    },
     /// Arrangements, attempts and positives per sampler and per density of a dataset folder
     /// (printed and written to DIR/stats.csv).
     DatasetStats {
@@ -440,6 +460,16 @@ pub fn run(cli: Cli) -> Result<()> {
                 std::fs::write(&path, s.times.csv()).with_context(|| format!("writing {}", path.display()))?;
                 println!("worker time by phase (this run): {}", path.display());
                 print!("{}", s.times.csv());
+            }
+            Ok(())
+        }
+        Command::Replay { run, trial, out, every, width } => {
+            use clutterbench::harness::replay;
+            let r = replay::replay(&replay::ReplayRequest { run_dir: run.clone(), trial, out: out.clone(), every: every as usize, width: width.map(|w| w as usize) })?;
+            let videos = if r.videos.is_empty() { String::new() } else { format!(", {}", r.videos.join(", ")) };
+            println!("{} on {} trial {}: recorded {}, replayed {}; {} frames per view{videos}; wrote {}", r.planner, r.scenario, r.trial, r.recorded.outcome, r.replayed.outcome, r.frames, out.join("replay.json").display());
+            if !r.reproduced {
+                bail!("the replay of trial {trial} of {} differs from its record (see {}): was the run made by other code?", run.display(), out.join("replay.json").display());
             }
             Ok(())
         }

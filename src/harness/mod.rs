@@ -1,12 +1,14 @@
 //! The experiment harness: one trial, the parallel resumable runner, its result files and
-//! its manifest.
+//! its manifest; finished runs read back for replays.
 pub mod collect;
 pub mod cells;
 pub mod compare;
 pub mod inspect;
 pub mod manifest;
 pub mod progress;
+pub mod recorded;
 pub mod records;
+pub mod replay;
 pub mod runner;
 pub mod sample_quality;
 pub mod trial;

@@ -13,7 +13,7 @@ use mujoco_rs::prelude::*;
 use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3};
 use rand::seq::SliceRandom;
 use rand::Rng;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 use std::sync::Arc;
 use std::time::Instant;
 
@@ -38,7 +38,7 @@ pub fn off_table(p: &Vector3<f64>) -> bool {
 /// window is under the thresholds. Mean speed (displacement / window) rather than
 /// instantaneous velocity, because resting contacts vibrate at a few hundredths of a rad/s
 /// with no net motion.
-#[derive(Clone, Copy, Debug, Serialize)]
+#[derive(Clone, Copy, Debug, Serialize, Deserialize)]
 pub struct SettleConfig {
     /// Linear speed threshold, m/s.
     pub max_linear: f64,

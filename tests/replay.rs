@@ -1,0 +1,90 @@
+//! `clutterbench replay` reproduces recorded trials: two random trials on block-normal, each
+//! replayed from its run folder, must give the recorded outcome and disturbance exactly.
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+fn bin() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_clutterbench"))
+}
+
+fn temp_dir(tag: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("clutterbench-replay-{tag}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    d
+}
+
+fn ok(out: Output) -> (String, String) {
+    let (o, e) = (String::from_utf8_lossy(&out.stdout).to_string(), String::from_utf8_lossy(&out.stderr).to_string());
+    assert!(out.status.success(), "command failed:\n{o}\n{e}");
+    (o, e)
+}
+
+/// The recorded columns of every row of a trials.csv, by name.
+fn rows(run: &Path) -> Vec<std::collections::HashMap<String, String>> {
+    let mut rdr = csv::Reader::from_path(run.join("trials.csv")).unwrap();
+    let h = rdr.headers().unwrap().clone();
+    rdr.records().map(|r| h.iter().zip(r.unwrap().iter()).map(|(k, v)| (k.to_string(), v.to_string())).collect()).collect()
+}
+
+fn replay_json(dir: &Path) -> serde_json::Value {
+    serde_json::from_str(&std::fs::read_to_string(dir.join("replay.json")).unwrap()).unwrap()
+}
+
+/// A number of replay.json against the same column of trials.csv (empty = null).
+fn same(json: &serde_json::Value, csv: &str) -> bool {
+    match json.as_f64() {
+        Some(x) => csv.parse::<f64>().ok() == Some(x),
+        None => json.is_null() && csv.is_empty(),
+    }
+}
+
+#[test]
+fn replays_reproduce_the_recorded_outcomes_and_disturbance() {
+    let root = temp_dir("two");
+    let run = root.join("run");
+    ok(bin().args(["run", "--planner", "random", "--scenario", "block-normal", "--trials", "2", "--seed", "1", "--candidates", "20", "--width", "160", "--height", "120", "--out"]).arg(&run).output().unwrap());
+    let recorded = rows(&run);
+    assert_eq!(recorded.len(), 2);
+    let has_ffmpeg = Command::new("ffmpeg").arg("-version").output().is_ok_and(|o| o.status.success());
+    for row in &recorded {
+        let t = &row["trial"];
+        assert!(!row["x"].is_empty(), "trial {t} executed no grasp: nothing to replay, the test tests nothing");
+        let out = root.join(format!("replay{t}"));
+        let mut cmd = bin();
+        cmd.args(["replay"]).arg(&run).args(["--trial", t, "--every", "100", "--width", "64", "--out"]).arg(&out);
+        // The second replay runs without ffmpeg on PATH: frames, no MP4, and it says so.
+        let without_ffmpeg = t == "1";
+        if without_ffmpeg {
+            cmd.env("PATH", "");
+        }
+        let (stdout, stderr) = ok(cmd.output().unwrap());
+        let j = replay_json(&out);
+        assert_eq!(j["reproduced"], true, "{stdout}{}", serde_json::to_string_pretty(&j).unwrap());
+        let rep = &j["replayed"];
+        assert_eq!(rep["outcome"], row["outcome"].as_str(), "trial {t}");
+        for col in ["disturb_mean_mm", "disturb_max_mm", "disturb_moved", "exec_steps", "held_instance", "tcp_error_mm"] {
+            assert!(same(&rep[col], &row[col]), "trial {t} {col}: replayed {}, recorded '{}'", rep[col], row[col]);
+        }
+        let frames = j["frames"].as_u64().unwrap();
+        assert!(frames >= 10, "{frames} frames");
+        for view in ["camera", "side"] {
+            assert!(out.join(format!("frames/{view}_0000.png")).exists() && out.join(format!("frames/{view}_{:04}.png", frames - 1)).exists(), "{view} frames");
+            let mp4 = out.join(format!("{view}.mp4"));
+            if without_ffmpeg {
+                assert!(!mp4.exists() && stderr.contains("ffmpeg is not on PATH"), "{stderr}");
+            } else if has_ffmpeg {
+                assert!(std::fs::metadata(&mp4).unwrap().len() > 0, "{view}.mp4 empty");
+            }
+        }
+    }
+    // A record the execution cannot give (the grasp moved 2 cm) is caught, not passed off.
+    let text = std::fs::read_to_string(run.join("trials.csv")).unwrap();
+    let x = &recorded[0]["x"];
+    let moved = format!("{}", x.parse::<f64>().unwrap() + 0.02);
+    std::fs::write(run.join("trials.csv"), text.replacen(&format!(",{x},"), &format!(",{moved},"), 1)).unwrap();
+    let out = bin().args(["replay"]).arg(&run).args(["--trial", "0", "--every", "1000", "--width", "32", "--out"]).arg(root.join("edited")).output().unwrap();
+    assert!(!out.status.success(), "a replay of an edited record passed");
+    assert!(String::from_utf8_lossy(&out.stderr).contains("differs from its record"), "{}", String::from_utf8_lossy(&out.stderr));
+    assert_eq!(replay_json(&root.join("edited"))["reproduced"], false);
+    let _ = std::fs::remove_dir_all(&root);
+}
