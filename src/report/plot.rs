@@ -1,6 +1,6 @@
 //! Small line plots as PNG (learning curves), with no font dependency: axis labels and
-//! legends are drawn with a built-in 3x5 pixel font covering digits, lower-case letters and a
-//! few symbols (upper case is drawn as lower case).
+//! legends are drawn with [`super::raster`]'s built-in pixel font.
+use super::raster::Canvas;
 use anyhow::Result;
 use std::path::Path;
 
@@ -24,97 +24,6 @@ pub struct Panel<'a> {
     pub series: Vec<Series<'a>>,
 }
 
-/// 3x5 glyphs, rows top to bottom, bit 2 = left column.
-fn glyph(c: char) -> [u8; 5] {
-    match c.to_ascii_lowercase() {
-        '0' => [7, 5, 5, 5, 7],
-        '1' => [2, 6, 2, 2, 7],
-        '2' => [7, 1, 7, 4, 7],
-        '3' => [7, 1, 3, 1, 7],
-        '4' => [5, 5, 7, 1, 1],
-        '5' => [7, 4, 7, 1, 7],
-        '6' => [7, 4, 7, 5, 7],
-        '7' => [7, 1, 1, 2, 2],
-        '8' => [7, 5, 7, 5, 7],
-        '9' => [7, 5, 7, 1, 7],
-        '.' => [0, 0, 0, 0, 2],
-        '-' => [0, 0, 7, 0, 0],
-        '_' => [0, 0, 0, 0, 7],
-        '/' => [1, 1, 2, 4, 4],
-        '(' => [2, 4, 4, 4, 2],
-        ')' => [2, 1, 1, 1, 2],
-        ':' => [0, 2, 0, 2, 0],
-        'a' => [2, 5, 7, 5, 5],
-        'b' => [6, 5, 6, 5, 6],
-        'c' => [3, 4, 4, 4, 3],
-        'd' => [6, 5, 5, 5, 6],
-        'e' => [7, 4, 6, 4, 7],
-        'f' => [7, 4, 6, 4, 4],
-        'g' => [3, 4, 5, 5, 3],
-        'h' => [5, 5, 7, 5, 5],
-        'i' => [7, 2, 2, 2, 7],
-        'j' => [1, 1, 1, 5, 2],
-        'k' => [5, 5, 6, 5, 5],
-        'l' => [4, 4, 4, 4, 7],
-        'm' => [5, 7, 7, 5, 5],
-        'n' => [6, 5, 5, 5, 5],
-        'o' => [2, 5, 5, 5, 2],
-        'p' => [6, 5, 6, 4, 4],
-        'q' => [2, 5, 5, 6, 3],
-        'r' => [6, 5, 6, 5, 5],
-        's' => [3, 4, 2, 1, 6],
-        't' => [7, 2, 2, 2, 2],
-        'u' => [5, 5, 5, 5, 7],
-        'v' => [5, 5, 5, 5, 2],
-        'w' => [5, 5, 7, 7, 5],
-        'x' => [5, 5, 2, 5, 5],
-        'y' => [5, 5, 2, 2, 2],
-        'z' => [7, 1, 2, 4, 7],
-        _ => [0; 5],
-    }
-}
-
-struct Canvas {
-    w: usize,
-    h: usize,
-    rgb: Vec<u8>,
-}
-
-impl Canvas {
-    fn put(&mut self, x: i64, y: i64, c: [u8; 3]) {
-        if x >= 0 && y >= 0 && (x as usize) < self.w && (y as usize) < self.h {
-            let i = 3 * (y as usize * self.w + x as usize);
-            self.rgb[i..i + 3].copy_from_slice(&c);
-        }
-    }
-
-    fn line(&mut self, (x0, y0): (f64, f64), (x1, y1): (f64, f64), c: [u8; 3]) {
-        let n = ((x1 - x0).abs().max((y1 - y0).abs()).ceil() as usize).max(1);
-        for k in 0..=n {
-            let t = k as f64 / n as f64;
-            let (x, y) = ((x0 + (x1 - x0) * t).round() as i64, (y0 + (y1 - y0) * t).round() as i64);
-            self.put(x, y, c);
-            self.put(x, y + 1, c);
-        }
-    }
-
-    /// Text at (x, y) top-left, glyphs scaled 2x.
-    fn text(&mut self, x: i64, y: i64, s: &str, c: [u8; 3]) {
-        for (k, ch) in s.chars().enumerate() {
-            let g = glyph(ch);
-            for (row, bits) in g.iter().enumerate() {
-                for col in 0..3 {
-                    if bits & (4 >> col) != 0 {
-                        for (dx, dy) in [(0, 0), (1, 0), (0, 1), (1, 1)] {
-                            self.put(x + 8 * k as i64 + 2 * col + dx, y + 2 * row as i64 + dy, c);
-                        }
-                    }
-                }
-            }
-        }
-    }
-}
-
 fn tick_label(v: f64) -> String {
     if v.abs() >= 100.0 {
         format!("{v:.0}")
@@ -129,7 +38,7 @@ fn tick_label(v: f64) -> String {
 pub fn write_panels(path: &Path, x_label: &str, panels: &[Panel<'_>]) -> Result<()> {
     let (pw, ph) = (420usize, 300usize);
     let (left, top, right, bottom) = (70.0, 34.0, 12.0, 40.0);
-    let mut cv = Canvas { w: pw * panels.len().max(1), h: ph, rgb: vec![255; 3 * pw * panels.len().max(1) * ph] };
+    let mut cv = Canvas::new(pw * panels.len().max(1), ph, [255; 3]);
     let grey = [200, 200, 200];
     let black = [0, 0, 0];
     for (p, panel) in panels.iter().enumerate() {
