@@ -1,8 +1,11 @@
 //! trials.csv rows, errors.log lines and summary.csv. One row per trial, appended and flushed
 //! as each trial finishes; summary.csv is derived from the rows and rewritten after every trial.
+use crate::grasp::Grasp;
+use crate::math::Pose;
 use crate::report::table::SummaryRow;
 use crate::sim::execute::Outcome;
 use anyhow::{bail, Context, Result};
+use nalgebra::{Quaternion, Translation3, UnitQuaternion};
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeSet;
 use std::io::{BufRead, Write};
@@ -166,6 +169,15 @@ impl TrialRecord {
             disturb_max_mm: None,
             disturb_moved: None,
         }
+    }
+
+    /// The executed grasp exactly as recorded (the quaternion not renormalised, so the pose
+    /// is the executed one bit for bit) and the instance it aimed at; None when no grasp was
+    /// executed.
+    pub fn executed_grasp(&self) -> Option<(Grasp, usize)> {
+        let q = UnitQuaternion::new_unchecked(Quaternion::new(self.qw?, self.qx?, self.qy?, self.qz?));
+        let pose = Pose::from_parts(Translation3::new(self.x?, self.y?, self.z?), q);
+        Some((Grasp { pose, width: self.width? }, self.chosen_instance?))
     }
 
     /// Sets the outcome and the success flag together, so they cannot disagree.

@@ -14,7 +14,7 @@ use crate::sim::execute::Outcome;
 use crate::sim::rehearsal::Rehearsal;
 use crate::sim::scene::{FOOTPRINT_CENTRE, TABLE_HEIGHT};
 use anyhow::{bail, Context, Result};
-use nalgebra::{Point3, Quaternion, Translation3, UnitQuaternion};
+use nalgebra::Point3;
 use mujoco_rs::prelude::{MjData, MjModel};
 use serde::Serialize;
 use std::path::{Path, PathBuf};
@@ -110,13 +110,6 @@ fn side_view() -> Pose {
     look_at(Point3::new(cx, cy - 1.3, TABLE_HEIGHT + 0.55), Point3::new(cx, cy, TABLE_HEIGHT + 0.25))
 }
 
-/// The executed grasp of a row, exactly as recorded (the quaternion is not renormalised, so
-/// the pose is the one the trial executed, bit for bit).
-fn recorded_grasp(r: &TrialRecord) -> Option<(Pose, f64, usize)> {
-    let q = UnitQuaternion::new_unchecked(Quaternion::new(r.qw?, r.qx?, r.qy?, r.qz?));
-    Some((Pose::from_parts(Translation3::new(r.x?, r.y?, r.z?), q), r.width?, r.chosen_instance?))
-}
-
 /// Replays the trial and writes OUT/frames/*.png, OUT/{camera,side}.mp4 (with ffmpeg) and
 /// OUT/replay.json. The report says whether the replay reproduced the record.
 pub fn replay(req: &ReplayRequest) -> Result<ReplayReport> {
@@ -125,7 +118,7 @@ pub fn replay(req: &ReplayRequest) -> Result<ReplayReport> {
     }
     let run = RecordedRun::open(&req.run_dir)?;
     let row = run.trial(req.trial)?;
-    let Some((pose, width, instance)) = recorded_grasp(row) else {
+    let Some((grasp, instance)) = row.executed_grasp() else {
         bail!("trial {} of {} executed no grasp (outcome {}); there is nothing to replay", req.trial, req.run_dir.display(), row.outcome);
     };
     let kinds = run.load_kinds()?;
@@ -159,7 +152,7 @@ pub fn replay(req: &ReplayRequest) -> Result<ReplayReport> {
         frames += 1;
     };
     let mut rec = TrialRecord::new(&row.scenario, &row.planner, row.trial, row.seed);
-    let reached = execute_recorded(&mut rehearsal, &pose, width, instance, &mut rec, &mut film);
+    let reached = execute_recorded(&mut rehearsal, &grasp.pose, grasp.width, instance, &mut rec, &mut film);
     if rec.exec_steps % req.every != 0 {
         // The end of the hold, where the outcome was judged.
         film(rehearsal.data_mut(), 0);
