@@ -187,6 +187,33 @@ pub enum Command {
         #[arg(long, value_delimiter = ',')]
         order: Vec<String>,
     },
+    /// A page to browse for every run under --runs: OUT/index.html with the success table,
+    /// the success chart (plots/success.svg, .png), one scene per scenario (scenes/strip.png)
+    /// and per cell its first trials, failures first, re-rendered from their seeds with the
+    /// executed grasp drawn (cells/PLANNER/SCENARIO/trial_NNNN.png).
+    Report {
+        /// Folder searched (recursively) for run folders holding summary.csv.
+        #[arg(long)]
+        runs: PathBuf,
+        /// Output folder.
+        #[arg(long)]
+        out: PathBuf,
+        /// Trials shown per cell (failures first).
+        #[arg(long, default_value_t = 12)]
+        per_cell: usize,
+        /// Width of the trial pictures in pixels (the height keeps the camera's aspect).
+        #[arg(long, default_value_t = 320, value_parser = clap::value_parser!(u32).range(16..=4096))]
+        image_width: u32,
+        /// Row order of planners (comma separated); others follow.
+        #[arg(long, value_delimiter = ',')]
+        order: Vec<String>,
+        /// Worker threads building and rendering the scenes.
+        #[arg(long, default_value_t = 1)]
+        jobs: usize,
+        /// Heading of the page.
+        #[arg(long, default_value = "clutterbench report")]
+        title: String,
+    },
     /// Run (or resume) N trials of one planner on one scenario into DIR.
     Run {
         /// Planner spec NAME[:KEY=VALUE,...] (see `clutterbench planners`); learned planners load
@@ -542,6 +569,16 @@ pub fn run(cli: Cli) -> Result<()> {
                 clutterbench::report::write_atomic(&out.join(&file), text.as_bytes())?;
                 println!("wrote {}", out.join(&file).display());
             }
+            Ok(())
+        }
+        Command::Report { runs, out, per_cell, image_width, order, jobs, title } => {
+            use clutterbench::harness::report::{write_report, ReportOptions};
+            let options = ReportOptions { per_cell, image_width: image_width as usize, order, jobs, title };
+            let s = write_report(&runs, &out, &options)?;
+            for n in &s.notes {
+                eprintln!("not shown: {n}");
+            }
+            println!("{} cells, {} trial pictures from {} scenes; open {}", s.cells, s.pictures, s.scenes, s.index.display());
             Ok(())
         }
         Command::GenObjects { out } => {

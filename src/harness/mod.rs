@@ -1,5 +1,5 @@
 //! The experiment harness: one trial, the parallel resumable runner, its result files and
-//! its manifest; finished runs read back for replays.
+//! its manifest; finished runs read back for replays and the browsable report.
 pub mod collect;
 pub mod cells;
 pub mod compare;
@@ -9,6 +9,7 @@ pub mod progress;
 pub mod recorded;
 pub mod records;
 pub mod replay;
+pub mod report;
 pub mod runner;
 pub mod sample_quality;
 pub mod trial;
