@@ -120,14 +120,16 @@ pub fn trial_picture(view: &View, grasp: Option<&Grasp>, outcome: Outcome) -> Ve
 /// Every tile must have the first one's size.
 pub fn strip(tiles: &[(String, &View)]) -> (usize, usize, Vec<u8>) {
     let (tw, th) = tiles.first().map(|t| (t.1.intrinsics.width, t.1.intrinsics.height)).unwrap_or((1, 1));
-    let (gap, label_h) = (8usize, 22usize);
+    // Labels large enough to read when the browser shrinks the strip to the page's width.
+    let (gap, scale) = (8usize, 4i64);
+    let label_h = 5 * scale as usize + 14;
     let (w, h) = (gap + tiles.len() * (tw + gap), label_h + th + gap);
     let mut cv = Canvas::new(w, h, [30, 32, 38]);
     for (i, (label, view)) in tiles.iter().enumerate() {
         assert_eq!((view.intrinsics.width, view.intrinsics.height), (tw, th), "strip tiles differ in size");
         let x = (gap + i * (tw + gap)) as i64;
         cv.paste(x, label_h as i64, tw, th, &view.rgb);
-        cv.text(x + (tw as i64 - text_width(label)) / 2, 6, label, [235, 235, 235]);
+        cv.text_scaled(x + (tw as i64 - scale / 2 * text_width(label)) / 2, 7, label, [235, 235, 235], scale);
     }
     (cv.w, cv.h, cv.rgb)
 }
@@ -165,7 +167,7 @@ mod tests {
         let drawn = trial_picture(&v, Some(&g), Outcome::Slipped);
         assert!(drawn.chunks(3).any(|p| p == outcome_colour(Outcome::Slipped)));
         let (w, h, rgb) = strip(&[("a".into(), &v), ("b".into(), &v)]);
-        assert_eq!((w, h, rgb.len()), (8 + 2 * 72, 22 + 48 + 8, w * h * 3));
+        assert_eq!((w, h, rgb.len()), (8 + 2 * 72, 34 + 48 + 8, w * h * 3));
     }
 
     #[test]

@@ -100,13 +100,21 @@ impl Canvas {
 
     /// Text at (x, y) top-left, glyphs scaled 2x.
     pub(crate) fn text(&mut self, x: i64, y: i64, s: &str, c: [u8; 3]) {
+        self.text_scaled(x, y, s, c, 2);
+    }
+
+    /// Text at (x, y) top-left, each glyph pixel drawn as a `scale` x `scale` square (4 *
+    /// `scale` pixels a character, 5 * `scale` high).
+    pub(crate) fn text_scaled(&mut self, x: i64, y: i64, s: &str, c: [u8; 3], scale: i64) {
         for (k, ch) in s.chars().enumerate() {
             let g = glyph(ch);
             for (row, bits) in g.iter().enumerate() {
                 for col in 0..3 {
                     if bits & (4 >> col) != 0 {
-                        for (dx, dy) in [(0, 0), (1, 0), (0, 1), (1, 1)] {
-                            self.put(x + 8 * k as i64 + 2 * col + dx, y + 2 * row as i64 + dy, c);
+                        for dy in 0..scale {
+                            for dx in 0..scale {
+                                self.put(x + 4 * scale * k as i64 + scale * col + dx, y + scale * row as i64 + dy, c);
+                            }
                         }
                     }
                 }
