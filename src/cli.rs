@@ -220,6 +220,33 @@ pub enum Command {
         #[arg(long)]
         out: PathBuf,
     },
+    /// A page to browse for every run under --runs: OUT/index.html with the success table,
+    /// the success chart (plots/success.svg, .png), one scene per scenario (scenes/strip.png)
+    /// and per cell its first trials, failures first, re-rendered from their seeds with the
+    /// executed grasp drawn (cells/PLANNER/SCENARIO/trial_NNNN.png).
+    Report {
+        /// Folder searched (recursively) for run folders holding summary.csv.
+        #[arg(long)]
+        runs: PathBuf,
+        /// Output folder.
+        #[arg(long)]
+        out: PathBuf,
+        /// Trials shown per cell (failures first).
+        #[arg(long, default_value_t = 12)]
+        per_cell: usize,
+        /// Width of the trial pictures in pixels (the height keeps the camera's aspect).
+        #[arg(long, default_value_t = 320, value_parser = clap::value_parser!(u32).range(16..=4096))]
+        image_width: u32,
+        /// Row order of planners (comma separated); others follow.
+        #[arg(long, value_delimiter = ',')]
+        order: Vec<String>,
+        /// Worker threads building and rendering the scenes.
+        #[arg(long, default_value_t = 1)]
+        jobs: usize,
+        /// Heading of the page.
+        #[arg(long, default_value = "clutterbench report")]
+        title: String,
+    },
     /// Run (or resume) N trials of one planner on one scenario into DIR.
     Run {
         /// Planner spec NAME[:KEY=VALUE,...] (see `clutterbench planners`); learned planners load
@@ -428,6 +455,26 @@ pub enum Command {
         #[command(flatten)]
         world: TrainingWorldArgs,
     },
+    /// Simulate one recorded trial again (its scene from the recorded seed, then the recorded
+    /// executed grasp, not a new plan) and film it: OUT/frames/{camera,side}_NNNN.png,
+    /// OUT/{camera,side}.mp4 when ffmpeg is on PATH, and OUT/replay.json with the replayed
+    /// outcome and disturbance beside the recorded ones. Fails when they differ.
+    Replay {
+        /// Run folder (holding run.json and trials.csv).
+        run: PathBuf,
+        /// Trial index.
+        #[arg(long)]
+        trial: u64,
+        /// Output folder.
+        #[arg(long)]
+        out: PathBuf,
+        /// A frame every N simulation steps (20 steps of 2 ms: 25 frames per simulated second).
+        #[arg(long, default_value_t = 20, value_parser = clap::value_parser!(u64).range(1..=100000))]
+        every: u64,
+        /// Frame width in pixels [default: the run's camera width]; the height keeps the aspect.
+        #[arg(long, value_parser = clap::value_parser!(u32).range(16..=4096))]
+        width: Option<u32>,
+    },
     /// Arrangements, attempts and positives per sampler and per density of a dataset folder
     /// (printed and written to DIR/stats.csv).
     DatasetStats {
@@ -522,6 +569,16 @@ pub fn run(cli: Cli) -> Result<()> {
             }
             Ok(())
         }
+        Command::Replay { run, trial, out, every, width } => {
+            use clutterbench::harness::replay;
+            let r = replay::replay(&replay::ReplayRequest { run_dir: run.clone(), trial, out: out.clone(), every: every as usize, width: width.map(|w| w as usize) })?;
+            let videos = if r.videos.is_empty() { String::new() } else { format!(", {}", r.videos.join(", ")) };
+            println!("{} on {} trial {}: recorded {}, replayed {}; {} frames per view{videos}; wrote {}", r.planner, r.scenario, r.trial, r.recorded.outcome, r.replayed.outcome, r.frames, out.join("replay.json").display());
+            if !r.reproduced {
+                bail!("the replay of trial {trial} of {} differs from its record (see {}): was the run made by other code?", run.display(), out.join("replay.json").display());
+            }
+            Ok(())
+        }
         Command::DatasetStats { dir } => {
             clutterbench::dataset::stats::run(&dir)?;
             Ok(())
@@ -583,6 +640,16 @@ pub fn run(cli: Cli) -> Result<()> {
             for p in clutterbench::harness::collect::write_tables(&runs, &out, &names, &order)? {
                 println!("wrote {}", p.display());
             }
+            Ok(())
+        }
+        Command::Report { runs, out, per_cell, image_width, order, jobs, title } => {
+            use clutterbench::harness::report::{write_report, ReportOptions};
+            let options = ReportOptions { per_cell, image_width: image_width as usize, order, jobs, title };
+            let s = write_report(&runs, &out, &options)?;
+            for n in &s.notes {
+                eprintln!("not shown: {n}");
+            }
+            println!("{} cells, {} trial pictures from {} scenes; open {}", s.cells, s.pictures, s.scenes, s.index.display());
             Ok(())
         }
         Command::GenObjects { out } => {

@@ -1,5 +1,6 @@
 //! The experiment harness: one trial, the parallel resumable runner, its result files and
-//! its manifest; suites of runs, their shards and the merge of shards.
+//! its manifest; suites of runs, their shards and the merge of shards; finished runs read
+//! back for replays and the browsable report.
 pub mod collect;
 pub mod cells;
 pub mod compare;
@@ -8,7 +9,10 @@ pub mod manifest;
 pub mod merge;
 pub mod object_source;
 pub mod progress;
+pub mod recorded;
 pub mod records;
+pub mod replay;
+pub mod report;
 pub mod runner;
 pub mod sample_quality;
 pub mod suite;

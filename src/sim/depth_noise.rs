@@ -7,10 +7,10 @@
 //!   scaled by one Gamma-distributed factor, plus spatially correlated Gaussian noise.
 use rand::Rng;
 use rand_distr::{Distribution, Gamma, Normal, StandardNormal};
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 /// A depth-noise model, recorded in run.json with its parameters under `model`.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(tag = "model", rename_all = "lowercase")]
 pub enum DepthNoise {
     /// The D415-like model.
@@ -49,7 +49,7 @@ impl DepthNoise {
 
 /// Gaussian depth noise whose standard deviation grows with z^2 (structured-light sensors'
 /// error does), plus dropout of pixels at depth edges.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct D415Noise {
     /// Standard deviation at 1 m, metres (sigma(z) = sigma_at_1m * z^2).
     pub sigma_at_1m: f64,
@@ -109,7 +109,7 @@ impl D415Noise {
 /// divide each pixel's interpolated value by the root of its weights' sum of squares, so every
 /// pixel's noise is N(0, sigma) exactly; pixels within a cell are strongly correlated, pixels
 /// two cells or more apart share no node and are independent.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct GigaNoise {
     /// Gamma shape k.
     pub gamma_shape: f64,
