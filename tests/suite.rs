@@ -70,7 +70,7 @@ fn trial_rows(dir: &Path) -> (csv::StringRecord, Vec<csv::StringRecord>) {
 #[test]
 fn a_tiny_suite_runs_every_pair_and_its_summary_is_its_trials() {
     let (file, out) = whole();
-    for f in ["table.md", "table.tex", "summary.csv", "table-cells.csv", "table-details.md"] {
+    for f in ["table.md", "table.tex", "summary.csv", "table-cells.csv", "table-details.md", "index.html", "plots/success.svg"] {
         assert!(out.join(f).exists(), "{f} missing");
     }
     assert_eq!(std::fs::read_to_string(out.join("suite.toml")).unwrap(), TINY, "suite.toml is a copy of the suite file");

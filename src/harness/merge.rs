@@ -9,7 +9,7 @@
 use super::manifest::{self, Manifest, MergedShard};
 use super::records::{read_errors, read_trials, summarize, write_errors, write_summary, write_trials, TrialRecord};
 use super::suite::Suite;
-use super::suite_run::{run_dir, write_suite_tables, SuiteRecord};
+use super::suite_run::{run_dir, write_suite_outputs, SuiteRecord};
 use super::trial_set::TrialSet;
 use crate::dataset::Shard;
 use crate::report::table::SummaryRow;
@@ -151,6 +151,6 @@ pub fn merge(shards: &[PathBuf], out: &Path) -> Result<Vec<SummaryRow>> {
     }
     let merged_from = shards.iter().map(|s| s.dir.display().to_string()).collect();
     SuiteRecord { shard: None, merged_from, ..record }.write(out, &suite.text)?;
-    write_suite_tables(out, &suite)?;
+    write_suite_outputs(out, &suite, 1)?;
     Ok(summaries)
 }

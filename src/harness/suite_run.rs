@@ -4,7 +4,7 @@
 //!   the planner's name) would write it; trial seeds depend only on (seed, scenario, trial),
 //!   so every planner meets the same scenes and targets;
 //! - DIR/suite.toml, a copy of the suite file, and DIR/suite.json, its hash and the shard;
-//! - for a whole (unsharded) suite, the tables in DIR ([`write_suite_tables`]).
+//! - for a whole (unsharded) suite, the tables and the report in DIR ([`write_suite_outputs`]).
 //!
 //! Every planner is built (its weights loaded) and every object set read before the first
 //! trial, so a mistake fails in seconds, not hours. Rerunning resumes, pair by pair.
@@ -67,6 +67,19 @@ pub fn write_suite_tables(dir: &Path, suite: &Suite) -> Result<Vec<PathBuf>> {
     write_tables(&dir.join("runs"), dir, &names, &suite.labels())
 }
 
+/// A whole suite's outputs: its tables ([`write_suite_tables`]) and the page to browse,
+/// DIR/index.html with its charts and galleries ([`super::report::write_report`]).
+pub fn write_suite_outputs(dir: &Path, suite: &Suite, jobs: usize) -> Result<()> {
+    write_suite_tables(dir, suite)?;
+    let name = suite.path.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default();
+    let options = super::report::ReportOptions { order: suite.labels(), jobs: jobs.max(1), title: format!("clutterbench suite {name}"), ..Default::default() };
+    let summary = super::report::write_report(&dir.join("runs"), dir, &options)?;
+    for n in &summary.notes {
+        eprintln!("report: not shown: {n}");
+    }
+    Ok(())
+}
+
 /// A suite request.
 pub struct SuiteRequest<'a> {
     /// The checked suite.
@@ -125,7 +138,7 @@ pub fn run(req: &SuiteRequest<'_>) -> Result<Vec<SummaryRow>> {
         }
     }
     if !trials.is_shard() {
-        write_suite_tables(&req.out, suite)?;
+        write_suite_outputs(&req.out, suite, req.jobs)?;
     }
     Ok(summaries)
 }

@@ -24,7 +24,7 @@ use std::path::PathBuf;
 pub const COVER_DISTANCE: f64 = 0.01;
 /// Angle within which a sample covers a grasp, degrees.
 pub const COVER_ANGLE_DEG: f64 = 15.0;
-/// Attempts scored per evaluator forward pass.
+/// Grasps per network pass (memory: one pass over 100 grasps holds ~400 MB activations).
 const BATCH: usize = 16;
 
 /// An evaluation request.
@@ -130,22 +130,29 @@ pub fn run(req: &SixDofEvalRequest<'_>) -> Result<SixDofEval> {
         if wins.is_empty() || req.samples == 0 || out.clouds == req.max_clouds {
             continue;
         }
-        let xyz = points_tensor(&vec![cloud.points.clone(); req.samples], &dev)?;
+        let xyz = points_tensor(&vec![cloud.points.clone(); req.samples.min(BATCH)], &dev)?;
         let seed = crate::rng::derive_index(crate::rng::derive(req.split_seed, "6gn-coverage"), ci as u64);
-        let (r, t) = sampler.decode(&xyz, &standard_normal(seed, req.samples, sampler.latent())?)?;
-        let (r, t): (Vec<Vec<Vec<f32>>>, Vec<Vec<f32>>) = (r.to_vec3()?, t.to_vec2()?);
-        let samples: Vec<([[f32; 3]; 3], [f32; 3])> = r.iter().zip(&t).map(|(r, t)| (std::array::from_fn(|i| [r[i][0], r[i][1], r[i][2]]), [t[0], t[1], t[2]])).collect();
+        let z = standard_normal(seed, req.samples, sampler.latent())?;
+        let mut samples: Vec<([[f32; 3]; 3], [f32; 3])> = Vec::with_capacity(req.samples);
+        for start in (0..req.samples).step_by(BATCH) {
+            let n = BATCH.min(req.samples - start);
+            let (r, t) = sampler.decode(&xyz.narrow(0, 0, n)?, &z.narrow(0, start, n)?)?;
+            let (r, t): (Vec<Vec<Vec<f32>>>, Vec<Vec<f32>>) = (r.to_vec3()?, t.to_vec2()?);
+            samples.extend(r.iter().zip(&t).map(|(r, t)| (std::array::from_fn(|i| [r[i][0], r[i][1], r[i][2]]), [t[0], t[1], t[2]])));
+        }
         out.clouds += 1;
         out.positives += wins.len();
         out.covered += wins.iter().filter(|w| samples.iter().any(|s| covers(s, w))).count();
         if out.refined_clouds < req.refine_clouds {
-            let refined = evaluator.refine(&xyz, &samples, &RefineConfig::default())?;
             out.refined_clouds += 1;
             out.refined += samples.len();
-            before += refined.start_score.iter().map(|&s| s as f64).sum::<f64>();
-            after += refined.score.iter().map(|&s| s as f64).sum::<f64>();
-            up += refined.score.iter().zip(&refined.start_score).filter(|(a, b)| a > b).count();
-            out.largest_step = out.largest_step.max(refined.largest_step as f64);
+            for part in samples.chunks(BATCH) {
+                let refined = evaluator.refine(&xyz.narrow(0, 0, part.len())?, part, &RefineConfig::default())?;
+                before += refined.start_score.iter().map(|&s| s as f64).sum::<f64>();
+                after += refined.score.iter().map(|&s| s as f64).sum::<f64>();
+                up += refined.score.iter().zip(&refined.start_score).filter(|(a, b)| a > b).count();
+                out.largest_step = out.largest_step.max(refined.largest_step as f64);
+            }
         }
     }
     if out.refined > 0 {
