@@ -64,6 +64,12 @@ pub struct SixDofEval {
     pub positives: usize,
     /// Of those, covered by a sample.
     pub covered: usize,
+    /// Median over those of the nearest sample's translation distance, metres.
+    pub median_nearest_m: f64,
+    /// Median over those of the nearest sample's rotation angle (either finger order), degrees.
+    pub median_nearest_deg: f64,
+    /// Mean over clouds of the samples' RMS distance from their mean position, metres.
+    pub mean_spread_m: f64,
     /// Clouds refined, and the grasps refined on them.
     pub refined_clouds: usize,
     /// Grasps refined.
@@ -90,11 +96,31 @@ fn flipped(r: &[[f32; 3]; 3]) -> [[f32; 3]; 3] {
     std::array::from_fn(|i| [-r[i][0], -r[i][1], r[i][2]])
 }
 
+type GraspPose = ([[f32; 3]; 3], [f32; 3]);
+
+/// Distance between two grasps' positions, metres.
+fn distance(a: &GraspPose, b: &GraspPose) -> f64 {
+    (0..3).map(|k| (a.1[k] - b.1[k]) as f64).map(|x| x * x).sum::<f64>().sqrt()
+}
+
+/// Rotation angle between two grasps, the nearer finger order, radians.
+fn angle_either_order(a: &[[f32; 3]; 3], b: &[[f32; 3]; 3]) -> f64 {
+    angle_between(a, b).min(angle_between(&flipped(a), b))
+}
+
 /// Whether `sample` covers `grasp` (1 cm, 15 degrees, either finger order).
-pub fn covers(sample: &([[f32; 3]; 3], [f32; 3]), grasp: &([[f32; 3]; 3], [f32; 3])) -> bool {
-    let d = (0..3).map(|k| (sample.1[k] - grasp.1[k]) as f64).map(|x| x * x).sum::<f64>().sqrt();
-    let limit = COVER_ANGLE_DEG.to_radians();
-    d <= COVER_DISTANCE && (angle_between(&sample.0, &grasp.0) <= limit || angle_between(&flipped(&sample.0), &grasp.0) <= limit)
+pub fn covers(sample: &GraspPose, grasp: &GraspPose) -> bool {
+    distance(sample, grasp) <= COVER_DISTANCE && angle_either_order(&sample.0, &grasp.0) <= COVER_ANGLE_DEG.to_radians()
+}
+
+/// Median of `v` (NaN when empty).
+fn median(v: &mut [f64]) -> f64 {
+    if v.is_empty() {
+        return f64::NAN;
+    }
+    v.sort_by(f64::total_cmp);
+    let n = v.len();
+    if n % 2 == 1 { v[n / 2] } else { (v[n / 2 - 1] + v[n / 2]) / 2.0 }
 }
 
 /// Runs the evaluation; writes nothing.
@@ -122,9 +148,10 @@ pub fn run(req: &SixDofEvalRequest<'_>) -> Result<SixDofEval> {
         scores.extend(evaluator.scores(&points_tensor(&pts, &dev)?, &r, &t)?);
     }
     let labels: Vec<u8> = items.iter().map(|g| g.label).collect();
-    let mut out = SixDofEval { evaluator: metrics_of(&scores, &labels, 0.5), clouds: 0, positives: 0, covered: 0, refined_clouds: 0, refined: 0, mean_before: 0.0, mean_after: 0.0, improved: 0.0, largest_step: 0.0 };
+    let mut out = SixDofEval { evaluator: metrics_of(&scores, &labels, 0.5), clouds: 0, positives: 0, covered: 0, median_nearest_m: f64::NAN, median_nearest_deg: f64::NAN, mean_spread_m: f64::NAN, refined_clouds: 0, refined: 0, mean_before: 0.0, mean_after: 0.0, improved: 0.0, largest_step: 0.0 };
     // Coverage and refinement per cloud with a successful attempt.
     let (mut before, mut after, mut up) = (0.0, 0.0, 0usize);
+    let (mut nearest_m, mut nearest_deg, mut spread_m) = (Vec::new(), Vec::new(), Vec::new());
     for (ci, cloud) in clouds.iter().enumerate() {
         let wins: Vec<_> = items.iter().filter(|g| g.cloud == ci && g.label == 1).map(|g| (g.rotation, g.translation)).collect();
         if wins.is_empty() || req.samples == 0 || out.clouds == req.max_clouds {
@@ -143,6 +170,14 @@ pub fn run(req: &SixDofEvalRequest<'_>) -> Result<SixDofEval> {
         out.clouds += 1;
         out.positives += wins.len();
         out.covered += wins.iter().filter(|w| samples.iter().any(|s| covers(s, w))).count();
+        // How near the samples come, apart from the 1 cm / 15 degree verdict, and how spread
+        // they are (a sampler that ignores its latent gives one grasp 100 times).
+        for w in &wins {
+            nearest_m.push(samples.iter().map(|s| distance(s, w)).fold(f64::INFINITY, f64::min));
+            nearest_deg.push(samples.iter().map(|s| angle_either_order(&s.0, &w.0).to_degrees()).fold(f64::INFINITY, f64::min));
+        }
+        let mean: [f64; 3] = std::array::from_fn(|k| samples.iter().map(|s| s.1[k] as f64).sum::<f64>() / samples.len() as f64);
+        spread_m.push((samples.iter().map(|s| (0..3).map(|k| (s.1[k] as f64 - mean[k]).powi(2)).sum::<f64>()).sum::<f64>() / samples.len() as f64).sqrt());
         if out.refined_clouds < req.refine_clouds {
             out.refined_clouds += 1;
             out.refined += samples.len();
@@ -155,6 +190,9 @@ pub fn run(req: &SixDofEvalRequest<'_>) -> Result<SixDofEval> {
             }
         }
     }
+    out.median_nearest_m = median(&mut nearest_m);
+    out.median_nearest_deg = median(&mut nearest_deg);
+    out.mean_spread_m = if spread_m.is_empty() { f64::NAN } else { spread_m.iter().sum::<f64>() / spread_m.len() as f64 };
     if out.refined > 0 {
         let n = out.refined as f64;
         (out.mean_before, out.mean_after, out.improved) = (before / n, after / n, up as f64 / n);
@@ -170,7 +208,8 @@ pub fn csv(e: &SixDofEval) -> String {
     let _ = writeln!(s, "evaluator_attempts,{}\nevaluator_positives,{}\nevaluator_auc,{}\nevaluator_accuracy,{:.4}\nevaluator_precision,{}\nevaluator_recall,{}", m.n, m.positives, f(m.auc), m.accuracy, f(m.precision), f(m.recall));
     let share = if e.positives > 0 { e.covered as f64 / e.positives as f64 } else { f64::NAN };
     let _ = writeln!(s, "coverage_clouds,{}\ncoverage_positives,{}\ncoverage_covered,{}\ncoverage,{share:.4}", e.clouds, e.positives, e.covered);
-    let _ = writeln!(s, "refine_clouds,{}\nrefine_grasps,{}\nrefine_mean_before,{:.4}\nrefine_mean_after,{:.4}\nrefine_improved_share,{:.4}\nrefine_largest_step_m,{:.5}", e.refined_clouds, e.refined, e.mean_before, e.mean_after, e.improved, e.largest_step);
+    let _ = writeln!(s, "nearest_sample_median_m,{:.4}\nnearest_sample_median_deg,{:.2}\nsample_spread_mean_m,{:.4}", e.median_nearest_m, e.median_nearest_deg, e.mean_spread_m);
+    let _ = writeln!(s, "refine_clouds,{}\nrefine_grasps,{}\nrefine_mean_before,{:.6}\nrefine_mean_after,{:.6}\nrefine_improved_share,{:.4}\nrefine_largest_step_m,{:.5}", e.refined_clouds, e.refined, e.mean_before, e.mean_after, e.improved, e.largest_step);
     s
 }
 
