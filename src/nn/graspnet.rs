@@ -303,6 +303,62 @@ pub fn standard_normal(seed: u64, rows: usize, cols: usize) -> Result<Tensor> {
     Tensor::from_vec(v, (rows, cols), &Device::Cpu)
 }
 
+/// A grasp as arrays: rotation rows and translation (object frame).
+pub type GraspArrays = ([[f32; 3]; 3], [f32; 3]);
+
+/// Grasps on one cloud, `chunk` at a time: one pass over 100 grasps holds activations of
+/// ~400 MB each (100 x 4,096 grouped points x 256 channels). No op mixes batch entries, so a
+/// chunk's grasps come out as they would in one batch (scores to float round-off).
+impl GraspVae {
+    /// Grasps decoded from latents `z [K, latent]` on `cloud` (centred points).
+    pub fn decode_on_cloud(&self, cloud: &[[f32; 3]], z: &Tensor, chunk: usize) -> Result<Vec<GraspArrays>> {
+        let k = z.dim(0)?;
+        let xyz = cloud_batch(cloud, k.min(chunk))?;
+        let mut out = Vec::with_capacity(k);
+        for start in (0..k).step_by(chunk.max(1)) {
+            let n = chunk.min(k - start);
+            let (r, t) = self.decode(&xyz.narrow(0, 0, n)?, &z.narrow(0, start, n)?)?;
+            let (r, t): (Vec<Vec<Vec<f32>>>, Vec<Vec<f32>>) = (r.to_vec3()?, t.to_vec2()?);
+            out.extend(r.iter().zip(&t).map(|(r, t)| (std::array::from_fn(|i| [r[i][0], r[i][1], r[i][2]]), [t[0], t[1], t[2]])));
+        }
+        Ok(out)
+    }
+}
+
+impl GraspEvaluator {
+    /// Success probabilities of `grasps` on `cloud` (centred points).
+    pub fn scores_on_cloud(&self, cloud: &[[f32; 3]], grasps: &[GraspArrays], chunk: usize) -> Result<Vec<f32>> {
+        let xyz = cloud_batch(cloud, grasps.len().min(chunk))?;
+        let mut out = Vec::with_capacity(grasps.len());
+        for part in grasps.chunks(chunk.max(1)) {
+            let (r, t) = grasp_tensors(part, xyz.device())?;
+            out.extend(self.scores(&xyz.narrow(0, 0, part.len())?, &r, &t)?);
+        }
+        Ok(out)
+    }
+
+    /// [`GraspEvaluator::refine`] of `grasps` on `cloud` (centred points); the parts' results
+    /// joined in order, the largest step over all of them.
+    pub fn refine_on_cloud(&self, cloud: &[[f32; 3]], grasps: &[GraspArrays], cfg: &RefineConfig, chunk: usize) -> Result<Refined> {
+        let xyz = cloud_batch(cloud, grasps.len().min(chunk))?;
+        let mut out = Refined { rotation: Vec::new(), translation: Vec::new(), score: Vec::new(), start_score: Vec::new(), largest_step: 0.0 };
+        for part in grasps.chunks(chunk.max(1)) {
+            let r = self.refine(&xyz.narrow(0, 0, part.len())?, part, cfg)?;
+            out.rotation.extend(r.rotation);
+            out.translation.extend(r.translation);
+            out.score.extend(r.score);
+            out.start_score.extend(r.start_score);
+            out.largest_step = out.largest_step.max(r.largest_step);
+        }
+        Ok(out)
+    }
+}
+
+/// `[n, N, 3]`: the cloud repeated `n` times.
+fn cloud_batch(cloud: &[[f32; 3]], n: usize) -> Result<Tensor> {
+    super::pointnet::points_tensor(&vec![cloud.to_vec(); n], &Device::Cpu)
+}
+
 /// `[B, 3, 3]` and `[B, 3]` tensors of grasps given as (rotation rows, translation).
 pub fn grasp_tensors(grasps: &[([[f32; 3]; 3], [f32; 3])], dev: &Device) -> Result<(Tensor, Tensor)> {
     let b = grasps.len();
@@ -414,5 +470,33 @@ mod tests {
             let det = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
             assert!((det - 1.0).abs() < 1e-4);
         }
+    }
+
+    #[test]
+    fn one_cloud_in_chunks_gives_what_one_batch_gives() {
+        let dev = Device::Cpu;
+        let (vm1, vm2) = (VarMap::new(), VarMap::new());
+        let vae = GraspVae::new(crate::train::optim::SeededInit::var_builder(&vm1, 6, &dev), &small()).unwrap();
+        let ev = GraspEvaluator::new(crate::train::optim::SeededInit::var_builder(&vm2, 7, &dev), &small()).unwrap();
+        let pts = cloud(30);
+        let z = standard_normal(3, 7, 2).unwrap();
+        let xyz = points_tensor(&vec![pts.clone(); 7], &dev).unwrap();
+        let grasps = vae.decode_on_cloud(&pts, &z, 3).unwrap();
+        let (r, t) = vae.decode(&xyz, &z).unwrap();
+        let (r, t): (Vec<Vec<Vec<f32>>>, Vec<Vec<f32>>) = (r.to_vec3().unwrap(), t.to_vec2().unwrap());
+        assert_eq!(grasps.len(), 7);
+        for (g, (r, t)) in grasps.iter().zip(r.iter().zip(&t)) {
+            assert!((0..3).all(|i| (g.1[i] - t[i]).abs() < 1e-5 && (0..3).all(|j| (g.0[i][j] - r[i][j]).abs() < 1e-5)));
+        }
+        let (rt, tt) = grasp_tensors(&grasps, &dev).unwrap();
+        let whole = ev.scores(&xyz, &rt, &tt).unwrap();
+        let chunked = ev.scores_on_cloud(&pts, &grasps, 3).unwrap();
+        assert!(whole.iter().zip(&chunked).all(|(a, b)| (a - b).abs() < 1e-5), "{whole:?} vs {chunked:?}");
+        let cfg = RefineConfig { steps: 2, max_translation_step: 0.01 };
+        let one = ev.refine(&xyz, &grasps, &cfg).unwrap();
+        let parts = ev.refine_on_cloud(&pts, &grasps, &cfg, 3).unwrap();
+        assert_eq!(parts.score.len(), 7);
+        assert!(one.score.iter().zip(&parts.score).all(|(a, b)| (a - b).abs() < 1e-4));
+        assert!((one.largest_step - parts.largest_step).abs() < 1e-5);
     }
 }

@@ -18,12 +18,10 @@
 use super::spec::{load_weights, PlannerSpec};
 use super::{scene_collider, Candidate, Lap, PlanInput, Planner};
 use crate::grasp::{opening_for, Grasp, HandGeometry, WidthFit, MAX_WIDTH};
-use crate::nn::graspnet::{grasp_tensors, standard_normal, GraspEvaluator, GraspVae, RefineConfig};
-use crate::nn::pointnet::points_tensor;
+use crate::nn::graspnet::{standard_normal, GraspArrays, GraspEvaluator, GraspVae, RefineConfig};
 use crate::perception::cloud::subsample_centred;
 use crate::train::examples::CLOUD_POINTS;
 use anyhow::{bail, Result};
-use candle_core::Device;
 use nalgebra::{Isometry3, Matrix3, Point3, Rotation3, Translation3, UnitQuaternion};
 use rand::Rng;
 use rand_chacha::ChaCha8Rng;
@@ -32,10 +30,8 @@ use std::path::PathBuf;
 /// Evaluator score a grasp needs to go first (the public threshold).
 pub const THRESHOLD: f64 = 0.8;
 
-/// Grasps per network pass. One pass over an instance's 100 samples makes activations of
-/// ~400 MB each (100 x 4,096 grouped points x 256 channels), 10 GB for two workers; 25 at a
-/// time gives the same grasps (no op mixes batch entries; scores agree to float round-off) in a
-/// quarter of the memory.
+/// Grasps per network pass (see [`GraspVae::decode_on_cloud`]): all 100 samples of an
+/// instance at once held 10 GB for two workers.
 const CHUNK: usize = 25;
 
 /// The planner.
@@ -73,44 +69,32 @@ impl Planner for SixDofPlanner {
     fn plan(&self, input: PlanInput<'_>, rng: &mut ChaCha8Rng) -> Result<Vec<Candidate>> {
         let (obs, times) = (input.obs, input.times);
         let mut lap = Lap::start();
-        let dev = Device::Cpu;
         let hand = HandGeometry::default();
         let k = input.config.candidates_per_instance;
-        // Per visible target instance: its cloud (mean, centred points as a batch of CHUNK) and
-        // its k decoded grasps with the evaluator's first score.
+        // Per visible target instance: its cloud (mean, centred points) and its k decoded
+        // grasps with the evaluator's first score.
         struct Instance {
             inst: usize,
             mean: [f64; 3],
-            xyz: candle_core::Tensor,
-            grasps: Vec<([[f32; 3]; 3], [f32; 3])>,
+            points: Vec<[f32; 3]>,
+            grasps: Vec<GraspArrays>,
             scores: Vec<f32>,
         }
         let mut instances = Vec::new();
         for &inst in &obs.target_instances {
             let seed: u64 = rng.gen();
-            if obs.cloud(inst).is_none() || k == 0 {
+            let Some(cloud) = obs.cloud(inst) else { continue };
+            if k == 0 {
                 continue;
             }
-            let cloud = obs.cloud(inst).expect("checked");
-            let (mean, pts) = subsample_centred(&cloud.points, CLOUD_POINTS, crate::rng::derive(seed, "cloud"));
-            let xyz = points_tensor(&vec![pts; k.min(CHUNK)], &dev)?;
+            let (mean, points) = subsample_centred(&cloud.points, CLOUD_POINTS, crate::rng::derive(seed, "cloud"));
             // Latents from the prior, drawn from the trial's stream.
             let z = standard_normal(crate::rng::derive(seed, "latent"), k, self.sampler.latent())?;
-            let mut grasps: Vec<([[f32; 3]; 3], [f32; 3])> = Vec::with_capacity(k);
-            for start in (0..k).step_by(CHUNK) {
-                let n = CHUNK.min(k - start);
-                let (r, t) = self.sampler.decode(&xyz.narrow(0, 0, n)?, &z.narrow(0, start, n)?)?;
-                let (r, t): (Vec<Vec<Vec<f32>>>, Vec<Vec<f32>>) = (r.to_vec3()?, t.to_vec2()?);
-                grasps.extend(r.iter().zip(&t).map(|(r, t)| (std::array::from_fn(|i| [r[i][0], r[i][1], r[i][2]]), [t[0], t[1], t[2]])));
-            }
+            let grasps = self.sampler.decode_on_cloud(&points, &z, CHUNK)?;
             lap.lap(&mut times.sampling);
-            let mut scores = Vec::with_capacity(k);
-            for chunk in grasps.chunks(CHUNK) {
-                let (rt, tt) = grasp_tensors(chunk, &dev)?;
-                scores.extend(self.evaluator.scores(&xyz.narrow(0, 0, chunk.len())?, &rt, &tt)?);
-            }
+            let scores = self.evaluator.scores_on_cloud(&points, &grasps, CHUNK)?;
             lap.lap(&mut times.network);
-            instances.push(Instance { inst, mean, xyz, grasps, scores });
+            instances.push(Instance { inst, mean, points, grasps, scores });
         }
         // Which samples to refine: all, or the trial's K best by the first score (the others
         // keep it); refinement runs per instance on its cloud.
@@ -119,19 +103,16 @@ impl Planner for SixDofPlanner {
             ranked.sort_by(|&(a, i), &(b, j)| instances[b].scores[j].total_cmp(&instances[a].scores[i]).then((a, i).cmp(&(b, j))));
             ranked.truncate(best);
         }
-        for inst in instances.iter_mut().enumerate() {
-            let (a, inst) = inst;
+        for (a, inst) in instances.iter_mut().enumerate() {
             let order: Vec<usize> = ranked.iter().filter(|p| p.0 == a).map(|p| p.1).collect();
             if order.is_empty() {
                 continue;
             }
-            for part in order.chunks(CHUNK) {
-                let chosen: Vec<_> = part.iter().map(|&i| inst.grasps[i]).collect();
-                let refined = self.evaluator.refine(&inst.xyz.narrow(0, 0, chosen.len())?, &chosen, &self.refine)?;
-                for (j, &i) in part.iter().enumerate() {
-                    inst.grasps[i] = (refined.rotation[j], refined.translation[j]);
-                    inst.scores[i] = refined.score[j];
-                }
+            let chosen: Vec<_> = order.iter().map(|&i| inst.grasps[i]).collect();
+            let refined = self.evaluator.refine_on_cloud(&inst.points, &chosen, &self.refine, CHUNK)?;
+            for (j, &i) in order.iter().enumerate() {
+                inst.grasps[i] = (refined.rotation[j], refined.translation[j]);
+                inst.scores[i] = refined.score[j];
             }
         }
         lap.lap(&mut times.network);

@@ -8,12 +8,12 @@
 //!   refinement (the kept grasp of each trajectory), on the first `refine_clouds` clouds.
 use super::examples::{self, DatasetFiles, Needs};
 use super::metrics::{evaluate as metrics_of, Metrics};
-use super::sixdof::{grasp_items, GraspItem};
+use super::sixdof::{grasp_items, EvaluatorTask, GraspItem};
+use super::tasks::Classifier;
 use super::split::is_validation;
 use crate::dataset::arrangement::World;
 use crate::nn::checkpoint;
-use crate::nn::graspnet::{grasp_tensors, standard_normal, GraspEvaluator, GraspVae, RefineConfig};
-use crate::nn::pointnet::points_tensor;
+use crate::nn::graspnet::{standard_normal, GraspArrays, GraspEvaluator, GraspVae, RefineConfig};
 use crate::objects::ObjectKind;
 use anyhow::{bail, Context, Result};
 use candle_core::Device;
@@ -24,7 +24,7 @@ use std::path::PathBuf;
 pub const COVER_DISTANCE: f64 = 0.01;
 /// Angle within which a sample covers a grasp, degrees.
 pub const COVER_ANGLE_DEG: f64 = 15.0;
-/// Grasps per network pass (memory: one pass over 100 grasps holds ~400 MB activations).
+/// Grasps per network pass (see [`GraspVae::decode_on_cloud`]).
 const BATCH: usize = 16;
 
 /// An evaluation request.
@@ -96,10 +96,8 @@ fn flipped(r: &[[f32; 3]; 3]) -> [[f32; 3]; 3] {
     std::array::from_fn(|i| [-r[i][0], -r[i][1], r[i][2]])
 }
 
-type GraspPose = ([[f32; 3]; 3], [f32; 3]);
-
 /// Distance between two grasps' positions, metres.
-fn distance(a: &GraspPose, b: &GraspPose) -> f64 {
+fn distance(a: &GraspArrays, b: &GraspArrays) -> f64 {
     (0..3).map(|k| (a.1[k] - b.1[k]) as f64).map(|x| x * x).sum::<f64>().sqrt()
 }
 
@@ -109,7 +107,7 @@ fn angle_either_order(a: &[[f32; 3]; 3], b: &[[f32; 3]; 3]) -> f64 {
 }
 
 /// Whether `sample` covers `grasp` (1 cm, 15 degrees, either finger order).
-pub fn covers(sample: &GraspPose, grasp: &GraspPose) -> bool {
+pub fn covers(sample: &GraspArrays, grasp: &GraspArrays) -> bool {
     distance(sample, grasp) <= COVER_DISTANCE && angle_either_order(&sample.0, &grasp.0) <= COVER_ANGLE_DEG.to_radians()
 }
 
@@ -140,12 +138,12 @@ pub fn run(req: &SixDofEvalRequest<'_>) -> Result<SixDofEval> {
         items.extend(grasp_items(&files.candidates, &ex.clouds, clouds.len()));
         clouds.extend(ex.clouds);
     }
-    // The evaluator on every held-out attempt.
+    // The evaluator on every held-out attempt, batched as in training.
+    let task = EvaluatorTask { net: &evaluator, items: &items, clouds: &clouds };
     let mut scores = Vec::with_capacity(items.len());
-    for chunk in items.chunks(BATCH) {
-        let pts: Vec<Vec<[f32; 3]>> = chunk.iter().map(|g| clouds[g.cloud].points.clone()).collect();
-        let (r, t) = grasp_tensors(&chunk.iter().map(|g| (g.rotation, g.translation)).collect::<Vec<_>>(), &dev)?;
-        scores.extend(evaluator.scores(&points_tensor(&pts, &dev)?, &r, &t)?);
+    for start in (0..items.len()).step_by(BATCH) {
+        let idx: Vec<usize> = (start..(start + BATCH).min(items.len())).collect();
+        scores.extend(candle_nn::ops::sigmoid(&task.logits(&idx)?)?.to_vec1::<f32>()?);
     }
     let labels: Vec<u8> = items.iter().map(|g| g.label).collect();
     let mut out = SixDofEval { evaluator: metrics_of(&scores, &labels, 0.5), clouds: 0, positives: 0, covered: 0, median_nearest_m: f64::NAN, median_nearest_deg: f64::NAN, mean_spread_m: f64::NAN, refined_clouds: 0, refined: 0, mean_before: 0.0, mean_after: 0.0, improved: 0.0, largest_step: 0.0 };
@@ -157,16 +155,9 @@ pub fn run(req: &SixDofEvalRequest<'_>) -> Result<SixDofEval> {
         if wins.is_empty() || req.samples == 0 || out.clouds == req.max_clouds {
             continue;
         }
-        let xyz = points_tensor(&vec![cloud.points.clone(); req.samples.min(BATCH)], &dev)?;
         let seed = crate::rng::derive_index(crate::rng::derive(req.split_seed, "6gn-coverage"), ci as u64);
         let z = standard_normal(seed, req.samples, sampler.latent())?;
-        let mut samples: Vec<([[f32; 3]; 3], [f32; 3])> = Vec::with_capacity(req.samples);
-        for start in (0..req.samples).step_by(BATCH) {
-            let n = BATCH.min(req.samples - start);
-            let (r, t) = sampler.decode(&xyz.narrow(0, 0, n)?, &z.narrow(0, start, n)?)?;
-            let (r, t): (Vec<Vec<Vec<f32>>>, Vec<Vec<f32>>) = (r.to_vec3()?, t.to_vec2()?);
-            samples.extend(r.iter().zip(&t).map(|(r, t)| (std::array::from_fn(|i| [r[i][0], r[i][1], r[i][2]]), [t[0], t[1], t[2]])));
-        }
+        let samples = sampler.decode_on_cloud(&cloud.points, &z, BATCH)?;
         out.clouds += 1;
         out.positives += wins.len();
         out.covered += wins.iter().filter(|w| samples.iter().any(|s| covers(s, w))).count();
@@ -181,13 +172,11 @@ pub fn run(req: &SixDofEvalRequest<'_>) -> Result<SixDofEval> {
         if out.refined_clouds < req.refine_clouds {
             out.refined_clouds += 1;
             out.refined += samples.len();
-            for part in samples.chunks(BATCH) {
-                let refined = evaluator.refine(&xyz.narrow(0, 0, part.len())?, part, &RefineConfig::default())?;
-                before += refined.start_score.iter().map(|&s| s as f64).sum::<f64>();
-                after += refined.score.iter().map(|&s| s as f64).sum::<f64>();
-                up += refined.score.iter().zip(&refined.start_score).filter(|(a, b)| a > b).count();
-                out.largest_step = out.largest_step.max(refined.largest_step as f64);
-            }
+            let refined = evaluator.refine_on_cloud(&cloud.points, &samples, &RefineConfig::default(), BATCH)?;
+            before += refined.start_score.iter().map(|&s| s as f64).sum::<f64>();
+            after += refined.score.iter().map(|&s| s as f64).sum::<f64>();
+            up += refined.score.iter().zip(&refined.start_score).filter(|(a, b)| a > b).count();
+            out.largest_step = out.largest_step.max(refined.largest_step as f64);
         }
     }
     out.median_nearest_m = median(&mut nearest_m);
