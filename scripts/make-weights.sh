@@ -99,11 +99,12 @@ wait "$g2n2"
 echo "== held-out evaluation (results/training/heldout.csv)"
 "$BIN" evaluate "${both[@]}" --jobs "$(nproc)" --out results/training/heldout.csv
 
-# The 6gn baseline's networks on both folders: one epoch on a thinned share of the attempts
+# The 6gn baseline's networks on both folders: the evaluator one epoch on a thinned share of
+# the attempts, the sampler three on every success
 # (an epoch on all of them is hours per network here; see the README's 6gn deviations).
 train 6gn-evaluator weights results/training "${both[@]}" --max-examples 12000 --epochs 1 --patience 1 --batch-size 16 --lr 0.0005 &
 ev=$!
-train 6gn-sampler weights results/training "${both[@]}" --max-examples 10000 --epochs 1 --patience 1 --batch-size 16 --lr 0.0005
+train 6gn-sampler weights results/training "${both[@]}" --max-examples 10000 --epochs 3 --patience 1 --batch-size 16 --lr 0.0005
 wait "$ev"
 echo "== 6gn held-out evaluation (results/training/6gn-heldout.csv)"
 RAYON_NUM_THREADS=1 "$BIN" evaluate-6gn "${both[@]}" --max-clouds 30 --samples 100 --refine-clouds 1 --out results/training/6gn-heldout.csv

@@ -7,25 +7,44 @@
 //! - [`GraspVae`]: the encoder sees the cloud with the flattened 4x4 grasp pose tiled on every
 //!   point (19 features per point), giving mu and log-variance of a latent of size 2; the
 //!   decoder sees the cloud with z tiled (5 features) and gives a unit quaternion (w, x, y, z)
-//!   and a translation. Loss: L1 between the control points of the predicted and the true
-//!   grasp (the smaller of the two finger orders: the hand is symmetric), plus 0.01 x KL to
-//!   the standard normal (the public weights).
+//!   and a translation. Loss: the control points' L1 distance (summed over x, y, z, mean over
+//!   the points and the batch) between the predicted and the true grasp, the smaller of the
+//!   two finger orders (the hand is symmetric), plus 0.01 x the KL to the standard normal
+//!   (the public weights) with free bits: each latent dimension's batch-mean KL below
+//!   [`FREE_BITS`] nats costs nothing. Without them the sampler collapsed here (its decoder
+//!   ignored z: one grasp per cloud), since 0.01 per nat outweighs what a 2-d latent saves
+//!   in metres of control-point error on our few thousand grasps.
 //! - [`GraspEvaluator`]: the cloud united with the hand's surface points placed at the grasp,
 //!   each point flagged 1 (object) or 0 (hand) beside its position (4 features), giving a
 //!   success logit. Differentiable in the grasp, for refinement.
 //!
 //! Left out of the public design: the confidence heads of both networks (they only weigh the
-//! losses) and batch norm (see [`super::pointnet`]).
+//! losses) and batch norm (see [`super::pointnet`]). In its place, both networks measure
+//! lengths in units of 2 cm ([`GraspNetConfig::length_unit`]).
 use super::layers::linear;
 use super::pointnet::{PointNet, PointNetConfig};
 use crate::grasp::gripper_points::{control_points, surface_points, swap_fingers};
 use crate::grasp::HandGeometry;
-use candle_core::{DType, Device, Module, Result, Tensor, D};
+use candle_core::{DType, Device, Module, Result, Tensor};
 use candle_nn::{Linear, VarBuilder};
 use serde::{Deserialize, Serialize};
 
 /// Weight of the KL term in the sampler's loss (the public default).
 pub const KL_WEIGHT: f64 = 0.01;
+/// Nats of KL per latent dimension (batch mean) the sampler's loss does not charge (free
+/// bits, Kingma et al. 2016): the encoder may carry this much about the grasp at no cost.
+pub const FREE_BITS: f64 = 1.0;
+
+/// Batch-mean KL(N(mu, exp(logvar)) || N(0, 1)) per latent dimension: `[latent]`.
+pub fn kl_per_dim(mu: &Tensor, logvar: &Tensor) -> Result<Tensor> {
+    (((mu.sqr()? + logvar.exp()?)? - logvar)?.affine(0.5, -0.5)?).mean(0)
+}
+
+/// The KL term of the sampler's loss: each dimension's KL, at least [`FREE_BITS`] (no
+/// gradient below it), summed.
+pub fn free_bits_kl(mu: &Tensor, logvar: &Tensor) -> Result<Tensor> {
+    (kl_per_dim(mu, logvar)?.affine(1.0, -FREE_BITS)?.relu()? + FREE_BITS)?.sum_all()
+}
 
 /// Rotation matrices `[B, 3, 3]` of quaternions `[B, 4]` (w, x, y, z; normalised here).
 pub fn quat_to_rotation(q: &Tensor) -> Result<Tensor> {
@@ -68,20 +87,40 @@ pub struct GraspNetConfig {
     /// Latent size of the sampler (public default 2).
     pub latent: usize,
     /// The backbones' levels and fully connected widths (the per-point features are each
-    /// network's own).
+    /// network's own); radii in metres.
     pub backbone: PointNetConfig,
+    /// The length the networks take as 1, metres: positions, radii and translations are
+    /// divided by it on the way in (and the sampler's translation multiplied on the way out).
+    /// It stands in for the batch norm we leave out: in metres, a first layer's positional
+    /// inputs are ~0.01 while its biases move 5e-4 a step, so the biases drown the geometry
+    /// (a 3 cm difference in a grasp reached the sampler's encoder as 0.1% of its output).
+    /// Weights trained before it existed read as 1 (metres).
+    #[serde(default = "one_metre")]
+    pub length_unit: f32,
 }
+
+fn one_metre() -> f32 {
+    1.0
+}
+
+/// [`GraspNetConfig::length_unit`] of newly trained networks: the first level's radius.
+pub const LENGTH_UNIT: f32 = 0.02;
 
 impl Default for GraspNetConfig {
     /// The public sizes.
     fn default() -> Self {
-        Self { latent: 2, backbone: PointNetConfig::graspnet(0) }
+        Self { latent: 2, backbone: PointNetConfig::graspnet(0), length_unit: LENGTH_UNIT }
     }
 }
 
 impl GraspNetConfig {
+    /// The backbone with `in_features` per point, its radii in length units.
     fn backbone(&self, in_features: usize) -> PointNetConfig {
-        PointNetConfig { in_features, ..self.backbone.clone() }
+        let mut b = PointNetConfig { in_features, ..self.backbone.clone() };
+        for l in &mut b.levels {
+            l.radius /= self.length_unit;
+        }
+        b
     }
 }
 
@@ -95,6 +134,7 @@ pub struct GraspVae {
     q: Linear,
     t: Linear,
     latent: usize,
+    unit: f64,
     control: Tensor,
     control_swapped: Tensor,
 }
@@ -116,6 +156,7 @@ impl GraspVae {
             q: linear(vb.pp("q"), dec.out_width(), 4)?,
             t: linear(vb.pp("t"), dec.out_width(), 3)?,
             latent: cfg.latent,
+            unit: cfg.length_unit as f64,
             control: flat(cp)?,
             control_swapped: flat(swap_fingers(&cp))?,
         })
@@ -129,6 +170,7 @@ impl GraspVae {
     /// `(mu, logvar)` `[B, latent]` of clouds `[B, N, 3]` and grasps.
     pub fn encode(&self, xyz: &Tensor, rotation: &Tensor, translation: &Tensor) -> Result<(Tensor, Tensor)> {
         let (b, n, _) = xyz.dims3()?;
+        let (xyz, translation) = (&(xyz / self.unit)?, &(translation / self.unit)?);
         let pose = Tensor::cat(&[Tensor::cat(&[rotation, &translation.unsqueeze(2)?], 2)?, Tensor::new(&[[[0f32, 0., 0., 1.]]], xyz.device())?.broadcast_as((b, 1, 4))?], 1)?.reshape((b, 16))?;
         let h = self.encoder.forward(xyz, &Tensor::cat(&[xyz, &tiled(&pose, n)?], 2)?)?;
         Ok((self.mu.forward(&h)?, self.logvar.forward(&h)?))
@@ -137,15 +179,17 @@ impl GraspVae {
     /// Grasps `(rotation [B, 3, 3], translation [B, 3])` decoded from latents `[B, latent]`.
     pub fn decode(&self, xyz: &Tensor, z: &Tensor) -> Result<(Tensor, Tensor)> {
         let n = xyz.dim(1)?;
+        let xyz = &(xyz / self.unit)?;
         let h = self.decoder.forward(xyz, &Tensor::cat(&[xyz, &tiled(z, n)?], 2)?)?;
-        Ok((quat_to_rotation(&self.q.forward(&h)?)?, self.t.forward(&h)?))
+        Ok((quat_to_rotation(&self.q.forward(&h)?)?, (self.t.forward(&h)? * self.unit)?))
     }
 
-    /// Mean control-point L1 (the nearer finger order per grasp) of predicted against true grasps.
+    /// Control-point L1 of predicted against true grasps: per point summed over x, y, z, mean
+    /// over the points (the nearer finger order per grasp) and the batch; metres.
     pub fn control_point_loss(&self, pred: (&Tensor, &Tensor), truth: (&Tensor, &Tensor)) -> Result<Tensor> {
         let p = place(&self.control, pred.0, pred.1)?;
-        let a = (&p - place(&self.control, truth.0, truth.1)?)?.abs()?.mean((1, 2))?;
-        let b = (&p - place(&self.control_swapped, truth.0, truth.1)?)?.abs()?.mean((1, 2))?;
+        let a = (&p - place(&self.control, truth.0, truth.1)?)?.abs()?.sum(2)?.mean(1)?;
+        let b = (&p - place(&self.control_swapped, truth.0, truth.1)?)?.abs()?.sum(2)?.mean(1)?;
         a.minimum(&b)?.mean_all()
     }
 
@@ -156,9 +200,7 @@ impl GraspVae {
         let z = (&mu + (eps * (&logvar * 0.5)?.exp()?)?)?;
         let (r, t) = self.decode(xyz, &z)?;
         let recon = self.control_point_loss((&r, &t), (rotation, translation))?;
-        // KL(N(mu, sigma) || N(0, 1)) summed over the latent, mean over the batch.
-        let kl = ((mu.sqr()? + logvar.exp()?)? - logvar)?.affine(1.0, -1.0)?.sum(D::Minus1)?.mean_all()? * 0.5;
-        recon + (kl? * KL_WEIGHT)?
+        recon + (free_bits_kl(&mu, &logvar)? * KL_WEIGHT)?
     }
 }
 
@@ -168,11 +210,13 @@ pub struct GraspEvaluator {
     backbone: PointNet,
     logit: Linear,
     hand: Tensor,
+    unit: f64,
 }
 
 impl GraspEvaluator {
     /// Builds (or loads, depending on `vb`) the weights.
     pub fn new(vb: VarBuilder, cfg: &GraspNetConfig) -> Result<Self> {
+        let cfg_unit = cfg.length_unit as f64;
         let cfg = cfg.backbone(4);
         let pts = surface_points(&HandGeometry::default());
         let n = pts.len();
@@ -180,6 +224,7 @@ impl GraspEvaluator {
             backbone: PointNet::new(vb.pp("backbone"), &cfg)?,
             logit: linear(vb.pp("logit"), cfg.out_width(), 1)?,
             hand: Tensor::from_iter(pts.into_iter().flatten(), vb.device())?.reshape((n, 3))?,
+            unit: cfg_unit,
         })
     }
 
@@ -188,7 +233,7 @@ impl GraspEvaluator {
         let (b, n, _) = xyz.dims3()?;
         let hand = place(&self.hand, rotation, translation)?;
         let g = hand.dim(1)?;
-        let pts = Tensor::cat(&[xyz, &hand], 1)?;
+        let pts = (Tensor::cat(&[xyz, &hand], 1)? / self.unit)?;
         let dev = xyz.device();
         let flag = Tensor::cat(&[Tensor::ones((b, n, 1), DType::F32, dev)?, Tensor::zeros((b, g, 1), DType::F32, dev)?], 1)?;
         let h = self.backbone.forward(&pts, &Tensor::cat(&[&pts, &flag], 2)?)?;
@@ -381,6 +426,7 @@ mod tests {
                 levels: vec![SaConfig { npoint: Some(16), radius: 0.03, nsample: 16, mlp: vec![32, 64] }, SaConfig { npoint: None, radius: 0.0, nsample: 0, mlp: vec![64, 128] }],
                 fc: vec![128],
             },
+            length_unit: LENGTH_UNIT,
         }
     }
     use candle_nn::{Optimizer, VarMap};
@@ -447,6 +493,48 @@ mod tests {
         }
         let last = net.loss(&xyz, &r, &t, &eps).unwrap().to_scalar::<f32>().unwrap();
         assert!(last < first / 4.0, "loss {first} -> {last}");
+    }
+
+    #[test]
+    fn the_kl_is_free_below_the_free_bits_and_charged_above() {
+        let dev = Device::Cpu;
+        // Dimension 0: mu = 0.5, sigma = 1 in both rows: KL = 0.125 nats (< FREE_BITS).
+        // Dimension 1: mu = 2, sigma = e^-1: KL = 0.5 (4 + e^-2 - 1 + 2) = 2.5677 nats.
+        let mu = candle_core::Var::from_tensor(&Tensor::new(&[[0.5f32, 2.0], [0.5, 2.0]], &dev).unwrap()).unwrap();
+        let logvar = Tensor::new(&[[0f32, -2.0], [0., -2.0]], &dev).unwrap();
+        let per_dim = kl_per_dim(mu.as_tensor(), &logvar).unwrap().to_vec1::<f32>().unwrap();
+        let want = 0.5 * (4.0 + (-2f32).exp() - 1.0 + 2.0);
+        assert!((per_dim[0] - 0.125).abs() < 1e-6 && (per_dim[1] - want).abs() < 1e-5, "{per_dim:?}");
+        let kl = free_bits_kl(mu.as_tensor(), &logvar).unwrap();
+        assert!((kl.to_scalar::<f32>().unwrap() - (FREE_BITS as f32 + want)).abs() < 1e-5);
+        let g = kl.backward().unwrap().get(&mu).unwrap().to_vec2::<f32>().unwrap();
+        // d/dmu of the batch mean: mu / rows; nothing for the dimension under the free bits.
+        assert_eq!(g[0][0], 0.0);
+        assert!((g[0][1] - 1.0).abs() < 1e-6, "{g:?}");
+    }
+
+    #[test]
+    fn the_sampler_keeps_two_nearby_grasps_apart() {
+        // One cloud, two successful grasps 3 cm apart: a sampler that ignores its latent
+        // decodes their midpoint for every z. Without the free bits it does (checked: 0 of 64
+        // samples near either grasp), and without the length unit its encoder barely tells
+        // the two apart (their posterior means differed by 3e-4).
+        let dev = Device::Cpu;
+        let vm = VarMap::new();
+        let net = GraspVae::new(crate::train::optim::SeededInit::var_builder(&vm, 3, &dev), &small()).unwrap();
+        let pts = cloud(40);
+        let modes = [down([-0.015, 0.0, 0.03]), down([0.015, 0.0, 0.03])];
+        let grasps: Vec<_> = (0..8).map(|i| modes[i % 2]).collect();
+        let xyz = points_tensor(&vec![pts.clone(); 8], &dev).unwrap();
+        let (r, t) = grasp_tensors(&grasps, &dev).unwrap();
+        let mut opt = candle_nn::AdamW::new(vm.all_vars(), candle_nn::ParamsAdamW { lr: 3e-3, weight_decay: 0.0, ..Default::default() }).unwrap();
+        for step in 0..300 {
+            let eps = standard_normal(step, 8, 2).unwrap();
+            opt.backward_step(&net.loss(&xyz, &r, &t, &eps).unwrap()).unwrap();
+        }
+        let samples = net.decode_on_cloud(&pts, &standard_normal(99, 64, 2).unwrap(), 64).unwrap();
+        let near = |m: usize| samples.iter().filter(|s| (s.1[0] - modes[m].1[0]).abs() < 0.006).count();
+        assert!(near(0) >= 8 && near(1) >= 8, "prior samples near -1.5 cm: {}, near +1.5 cm: {} of 64", near(0), near(1));
     }
 
     #[test]

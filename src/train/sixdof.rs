@@ -1,7 +1,8 @@
 //! What the 6gn networks train on: every labelled attempt as a grasp on its target's cloud,
 //! in the object frame (the cloud's mean as origin, the world's orientation).
 //! - evaluator: every attempt, class-balanced BCE on its success logit;
-//! - sampler: the successful attempts, the VAE loss (control-point L1 + 0.01 KL); the
+//! - sampler: the successful attempts, the VAE loss (control-point L1 + 0.01 KL with free
+//!   bits, see [`crate::nn::graspnet`]); the
 //!   reparameterisation noise of a batch is drawn from a stream seeded by the batch's items,
 //!   so a resumed training repeats it; validation uses the posterior mean (no noise).
 use super::examples::CloudExample;
