@@ -56,6 +56,7 @@ pub mod autoencoder;
 pub mod bridge;
 pub mod checkpoint;
 pub mod fcn;
+pub mod fused;
 pub mod g2n2;
 pub mod graspnet;
 pub mod point_ops;

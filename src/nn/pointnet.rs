@@ -15,7 +15,7 @@
 //! on the rest of the batch); ReLU after every layer.
 use super::layers::linear;
 use super::point_ops::{ball_query, farthest_point_sample};
-use candle_core::{DType, Device, Module, Result, Tensor};
+use candle_core::{DType, Device, Result, Tensor};
 use candle_nn::{Linear, VarBuilder};
 use serde::{Deserialize, Serialize};
 
@@ -104,7 +104,7 @@ impl SharedMlp {
     fn forward(&self, x: &Tensor) -> Result<Tensor> {
         let mut h = x.clone();
         for l in &self.lins {
-            h = l.forward(&h)?.relu()?;
+            h = super::fused::linear_relu(&h, l)?;
         }
         Ok(h)
     }
@@ -144,7 +144,7 @@ impl SetAbstraction {
         if self.cfg.npoint.is_none() {
             let h = self.mlp.forward(&Tensor::cat(&[xyz, feats], 2)?.reshape((b * n, 3 + c))?)?;
             let w = h.dim(1)?;
-            return Ok((Tensor::zeros((b, 1, 3), DType::F32, dev)?, h.reshape((b, n, w))?.max_keepdim(1)?));
+            return Ok((Tensor::zeros((b, 1, 3), DType::F32, dev)?, super::fused::group_max(&h.reshape((b, n, w))?)?.unsqueeze(1)?));
         }
         let pts: Vec<Vec<[f32; 3]>> = xyz.to_vec3::<f32>()?.into_iter().map(|p| p.into_iter().map(|v| [v[0], v[1], v[2]]).collect()).collect();
         let (centres, members) = group_indices(&pts, &self.cfg, n);
@@ -157,7 +157,7 @@ impl SetAbstraction {
         let grouped = Tensor::cat(&[rel.reshape((b * m * k, 3))?, flat_feats.index_select(&members, 0)?], 1)?;
         let h = self.mlp.forward(&grouped)?;
         let w = h.dim(1)?;
-        Ok((centre_xyz.reshape((b, m, 3))?, h.reshape((b * m, k, w))?.max(1)?.reshape((b, m, w))?))
+        Ok((centre_xyz.reshape((b, m, 3))?, super::fused::group_max(&h.reshape((b * m, k, w))?)?.reshape((b, m, w))?))
     }
 }
 
@@ -215,6 +215,7 @@ pub fn points_tensor(clouds: &[Vec<[f32; 3]>], dev: &Device) -> Result<Tensor> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use candle_core::Module;
     use candle_nn::{Optimizer, VarMap};
     use rand::{Rng, SeedableRng};
 

@@ -70,6 +70,10 @@ pub struct SixDofEval {
     pub median_nearest_deg: f64,
     /// Mean over clouds of the samples' RMS distance from their mean position, metres.
     pub mean_spread_m: f64,
+    /// The encoder's KL to the prior per latent dimension, mean over the held-out successful
+    /// grasps of the coverage clouds, nats: how much the latent says about the grasp (near 0:
+    /// a collapsed sampler, whose decoder cannot depend on z).
+    pub posterior_kl: Vec<f64>,
     /// Clouds refined, and the grasps refined on them.
     pub refined_clouds: usize,
     /// Grasps refined.
@@ -146,7 +150,7 @@ pub fn run(req: &SixDofEvalRequest<'_>) -> Result<SixDofEval> {
         scores.extend(candle_nn::ops::sigmoid(&task.logits(&idx)?)?.to_vec1::<f32>()?);
     }
     let labels: Vec<u8> = items.iter().map(|g| g.label).collect();
-    let mut out = SixDofEval { evaluator: metrics_of(&scores, &labels, 0.5), clouds: 0, positives: 0, covered: 0, median_nearest_m: f64::NAN, median_nearest_deg: f64::NAN, mean_spread_m: f64::NAN, refined_clouds: 0, refined: 0, mean_before: 0.0, mean_after: 0.0, improved: 0.0, largest_step: 0.0 };
+    let mut out = SixDofEval { evaluator: metrics_of(&scores, &labels, 0.5), clouds: 0, positives: 0, covered: 0, median_nearest_m: f64::NAN, median_nearest_deg: f64::NAN, mean_spread_m: f64::NAN, posterior_kl: vec![0.0; sampler.latent()], refined_clouds: 0, refined: 0, mean_before: 0.0, mean_after: 0.0, improved: 0.0, largest_step: 0.0 };
     // Coverage and refinement per cloud with a successful attempt.
     let (mut before, mut after, mut up) = (0.0, 0.0, 0usize);
     let (mut nearest_m, mut nearest_deg, mut spread_m) = (Vec::new(), Vec::new(), Vec::new());
@@ -160,6 +164,15 @@ pub fn run(req: &SixDofEvalRequest<'_>) -> Result<SixDofEval> {
         let samples = sampler.decode_on_cloud(&cloud.points, &z, BATCH)?;
         out.clouds += 1;
         out.positives += wins.len();
+        for part in wins.chunks(BATCH) {
+            let (r, t) = crate::nn::graspnet::grasp_tensors(part, &dev)?;
+            let xyz = crate::nn::pointnet::points_tensor(&vec![cloud.points.clone(); part.len()], &dev)?;
+            let (mu, logvar) = sampler.encode(&xyz, &r, &t)?;
+            let kl = crate::nn::graspnet::kl_per_dim(&mu, &logvar)?.to_vec1::<f32>()?;
+            for (acc, k) in out.posterior_kl.iter_mut().zip(kl) {
+                *acc += k as f64 * part.len() as f64;
+            }
+        }
         out.covered += wins.iter().filter(|w| samples.iter().any(|s| covers(s, w))).count();
         // How near the samples come, apart from the 1 cm / 15 degree verdict, and how spread
         // they are (a sampler that ignores its latent gives one grasp 100 times).
@@ -178,6 +191,9 @@ pub fn run(req: &SixDofEvalRequest<'_>) -> Result<SixDofEval> {
             up += refined.score.iter().zip(&refined.start_score).filter(|(a, b)| a > b).count();
             out.largest_step = out.largest_step.max(refined.largest_step as f64);
         }
+    }
+    for k in &mut out.posterior_kl {
+        *k /= out.positives.max(1) as f64;
     }
     out.median_nearest_m = median(&mut nearest_m);
     out.median_nearest_deg = median(&mut nearest_deg);
@@ -198,6 +214,9 @@ pub fn csv(e: &SixDofEval) -> String {
     let share = if e.positives > 0 { e.covered as f64 / e.positives as f64 } else { f64::NAN };
     let _ = writeln!(s, "coverage_clouds,{}\ncoverage_positives,{}\ncoverage_covered,{}\ncoverage,{share:.4}", e.clouds, e.positives, e.covered);
     let _ = writeln!(s, "nearest_sample_median_m,{:.4}\nnearest_sample_median_deg,{:.2}\nsample_spread_mean_m,{:.4}", e.median_nearest_m, e.median_nearest_deg, e.mean_spread_m);
+    for (d, k) in e.posterior_kl.iter().enumerate() {
+        let _ = writeln!(s, "posterior_kl_dim{d}_nats,{k:.4}");
+    }
     let _ = writeln!(s, "refine_clouds,{}\nrefine_grasps,{}\nrefine_mean_before,{:.6}\nrefine_mean_after,{:.6}\nrefine_improved_share,{:.4}\nrefine_largest_step_m,{:.5}", e.refined_clouds, e.refined, e.mean_before, e.mean_after, e.improved, e.largest_step);
     s
 }

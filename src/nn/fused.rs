@@ -1,0 +1,216 @@
+//! Fused CPU ops for PointNet++'s shared MLPs, each with its own backward: composed from candle
+//! ops, a layer's bias add, ReLU and channel-wise max pooling took several passes over the
+//! biggest tensors of the network (a level-2 activation of a batch of 16 is 16 x 32 x 128 x 256
+//! floats), and the bias gradient was a scalar column sum (candle's `sum` over the first
+//! dimension): `perf` put 20% of a 6gn training step in that sum and ~30% in elementwise
+//! passes, against ~33% in the matrix products.
+//! - [`linear_relu`]: `relu(x W^T + b)`; backward: one pass for the ReLU mask and one column
+//!   sum for the bias.
+//! - [`group_max`]: the maximum over the middle axis of `[G, K, C]`; backward: each gradient
+//!   goes to the first member that holds the maximum.
+//!
+//! Values are bit-identical to the composed ops' (the same additions in the same order); the
+//! gradients equal theirs up to summation order, except at ties of the maximum, where candle
+//! gives each tied member the gradient and these ops give it to the first (after a ReLU, ties
+//! are members clamped to zero, whose gradient the ReLU zeroes anyway). Only contiguous `f32`
+//! tensors take the fused path; other dtypes take the composed ops (the tests' reference).
+use candle_core::{CpuStorage, CustomOp1, CustomOp2, DType, Layout, Result, Shape, Tensor};
+use candle_nn::Linear;
+use rayon::prelude::*;
+
+fn f32_slice<'a>(s: &'a CpuStorage, l: &Layout, op: &str) -> Result<&'a [f32]> {
+    match (s, l.contiguous_offsets()) {
+        (CpuStorage::F32(v), Some((a, b))) => Ok(&v[a..b]),
+        _ => candle_core::bail!("{op}: contiguous f32 tensors only"),
+    }
+}
+
+/// Rows per parallel task: large enough that a task outweighs its scheduling.
+const ROWS_PER_TASK: usize = 256;
+
+/// `relu(x W^T + b)` for `x [R, I]` and a linear layer with a bias (`W [O, I]`, `b [O]`).
+pub fn linear_relu(x: &Tensor, lin: &Linear) -> Result<Tensor> {
+    let Some(b) = lin.bias() else { candle_core::bail!("linear_relu: the layer has no bias") };
+    if x.dtype() != DType::F32 || x.rank() != 2 {
+        return candle_core::Module::forward(lin, x)?.relu();
+    }
+    x.matmul(&lin.weight().t()?)?.contiguous()?.apply_op2(&b.contiguous()?, BiasRelu)
+}
+
+/// `relu(y + b)` row by row; backward `g * (out > 0)` and its column sum.
+struct BiasRelu;
+
+impl CustomOp2 for BiasRelu {
+    fn name(&self) -> &'static str {
+        "bias-relu"
+    }
+
+    fn cpu_fwd(&self, s1: &CpuStorage, l1: &Layout, s2: &CpuStorage, l2: &Layout) -> Result<(CpuStorage, Shape)> {
+        let (y, b) = (f32_slice(s1, l1, "bias-relu")?, f32_slice(s2, l2, "bias-relu")?);
+        let c = b.len();
+        let mut out = vec![0f32; y.len()];
+        out.par_chunks_mut(c * ROWS_PER_TASK).zip(y.par_chunks(c * ROWS_PER_TASK)).for_each(|(o, y)| {
+            for (o, y) in o.chunks_exact_mut(c).zip(y.chunks_exact(c)) {
+                for k in 0..c {
+                    o[k] = (y[k] + b[k]).max(0.0);
+                }
+            }
+        });
+        Ok((CpuStorage::F32(out), l1.shape().clone()))
+    }
+
+    fn bwd(&self, _y: &Tensor, _b: &Tensor, res: &Tensor, grad: &Tensor) -> Result<(Option<Tensor>, Option<Tensor>)> {
+        let g = res.apply_op2_no_bwd(&grad.contiguous()?, &ReluMask)?;
+        let db = g.apply_op1_no_bwd(&ColumnSum)?;
+        Ok((Some(g), Some(db)))
+    }
+}
+
+/// `grad * (out > 0)` (no second derivative).
+struct ReluMask;
+
+impl CustomOp2 for ReluMask {
+    fn name(&self) -> &'static str {
+        "relu-mask"
+    }
+
+    fn cpu_fwd(&self, s1: &CpuStorage, l1: &Layout, s2: &CpuStorage, l2: &Layout) -> Result<(CpuStorage, Shape)> {
+        let (out, g) = (f32_slice(s1, l1, "relu-mask")?, f32_slice(s2, l2, "relu-mask")?);
+        let mut m = vec![0f32; g.len()];
+        m.par_chunks_mut(1 << 16).zip(out.par_chunks(1 << 16).zip(g.par_chunks(1 << 16))).for_each(|(m, (o, g))| {
+            for k in 0..m.len() {
+                m[k] = if o[k] > 0.0 { g[k] } else { 0.0 };
+            }
+        });
+        Ok((CpuStorage::F32(m), l2.shape().clone()))
+    }
+}
+
+/// Sum over the rows of `[R, C]`: `[C]` (no second derivative).
+struct ColumnSum;
+
+impl CustomOp1 for ColumnSum {
+    fn name(&self) -> &'static str {
+        "column-sum"
+    }
+
+    fn cpu_fwd(&self, s: &CpuStorage, l: &Layout) -> Result<(CpuStorage, Shape)> {
+        let g = f32_slice(s, l, "column-sum")?;
+        let (r, c) = l.shape().dims2()?;
+        let part = |rows: &[f32]| {
+            let mut acc = vec![0f32; c];
+            for row in rows.chunks_exact(c) {
+                for k in 0..c {
+                    acc[k] += row[k];
+                }
+            }
+            acc
+        };
+        let sums = g.par_chunks(c * ROWS_PER_TASK).map(part).reduce(|| vec![0f32; c], |mut a, b| {
+            a.iter_mut().zip(b).for_each(|(a, b)| *a += b);
+            a
+        });
+        debug_assert_eq!(g.len(), r * c);
+        Ok((CpuStorage::F32(sums), Shape::from(c)))
+    }
+}
+
+/// The maximum over the middle axis of `x [G, K, C]`: `[G, C]`.
+pub fn group_max(x: &Tensor) -> Result<Tensor> {
+    if x.dtype() != DType::F32 {
+        return x.max(1);
+    }
+    x.contiguous()?.apply_op1(GroupMax)
+}
+
+struct GroupMax;
+
+impl GroupMax {
+    fn dims(l: &Layout) -> Result<(usize, usize, usize)> {
+        l.shape().dims3()
+    }
+}
+
+impl CustomOp1 for GroupMax {
+    fn name(&self) -> &'static str {
+        "group-max"
+    }
+
+    fn cpu_fwd(&self, s: &CpuStorage, l: &Layout) -> Result<(CpuStorage, Shape)> {
+        let x = f32_slice(s, l, "group-max")?;
+        let (g, k, c) = Self::dims(l)?;
+        let mut out = vec![f32::NEG_INFINITY; g * c];
+        out.par_chunks_mut(c).zip(x.par_chunks(k * c)).for_each(|(o, x)| {
+            for row in x.chunks_exact(c) {
+                for j in 0..c {
+                    o[j] = o[j].max(row[j]);
+                }
+            }
+        });
+        Ok((CpuStorage::F32(out), Shape::from((g, c))))
+    }
+
+    fn bwd(&self, arg: &Tensor, res: &Tensor, grad: &Tensor) -> Result<Option<Tensor>> {
+        let (g, k, c) = arg.dims3()?;
+        let x: Vec<f32> = arg.flatten_all()?.to_vec1()?;
+        let m: Vec<f32> = res.flatten_all()?.to_vec1()?;
+        let d: Vec<f32> = grad.contiguous()?.flatten_all()?.to_vec1()?;
+        let mut out = vec![0f32; g * k * c];
+        out.par_chunks_mut(k * c).enumerate().for_each(|(i, o)| {
+            let (x, m, d) = (&x[i * k * c..(i + 1) * k * c], &m[i * c..(i + 1) * c], &d[i * c..(i + 1) * c]);
+            for j in 0..c {
+                if let Some(r) = (0..k).find(|&r| x[r * c + j] == m[j]) {
+                    o[r * c + j] = d[j];
+                }
+            }
+        });
+        Tensor::from_vec(out, (g, k, c), arg.device()).map(Some)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use candle_core::{Device, Var};
+    use rand::{Rng, SeedableRng};
+
+    fn random(shape: &[usize], seed: u64) -> Tensor {
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
+        let n: usize = shape.iter().product();
+        Tensor::from_vec((0..n).map(|_| rng.gen_range(-1f32..1.0)).collect::<Vec<_>>(), shape, &Device::Cpu).unwrap()
+    }
+
+    fn close(a: &Tensor, b: &Tensor, tol: f32) -> bool {
+        let d = (a - b).unwrap().abs().unwrap().max_all().unwrap().to_scalar::<f32>().unwrap();
+        d <= tol
+    }
+
+    #[test]
+    fn linear_relu_equals_the_composed_ops_in_value_and_gradient() {
+        let x = Var::from_tensor(&random(&[700, 9], 1)).unwrap();
+        let w = Var::from_tensor(&random(&[13, 9], 2)).unwrap();
+        let b = Var::from_tensor(&random(&[13], 3)).unwrap();
+        let lin = Linear::new(w.as_tensor().clone(), Some(b.as_tensor().clone()));
+        let up = random(&[700, 13], 4);
+        let fused = linear_relu(x.as_tensor(), &lin).unwrap();
+        let composed = candle_core::Module::forward(&lin, x.as_tensor()).unwrap().relu().unwrap();
+        assert!(close(&fused, &composed, 0.0), "values differ");
+        let gf = (&fused * &up).unwrap().sum_all().unwrap().backward().unwrap();
+        let gc = (&composed * &up).unwrap().sum_all().unwrap().backward().unwrap();
+        for v in [&x, &w, &b] {
+            assert!(close(gf.get(v.as_tensor()).unwrap(), gc.get(v.as_tensor()).unwrap(), 1e-4));
+        }
+    }
+
+    #[test]
+    fn group_max_equals_max_in_value_and_gradient() {
+        let x = Var::from_tensor(&random(&[5, 7, 11], 5)).unwrap();
+        let up = random(&[5, 11], 6);
+        let fused = group_max(x.as_tensor()).unwrap();
+        let composed = x.as_tensor().max(1).unwrap();
+        assert!(close(&fused, &composed, 0.0));
+        let gf = (&fused * &up).unwrap().sum_all().unwrap().backward().unwrap();
+        let gc = (&composed * &up).unwrap().sum_all().unwrap().backward().unwrap();
+        assert!(close(gf.get(x.as_tensor()).unwrap(), gc.get(x.as_tensor()).unwrap(), 0.0));
+    }
+}
