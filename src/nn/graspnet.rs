@@ -6,8 +6,8 @@
 //! `[B, 3]`; +z approach, +y closing axis).
 //! - [`GraspVae`]: the encoder sees the cloud with the flattened 4x4 grasp pose tiled on every
 //!   point (19 features per point), giving mu and log-variance of a latent of size 2; the
-//!   decoder sees the cloud with z tiled (5 features) and gives a unit quaternion (w, x, y, z)
-//!   and a translation. Loss: the control points' L1 distance (summed over x, y, z, mean over
+//!   decoder sees the cloud with z tiled (5 features), and its output heads see z again beside
+//!   the backbone's vector; it gives a unit quaternion (w, x, y, z) and a translation. Loss: the control points' L1 distance (summed over x, y, z, mean over
 //!   the points and the batch) between the predicted and the true grasp, the smaller of the
 //!   two finger orders (the hand is symmetric), plus 0.01 x the KL to the standard normal
 //!   (the public weights) with free bits: each latent dimension's batch-mean KL below
@@ -153,8 +153,8 @@ impl GraspVae {
             mu: linear(vb.pp("mu"), w, cfg.latent)?,
             logvar: linear(vb.pp("logvar"), w, cfg.latent)?,
             decoder: PointNet::new(vb.pp("decoder"), &dec)?,
-            q: linear(vb.pp("q"), dec.out_width(), 4)?,
-            t: linear(vb.pp("t"), dec.out_width(), 3)?,
+            q: linear(vb.pp("q"), dec.out_width() + cfg.latent, 4)?,
+            t: linear(vb.pp("t"), dec.out_width() + cfg.latent, 3)?,
             latent: cfg.latent,
             unit: cfg.length_unit as f64,
             control: flat(cp)?,
@@ -181,6 +181,11 @@ impl GraspVae {
         let n = xyz.dim(1)?;
         let xyz = &(xyz / self.unit)?;
         let h = self.decoder.forward(xyz, &Tensor::cat(&[xyz, &tiled(z, n)?], 2)?)?;
+        // z also goes straight to the output heads: through the backbone alone its effect on
+        // the grasp starts near zero, so the encoder gets no gradient and never learns to use
+        // the latent (the sampler trained that way kept a posterior KL of 0.01 nats after an
+        // epoch: one grasp per cloud).
+        let h = Tensor::cat(&[&h, z], 1)?;
         Ok((quat_to_rotation(&self.q.forward(&h)?)?, (self.t.forward(&h)? * self.unit)?))
     }
 
