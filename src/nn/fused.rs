@@ -106,10 +106,13 @@ impl CustomOp1 for ColumnSum {
             }
             acc
         };
-        let sums = g.par_chunks(c * ROWS_PER_TASK).map(part).reduce(|| vec![0f32; c], |mut a, b| {
-            a.iter_mut().zip(b).for_each(|(a, b)| *a += b);
-            a
-        });
+        // Partial sums of fixed blocks of rows, added in order: the same bits for any number
+        // of threads (a rayon `reduce` groups them as the work happens to be stolen).
+        let parts: Vec<Vec<f32>> = g.par_chunks(c * ROWS_PER_TASK).map(part).collect();
+        let mut sums = vec![0f32; c];
+        for p in parts {
+            sums.iter_mut().zip(p).for_each(|(a, b)| *a += b);
+        }
         debug_assert_eq!(g.len(), r * c);
         Ok((CpuStorage::F32(sums), Shape::from(c)))
     }
@@ -199,6 +202,25 @@ mod tests {
         let gc = (&composed * &up).unwrap().sum_all().unwrap().backward().unwrap();
         for v in [&x, &w, &b] {
             assert!(close(gf.get(v.as_tensor()).unwrap(), gc.get(v.as_tensor()).unwrap(), 1e-4));
+        }
+    }
+
+    #[test]
+    fn the_bias_gradient_has_the_same_bits_for_any_number_of_threads() {
+        let x = random(&[5000, 4], 7);
+        let b = Var::from_tensor(&random(&[6], 8)).unwrap();
+        let lin = Linear::new(random(&[6, 4], 9), Some(b.as_tensor().clone()));
+        let up = random(&[5000, 6], 10);
+        let grad = |threads: usize| {
+            let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
+            pool.install(|| {
+                let y = linear_relu(&x, &lin).unwrap();
+                (&y * &up).unwrap().sum_all().unwrap().backward().unwrap().get(b.as_tensor()).unwrap().to_vec1::<f32>().unwrap()
+            })
+        };
+        let one = grad(1);
+        for _ in 0..3 {
+            assert_eq!(grad(4), one);
         }
     }
 
