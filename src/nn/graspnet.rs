@@ -124,6 +124,21 @@ impl GraspNetConfig {
     }
 }
 
+/// Initial log-variance of the posterior (the bias of the `logvar` head).
+pub const INITIAL_LOGVAR: f64 = -4.0;
+
+/// The `logvar` head: PyTorch's weight init, its bias [`INITIAL_LOGVAR`]. The sampler starts
+/// as a near-deterministic autoencoder (posterior sigma 0.14): at sigma 1 the latent's noise
+/// swamped what the encoder put in it, the decoder learnt to ignore z before the encoder
+/// learnt to use it, and an epoch ended with a posterior KL of 0.01 nats (one grasp per
+/// cloud) even with free bits. The KL above the free bits then widens the posterior.
+fn logvar_head(vb: VarBuilder, i: usize, o: usize) -> Result<Linear> {
+    let b = 1.0 / (i as f64).sqrt();
+    let w = vb.get_with_hints((o, i), "weight", candle_nn::Init::Uniform { lo: -b, up: b })?;
+    let bias = vb.get_with_hints(o, "bias", candle_nn::Init::Const(INITIAL_LOGVAR))?;
+    Ok(Linear::new(w, Some(bias)))
+}
+
 /// The variational grasp sampler. Weights `encoder.*`, `mu`, `logvar`, `decoder.*`, `q`, `t`.
 #[derive(Debug, Clone)]
 pub struct GraspVae {
@@ -151,7 +166,7 @@ impl GraspVae {
         Ok(Self {
             encoder: PointNet::new(vb.pp("encoder"), &enc)?,
             mu: linear(vb.pp("mu"), w, cfg.latent)?,
-            logvar: linear(vb.pp("logvar"), w, cfg.latent)?,
+            logvar: logvar_head(vb.pp("logvar"), w, cfg.latent)?,
             decoder: PointNet::new(vb.pp("decoder"), &dec)?,
             q: linear(vb.pp("q"), dec.out_width() + cfg.latent, 4)?,
             t: linear(vb.pp("t"), dec.out_width() + cfg.latent, 3)?,
