@@ -38,4 +38,4 @@ start=$(date +%s)
 echo "== suite $suite: $(( $(date +%s) - start )) s wall (adopted trials kept)"
 rm -rf "out/$suite-check"
 "$BIN" suite "$file" --out "out/$suite-check" --jobs "$JOBS" --shard "1/$sample"
-python3 scripts/compare-trials.py "out/$suite-check/runs" "out/$suite/runs"
+python3 scripts/compare-trials.py "out/$suite-check/runs" "out/$suite/runs" | tee "out/$suite/adoption-check.txt"
