@@ -14,6 +14,7 @@ echo "== simulator, perception and network speed (results/bench/)"
 cargo bench --bench sim_speed
 cargo bench --bench nn_speed | tee results/bench/nn_speed.txt
 cargo bench --bench train_speed | tee results/bench/train_speed.txt
+RAYON_NUM_THREADS=1 cargo bench --bench graspnet_speed -- 8 3 | tee results/bench/graspnet_speed.txt
 cargo bench --bench collect_speed -- 8 "$JOBS"
 
 echo "== perception speed and collision-check quality (results/bench/perception_*.csv)"
