@@ -181,6 +181,7 @@ fn sixdof_graspnet_runs_on_block_normal() {
     let cfg = GraspNetConfig {
         latent: 2,
         backbone: PointNetConfig { in_features: 0, levels: vec![SaConfig { npoint: Some(8), radius: 0.03, nsample: 8, mlp: vec![16] }, SaConfig { npoint: None, radius: 0.0, nsample: 0, mlp: vec![32] }], fc: vec![32] },
+        ..Default::default()
     };
     let dev = candle_core::Device::Cpu;
     let (vm1, vm2) = (candle_nn::VarMap::new(), candle_nn::VarMap::new());
