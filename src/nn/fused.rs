@@ -18,7 +18,8 @@ use candle_core::{CpuStorage, CustomOp1, CustomOp2, DType, Layout, Result, Shape
 use candle_nn::Linear;
 use rayon::prelude::*;
 
-fn f32_slice<'a>(s: &'a CpuStorage, l: &Layout, op: &str) -> Result<&'a [f32]> {
+/// The contiguous `f32` data of a custom op's argument; `op` names the op in the error.
+pub(crate) fn f32_slice<'a>(s: &'a CpuStorage, l: &Layout, op: &str) -> Result<&'a [f32]> {
     match (s, l.contiguous_offsets()) {
         (CpuStorage::F32(v), Some((a, b))) => Ok(&v[a..b]),
         _ => candle_core::bail!("{op}: contiguous f32 tensors only"),
@@ -128,12 +129,6 @@ pub fn group_max(x: &Tensor) -> Result<Tensor> {
 
 struct GroupMax;
 
-impl GroupMax {
-    fn dims(l: &Layout) -> Result<(usize, usize, usize)> {
-        l.shape().dims3()
-    }
-}
-
 impl CustomOp1 for GroupMax {
     fn name(&self) -> &'static str {
         "group-max"
@@ -141,7 +136,7 @@ impl CustomOp1 for GroupMax {
 
     fn cpu_fwd(&self, s: &CpuStorage, l: &Layout) -> Result<(CpuStorage, Shape)> {
         let x = f32_slice(s, l, "group-max")?;
-        let (g, k, c) = Self::dims(l)?;
+        let (g, k, c) = l.shape().dims3()?;
         let mut out = vec![f32::NEG_INFINITY; g * c];
         out.par_chunks_mut(c).zip(x.par_chunks(k * c)).for_each(|(o, x)| {
             for row in x.chunks_exact(c) {

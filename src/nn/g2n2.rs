@@ -133,10 +133,7 @@ struct SoftmaxAggregate {
 }
 
 fn f32_slice<'a>(s: &'a CpuStorage, l: &Layout) -> Result<&'a [f32]> {
-    match (s, l.contiguous_offsets()) {
-        (CpuStorage::F32(v), Some((a, b))) => Ok(&v[a..b]),
-        _ => candle_core::bail!("softmax aggregation: contiguous f32 tensors only"),
-    }
+    super::fused::f32_slice(s, l, "softmax aggregation")
 }
 
 impl SoftmaxAggregate {

@@ -21,7 +21,7 @@
 //! Left out of the public design: the confidence heads of both networks (they only weigh the
 //! losses) and batch norm (see [`super::pointnet`]). In its place, both networks measure
 //! lengths in units of 2 cm ([`GraspNetConfig::length_unit`]).
-use super::layers::linear;
+use super::layers::{linear, linear_with_bias};
 use super::pointnet::{PointNet, PointNetConfig};
 use crate::grasp::gripper_points::{control_points, surface_points, swap_fingers};
 use crate::grasp::HandGeometry;
@@ -133,10 +133,7 @@ pub const INITIAL_LOGVAR: f64 = -4.0;
 /// learnt to use it, and an epoch ended with a posterior KL of 0.01 nats (one grasp per
 /// cloud) even with free bits. The KL above the free bits then widens the posterior.
 fn logvar_head(vb: VarBuilder, i: usize, o: usize) -> Result<Linear> {
-    let b = 1.0 / (i as f64).sqrt();
-    let w = vb.get_with_hints((o, i), "weight", candle_nn::Init::Uniform { lo: -b, up: b })?;
-    let bias = vb.get_with_hints(o, "bias", candle_nn::Init::Const(INITIAL_LOGVAR))?;
-    Ok(Linear::new(w, Some(bias)))
+    linear_with_bias(vb, i, o, candle_nn::Init::Const(INITIAL_LOGVAR))
 }
 
 /// The variational grasp sampler. Weights `encoder.*`, `mu`, `logvar`, `decoder.*`, `q`, `t`.
@@ -236,7 +233,7 @@ pub struct GraspEvaluator {
 impl GraspEvaluator {
     /// Builds (or loads, depending on `vb`) the weights.
     pub fn new(vb: VarBuilder, cfg: &GraspNetConfig) -> Result<Self> {
-        let cfg_unit = cfg.length_unit as f64;
+        let unit = cfg.length_unit as f64;
         let cfg = cfg.backbone(4);
         let pts = surface_points(&HandGeometry::default());
         let n = pts.len();
@@ -244,7 +241,7 @@ impl GraspEvaluator {
             backbone: PointNet::new(vb.pp("backbone"), &cfg)?,
             logit: linear(vb.pp("logit"), cfg.out_width(), 1)?,
             hand: Tensor::from_iter(pts.into_iter().flatten(), vb.device())?.reshape((n, 3))?,
-            unit: cfg_unit,
+            unit,
         })
     }
 
@@ -375,6 +372,20 @@ pub type GraspArrays = ([[f32; 3]; 3], [f32; 3]);
 /// ~400 MB each (100 x 4,096 grouped points x 256 channels). No op mixes batch entries, so a
 /// chunk's grasps come out as they would in one batch (scores to float round-off).
 impl GraspVae {
+    /// The encoder's KL to the prior per latent dimension, summed over `grasps` on `cloud`
+    /// (centred points), `chunk` grasps at a time.
+    pub fn posterior_kl_on_cloud(&self, cloud: &[[f32; 3]], grasps: &[GraspArrays], chunk: usize) -> Result<Vec<f64>> {
+        let mut sum = vec![0.0; self.latent];
+        for part in grasps.chunks(chunk.max(1)) {
+            let (r, t) = grasp_tensors(part, &Device::Cpu)?;
+            let (mu, logvar) = self.encode(&cloud_batch(cloud, part.len())?, &r, &t)?;
+            for (acc, k) in sum.iter_mut().zip(kl_per_dim(&mu, &logvar)?.to_vec1::<f32>()?) {
+                *acc += k as f64 * part.len() as f64;
+            }
+        }
+        Ok(sum)
+    }
+
     /// Grasps decoded from latents `z [K, latent]` on `cloud` (centred points).
     pub fn decode_on_cloud(&self, cloud: &[[f32; 3]], z: &Tensor, chunk: usize) -> Result<Vec<GraspArrays>> {
         let k = z.dim(0)?;
@@ -597,6 +608,10 @@ mod tests {
             assert!((0..3).all(|i| (g.1[i] - t[i]).abs() < 1e-5 && (0..3).all(|j| (g.0[i][j] - r[i][j]).abs() < 1e-5)));
         }
         let (rt, tt) = grasp_tensors(&grasps, &dev).unwrap();
+        let (mu, logvar) = vae.encode(&xyz, &rt, &tt).unwrap();
+        let kl_whole: Vec<f32> = kl_per_dim(&mu, &logvar).unwrap().to_vec1().unwrap();
+        let kl_parts = vae.posterior_kl_on_cloud(&pts, &grasps, 3).unwrap();
+        assert!(kl_whole.iter().zip(&kl_parts).all(|(w, p)| (*w as f64 * 7.0 - p).abs() < 1e-4), "{kl_whole:?} x 7 vs {kl_parts:?}");
         let whole = ev.scores(&xyz, &rt, &tt).unwrap();
         let chunked = ev.scores_on_cloud(&pts, &grasps, 3).unwrap();
         assert!(whole.iter().zip(&chunked).all(|(a, b)| (a - b).abs() < 1e-5), "{whole:?} vs {chunked:?}");

@@ -89,8 +89,13 @@ impl Module for ConvTranspose3d {
 
 /// A linear layer with PyTorch's initialisation.
 pub fn linear(vb: VarBuilder, i: usize, o: usize) -> Result<Linear> {
+    linear_with_bias(vb, i, o, uniform(i))
+}
+
+/// A linear layer with PyTorch's weight initialisation and the bias initialised by `bias`.
+pub fn linear_with_bias(vb: VarBuilder, i: usize, o: usize, bias: Init) -> Result<Linear> {
     let w = vb.get_with_hints((o, i), "weight", uniform(i))?;
-    let b = vb.get_with_hints(o, "bias", uniform(i))?;
+    let b = vb.get_with_hints(o, "bias", bias)?;
     Ok(Linear::new(w, Some(b)))
 }
 

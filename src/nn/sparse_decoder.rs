@@ -596,10 +596,7 @@ struct DecoderLoss {
 }
 
 fn f32_slice<'a>(s: &'a CpuStorage, l: &Layout) -> Result<&'a [f32]> {
-    match (s, l.contiguous_offsets()) {
-        (CpuStorage::F32(v), Some((a, b))) => Ok(&v[a..b]),
-        _ => candle_core::bail!("sparse decoder: contiguous f32 tensors only"),
-    }
+    super::fused::f32_slice(s, l, "sparse decoder")
 }
 
 impl Unpool {

@@ -48,10 +48,7 @@ struct SparseTrunk {
 }
 
 fn f32_slice<'a>(s: &'a CpuStorage, l: &Layout) -> Result<&'a [f32]> {
-    match (s, l.contiguous_offsets()) {
-        (CpuStorage::F32(v), Some((a, b))) => Ok(&v[a..b]),
-        _ => candle_core::bail!("sparse trunk: contiguous f32 tensors only"),
-    }
+    super::fused::f32_slice(s, l, "sparse trunk")
 }
 
 impl CustomOp1 for SparseTrunk {

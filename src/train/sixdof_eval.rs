@@ -164,14 +164,8 @@ pub fn run(req: &SixDofEvalRequest<'_>) -> Result<SixDofEval> {
         let samples = sampler.decode_on_cloud(&cloud.points, &z, BATCH)?;
         out.clouds += 1;
         out.positives += wins.len();
-        for part in wins.chunks(BATCH) {
-            let (r, t) = crate::nn::graspnet::grasp_tensors(part, &dev)?;
-            let xyz = crate::nn::pointnet::points_tensor(&vec![cloud.points.clone(); part.len()], &dev)?;
-            let (mu, logvar) = sampler.encode(&xyz, &r, &t)?;
-            let kl = crate::nn::graspnet::kl_per_dim(&mu, &logvar)?.to_vec1::<f32>()?;
-            for (acc, k) in out.posterior_kl.iter_mut().zip(kl) {
-                *acc += k as f64 * part.len() as f64;
-            }
+        for (acc, k) in out.posterior_kl.iter_mut().zip(sampler.posterior_kl_on_cloud(&cloud.points, &wins, BATCH)?) {
+            *acc += k;
         }
         out.covered += wins.iter().filter(|w| samples.iter().any(|s| covers(s, w))).count();
         // How near the samples come, apart from the 1 cm / 15 degree verdict, and how spread
