@@ -327,8 +327,9 @@ pub enum Command {
         /// Also execute every attempt in full and record both labels (checks the shortcut).
         #[arg(long)]
         verify_shortcut: bool,
-        /// Take the K-th of N disjoint slices of the arrangements (a cluster job array).
-        #[arg(long, default_value = "0/1")]
+        /// Take the K-th of N disjoint slices of the arrangements, K from 1 as in `suite
+        /// --shard` (a cluster job array's task id): arrangement a goes to shard a mod N + 1.
+        #[arg(long, default_value = "1/1")]
         shard: String,
         /// Worker threads.
         #[arg(long, default_value_t = 1)]
@@ -547,7 +548,7 @@ pub fn run(cli: Cli) -> Result<()> {
             // need not rebuild and settle it again.
             let (cache_dir, cache_world) = (out.clone(), world.clone());
             let cache = move |scene: &_, obs: &_, record: &_, cands: &[_]| clutterbench::train::examples::cache_collected(&cache_dir, &cache_world, scene, obs, record, cands);
-            let req = collect::CollectRequest { config, shard: Shard::parse(&shard)?, out: out.clone(), jobs, blocks: &blocks, world, on_collected: Some(&cache), completion: completion.as_ref().map(|c| &c.1) };
+            let req = collect::CollectRequest { config, shard: Shard::parse_one_based(&shard)?, out: out.clone(), jobs, blocks: &blocks, world, on_collected: Some(&cache), completion: completion.as_ref().map(|c| &c.1) };
             let s = collect::run(&req)?;
             println!(
                 "{} arrangements, {} attempts, {} positive ({:.1}%) in {}; this run: {} attempts in {:.0} s ({:.2} grasps/s)",

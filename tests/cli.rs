@@ -127,6 +127,11 @@ fn bad_input_names_what_to_fix() {
     assert!(e.contains("--scenario") && e.contains("block-dense"), "{e}");
     let e = err(bin().args(["scene", "--scenario", "block-dense", "--seed", "1", "--objects", "/nonexistent", "--out", "/tmp/x"]).output().unwrap());
     assert!(e.contains("--objects") && e.contains("/nonexistent"), "{e}");
+    // collect counts its shards from 1, as suite does; nothing is written for a bad one.
+    let out = std::env::temp_dir().join(format!("clutterbench-bad-shard-{}", std::process::id()));
+    let e = err(bin().args(["collect", "--arrangements", "2", "--shard", "0/2", "--out"]).arg(&out).output().unwrap());
+    assert!(e.contains("--shard '0/2'") && e.contains("1 <= K <= N"), "{e}");
+    assert!(!out.exists(), "a refused collection writes nothing");
     let planners = ok(bin().arg("planners").output().unwrap());
     assert!(planners.contains("random") && planners.contains("oracle"));
 }

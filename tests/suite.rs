@@ -74,6 +74,8 @@ fn a_tiny_suite_runs_every_pair_and_its_summary_is_its_trials() {
         assert!(out.join(f).exists(), "{f} missing");
     }
     assert_eq!(std::fs::read_to_string(out.join("suite.toml")).unwrap(), TINY, "suite.toml is a copy of the suite file");
+    let page = std::fs::read_to_string(out.join("index.html")).unwrap();
+    assert!(page.contains("run folders under runs/;"), "the page names its runs relative to itself, so a copied report stays true");
     let record = json(&out.join("suite.json"));
     let sha = clutterbench::harness::manifest::sha256_hex(TINY.as_bytes());
     assert_eq!(record["suite_sha256"], sha.as_str());

@@ -98,21 +98,8 @@ impl Shard {
     /// The whole collection.
     pub const ALL: Shard = Shard { index: 0, count: 1 };
 
-    /// Parses `K/N`.
-    pub fn parse(s: &str) -> Result<Shard> {
-        let Some((k, n)) = s.split_once('/') else { bail!("--shard '{s}': expected K/N, e.g. 0/4") };
-        let (k, n): (usize, usize) = match (k.trim().parse(), n.trim().parse()) {
-            (Ok(k), Ok(n)) => (k, n),
-            _ => bail!("--shard '{s}': K and N must be whole numbers (K/N, e.g. 0/4)"),
-        };
-        if n == 0 || k >= n {
-            bail!("--shard '{s}': need 0 <= K < N");
-        }
-        Ok(Shard { index: k, count: n })
-    }
-
-    /// Parses `K/N` with K counted from 1, as a cluster job array numbers its tasks
-    /// (`clutterbench suite --shard`); the slice is the same as `parse` of `K-1/N`.
+    /// Parses `K/N` with K counted from 1, as a cluster job array numbers its tasks (`suite
+    /// --shard` and `collect --shard` both): shard K holds the items i with i mod N = K - 1.
     pub fn parse_one_based(s: &str) -> Result<Shard> {
         let parsed = s.split_once('/').and_then(|(k, n)| Some((k.trim().parse::<usize>().ok()?, n.trim().parse::<usize>().ok()?)));
         match parsed {
@@ -238,12 +225,12 @@ mod tests {
         let counts: Vec<usize> = cfg.attempts_per_sampler().unwrap().into_iter().map(|c| c.1).collect();
         assert_eq!(counts.iter().sum::<usize>(), 32);
         assert_eq!(counts, vec![11, 11, 10]);
-        let shards: Vec<Shard> = (0..3).map(|k| Shard::parse(&format!("{k}/3")).unwrap()).collect();
+        let shards: Vec<Shard> = (1..=3).map(|k| Shard::parse_one_based(&format!("{k}/3")).unwrap()).collect();
         for a in 0..30 {
             assert_eq!(shards.iter().filter(|s| s.contains(a)).count(), 1);
         }
-        assert!(Shard::parse("3/3").is_err() && Shard::parse("x").is_err() && Shard::parse("1/0").is_err());
-        assert_eq!(Shard::parse_one_based("3/3").unwrap(), Shard::parse("2/3").unwrap());
+        assert!(Shard::parse_one_based("x").is_err() && Shard::parse_one_based("1/x").is_err());
+        assert_eq!(Shard::parse_one_based("3/3").unwrap(), Shard { index: 2, count: 3 });
         assert_eq!(Shard::parse_one_based("1/16").unwrap().one_based(), "1/16");
         assert!(Shard::parse_one_based("0/3").is_err() && Shard::parse_one_based("4/3").is_err() && Shard::parse_one_based("1/0").is_err());
         let counts: Vec<usize> = (0..200).map(|a| cfg.object_count(a)).collect();

@@ -245,7 +245,14 @@ pub fn write_report(runs_dir: &Path, out_dir: &Path, options: &ReportOptions) ->
         imaging::write_rgb(&out_dir.join("scenes/strip.png"), w, h, &rgb)?;
         Some("scenes/strip.png")
     };
-    let subtitle = format!("{} run folders under {}; pictures re-rendered from the recorded trial seeds.", cells.len(), runs_dir.display());
+    // Named relative to the page when they lie beside it, so the text stays true when the
+    // folder is copied (`make publish` copies out/SUITE to results/SUITE).
+    let shown = match runs_dir.strip_prefix(out_dir) {
+        Ok(rel) if rel.as_os_str().is_empty() => ".".to_string(),
+        Ok(rel) => format!("{}/", rel.display()),
+        Err(_) => runs_dir.display().to_string(),
+    };
+    let subtitle = format!("{} run folders under {shown}; pictures re-rendered from the recorded trial seeds.", cells.len());
     let page = html::page(&html::Page { title: &options.title, subtitle: &subtitle, table: &table, chart: Some("plots/success"), strip: strip_file, galleries: &galleries });
     let index = out_dir.join("index.html");
     crate::report::write_atomic(&index, page.as_bytes())?;
