@@ -527,6 +527,26 @@ mod tests {
     }
 
     #[test]
+    fn the_untrained_full_size_encoder_tells_grasps_apart() {
+        // Eleven ReLU layers without batch norm: with PyTorch's default init the posterior
+        // means of these grasps differed by about 2e-5, far below the posterior's initial
+        // sigma (0.14), so z was noise and the decoder learnt to ignore it.
+        let dev = Device::Cpu;
+        let vm = VarMap::new();
+        let net = GraspVae::new(crate::train::optim::SeededInit::var_builder(&vm, 1, &dev), &GraspNetConfig::default()).unwrap();
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(5);
+        let pts: Vec<[f32; 3]> = (0..1024).map(|_| [rng.gen_range(-0.03..0.03), rng.gen_range(-0.02..0.02), rng.gen_range(-0.025..0.025)]).collect();
+        let grasps: Vec<_> = (0..8).map(|i| {
+            let (c, s) = ((i as f32 * 0.7).cos(), (i as f32 * 0.7).sin());
+            ([[c, s, 0.], [s, -c, 0.], [0., 0., -1.]], [0.01 * (i % 3) as f32, -0.01 * (i % 2) as f32, 0.03])
+        }).collect();
+        let (r, t) = grasp_tensors(&grasps, &dev).unwrap();
+        let (mu, _) = net.encode(&points_tensor(&vec![pts; 8], &dev).unwrap(), &r, &t).unwrap();
+        let spread = mu.var_keepdim(0).unwrap().sqrt().unwrap().max_keepdim(1).unwrap().flatten_all().unwrap().to_vec1::<f32>().unwrap()[0];
+        assert!(spread > 0.05, "posterior means spread {spread} over 8 grasps");
+    }
+
+    #[test]
     fn the_kl_is_free_below_the_free_bits_and_charged_above() {
         let dev = Device::Cpu;
         // Dimension 0: mu = 0.5, sigma = 1 in both rows: KL = 0.125 nats (< FREE_BITS).

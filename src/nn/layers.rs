@@ -99,6 +99,18 @@ pub fn linear_with_bias(vb: VarBuilder, i: usize, o: usize, bias: Init) -> Resul
     Ok(Linear::new(w, Some(b)))
 }
 
+/// A linear layer that a ReLU follows, in a deep stack without normalisation: He (Kaiming)
+/// normal weights, standard deviation `sqrt(2 / fan_in)`, and zero bias, so each layer keeps
+/// the scale of its input. PyTorch's default (uniform `1/sqrt(fan_in)` weights and biases)
+/// shrinks the signal about 2.4x a layer and lets the biases take over: through PointNet++'s
+/// eleven layers the 6gn encoder's output moved 2e-5 between grasps at initialisation (He:
+/// 0.5), so its sampler never learnt to use its latent.
+pub fn linear_he(vb: VarBuilder, i: usize, o: usize) -> Result<Linear> {
+    let w = vb.get_with_hints((o, i), "weight", Init::Randn { mean: 0.0, stdev: (2.0 / i as f64).sqrt() })?;
+    let b = vb.get_with_hints(o, "bias", Init::Const(0.0))?;
+    Ok(Linear::new(w, Some(b)))
+}
+
 /// Linear layers with ReLU between them (none after the last), weights `lins.{k}`.
 #[derive(Debug, Clone)]
 pub struct Mlp {

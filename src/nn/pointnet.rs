@@ -12,8 +12,10 @@
 //! Sizes are the public 6-DoF GraspNet defaults (`SA(128, 0.02, 64, [64, 64, 128])`,
 //! `SA(32, 0.04, 128, [128, 128, 256])`, `SA(all, [256, 256, 512])`, FC 512-1024-1024).
 //! One deviation: no batch normalisation (as for our other networks: a score must not depend
-//! on the rest of the batch); ReLU after every layer.
-use super::layers::linear;
+//! on the rest of the batch); ReLU after every layer. In its place the layers start from He
+//! initialisation ([`super::layers::linear_he`]), which keeps the signal's scale through the
+//! depth as batch norm would.
+use super::layers::linear_he;
 use super::point_ops::{ball_query, farthest_point_sample};
 use candle_core::{DType, Device, Result, Tensor};
 use candle_nn::{Linear, VarBuilder};
@@ -84,7 +86,7 @@ impl PointNetConfig {
     }
 }
 
-/// Linear layers, each followed by ReLU.
+/// Linear layers, each followed by ReLU (He-initialised: no batch norm here).
 #[derive(Debug, Clone)]
 struct SharedMlp {
     lins: Vec<Linear>,
@@ -95,7 +97,7 @@ impl SharedMlp {
         let mut lins = Vec::new();
         let mut i = input;
         for (k, &o) in widths.iter().enumerate() {
-            lins.push(linear(vb.pp(format!("{k}")), i, o)?);
+            lins.push(linear_he(vb.pp(format!("{k}")), i, o)?);
             i = o;
         }
         Ok(Self { lins })
@@ -269,7 +271,7 @@ mod tests {
         let vm = VarMap::new();
         let vb = crate::train::optim::SeededInit::var_builder(&vm, 4, &dev);
         let net = PointNet::new(vb.pp("pn"), &small()).unwrap();
-        let head = linear(vb.pp("head"), 32, 1).unwrap();
+        let head = crate::nn::layers::linear(vb.pp("head"), 32, 1).unwrap();
         let clouds: Vec<Vec<[f32; 3]>> = (0..8).map(|i| shape(i % 2, 10 + i as u64)).collect();
         let labels = Tensor::new(&[0f32, 1., 0., 1., 0., 1., 0., 1.], &dev).unwrap();
         let xyz = points_tensor(&clouds, &dev).unwrap();
