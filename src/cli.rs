@@ -384,6 +384,9 @@ pub enum Command {
         /// Use at most N examples (every k-th in dataset order).
         #[arg(long)]
         max_examples: Option<usize>,
+        /// 6gn-sampler: optimiser steps over which the KL weight rises from 0 to 0.01.
+        #[arg(long, default_value_t = 0)]
+        kl_warmup_steps: u64,
         /// Worker threads for regenerating the examples.
         #[arg(long, default_value_t = 1)]
         jobs: usize,
@@ -584,10 +587,13 @@ pub fn run(cli: Cli) -> Result<()> {
             clutterbench::dataset::stats::run(&dir)?;
             Ok(())
         }
-        Command::Train { net, data, out, report_dir, encoder, init, epochs, batch_size, lr, patience, val_fraction, seed, max_arrangements, max_examples, jobs, world } => {
+        Command::Train { net, data, out, report_dir, encoder, init, epochs, batch_size, lr, patience, val_fraction, seed, max_arrangements, max_examples, kl_warmup_steps, jobs, world } => {
             use clutterbench::train;
             let (blocks, world) = (world.blocks()?, world.world());
-            let fit = train::fit::FitConfig { epochs, batch_size, lr, patience, seed, val_fraction, ..Default::default() };
+            if kl_warmup_steps > 0 && net != "6gn-sampler" {
+                bail!("--kl-warmup-steps: only 6gn-sampler has a KL term (training {net})");
+            }
+            let fit = train::fit::FitConfig { epochs, batch_size, lr, patience, seed, val_fraction, kl_warmup_steps, ..Default::default() };
             let req = train::TrainRequest {
                 out: out.unwrap_or_else(|| train::default_weights(&net)),
                 report_dir: report_dir.unwrap_or_else(|| PathBuf::from("results/training").join(&net)),

@@ -127,6 +127,8 @@ fn bad_input_names_what_to_fix() {
     assert!(e.contains("--scenario") && e.contains("block-dense"), "{e}");
     let e = err(bin().args(["scene", "--scenario", "block-dense", "--seed", "1", "--objects", "/nonexistent", "--out", "/tmp/x"]).output().unwrap());
     assert!(e.contains("--objects") && e.contains("/nonexistent"), "{e}");
+    let e = err(bin().args(["train", "gsp", "--kl-warmup-steps", "10", "--out", "/tmp/x"]).output().unwrap());
+    assert!(e.contains("--kl-warmup-steps") && e.contains("6gn-sampler"), "{e}");
     // collect counts its shards from 1, as suite does; nothing is written for a bad one.
     let out = std::env::temp_dir().join(format!("clutterbench-bad-shard-{}", std::process::id()));
     let e = err(bin().args(["collect", "--arrangements", "2", "--shard", "0/2", "--out"]).arg(&out).output().unwrap());

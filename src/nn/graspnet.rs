@@ -11,7 +11,8 @@
 //!   the points and the batch) between the predicted and the true grasp, the smaller of the
 //!   two finger orders (the hand is symmetric), plus 0.01 x the KL to the standard normal
 //!   (the public weights) with free bits: each latent dimension's batch-mean KL below
-//!   [`FREE_BITS`] nats costs nothing. Without them the sampler collapsed here (its decoder
+//!   [`FREE_BITS`] nats costs nothing; the KL weight may warm up from 0 ([`kl_weight_at`],
+//!   `train --kl-warmup-steps`). Without them the sampler collapsed here (its decoder
 //!   ignored z: one grasp per cloud), since 0.01 per nat outweighs what a 2-d latent saves
 //!   in metres of control-point error on our few thousand grasps.
 //! - [`GraspEvaluator`]: the cloud united with the hand's surface points placed at the grasp,
@@ -34,6 +35,19 @@ pub const KL_WEIGHT: f64 = 0.01;
 /// Nats of KL per latent dimension (batch mean) the sampler's loss does not charge (free
 /// bits, Kingma et al. 2016): the encoder may carry this much about the grasp at no cost.
 pub const FREE_BITS: f64 = 1.0;
+
+/// The KL weight at training step `step` of a warm-up of `warmup` steps: rising linearly
+/// from 0 to [`KL_WEIGHT`] (Bowman et al. 2016), then constant; `warmup = 0`: no warm-up.
+/// Free bits alone did not keep the latent in use: the KL of the near-deterministic
+/// starting posterior is above them, and before the decoder had learnt to use z the KL's
+/// gradient widened the posterior until z was noise to it.
+pub fn kl_weight_at(step: u64, warmup: u64) -> f64 {
+    if warmup == 0 {
+        KL_WEIGHT
+    } else {
+        KL_WEIGHT * (step as f64 / warmup as f64).min(1.0)
+    }
+}
 
 /// Batch-mean KL(N(mu, exp(logvar)) || N(0, 1)) per latent dimension: `[latent]`.
 pub fn kl_per_dim(mu: &Tensor, logvar: &Tensor) -> Result<Tensor> {
@@ -210,14 +224,16 @@ impl GraspVae {
         a.minimum(&b)?.mean_all()
     }
 
-    /// The training loss on clouds and their successful grasps; `eps [B, latent]` is the
-    /// standard-normal noise of the reparameterisation (the caller's seeded draw).
-    pub fn loss(&self, xyz: &Tensor, rotation: &Tensor, translation: &Tensor, eps: &Tensor) -> Result<Tensor> {
+    /// The training loss on clouds and their successful grasps with the KL term weighed by
+    /// `kl_weight` ([`KL_WEIGHT`], or less during a warm-up: [`kl_weight_at`]); `eps
+    /// [B, latent]` is the standard-normal noise of the reparameterisation (the caller's
+    /// seeded draw).
+    pub fn loss(&self, xyz: &Tensor, rotation: &Tensor, translation: &Tensor, eps: &Tensor, kl_weight: f64) -> Result<Tensor> {
         let (mu, logvar) = self.encode(xyz, rotation, translation)?;
         let z = (&mu + (eps * (&logvar * 0.5)?.exp()?)?)?;
         let (r, t) = self.decode(xyz, &z)?;
         let recon = self.control_point_loss((&r, &t), (rotation, translation))?;
-        recon + (free_bits_kl(&mu, &logvar)? * KL_WEIGHT)?
+        recon + (free_bits_kl(&mu, &logvar)? * kl_weight)?
     }
 }
 
@@ -518,11 +534,11 @@ mod tests {
         assert!(zero < 1e-6, "{zero}");
         let eps = Tensor::zeros((4, 2), DType::F32, &dev).unwrap();
         let mut opt = candle_nn::AdamW::new(vm.all_vars(), candle_nn::ParamsAdamW { lr: 3e-3, weight_decay: 0.0, ..Default::default() }).unwrap();
-        let first = net.loss(&xyz, &r, &t, &eps).unwrap().to_scalar::<f32>().unwrap();
+        let first = net.loss(&xyz, &r, &t, &eps, KL_WEIGHT).unwrap().to_scalar::<f32>().unwrap();
         for _ in 0..150 {
-            opt.backward_step(&net.loss(&xyz, &r, &t, &eps).unwrap()).unwrap();
+            opt.backward_step(&net.loss(&xyz, &r, &t, &eps, KL_WEIGHT).unwrap()).unwrap();
         }
-        let last = net.loss(&xyz, &r, &t, &eps).unwrap().to_scalar::<f32>().unwrap();
+        let last = net.loss(&xyz, &r, &t, &eps, KL_WEIGHT).unwrap().to_scalar::<f32>().unwrap();
         assert!(last < first / 4.0, "loss {first} -> {last}");
     }
 
@@ -544,6 +560,15 @@ mod tests {
         let (mu, _) = net.encode(&points_tensor(&vec![pts; 8], &dev).unwrap(), &r, &t).unwrap();
         let spread = mu.var_keepdim(0).unwrap().sqrt().unwrap().max_keepdim(1).unwrap().flatten_all().unwrap().to_vec1::<f32>().unwrap()[0];
         assert!(spread > 0.05, "posterior means spread {spread} over 8 grasps");
+    }
+
+    #[test]
+    fn the_kl_weight_rises_through_the_warm_up_then_stays() {
+        assert_eq!(kl_weight_at(0, 100), 0.0);
+        assert!((kl_weight_at(25, 100) - KL_WEIGHT / 4.0).abs() < 1e-12);
+        assert_eq!(kl_weight_at(100, 100), KL_WEIGHT);
+        assert_eq!(kl_weight_at(5000, 100), KL_WEIGHT);
+        assert_eq!(kl_weight_at(0, 0), KL_WEIGHT, "no warm-up: the full weight from the start");
     }
 
     #[test]
@@ -581,7 +606,7 @@ mod tests {
         let mut opt = candle_nn::AdamW::new(vm.all_vars(), candle_nn::ParamsAdamW { lr: 3e-3, weight_decay: 0.0, ..Default::default() }).unwrap();
         for step in 0..300 {
             let eps = standard_normal(step, 8, 2).unwrap();
-            opt.backward_step(&net.loss(&xyz, &r, &t, &eps).unwrap()).unwrap();
+            opt.backward_step(&net.loss(&xyz, &r, &t, &eps, KL_WEIGHT).unwrap()).unwrap();
         }
         let samples = net.decode_on_cloud(&pts, &standard_normal(99, 64, 2).unwrap(), 64).unwrap();
         let near = |m: usize| samples.iter().filter(|s| (s.1[0] - modes[m].1[0]).abs() < 0.006).count();

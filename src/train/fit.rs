@@ -37,6 +37,11 @@ pub trait Task {
     fn label(&self, i: usize) -> u8;
     /// Differentiable mean loss over `items`; `pos_weight`/`neg_weight` weigh classifier examples.
     fn loss(&self, items: &[usize], weights: (f64, f64)) -> candle_core::Result<Tensor>;
+    /// The training loss at optimiser step `step` (counted over the whole training, so a
+    /// resumed one continues its schedule): `loss` unless the task has a schedule.
+    fn loss_at_step(&self, items: &[usize], weights: (f64, f64), _step: u64) -> candle_core::Result<Tensor> {
+        self.loss(items, weights)
+    }
     /// Without gradients: per-example logits (classifiers) or the summed loss (reconstruction).
     fn eval(&self, items: &[usize]) -> candle_core::Result<EvalOut>;
 }
@@ -66,11 +71,15 @@ pub struct FitConfig {
     pub val_fraction: f64,
     /// Seed of the validation split (fixed across networks, so they share held-out scenes).
     pub split_seed: u64,
+    /// Steps over which the 6gn sampler's KL weight ramps up from 0 (0: none; other
+    /// networks have no KL term).
+    #[serde(default)]
+    pub kl_warmup_steps: u64,
 }
 
 impl Default for FitConfig {
     fn default() -> Self {
-        FitConfig { epochs: 30, batch_size: 64, lr: 1e-3, patience: 5, seed: 1, val_fraction: 0.1, split_seed: 1 }
+        FitConfig { epochs: 30, batch_size: 64, lr: 1e-3, patience: 5, seed: 1, val_fraction: 0.1, split_seed: 1, kl_warmup_steps: 0 }
     }
 }
 
@@ -286,7 +295,7 @@ pub fn fit(task: &dyn Task, varmap: &VarMap, cfg: &FitConfig, ckpt: &Checkpoint,
         order.shuffle(&mut rng::stream(rng::derive_index(rng::derive(cfg.seed, "epoch-order"), epoch as u64)));
         let mut loss_sum = 0.0;
         for chunk in order.chunks(cfg.batch_size) {
-            let loss = task.loss(chunk, weights)?;
+            let loss = task.loss_at_step(chunk, weights, adam.t)?;
             loss_sum += loss.to_scalar::<f32>()? as f64 * chunk.len() as f64;
             adam.backward_step(&loss)?;
         }

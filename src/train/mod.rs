@@ -182,7 +182,7 @@ pub fn run(req: &TrainRequest<'_>) -> Result<TrainSummary> {
             let net = GraspVae::new(vb, &Default::default())?;
             start_from::<GraspVae>(&varmap, req)?;
             let items = grasps.iter().filter(|g| g.label == 1).collect();
-            let r = fit_with(&sixdof::SamplerTask { net: &net, items, clouds: &ex.clouds, seed: req.fit.seed })?;
+            let r = fit_with(&sixdof::SamplerTask { net: &net, items, clouds: &ex.clouds, seed: req.fit.seed, kl_warmup_steps: req.fit.kl_warmup_steps })?;
             save::<GraspVae>(&varmap, req, &r)?;
             r
         }

@@ -2,14 +2,14 @@
 //! in the object frame (the cloud's mean as origin, the world's orientation).
 //! - evaluator: every attempt, class-balanced BCE on its success logit;
 //! - sampler: the successful attempts, the VAE loss (control-point L1 + 0.01 KL with free
-//!   bits, see [`crate::nn::graspnet`]); the
+//!   bits and an optional warm-up of the KL weight, see [`crate::nn::graspnet`]); the
 //!   reparameterisation noise of a batch is drawn from a stream seeded by the batch's items,
 //!   so a resumed training repeats it; validation uses the posterior mean (no noise).
 use super::examples::CloudExample;
 use super::fit::{EvalOut, Objective, Task};
 use super::tasks::{Classifier, Labelled};
 use crate::dataset::store::CandidateRecord;
-use crate::nn::graspnet::{grasp_tensors, standard_normal, GraspEvaluator, GraspVae};
+use crate::nn::graspnet::{grasp_tensors, kl_weight_at, standard_normal, GraspEvaluator, GraspVae, KL_WEIGHT};
 use crate::nn::pointnet::points_tensor;
 use candle_core::{DType, Device, Result, Tensor};
 use nalgebra::{Quaternion, UnitQuaternion};
@@ -98,6 +98,8 @@ pub struct SamplerTask<'a> {
     pub clouds: &'a [CloudExample],
     /// Seed of the reparameterisation noise.
     pub seed: u64,
+    /// Steps of the KL weight's warm-up ([`crate::nn::graspnet::kl_weight_at`]).
+    pub kl_warmup_steps: u64,
 }
 
 impl SamplerTask<'_> {
@@ -126,12 +128,16 @@ impl Task for SamplerTask<'_> {
     }
     fn loss(&self, items: &[usize], _w: (f64, f64)) -> Result<Tensor> {
         let (x, r, t) = self.batch(items)?;
-        self.net.loss(&x, &r, &t, &self.noise(items)?)
+        self.net.loss(&x, &r, &t, &self.noise(items)?, KL_WEIGHT)
+    }
+    fn loss_at_step(&self, items: &[usize], _w: (f64, f64), step: u64) -> Result<Tensor> {
+        let (x, r, t) = self.batch(items)?;
+        self.net.loss(&x, &r, &t, &self.noise(items)?, kl_weight_at(step, self.kl_warmup_steps))
     }
     fn eval(&self, items: &[usize]) -> Result<EvalOut> {
         let (x, r, t) = self.batch(items)?;
         let zero = Tensor::zeros((items.len(), self.net.latent()), DType::F32, &Device::Cpu)?;
-        Ok(EvalOut::LossSum(self.net.loss(&x, &r, &t, &zero)?.to_scalar::<f32>()? as f64 * items.len() as f64))
+        Ok(EvalOut::LossSum(self.net.loss(&x, &r, &t, &zero, KL_WEIGHT)?.to_scalar::<f32>()? as f64 * items.len() as f64))
     }
 }
 
