@@ -100,16 +100,14 @@ echo "== held-out evaluation (results/training/heldout.csv)"
 "$BIN" evaluate "${both[@]}" --jobs "$(nproc)" --out results/training/heldout.csv
 
 # The 6gn baseline's networks on both folders (an epoch on all attempts is hours per network
-# here; see the README's 6gn deviations): the evaluator one epoch on every fourth-or-so
-# attempt; the sampler on every success of the first 150 arrangements of each folder
-# (thinning the attempts instead left about one success per cloud: the decoder learnt the
-# grasp from the cloud alone and ignored its latent).
+# here; see the README's 6gn deviations), side by side on one thread each: the evaluator one
+# epoch on every fourth-or-so attempt; the sampler one epoch on every success of every
+# arrangement, its KL weight warming up over the first 300 steps (thinning the attempts
+# instead left about one success per cloud, and the decoder learnt the grasp from the cloud
+# alone).
 train 6gn-evaluator weights results/training "${both[@]}" --max-examples 12000 --epochs 1 --patience 1 --batch-size 16 --lr 0.0005 &
 ev=$!
-train 6gn-sampler weights/round1 results/training/round1 "${both[@]}" --max-arrangements 150 --epochs 2 --patience 2 --batch-size 16 --lr 0.0005
-# Then one epoch at twice the learning rate from there (at 5e-4 the decoder had barely begun
-# to use its latent).
-train 6gn-sampler weights results/training "${both[@]}" --max-arrangements 150 --init weights/round1/6gn-sampler.safetensors --epochs 1 --patience 1 --batch-size 16 --lr 0.001
+train 6gn-sampler weights results/training "${both[@]}" --epochs 1 --patience 1 --batch-size 16 --lr 0.001 --kl-warmup-steps 300
 wait "$ev"
 echo "== 6gn held-out evaluation (results/training/6gn-heldout.csv)"
 RAYON_NUM_THREADS=1 "$BIN" evaluate-6gn "${both[@]}" --max-clouds 30 --samples 100 --refine-clouds 1 --out results/training/6gn-heldout.csv
