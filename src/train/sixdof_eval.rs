@@ -70,6 +70,14 @@ pub struct SixDofEval {
     pub median_nearest_deg: f64,
     /// Mean over clouds of the samples' RMS distance from their mean position, metres.
     pub mean_spread_m: f64,
+    /// The same of the held-out successful grasps (clouds with two or more): how spread the
+    /// sampler should be.
+    pub success_spread_m: f64,
+    /// Mean over clouds of the mean angle between two samples (either finger order), degrees:
+    /// the samples' spread in rotation, where grasps on one block differ most.
+    pub rotation_spread_deg: f64,
+    /// The same of the held-out successful grasps (clouds with two or more).
+    pub success_rotation_spread_deg: f64,
     /// The encoder's KL to the prior per latent dimension, mean over the held-out successful
     /// grasps of the coverage clouds, nats: how much the latent says about the grasp (near 0:
     /// a collapsed sampler, whose decoder cannot depend on z).
@@ -115,6 +123,27 @@ pub fn covers(sample: &GraspArrays, grasp: &GraspArrays) -> bool {
     distance(sample, grasp) <= COVER_DISTANCE && angle_either_order(&sample.0, &grasp.0) <= COVER_ANGLE_DEG.to_radians()
 }
 
+/// Mean of `v` (NaN when empty).
+fn mean(v: &[f64]) -> f64 {
+    if v.is_empty() {
+        f64::NAN
+    } else {
+        v.iter().sum::<f64>() / v.len() as f64
+    }
+}
+
+/// RMS distance of the grasps' positions from their mean, metres.
+fn position_spread(g: &[GraspArrays]) -> f64 {
+    let c: [f64; 3] = std::array::from_fn(|k| g.iter().map(|s| s.1[k] as f64).sum::<f64>() / g.len() as f64);
+    (g.iter().map(|s| (0..3).map(|k| (s.1[k] as f64 - c[k]).powi(2)).sum::<f64>()).sum::<f64>() / g.len() as f64).sqrt()
+}
+
+/// Mean angle between two of the grasps (either finger order), degrees; None for fewer than 2.
+fn mean_pair_angle_deg(g: &[GraspArrays]) -> Option<f64> {
+    let angles: Vec<f64> = (0..g.len()).flat_map(|i| (i + 1..g.len()).map(move |j| (i, j))).map(|(i, j)| angle_either_order(&g[i].0, &g[j].0).to_degrees()).collect();
+    (!angles.is_empty()).then(|| mean(&angles))
+}
+
 /// Median of `v` (NaN when empty).
 fn median(v: &mut [f64]) -> f64 {
     if v.is_empty() {
@@ -150,10 +179,11 @@ pub fn run(req: &SixDofEvalRequest<'_>) -> Result<SixDofEval> {
         scores.extend(candle_nn::ops::sigmoid(&task.logits(&idx)?)?.to_vec1::<f32>()?);
     }
     let labels: Vec<u8> = items.iter().map(|g| g.label).collect();
-    let mut out = SixDofEval { evaluator: metrics_of(&scores, &labels, 0.5), clouds: 0, positives: 0, covered: 0, median_nearest_m: f64::NAN, median_nearest_deg: f64::NAN, mean_spread_m: f64::NAN, posterior_kl: vec![0.0; sampler.latent()], refined_clouds: 0, refined: 0, mean_before: 0.0, mean_after: 0.0, improved: 0.0, largest_step: 0.0 };
+    let mut out = SixDofEval { evaluator: metrics_of(&scores, &labels, 0.5), clouds: 0, positives: 0, covered: 0, median_nearest_m: f64::NAN, median_nearest_deg: f64::NAN, mean_spread_m: f64::NAN, success_spread_m: f64::NAN, rotation_spread_deg: f64::NAN, success_rotation_spread_deg: f64::NAN, posterior_kl: vec![0.0; sampler.latent()], refined_clouds: 0, refined: 0, mean_before: 0.0, mean_after: 0.0, improved: 0.0, largest_step: 0.0 };
     // Coverage and refinement per cloud with a successful attempt.
     let (mut before, mut after, mut up) = (0.0, 0.0, 0usize);
     let (mut nearest_m, mut nearest_deg, mut spread_m) = (Vec::new(), Vec::new(), Vec::new());
+    let (mut win_spread_m, mut spread_deg, mut win_spread_deg) = (Vec::new(), Vec::new(), Vec::new());
     for (ci, cloud) in clouds.iter().enumerate() {
         let wins: Vec<_> = items.iter().filter(|g| g.cloud == ci && g.label == 1).map(|g| (g.rotation, g.translation)).collect();
         if wins.is_empty() || req.samples == 0 || out.clouds == req.max_clouds {
@@ -174,8 +204,12 @@ pub fn run(req: &SixDofEvalRequest<'_>) -> Result<SixDofEval> {
             nearest_m.push(samples.iter().map(|s| distance(s, w)).fold(f64::INFINITY, f64::min));
             nearest_deg.push(samples.iter().map(|s| angle_either_order(&s.0, &w.0).to_degrees()).fold(f64::INFINITY, f64::min));
         }
-        let mean: [f64; 3] = std::array::from_fn(|k| samples.iter().map(|s| s.1[k] as f64).sum::<f64>() / samples.len() as f64);
-        spread_m.push((samples.iter().map(|s| (0..3).map(|k| (s.1[k] as f64 - mean[k]).powi(2)).sum::<f64>()).sum::<f64>() / samples.len() as f64).sqrt());
+        spread_m.push(position_spread(&samples));
+        spread_deg.extend(mean_pair_angle_deg(&samples));
+        if wins.len() >= 2 {
+            win_spread_m.push(position_spread(&wins));
+            win_spread_deg.extend(mean_pair_angle_deg(&wins));
+        }
         if out.refined_clouds < req.refine_clouds {
             out.refined_clouds += 1;
             out.refined += samples.len();
@@ -191,7 +225,8 @@ pub fn run(req: &SixDofEvalRequest<'_>) -> Result<SixDofEval> {
     }
     out.median_nearest_m = median(&mut nearest_m);
     out.median_nearest_deg = median(&mut nearest_deg);
-    out.mean_spread_m = if spread_m.is_empty() { f64::NAN } else { spread_m.iter().sum::<f64>() / spread_m.len() as f64 };
+    (out.mean_spread_m, out.success_spread_m) = (mean(&spread_m), mean(&win_spread_m));
+    (out.rotation_spread_deg, out.success_rotation_spread_deg) = (mean(&spread_deg), mean(&win_spread_deg));
     if out.refined > 0 {
         let n = out.refined as f64;
         (out.mean_before, out.mean_after, out.improved) = (before / n, after / n, up as f64 / n);
@@ -207,7 +242,8 @@ pub fn csv(e: &SixDofEval) -> String {
     let _ = writeln!(s, "evaluator_attempts,{}\nevaluator_positives,{}\nevaluator_auc,{}\nevaluator_accuracy,{:.4}\nevaluator_precision,{}\nevaluator_recall,{}", m.n, m.positives, f(m.auc), m.accuracy, f(m.precision), f(m.recall));
     let share = if e.positives > 0 { e.covered as f64 / e.positives as f64 } else { f64::NAN };
     let _ = writeln!(s, "coverage_clouds,{}\ncoverage_positives,{}\ncoverage_covered,{}\ncoverage,{share:.4}", e.clouds, e.positives, e.covered);
-    let _ = writeln!(s, "nearest_sample_median_m,{:.4}\nnearest_sample_median_deg,{:.2}\nsample_spread_mean_m,{:.4}", e.median_nearest_m, e.median_nearest_deg, e.mean_spread_m);
+    let _ = writeln!(s, "nearest_sample_median_m,{:.4}\nnearest_sample_median_deg,{:.2}\nsample_spread_mean_m,{:.4}\nsuccess_spread_mean_m,{:.4}", e.median_nearest_m, e.median_nearest_deg, e.mean_spread_m, e.success_spread_m);
+    let _ = writeln!(s, "sample_rotation_spread_deg,{:.2}\nsuccess_rotation_spread_deg,{:.2}", e.rotation_spread_deg, e.success_rotation_spread_deg);
     for (d, k) in e.posterior_kl.iter().enumerate() {
         let _ = writeln!(s, "posterior_kl_dim{d}_nats,{k:.4}");
     }
@@ -234,5 +270,20 @@ mod tests {
         assert!(covers(&(turn(180.0), [0.; 3]), &g), "the fingers swapped: the same grasp");
         assert!(covers(&(turn(170.0), [0.; 3]), &g));
         assert!(!covers(&(turn(90.0), [0.; 3]), &g));
+    }
+
+    #[test]
+    fn spreads_measure_positions_and_rotations_up_to_the_finger_swap() {
+        let turn = |deg: f32| {
+            let (c, s) = (deg.to_radians().cos(), deg.to_radians().sin());
+            [[c, -s, 0.], [s, c, 0.], [0., 0., 1.]]
+        };
+        let same = [(turn(0.0), [0.01f32, 0., 0.]), (turn(180.0), [-0.01, 0., 0.])];
+        assert!((position_spread(&same) - 0.01).abs() < 1e-9);
+        assert!(mean_pair_angle_deg(&same).unwrap().abs() < 1e-3, "fingers swapped: no rotation spread");
+        // Pairs at 90, 30 and 60 degrees (120 is 60 with the fingers swapped).
+        let three = [(turn(0.0), [0.; 3]), (turn(90.0), [0.; 3]), (turn(120.0), [0.; 3])];
+        assert!((mean_pair_angle_deg(&three).unwrap() - 60.0).abs() < 1e-3);
+        assert_eq!(mean_pair_angle_deg(&three[..1]), None);
     }
 }
