@@ -35,13 +35,10 @@ pub trait Task {
     fn arrangement(&self, i: usize) -> usize;
     /// Label of example `i` (classifiers).
     fn label(&self, i: usize) -> u8;
-    /// Differentiable mean loss over `items`; `pos_weight`/`neg_weight` weigh classifier examples.
-    fn loss(&self, items: &[usize], weights: (f64, f64)) -> candle_core::Result<Tensor>;
-    /// The training loss at optimiser step `step` (counted over the whole training, so a
-    /// resumed one continues its schedule): `loss` unless the task has a schedule.
-    fn loss_at_step(&self, items: &[usize], weights: (f64, f64), _step: u64) -> candle_core::Result<Tensor> {
-        self.loss(items, weights)
-    }
+    /// Differentiable mean training loss over `items`; `pos_weight`/`neg_weight` weigh
+    /// classifier examples; `step` is the optimiser's step, counted over the whole training
+    /// (so a resumed one continues a schedule such as the 6gn sampler's KL warm-up).
+    fn loss(&self, items: &[usize], weights: (f64, f64), step: u64) -> candle_core::Result<Tensor>;
     /// Without gradients: per-example logits (classifiers) or the summed loss (reconstruction).
     fn eval(&self, items: &[usize]) -> candle_core::Result<EvalOut>;
 }
@@ -295,7 +292,7 @@ pub fn fit(task: &dyn Task, varmap: &VarMap, cfg: &FitConfig, ckpt: &Checkpoint,
         order.shuffle(&mut rng::stream(rng::derive_index(rng::derive(cfg.seed, "epoch-order"), epoch as u64)));
         let mut loss_sum = 0.0;
         for chunk in order.chunks(cfg.batch_size) {
-            let loss = task.loss_at_step(chunk, weights, adam.t)?;
+            let loss = task.loss(chunk, weights, adam.t)?;
             loss_sum += loss.to_scalar::<f32>()? as f64 * chunk.len() as f64;
             adam.backward_step(&loss)?;
         }

@@ -126,11 +126,7 @@ impl Task for SamplerTask<'_> {
     fn label(&self, _i: usize) -> u8 {
         1
     }
-    fn loss(&self, items: &[usize], _w: (f64, f64)) -> Result<Tensor> {
-        let (x, r, t) = self.batch(items)?;
-        self.net.loss(&x, &r, &t, &self.noise(items)?, KL_WEIGHT)
-    }
-    fn loss_at_step(&self, items: &[usize], _w: (f64, f64), step: u64) -> Result<Tensor> {
+    fn loss(&self, items: &[usize], _w: (f64, f64), step: u64) -> Result<Tensor> {
         let (x, r, t) = self.batch(items)?;
         self.net.loss(&x, &r, &t, &self.noise(items)?, kl_weight_at(step, self.kl_warmup_steps))
     }

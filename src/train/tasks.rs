@@ -60,7 +60,7 @@ impl<T: Classifier> Task for T {
     fn label(&self, i: usize) -> u8 {
         self.examples()[i].label()
     }
-    fn loss(&self, items: &[usize], w: (f64, f64)) -> Result<Tensor> {
+    fn loss(&self, items: &[usize], w: (f64, f64), _step: u64) -> Result<Tensor> {
         let labels: Vec<u8> = items.iter().map(|&i| self.examples()[i].label()).collect();
         weighted_bce(&self.logits(items)?, &labels, w)
     }
@@ -96,7 +96,7 @@ impl Task for AutoencoderTask<'_> {
     fn label(&self, _i: usize) -> u8 {
         0
     }
-    fn loss(&self, items: &[usize], _w: (f64, f64)) -> Result<Tensor> {
+    fn loss(&self, items: &[usize], _w: (f64, f64), _step: u64) -> Result<Tensor> {
         // The sparse path: equal to the dense one (tested), 20x faster to train.
         self.net.loss_sparse(&self.batch(items))
     }
@@ -134,7 +134,7 @@ impl Task for ShapeCompletionTask<'_> {
     fn label(&self, _i: usize) -> u8 {
         0
     }
-    fn loss(&self, items: &[usize], _w: (f64, f64)) -> Result<Tensor> {
+    fn loss(&self, items: &[usize], _w: (f64, f64), _step: u64) -> Result<Tensor> {
         // The sparse path: equal to the dense one (tested), 14x faster to train.
         let (p, c) = self.batch(items);
         self.net.loss_sparse(&p, &c)
