@@ -215,7 +215,30 @@ fn sixdof_graspnet_runs_on_block_normal() {
         assert!(cands.windows(2).all(|w| key(&w[0]) <= key(&w[1])), "trial {t}: not in 6gn's order");
         assert!(cands.iter().all(|r| &r[sampler] == "6gn_vae" && !r[collides].is_empty()));
     }
-    let e = err(bin().args(["run", "--planner", "6gn:refine=0", "--scenario", "block-normal", "--out"]).arg(root.join("bad")).output().unwrap());
-    assert!(e.contains("6gn") && (e.contains("refine") || e.contains("train 6gn")), "{e}");
+    // refine=0 keeps every decoded sample as it is; refine=3 moves at most the 3 best, so the
+    // two runs' candidates of a trial differ in at most 3 poses (here all 3 move: refinement
+    // with these seeded weights raises each one's score).
+    let plain = root.join("plain");
+    let spec0 = spec.replace("refine=3", "refine=0");
+    ok(bin()
+        .args(["run", "--planner", &spec0, "--scenario", "block-normal", "--trials", "1", "--candidates", "6", "--width", "160", "--height", "120", "--save-candidates", "--out"])
+        .arg(&plain)
+        .output()
+        .unwrap());
+    let poses = |dir: &Path| {
+        let text = std::fs::read_to_string(dir.join("candidates/trial_0000.csv")).unwrap();
+        let mut rdr = csv::Reader::from_reader(text.as_bytes());
+        let h = rdr.headers().unwrap().clone();
+        let cols: Vec<usize> = ["instance", "x", "y", "z", "qw", "qx", "qy", "qz"].iter().map(|n| h.iter().position(|x| x == *n).unwrap()).collect();
+        let mut v: Vec<String> = rdr.records().map(|r| cols.iter().map(|&c| r.as_ref().unwrap()[c].to_string()).collect::<Vec<_>>().join(",")).collect();
+        v.sort();
+        v
+    };
+    let (refined, unrefined) = (poses(&out), poses(&plain));
+    assert_eq!(refined.len(), unrefined.len());
+    let moved = refined.iter().filter(|p| !unrefined.contains(p)).count();
+    assert!((1..=3).contains(&moved), "refine=3 moved {moved} candidates");
+    let e = err(bin().args(["run", "--planner", "6gn:refine=some", "--scenario", "block-normal", "--out"]).arg(root.join("bad")).output().unwrap());
+    assert!(e.contains("6gn") && e.contains("refine=some"), "{e}");
     let _ = std::fs::remove_dir_all(&root);
 }

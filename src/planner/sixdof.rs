@@ -11,7 +11,8 @@
 //! evaluator that never reaches 0.8 still has its collision filter), else the best of all.
 //!
 //! Option `refine=K` refines only the trial's K best samples (by the evaluator's first score,
-//! over every target instance); the default refines all of them, as published. Refinement is
+//! over every target instance; `refine=0`: none, the ablation that shows what refinement adds);
+//! the default refines all of them, as published. Refinement is
 //! 10 forward and backward passes of a 0.77 GFLOP network per grasp, so refining all 100
 //! samples of each of block-dense's ~5 target instances costs ~12 TFLOP a trial on this CPU;
 //! the suites use `refine=10` (see the README).
@@ -44,7 +45,8 @@ pub struct SixDofPlanner {
 }
 
 impl SixDofPlanner {
-    /// From a spec: options `sampler`, `evaluator` (weights) and `refine` (the trial's K best refined).
+    /// From a spec: options `sampler`, `evaluator` (weights) and `refine` (the trial's K best
+    /// refined; 0: none).
     pub fn from_spec(spec: &PlannerSpec) -> Result<SixDofPlanner> {
         spec.only(&["sampler", "evaluator", "refine"])?;
         let (sp, ep) = (spec.weights("sampler", "6gn-sampler"), spec.weights("evaluator", "6gn-evaluator"));
@@ -53,8 +55,8 @@ impl SixDofPlanner {
         let refine_best = match spec.options.get("refine") {
             None => None,
             Some(v) => match v.parse::<usize>() {
-                Ok(k) if k > 0 => Some(k),
-                _ => bail!("--planner {}: refine={v} must be a whole number of candidates (at least 1)", spec.name),
+                Ok(k) => Some(k),
+                Err(_) => bail!("--planner {}: refine={v} must be a whole number of candidates (0: no refinement)", spec.name),
             },
         };
         Ok(SixDofPlanner { sampler, evaluator, refine: RefineConfig::default(), refine_best, weights: vec![sp, ep] })
