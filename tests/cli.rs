@@ -10,14 +10,13 @@ scene_at_rest,still_moving,redrops,off_table,exec_qw,exec_qx,exec_qy,exec_qz,tcp
 plan_sampling_ms,plan_completion_ms,plan_graphs_ms,plan_network_ms,plan_collision_ms,disturb_mean_mm,disturb_max_mm,disturb_moved";
 const OUTCOMES: [&str; 7] = ["success", "wrong_object", "empty", "ik_failed", "slipped", "sim_error", "no_grasp"];
 
-/// Trial `t`'s saved candidates file of run `out`: the columns (score, collides, sampler) and
-/// the rows in the planner's order.
-fn saved_candidates(out: &Path, t: usize) -> ([usize; 3], Vec<csv::StringRecord>) {
+/// Trial `t`'s saved candidates file of run `out`: the indices of the columns `names` and the
+/// rows in the planner's order.
+fn saved_candidates<const N: usize>(out: &Path, t: usize, names: [&str; N]) -> ([usize; N], Vec<csv::StringRecord>) {
     let text = std::fs::read_to_string(out.join(format!("candidates/trial_{t:04}.csv"))).unwrap();
     let mut rdr = csv::Reader::from_reader(text.as_bytes());
     let h = rdr.headers().unwrap().clone();
-    let col = |name: &str| h.iter().position(|x| x == name).unwrap();
-    ([col("score"), col("collides"), col("sampler")], rdr.records().map(Result::unwrap).collect())
+    (names.map(|name| h.iter().position(|x| x == name).unwrap()), rdr.records().map(Result::unwrap).collect())
 }
 
 #[test]
@@ -158,7 +157,7 @@ fn every_learned_planner_runs_on_block_normal_with_the_committed_weights() {
         let run_json = std::fs::read_to_string(out.join("run.json")).unwrap();
         assert!(run_json.contains(".safetensors"), "{planner}: run.json records no weights");
         for t in 0..3 {
-            let ([score, collides, sampler], cands) = saved_candidates(&out, t);
+            let ([score, collides, sampler], cands) = saved_candidates(&out, t, ["score", "collides", "sampler"]);
             assert!(!cands.is_empty(), "{planner} trial {t}: no candidates");
             // The key a planner sorts by: (collides, -score) for gsp, -score for g2n2.
             let key = |r: &csv::StringRecord| ((&r[collides] == "1") as u8, -r[score].parse::<f64>().unwrap());
@@ -205,7 +204,7 @@ fn sixdof_graspnet_runs_on_block_normal() {
         .unwrap());
     assert_eq!(outcome_columns(&out).len(), 3);
     for t in 0..3 {
-        let ([score, collides, sampler], cands) = saved_candidates(&out, t);
+        let ([score, collides, sampler], cands) = saved_candidates(&out, t, ["score", "collides", "sampler"]);
         assert!(!cands.is_empty());
         let key = |r: &csv::StringRecord| {
             let s: f64 = r[score].parse().unwrap();
@@ -226,11 +225,8 @@ fn sixdof_graspnet_runs_on_block_normal() {
         .output()
         .unwrap());
     let poses = |dir: &Path| {
-        let text = std::fs::read_to_string(dir.join("candidates/trial_0000.csv")).unwrap();
-        let mut rdr = csv::Reader::from_reader(text.as_bytes());
-        let h = rdr.headers().unwrap().clone();
-        let cols: Vec<usize> = ["instance", "x", "y", "z", "qw", "qx", "qy", "qz"].iter().map(|n| h.iter().position(|x| x == *n).unwrap()).collect();
-        let mut v: Vec<String> = rdr.records().map(|r| cols.iter().map(|&c| r.as_ref().unwrap()[c].to_string()).collect::<Vec<_>>().join(",")).collect();
+        let (cols, rows) = saved_candidates(dir, 0, ["instance", "x", "y", "z", "qw", "qx", "qy", "qz"]);
+        let mut v: Vec<String> = rows.iter().map(|r| cols.map(|c| &r[c]).join(",")).collect();
         v.sort();
         v
     };
