@@ -6,14 +6,18 @@
   housings, boxes for the palm and fingers. Robot geoms use contype 2 / conaffinity 0, so the robot
   collides with the table and objects (contype 1, conaffinity 3) but not with itself.
   Control: joint-space position servos with gravity compensation (body gravcomp); the two fingers
-  are coupled by an equality and driven through a tendon by one force-limited position servo
-  (target = half-opening per finger; squeeze force up to 70 N per finger). The execution moves
-  the target at the real hand's finger speed (about 0.05 m/s); the servo is stiff (it
-  saturates 4.7 mm from its target) and critically damped on the fingers' reflected inertia
-  (armature 2 kg each: the Franka Hand drives its fingers through a self-locking spindle, and
-  with a bare 15 g finger MuJoCo's soft contacts and joint limits give way under 70 N), so
-  the fingers follow the target without overshooting its speed. A target below 0 (down to
-  -0.05) asks for more than fully closed: the servo saturates and squeezes with its full force.
+  are coupled by an equality and driven through a tendon by one speed-limited, force-limited
+  drive, as the Franka Hand's self-locking spindle is: a velocity servo whose command is the
+  finger speed (at most 0.05 m/s, the hand's limit) and whose force saturates at 70 N per
+  finger (tendon force 140 N, each finger gets half). Blocked by an object, the servo
+  pushes with that force; when the object goes, the fingers go on at the commanded speed,
+  never faster. kv = 2850 N s/m: stalled at the 0.049 m/s command the drive pushes 139.7 N,
+  just under its limit, so it is never saturated while it closes or squeezes, and MuJoCo's
+  implicit integration of its damping cannot overshoot the command (a saturated servo's
+  force is integrated explicitly: 70 N on 2 kg for one 2 ms step is 0.07 m/s).
+  The execution closes a position loop around it (command = gain x error, capped at the
+  speed limit). Reflected inertia of the spindle: armature 2 kg per finger (with a bare 15 g
+  finger MuJoCo's soft contacts and joint limits give way under 70 N).
   Finger pads: priority 1, so their own friction, solref and solimp apply to every contact
   (MuJoCo otherwise takes the larger friction and mixes solref); sliding 1.0 (elastomer pad on
   wood, cardboard, plastic), torsional 0.005 m = (2/3) mu a for a uniformly loaded contact patch
@@ -26,7 +30,7 @@
       <joint armature="0.1" damping="1"/>
       <geom type="capsule" contype="2" conaffinity="0" group="1" rgba="0.93 0.93 0.95 1" density="0"/>
       <default class="finger">
-        <joint type="slide" range="0 0.04" armature="2" damping="350"/>
+        <joint type="slide" range="0 0.04" armature="2" damping="10"/>
         <geom type="box" condim="4" priority="1" friction="1.0 0.005 0.0001" rgba="0.2 0.2 0.22 1"
               solref="0.004 1" solimp="0.95 0.99 0.001"/>
       </default>
@@ -117,13 +121,13 @@
     <position name="act_joint5" joint="joint5" kp="1000" kv="100" forcerange="-12 12" ctrlrange="-2.8973 2.8973"/>
     <position name="act_joint6" joint="joint6" kp="1000" kv="100" forcerange="-12 12" ctrlrange="-0.0175 3.7525"/>
     <position name="act_joint7" joint="joint7" kp="1000" kv="100" forcerange="-12 12" ctrlrange="-2.8973 2.8973"/>
-    <!-- Tendon length = mean finger opening; force on each finger = 0.5 x tendon force. Its
-         damping is the finger joints' own (critical for kp 30000 on 2 x 2 kg). -->
-    <position name="act_fingers" tendon="finger_split" kp="30000" forcerange="-140 140" ctrlrange="-0.05 0.04"/>
+    <!-- Tendon length = mean finger opening; force on each finger = 0.5 x tendon force.
+         Command: the fingers' speed, m/s (negative closes). -->
+    <velocity name="act_fingers" tendon="finger_split" kv="2850" forcerange="-140 140" ctrlrange="-0.05 0.05"/>
   </actuator>
 
   <keyframe>
     <key name="ready" qpos="0 -0.78539816 0 -2.35619449 0 1.57079633 0.78539816 0.04 0.04"
-         ctrl="0 -0.78539816 0 -2.35619449 0 1.57079633 0.78539816 0.04"/>
+         ctrl="0 -0.78539816 0 -2.35619449 0 1.57079633 0.78539816 0"/>
   </keyframe>
 </mujoco>

@@ -5,6 +5,7 @@ use clap::{Args, Parser, Subcommand};
 use clutterbench::harness::object_source::ObjectSource;
 use clutterbench::sim::camera::CameraConfig;
 use clutterbench::sim::depth_noise::DepthNoise;
+use clutterbench::sim::reflex::{ReflexConfig, ReflexThresholds};
 use clutterbench::sim::scenario::Scenario;
 use clutterbench::sim::scene::{Scene, SettleConfig};
 use std::path::PathBuf;
@@ -52,6 +53,41 @@ pub struct CameraArgs {
     /// one Gamma(1000, 0.001) factor, plus spatially correlated noise of 5 mm).
     #[arg(long, value_name = "MODEL", value_parser = |s: &str| DepthNoise::by_name(s).map(NoiseArg).map_err(|e| e.to_string()))]
     pub noise_model: Option<NoiseArg>,
+}
+
+/// The collision reflex's flags (`run`).
+#[derive(Args, Debug, Clone)]
+pub struct ReflexArgs {
+    /// Turn the collision reflex off: the arm presses on through any contact (for comparison
+    /// with runs made before the reflex; not the real robot).
+    #[arg(long)]
+    pub no_reflex: bool,
+    /// Reflex thresholds on the external torque of joints 1-7, Nm (libfranka's defaults).
+    #[arg(long, value_name = "T1,...,T7", value_delimiter = ',', num_args = 7, default_values_t = ReflexThresholds::default().joint_torque_nm)]
+    pub reflex_joint_nm: Vec<f64>,
+    /// Reflex thresholds on the end-effector wrench: force x, y, z (N), then torque x, y, z (Nm).
+    #[arg(long, value_name = "FX,FY,FZ,TX,TY,TZ", value_delimiter = ',', num_args = 6, default_values_t = { let t = ReflexThresholds::default(); [t.force_n, t.torque_nm].concat() })]
+    pub reflex_wrench: Vec<f64>,
+}
+
+impl ReflexArgs {
+    fn config(&self) -> Result<ReflexConfig> {
+        let positive = |v: &[f64], flag: &str| -> Result<()> {
+            match v.iter().find(|x| !(x.is_finite() && **x > 0.0)) {
+                Some(x) => anyhow::bail!("--{flag}: every threshold must be a positive number of Nm or N, got {x}"),
+                None => Ok(()),
+            }
+        };
+        positive(&self.reflex_joint_nm, "reflex-joint-nm")?;
+        positive(&self.reflex_wrench, "reflex-wrench")?;
+        let w = &self.reflex_wrench;
+        let thresholds = ReflexThresholds {
+            joint_torque_nm: std::array::from_fn(|i| self.reflex_joint_nm[i]),
+            force_n: [w[0], w[1], w[2]],
+            torque_nm: [w[3], w[4], w[5]],
+        };
+        Ok(ReflexConfig { enabled: !self.no_reflex, thresholds })
+    }
 }
 
 /// A parsed --noise-model (None: no noise).
@@ -287,6 +323,8 @@ pub enum Command {
         /// which one was executed) to OUT/candidates/trial_NNNN.csv.
         #[arg(long)]
         save_candidates: bool,
+        #[command(flatten)]
+        reflex: ReflexArgs,
     },
     /// List the six scenarios with their object counts.
     Scenarios(ObjectArgs),
@@ -719,7 +757,8 @@ pub fn run(cli: Cli) -> Result<()> {
             println!("merged {} shards into {}; tables: {}", shards.len(), out.display(), out.join("table.md").display());
             Ok(())
         }
-        Command::Run { planner, label, scenario, trials, seed, out, jobs, candidates, objects, camera, force_resume, save_candidates } => {
+        Command::Run { planner, label, scenario, trials, seed, out, jobs, candidates, objects, camera, force_resume, save_candidates, reflex } => {
+            let reflex = reflex.config()?;
             let planner = clutterbench::planner::by_name(&planner)?;
             let kinds = objects.load(scenario)?;
             let req = clutterbench::harness::runner::RunRequest {
@@ -733,7 +772,7 @@ pub fn run(cli: Cli) -> Result<()> {
                 plan: clutterbench::planner::PlanConfig { candidates_per_instance: candidates as usize },
                 camera: camera.config(),
                 settle: SettleConfig::default(),
-                exec: clutterbench::sim::execute::ExecConfig::default(),
+                exec: clutterbench::sim::execute::ExecConfig { reflex, ..Default::default() },
                 kinds: &kinds,
                 objects_dir: objects.source().manifest_dir(scenario),
                 force_resume,

@@ -20,7 +20,7 @@ pub struct Cell {
     /// Finished trials.
     pub trials: usize,
     /// Trials per outcome, in [`Outcome::ALL`] order.
-    pub outcomes: [usize; 7],
+    pub outcomes: [usize; Outcome::ALL.len()],
     /// Mean planning time, ms.
     pub plan_ms: f64,
     /// Mean planning time per phase (sampling, completion, graphs, network, collision, other),
@@ -47,9 +47,9 @@ impl Cell {
     /// The details of one run's rows (all of one planner on one scenario).
     pub fn of(rows: &[TrialRecord]) -> Option<Cell> {
         let first = rows.first()?;
-        let mut outcomes = [0; 7];
+        let mut outcomes = [0; Outcome::ALL.len()];
         for r in rows {
-            outcomes[Outcome::ALL.iter().position(|o| *o == r.outcome).unwrap_or(6)] += 1;
+            outcomes[Outcome::ALL.iter().position(|o| *o == r.outcome).expect("every outcome is in Outcome::ALL")] += 1;
         }
         let split: Vec<[f64; 6]> = rows
             .iter()
@@ -139,7 +139,7 @@ pub fn cells_markdown(cells: &[Cell], comparisons: &[(String, Comparison)]) -> S
         let _ = write!(s, " {} |", o.name());
     }
     s.push_str("\n|---|---|---|");
-    s.push_str(&"---|".repeat(7));
+    s.push_str(&"---|".repeat(Outcome::ALL.len()));
     s.push('\n');
     for c in cells {
         let _ = write!(s, "| {} | {} | {} |", c.scenario, c.planner, c.trials);

@@ -115,6 +115,28 @@ pub struct TrialRecord {
     pub disturb_max_mm: Option<f64>,
     /// Bystanders displaced more than 1 cm.
     pub disturb_moved: Option<usize>,
+    /// Largest |external joint torque| / reflex threshold over the arm joints and the
+    /// execution (the load averaged over the reflex's 10 ms window, as the reflex sees it;
+    /// see [`crate::sim::reflex`]).
+    pub peak_torque_ratio: Option<f64>,
+    /// Largest estimated end-effector force over the execution, N.
+    pub peak_force_n: Option<f64>,
+    /// Largest load / threshold over the joints and the end-effector wrench; the reflex
+    /// trips above 1 (when it is on).
+    pub peak_load_ratio: Option<f64>,
+    /// Fastest finger speed over every phase, m/s.
+    pub peak_finger_speed: Option<f64>,
+    /// Fastest finger speed in each phase, m/s: `move=..;pregrasp_wait=..;approach=..;
+    /// grasp_wait=..;close=..;lift=..;hold=..` (phases the execution did not reach are left out).
+    pub finger_speed_by_phase: Option<String>,
+    /// Phase in which the collision reflex stopped the arm (outcome `collision`).
+    pub reflex_phase: Option<String>,
+    /// The quantity that tripped the reflex: joint1..joint7, force_x.., torque_x..
+    pub reflex_axis: Option<String>,
+    /// Its value when it tripped, Nm or N (signed).
+    pub reflex_value: Option<f64>,
+    /// Times the pile was dropped again while settling because it had not come to rest.
+    pub settle_rebuilds: Option<usize>,
 }
 
 impl TrialRecord {
@@ -169,6 +191,15 @@ impl TrialRecord {
             disturb_mean_mm: None,
             disturb_max_mm: None,
             disturb_moved: None,
+            peak_torque_ratio: None,
+            peak_force_n: None,
+            peak_load_ratio: None,
+            peak_finger_speed: None,
+            finger_speed_by_phase: None,
+            reflex_phase: None,
+            reflex_axis: None,
+            reflex_value: None,
+            settle_rebuilds: None,
         }
     }
 
@@ -370,7 +401,7 @@ mod tests {
         assert_eq!((rows[0].outcome, rows[0].scene_at_rest, rows[0].arrived), (Outcome::NoGrasp, None, None));
         let err = TrialWriter::open(&path).err().expect("an old header is refused").to_string();
         assert!(err.contains("older version") && err.contains("--out"), "{err}");
-        assert!(trials_header().ends_with("held_instance,scene_at_rest,still_moving,redrops,off_table,exec_qw,exec_qx,exec_qy,exec_qz,tcp_error_mm,tcp_error_deg,arrived,sampler,plan_sampling_ms,plan_completion_ms,plan_graphs_ms,plan_network_ms,plan_collision_ms,disturb_mean_mm,disturb_max_mm,disturb_moved"));
+        assert!(trials_header().ends_with("held_instance,scene_at_rest,still_moving,redrops,off_table,exec_qw,exec_qx,exec_qy,exec_qz,tcp_error_mm,tcp_error_deg,arrived,sampler,plan_sampling_ms,plan_completion_ms,plan_graphs_ms,plan_network_ms,plan_collision_ms,disturb_mean_mm,disturb_max_mm,disturb_moved,peak_torque_ratio,peak_force_n,peak_load_ratio,peak_finger_speed,finger_speed_by_phase,reflex_phase,reflex_axis,reflex_value,settle_rebuilds"));
         let log = dir.join("errors.log");
         append_error(&log, 3, 99, "settling\ndiverged").unwrap();
         append_error(&log, 4, 100, "again").unwrap();

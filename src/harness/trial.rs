@@ -82,6 +82,7 @@ pub fn run_trial(ctx: &TrialContext<'_>, index: u64) -> Result<TrialRecord> {
     rec.scene_at_rest = Some(scene.stats.at_rest as u8);
     rec.still_moving = Some(scene.stats.still_moving.len());
     rec.redrops = Some(scene.stats.redrops);
+    rec.settle_rebuilds = Some(scene.stats.rebuilds);
     rec.off_table = Some(scene.stats.off_table.len());
     rec.set_outcome(Outcome::NoGrasp);
     let mut executed = None;
@@ -129,6 +130,14 @@ pub fn execute_recorded(rehearsal: &mut Rehearsal<'_>, pose: &Pose, width: f64, 
     rec.tcp_error_mm = d.tcp_error_m.map(|m| m * 1e3);
     rec.tcp_error_deg = d.tcp_error_rad.map(f64::to_degrees);
     rec.arrived = d.arrived.map(u8::from);
+    rec.peak_torque_ratio = Some(d.peak_torque_ratio);
+    rec.peak_force_n = Some(d.peak_force_n);
+    rec.peak_load_ratio = Some(d.peak_load_ratio);
+    rec.peak_finger_speed = Some(d.peak_finger_speed().1);
+    rec.finger_speed_by_phase = Some(d.finger_speeds_text());
+    rec.reflex_phase = d.reflex.map(|t| t.phase.name().to_string());
+    rec.reflex_axis = d.reflex.map(|t| t.axis.to_string());
+    rec.reflex_value = d.reflex.map(|t| t.value);
     let after: Vec<_> = (0..scene.instances.len()).map(|i| scene.layout.object_pose(rehearsal.data(), i)).collect();
     let mut exclude: Vec<usize> = scene.stats.off_table.clone();
     exclude.extend([Some(instance), e.held_instance].into_iter().flatten());

@@ -1,5 +1,6 @@
 //! The 15 generated object kinds: 7 wooden toy blocks (the training family) and 8 household
-//! objects with approximate YCB dimensions (FACTS.md). Each kind is a visual mesh (one
+//! objects with approximate YCB dimensions (Calli et al., "The YCB object and model set",
+//! ICRA 2015, and its published object list). Each kind is a visual mesh (one
 //! closed surface) plus convex collision parts, built in a convenient frame; the generator
 //! re-centres both on the visual bounding-box centre.
 //!

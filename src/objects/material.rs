@@ -1,4 +1,5 @@
-//! Materials and their friction: one common value per material (SYSTEM.md), keyed by the
+//! Materials and their friction: one common value per material (the G2N2 paper's simulation
+//! gives every object one friction; the values per surface pair are below), keyed by the
 //! URDF visual material name.
 //!
 //! Coefficients are MuJoCo's `friction` triple (sliding, torsional, rolling); MuJoCo uses

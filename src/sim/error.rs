@@ -16,6 +16,16 @@ pub enum SimError {
         /// Which warning or which non-finite value.
         cause: String,
     },
+    /// The pile never came to rest, however often it was dropped.
+    #[error("the pile did not come to rest in {drops} drops of {seconds} s each (still moving: {moving})")]
+    NeverSettled {
+        /// Drops of the whole pile.
+        drops: usize,
+        /// Simulated seconds allowed per drop.
+        seconds: f64,
+        /// Kinds of the objects still moving at the end of the last drop.
+        moving: String,
+    },
     /// Every object left the table and stayed off: no target can be drawn.
     #[error("every object left the table while settling, so no target kind can be drawn")]
     NothingOnTable,

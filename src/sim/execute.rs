@@ -1,9 +1,11 @@
 //! Grasp execution with the simulated arm: IK from the ready pose, move to a pre-grasp pose
 //! 10 cm back along the approach axis, approach in a straight line, wait until the TCP has
 //! arrived, close at the hand's own speed with the squeeze force, lift, hold; then judge the
-//! outcome from the physics alone.
+//! outcome from the physics alone. Throughout, the collision reflex ([`super::reflex`])
+//! watches the external load on the arm and ends the trial as `collision` when it trips.
 use super::ik::ArmIk;
-use super::world::{Layout, FINGER_COMMAND_SPEED, FINGER_MAX, READY_Q};
+use super::reflex::{external_load, ExternalLoad, LoadAxis, ReflexConfig};
+use super::world::{Layout, FINGER_COMMAND_SPEED, FINGER_MAX, FINGER_POSITION_GAIN, READY_Q};
 use crate::math::Pose;
 use mujoco_rs::prelude::*;
 use mujoco_rs::wrappers::mj_model::traits::ModelType;
@@ -29,11 +31,14 @@ pub enum Outcome {
     SimError,
     /// The planner returned no candidate that IK could reach (set by the harness).
     NoGrasp,
+    /// The collision reflex stopped the arm: an external joint torque or end-effector
+    /// wrench crossed its threshold, and the grasp was over.
+    Collision,
 }
 
 impl Outcome {
     /// Every outcome, in report order.
-    pub const ALL: [Outcome; 7] = [Outcome::Success, Outcome::WrongObject, Outcome::Empty, Outcome::IkFailed, Outcome::Slipped, Outcome::SimError, Outcome::NoGrasp];
+    pub const ALL: [Outcome; 8] = [Outcome::Success, Outcome::WrongObject, Outcome::Empty, Outcome::IkFailed, Outcome::Slipped, Outcome::SimError, Outcome::NoGrasp, Outcome::Collision];
 
     /// The CSV name.
     pub fn name(self) -> &'static str {
@@ -45,6 +50,7 @@ impl Outcome {
             Outcome::Slipped => "slipped",
             Outcome::SimError => "sim_error",
             Outcome::NoGrasp => "no_grasp",
+            Outcome::Collision => "collision",
         }
     }
 
@@ -97,6 +103,9 @@ pub struct ExecConfig {
     /// Stop after closing when no target is between both fingers (the trial cannot succeed);
     /// for rehearsals only: the outcome is then `empty` even if a non-target would be lifted.
     pub stop_when_hopeless: bool,
+    /// The collision reflex (on by default, as on the real robot).
+    #[serde(default)]
+    pub reflex: ReflexConfig,
 }
 
 impl Default for ExecConfig {
@@ -117,6 +126,7 @@ impl Default for ExecConfig {
             t_hold: 0.5,
             line_waypoints: 6,
             stop_when_hopeless: false,
+            reflex: ReflexConfig::default(),
         }
     }
 }
@@ -154,6 +164,73 @@ impl Execution {
     }
 }
 
+/// The phases of an execution, in order.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, PartialOrd, Ord, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Phase {
+    /// Ready -> pre-grasp in joint space, opening to the planned width.
+    #[default]
+    Move,
+    /// Holding at the pre-grasp until the TCP arrives.
+    PregraspWait,
+    /// The straight-line approach.
+    Approach,
+    /// Holding at the grasp until the TCP arrives.
+    GraspWait,
+    /// Closing the fingers.
+    Close,
+    /// Lifting.
+    Lift,
+    /// Holding at the top before the outcome is judged.
+    Hold,
+}
+
+impl Phase {
+    /// Every phase, in execution order.
+    pub const ALL: [Phase; 7] = [Phase::Move, Phase::PregraspWait, Phase::Approach, Phase::GraspWait, Phase::Close, Phase::Lift, Phase::Hold];
+
+    /// The CSV name.
+    pub fn name(self) -> &'static str {
+        match self {
+            Phase::Move => "move",
+            Phase::PregraspWait => "pregrasp_wait",
+            Phase::Approach => "approach",
+            Phase::GraspWait => "grasp_wait",
+            Phase::Close => "close",
+            Phase::Lift => "lift",
+            Phase::Hold => "hold",
+        }
+    }
+
+    /// Parses a CSV name.
+    pub fn parse(s: &str) -> Option<Phase> {
+        Phase::ALL.into_iter().find(|p| p.name() == s)
+    }
+
+    fn index(self) -> usize {
+        self as usize
+    }
+}
+
+impl fmt::Display for Phase {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+/// Where and how the collision reflex tripped.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct ReflexTrip {
+    /// The phase it tripped in.
+    pub phase: Phase,
+    /// The quantity that crossed its threshold (the one furthest past it).
+    pub axis: LoadAxis,
+    /// Its value, Nm or N (signed).
+    pub value: f64,
+    /// |value| / threshold (above 1).
+    pub ratio: f64,
+}
+
 /// Fidelity measurements of one execution (for records and the fidelity tests).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize)]
 pub struct ExecDiagnostics {
@@ -165,21 +242,52 @@ pub struct ExecDiagnostics {
     pub arrived: Option<bool>,
     /// Fastest finger speed while closing, m/s (from qvel).
     pub max_finger_speed: f64,
+    /// Fastest finger speed in each phase ([`Phase::ALL`] order), m/s.
+    pub finger_speed_by_phase: [f64; 7],
+    /// The last phase the execution entered.
+    pub last_phase: Phase,
+    /// Largest |external joint torque| / threshold over the arm joints and the execution.
+    pub peak_torque_ratio: f64,
+    /// Largest estimated end-effector force over the execution, N.
+    pub peak_force_n: f64,
+    /// Largest load / threshold over every monitored quantity (joints and end-effector
+    /// wrench); above 1 the reflex trips (when enabled).
+    pub peak_load_ratio: f64,
+    /// The reflex's trip, when it ended the execution.
+    pub reflex: Option<ReflexTrip>,
     /// Finger speed at the first pad-object contact while closing, m/s.
     pub contact_finger_speed: Option<f64>,
     /// Deepest pad-object penetration over the execution, metres.
     pub max_pad_penetration: f64,
 }
 
-/// Per-step bookkeeping for [`ExecDiagnostics`].
-#[derive(Default)]
+impl ExecDiagnostics {
+    /// The fastest finger speed over every phase, and the phase it came in.
+    pub fn peak_finger_speed(&self) -> (Phase, f64) {
+        Phase::ALL.into_iter().map(|p| (p, self.finger_speed_by_phase[p.index()])).fold((Phase::Move, 0.0), |a, b| if b.1 > a.1 { b } else { a })
+    }
+
+    /// The per-phase finger speed maxima as `move=0.0490;...` (m/s, 4 decimals), up to the
+    /// last phase the execution reached.
+    pub fn finger_speeds_text(&self) -> String {
+        let reached = self.last_phase.index();
+        Phase::ALL[..=reached].iter().map(|p| format!("{}={:.4}", p.name(), self.finger_speed_by_phase[p.index()])).collect::<Vec<_>>().join(";")
+    }
+}
+
+/// Per-step bookkeeping for [`ExecDiagnostics`], and the reflex's watch.
 struct Monitor {
     diag: ExecDiagnostics,
     closing: bool,
+    phase: Phase,
+    reflex: ReflexConfig,
+    /// The external loads of the last steps (the reflex's averaging window).
+    recent: LoadWindow,
 }
 
 impl Monitor {
-    fn observe<M: ModelType>(&mut self, data: &MjData<M>, layout: &Layout) {
+    /// Records this step; returns the reflex's trip when it stops the arm now.
+    fn observe<M: ModelType>(&mut self, data: &MjData<M>, layout: &Layout) -> Option<ReflexTrip> {
         let mut pad_contact = false;
         for c in data.contact() {
             let (g1, g2) = (c.geom1 as usize, c.geom2 as usize);
@@ -189,13 +297,58 @@ impl Monitor {
                 self.diag.max_pad_penetration = self.diag.max_pad_penetration.max(-c.dist);
             }
         }
+        let v = layout.finger_speed(data);
+        let peak = &mut self.diag.finger_speed_by_phase[self.phase.index()];
+        *peak = peak.max(v);
         if self.closing {
-            let v = layout.finger_speed(data);
             self.diag.max_finger_speed = self.diag.max_finger_speed.max(v);
             if pad_contact && self.diag.contact_finger_speed.is_none() {
                 self.diag.contact_finger_speed = Some(v);
             }
         }
+        let load = self.recent.push(external_load(data, layout));
+        let t = &self.reflex.thresholds;
+        let (axis, value, ratio) = load.worst(t);
+        self.diag.peak_torque_ratio = self.diag.peak_torque_ratio.max(load.joint_ratio(t));
+        self.diag.peak_force_n = self.diag.peak_force_n.max(load.force_norm());
+        self.diag.peak_load_ratio = self.diag.peak_load_ratio.max(ratio);
+        (self.reflex.enabled && ratio > 1.0).then_some(ReflexTrip { phase: self.phase, axis, value, ratio })
+    }
+}
+
+/// The external load averaged over the last [`REFLEX_WINDOW_S`]. The real robot's collision
+/// detection acts on a filtered estimate of the external torque, not on single samples; and
+/// MuJoCo resolves a rigid impact (a finger pad meeting an object at 0.05 m/s with the
+/// spindle's 2 kg reflected inertia) within one or two 2 ms steps, a spike of tens of newtons
+/// that no torque sensor would report. A load held for the window (pressing on the table,
+/// pushing a pile) is reported in full.
+struct LoadWindow {
+    loads: std::collections::VecDeque<ExternalLoad>,
+    len: usize,
+}
+
+/// The reflex's averaging window, seconds.
+pub const REFLEX_WINDOW_S: f64 = 0.01;
+
+impl LoadWindow {
+    fn new(dt: f64) -> LoadWindow {
+        let len = ((REFLEX_WINDOW_S / dt).round() as usize).max(1);
+        LoadWindow { loads: std::collections::VecDeque::with_capacity(len + 1), len }
+    }
+
+    /// Adds this step's load; returns the mean over the window (over fewer steps at first).
+    fn push(&mut self, load: ExternalLoad) -> ExternalLoad {
+        self.loads.push_back(load);
+        if self.loads.len() > self.len {
+            self.loads.pop_front();
+        }
+        let n = self.loads.len() as f64;
+        let mut mean = ExternalLoad::default();
+        for l in &self.loads {
+            (0..7).for_each(|i| mean.tau[i] += l.tau[i] / n);
+            (0..6).for_each(|i| mean.wrench[i] += l.wrench[i] / n);
+        }
+        mean
     }
 }
 
@@ -333,33 +486,51 @@ struct Stepper<'d, 'o, M: ModelType> {
     steps: usize,
     mon: Monitor,
     observer: &'d mut StepObserver<'o, M>,
-    /// The finger servo's target now, and where it is heading at [`FINGER_COMMAND_SPEED`].
-    finger_cmd: f64,
-    finger_goal: f64,
+    /// What the fingers are doing.
+    fingers: Fingers,
 }
 
-/// The simulation became unstable.
-struct Unstable;
+/// The finger drive's task.
+#[derive(Clone, Copy)]
+enum Fingers {
+    /// Move to this opening per finger (a position loop around the speed-limited drive).
+    To(f64),
+    /// Close at the hand's speed; blocked by an object, squeeze with the drive's full force.
+    Squeeze,
+}
+
+/// Why an execution stopped early.
+enum Stop {
+    /// The simulation became unstable.
+    Unstable,
+    /// The collision reflex stopped the arm.
+    Reflex(ReflexTrip),
+}
 
 impl<M: ModelType> Stepper<'_, '_, M> {
     /// One step towards arm target `q` moving at `qdot`.
-    fn step(&mut self, q: &[f64; 7], qdot: &[f64; 7]) -> Result<(), Unstable> {
+    fn step(&mut self, q: &[f64; 7], qdot: &[f64; 7]) -> Result<(), Stop> {
         self.layout.set_arm_target(self.data, q, qdot);
-        let max_move = FINGER_COMMAND_SPEED * self.dt;
-        self.finger_cmd += (self.finger_goal - self.finger_cmd).clamp(-max_move, max_move);
-        self.layout.set_finger_target(self.data, self.finger_cmd);
+        let speed = match self.fingers {
+            Fingers::To(opening) => FINGER_POSITION_GAIN * (opening - self.layout.finger_opening(self.data)),
+            Fingers::Squeeze => -FINGER_COMMAND_SPEED,
+        };
+        self.layout.set_finger_speed(self.data, speed);
         self.data.step();
         self.steps += 1;
-        self.mon.observe(self.data, self.layout);
+        let trip = self.mon.observe(self.data, self.layout);
         (self.observer)(self.data, self.steps);
         if self.steps % 25 == 0 && unstable(self.data) {
-            return Err(Unstable);
+            return Err(Stop::Unstable);
         }
-        Ok(())
+        match trip {
+            Some(t) => Err(Stop::Reflex(t)),
+            None => Ok(()),
+        }
     }
 
     /// Follows the joint path `target(s)`, s in [0, 1], over `seconds`.
-    fn follow(&mut self, seconds: f64, target: impl Fn(f64) -> [f64; 7]) -> Result<(), Unstable> {
+    fn follow(&mut self, seconds: f64, target: impl Fn(f64) -> [f64; 7]) -> Result<(), Stop> {
         let n = (seconds / self.dt).round().max(1.0) as usize;
         for k in 0..n {
             let q = target((k + 1) as f64 / n as f64);
@@ -368,9 +539,15 @@ impl<M: ModelType> Stepper<'_, '_, M> {
             self.step(&q, &qdot)?;
         }
         if unstable(self.data) {
-            return Err(Unstable);
+            return Err(Stop::Unstable);
         }
         Ok(())
+    }
+
+    /// Enters `phase` (for the per-phase records and the reflex's report).
+    fn enter(&mut self, phase: Phase) {
+        self.mon.phase = phase;
+        self.mon.diag.last_phase = phase;
     }
 
     /// The TCP's position and orientation error from `goal`.
@@ -381,7 +558,7 @@ impl<M: ModelType> Stepper<'_, '_, M> {
 
     /// Holds `q` until the TCP is within tolerance of `goal`, at most `t_arrive_max`.
     /// Returns whether it arrived and the error when the wait ended.
-    fn arrive(&mut self, q: &[f64; 7], goal: &Pose, cfg: &ExecConfig) -> Result<(bool, f64, f64), Unstable> {
+    fn arrive(&mut self, q: &[f64; 7], goal: &Pose, cfg: &ExecConfig) -> Result<(bool, f64, f64), Stop> {
         let n = (cfg.t_arrive_max / self.dt).round() as usize;
         for k in 0..=n {
             let (e, r) = self.tcp_error(goal);
@@ -395,11 +572,10 @@ impl<M: ModelType> Stepper<'_, '_, M> {
     }
 
     /// Closes the fingers at the hand's speed, holding the arm at `q`, until they stall (on
-    /// an object, or fully closed) with the servo at its force limit, or `t_close_max`
-    /// passes; then the target jumps beyond fully closed so the full squeeze force holds
-    /// (the servo is already saturated, so the force does not jump).
-    fn close(&mut self, q: &[f64; 7], cfg: &ExecConfig) -> Result<(), Unstable> {
-        self.finger_goal = self.layout.finger_ctrl_min;
+    /// an object, or fully closed) with the drive at its force limit, or `t_close_max`
+    /// passes. The drive goes on squeezing through the lift and the hold.
+    fn close(&mut self, q: &[f64; 7], cfg: &ExecConfig) -> Result<(), Stop> {
+        self.fingers = Fingers::Squeeze;
         self.mon.closing = true;
         let n = (cfg.t_close_max / self.dt).round() as usize;
         let window = (0.03 / self.dt).round() as usize;
@@ -412,7 +588,6 @@ impl<M: ModelType> Stepper<'_, '_, M> {
                 break;
             }
         }
-        self.finger_cmd = self.finger_goal;
         self.mon.closing = false;
         Ok(())
     }
@@ -449,25 +624,31 @@ pub fn execute_observed<M: ModelType>(
     let dt = data.model().opt().timestep;
     let start = layout.arm_q(data);
     let open = ((width + cfg.open_margin) / 2.0).min(FINGER_MAX);
-    let finger_cmd = data.ctrl()[layout.finger_act];
     observer(data, 0);
-    let mut run = Stepper { data, layout, dt, steps: 0, mon: Monitor::default(), finger_cmd, finger_goal: open, observer };
-    let result = (|| -> Result<(Outcome, Option<usize>), Unstable> {
+    let mon = Monitor { diag: ExecDiagnostics::default(), closing: false, phase: Phase::Move, reflex: cfg.reflex, recent: LoadWindow::new(dt) };
+    let mut run = Stepper { data, layout, dt, steps: 0, mon, fingers: Fingers::To(open), observer };
+    let result = (|| -> Result<(Outcome, Option<usize>), Stop> {
         let pregrasp_tcp = offset_along_approach(&plan.tcp, cfg.pregrasp_distance);
         run.follow(cfg.t_move, |s| lerp(&start, &plan.pregrasp, smoothstep(s)))?;
+        run.enter(Phase::PregraspWait);
         let (at_pregrasp, _, _) = run.arrive(&plan.pregrasp, &pregrasp_tcp, cfg)?;
+        run.enter(Phase::Approach);
         run.follow(cfg.t_approach, |s| path_at(&plan.pregrasp, &plan.approach, s))?;
         let grasp_q = *plan.approach.last().unwrap_or(&plan.pregrasp);
+        run.enter(Phase::GraspWait);
         let (at_grasp, e, r) = run.arrive(&grasp_q, &plan.tcp, cfg)?;
         run.mon.diag.arrived = Some(at_pregrasp && at_grasp);
         (run.mon.diag.tcp_error_m, run.mon.diag.tcp_error_rad) = (Some(e), Some(r));
+        run.enter(Phase::Close);
         run.close(&grasp_q, cfg)?;
         let pinched_after_close = pinched(run.data, layout);
         if cfg.stop_when_hopeless && !pinched_after_close.iter().any(|i| targets.contains(i)) {
             return Ok((Outcome::Empty, None));
         }
+        run.enter(Phase::Lift);
         run.follow(cfg.t_lift, |s| path_at(&grasp_q, &plan.lift, s))?;
         let top = *plan.lift.last().unwrap_or(&grasp_q);
+        run.enter(Phase::Hold);
         run.follow(cfg.t_hold, |_| top)?;
         let held: Vec<usize> = pinched(run.data, layout)
             .into_iter()
@@ -483,7 +664,14 @@ pub fn execute_observed<M: ModelType>(
             (Outcome::Empty, None)
         })
     })();
-    let (outcome, held_instance) = result.unwrap_or((Outcome::SimError, None));
+    let (outcome, held_instance) = match result {
+        Ok(r) => r,
+        Err(Stop::Unstable) => (Outcome::SimError, None),
+        Err(Stop::Reflex(trip)) => {
+            run.mon.diag.reflex = Some(trip);
+            (Outcome::Collision, None)
+        }
+    };
     Execution { outcome, held_instance, steps: run.steps, diagnostics: run.mon.diag }
 }
 

@@ -37,24 +37,30 @@ pub fn off_table(p: &Vector3<f64>) -> bool {
 /// Settling rules: simulate in 0.1 s windows until every object's mean speed over the last
 /// window is under the thresholds. Mean speed (displacement / window) rather than
 /// instantaneous velocity, because resting contacts vibrate at a few hundredths of a rad/s
-/// with no net motion.
+/// with no net motion. A pile still moving after `max_time` (a rocking banana, a creeping
+/// apple) is never used frozen: the whole pile is dropped again from the scene's own random
+/// stream (deterministic) and settles anew, up to `max_rebuilds` times; a scene that never
+/// rests is a simulation failure (a `sim_error` trial).
 #[derive(Clone, Copy, Debug, Serialize, Deserialize)]
 pub struct SettleConfig {
     /// Linear speed threshold, m/s.
     pub max_linear: f64,
     /// Angular speed threshold, rad/s.
     pub max_angular: f64,
-    /// Simulated time limit, seconds.
+    /// Simulated time limit of one drop of the pile, seconds.
     pub max_time: f64,
     /// Minimum simulated time, seconds.
     pub min_time: f64,
     /// Re-drops allowed per object before the scene is accepted as it is.
     pub max_redrops: usize,
+    /// Drops of the whole pile after the first when it did not come to rest in `max_time`.
+    #[serde(default)]
+    pub max_rebuilds: usize,
 }
 
 impl Default for SettleConfig {
     fn default() -> Self {
-        SettleConfig { max_linear: 0.002, max_angular: 0.02, max_time: 6.0, min_time: 0.4, max_redrops: 5 }
+        SettleConfig { max_linear: 0.002, max_angular: 0.02, max_time: 15.0, min_time: 0.4, max_redrops: 5, max_rebuilds: 3 }
     }
 }
 
@@ -87,8 +93,11 @@ pub struct SettleStats {
     pub sim_time: f64,
     /// Objects re-dropped after falling off the table.
     pub redrops: usize,
-    /// True when every object met the speed thresholds.
+    /// True when every object met the speed thresholds (always, for a scene that was built:
+    /// one that never rests is an error).
     pub at_rest: bool,
+    /// Times the whole pile was dropped again because it had not come to rest.
+    pub rebuilds: usize,
     /// Largest mean object speed over the last settling window, m/s.
     pub final_max_speed: f64,
     /// Instances still above the speed thresholds when the time limit ended settling.
@@ -215,7 +224,7 @@ fn ready_data(model: &Arc<MjModel>, layout: &Layout) -> MjData<Arc<MjModel>> {
     layout.set_arm_target(&mut data, &READY_Q, &[0.0; 7]);
     data.qpos_mut()[layout.finger_qpos[0]] = FINGER_MAX;
     data.qpos_mut()[layout.finger_qpos[1]] = FINGER_MAX;
-    layout.set_finger_target(&mut data, FINGER_MAX);
+    layout.set_finger_speed(&mut data, 0.0);
     data
 }
 
@@ -360,7 +369,27 @@ fn scene_xml(fragments: &[Fragment], kinds: &[ObjectKind], instances: &[Instance
     mjcf::assemble("clutterbench_scene", fragments, &assets, &bodies, key.unwrap_or(""))
 }
 
-/// Simulates until at rest, re-dropping objects that fall off the table.
+/// Puts every object at a new drop pose (as the first drop places them, from the scene's
+/// stream), at rest.
+fn redrop_pile<R: Rng>(data: &mut MjData<Arc<MjModel>>, layout: &Layout, kinds: &[ObjectKind], instances: &[Instance], rng: &mut R) {
+    let mut placed = Vec::new();
+    for (i, inst) in instances.iter().enumerate() {
+        let r = kinds[inst.kind].bounding_radius();
+        let p = drop_position(rng, r, &placed);
+        placed.push((p, r));
+        let q = random_rotation(rng);
+        let a = layout.object_qpos[i];
+        let qp = data.qpos_mut();
+        qp[a..a + 3].copy_from_slice(&p);
+        qp[a + 3..a + 7].copy_from_slice(&[q.w, q.i, q.j, q.k]);
+        let d = layout.object_dof[i];
+        data.qvel_mut()[d..d + 6].fill(0.0);
+    }
+    data.qacc_warmstart_mut().fill(0.0);
+}
+
+/// Simulates until at rest, re-dropping objects that fall off the table and the whole pile
+/// when it does not come to rest.
 fn settle_objects<R: Rng>(
     data: &mut MjData<Arc<MjModel>>,
     layout: &Layout,
@@ -376,6 +405,7 @@ fn settle_objects<R: Rng>(
     let mut cold_restart_at: Option<f64> = None;
     let mut stats = SettleStats::default();
     let mut redrops = vec![0usize; instances.len()];
+    let mut drop_time = 0.0;
     loop {
         for _ in 0..chunk {
             data.step();
@@ -417,6 +447,7 @@ fn settle_objects<R: Rng>(
         if !redropped && rest && stats.sim_time >= cfg.min_time {
             if cold_restart_at.is_some_and(|t| stats.sim_time - t >= 0.3) {
                 stats.at_rest = true;
+                stats.still_moving.clear();
                 break;
             }
             if cold_restart_at.is_none() {
@@ -428,15 +459,25 @@ fn settle_objects<R: Rng>(
                 last = (0..instances.len()).map(|i| layout.object_pose(data, i)).collect();
             }
         }
-        if stats.sim_time >= cfg.max_time {
+        if stats.sim_time - drop_time >= cfg.max_time {
             stats.still_moving = (0..instances.len())
                 .filter(|&i| speeds[i].0 >= cfg.max_linear || speeds[i].1 >= cfg.max_angular)
                 .collect();
-            break;
+            if stats.rebuilds >= cfg.max_rebuilds {
+                let moving: Vec<String> = stats.still_moving.iter().map(|&i| instances[i].kind_name.clone()).collect();
+                return Err(SimError::NeverSettled { drops: stats.rebuilds + 1, seconds: cfg.max_time, moving: moving.join(", ") }.into());
+            }
+            // Never frozen in motion: drop the whole pile again and settle anew.
+            stats.rebuilds += 1;
+            redrop_pile(data, layout, kinds, instances, rng);
+            redrops.fill(0);
+            cold_restart_at = None;
+            drop_time = stats.sim_time;
+            last = (0..instances.len()).map(|i| layout.object_pose(data, i)).collect();
         }
     }
     stats.off_table = (0..instances.len()).filter(|&i| off_table(&layout.object_pose(data, i).translation.vector)).collect();
-    // Settled means at rest: zero the residual velocities.
+    // At rest: zero the residual velocities (under the thresholds).
     data.qvel_mut().fill(0.0);
     data.forward();
     Ok(stats)
@@ -559,6 +600,17 @@ mod tests {
             assert!(!scene.target_instances.is_empty());
         }
         assert!(seen_off > 0, "no scene had an object off the table: the test no longer tests anything");
+    }
+
+    #[test]
+    fn a_pile_that_does_not_come_to_rest_is_dropped_again_and_never_used_moving() {
+        // 0.3 s per drop is too short for any pile to rest: every drop fails, and the scene is
+        // refused as a simulation failure instead of being frozen in motion.
+        let quick = SettleConfig { max_time: 0.3, max_rebuilds: 2, ..SettleConfig::default() };
+        let err = Scene::build(Scenario::BlockDense, 11, test_kinds::three(), &quick).err().expect("never at rest");
+        assert!(matches!(err.downcast_ref::<SimError>(), Some(SimError::NeverSettled { drops: 3, .. })), "{err:#}");
+        let scene = Scene::build(Scenario::BlockDense, 11, test_kinds::three(), &SettleConfig::default()).unwrap();
+        assert!(scene.stats.at_rest && scene.stats.still_moving.is_empty(), "{:?}", scene.stats);
     }
 
     #[test]

@@ -7,7 +7,8 @@ use mujoco_rs::wrappers::mj_model::traits::ModelType;
 
 /// Names of the seven arm joints in mjcf/panda.xml.
 pub const ARM_JOINTS: [&str; 7] = ["joint1", "joint2", "joint3", "joint4", "joint5", "joint6", "joint7"];
-/// The Panda's ready pose (FACTS.md).
+/// The Panda's ready pose (libfranka's examples and franka_ros: q = (0, -pi/4, 0, -3pi/4, 0,
+/// pi/2, pi/4)).
 pub const READY_Q: [f64; 7] = [
     0.0,
     -std::f64::consts::FRAC_PI_4,
@@ -19,11 +20,15 @@ pub const READY_Q: [f64; 7] = [
 ];
 /// Largest finger opening per finger, metres (the hand opens 2 x this).
 pub const FINGER_MAX: f64 = 0.04;
-/// The Franka Hand's finger speed limit, m/s per finger (FACTS.md).
+/// The Franka Hand's finger speed limit, m/s per finger (Franka Emika, Franka Hand product
+/// manual / datasheet: 0.05 m/s per finger; libfranka's `Gripper::move` speed).
 pub const FINGER_SPEED: f64 = 0.05;
-/// The speed at which the execution moves the finger servo's target: 2% under the limit,
-/// the margin the servo needs so that its transients (contact, arm motion) stay under it.
+/// The finger speed the execution commands: 2% under the limit, the margin the drive needs
+/// so that its transients (contact, arm motion) stay under it.
 pub const FINGER_COMMAND_SPEED: f64 = 0.98 * FINGER_SPEED;
+/// Gain of the execution's finger position loop, 1/s: the speed commanded per metre of
+/// error (capped at [`FINGER_COMMAND_SPEED`]), so the fingers slow down over the last 2 mm.
+pub const FINGER_POSITION_GAIN: f64 = 25.0;
 
 /// Indices into a compiled model.
 #[derive(Clone, Debug)]
@@ -40,11 +45,8 @@ pub struct Layout {
     pub finger_dof: [usize; 2],
     /// Actuator index of each arm joint servo.
     pub arm_act: [usize; 7],
-    /// Actuator index of the finger servo (target = opening per finger).
+    /// Actuator index of the finger drive (command = finger speed, m/s).
     pub finger_act: usize,
-    /// The finger servo's lowest control: beyond fully closed, so the servo saturates at
-    /// its force limit (the squeeze force) whatever the object's width.
-    pub finger_ctrl_min: f64,
     /// The finger servo's force limit (tendon force; each finger gets half).
     pub finger_force_limit: f64,
     /// Per arm joint: (kv + joint damping) / kp of its servo, the lag per unit joint speed
@@ -105,7 +107,6 @@ impl Layout {
         let finger_qpos = [model.jnt_qposadr()[fl] as usize, model.jnt_qposadr()[fr] as usize];
         let finger_dof = [model.jnt_dofadr()[fl] as usize, model.jnt_dofadr()[fr] as usize];
         let finger_act = id(model, MjtObjBase::mjOBJ_ACTUATOR, "act_fingers")?;
-        let finger_ctrl_min = model.actuator_ctrlrange()[finger_act][0];
         let finger_force_limit = model.actuator_forcerange()[finger_act][1];
         let arm_lead = std::array::from_fn(|i| {
             let a = arm_act[i];
@@ -150,7 +151,6 @@ impl Layout {
             finger_dof,
             arm_act,
             finger_act,
-            finger_ctrl_min,
             finger_force_limit,
             arm_lead,
             tcp_site,
@@ -187,13 +187,19 @@ impl Layout {
         }
     }
 
-    /// Sets the finger servo's raw target (per finger; below 0 squeezes, see
-    /// [`Layout::finger_ctrl_min`]).
-    pub fn set_finger_target<M: ModelType>(&self, data: &mut MjData<M>, target: f64) {
-        data.ctrl_mut()[self.finger_act] = target.clamp(self.finger_ctrl_min, FINGER_MAX);
+    /// Commands the finger drive's speed, m/s per finger (negative closes), capped at the
+    /// hand's speed.
+    pub fn set_finger_speed<M: ModelType>(&self, data: &mut MjData<M>, speed: f64) {
+        data.ctrl_mut()[self.finger_act] = speed.clamp(-FINGER_COMMAND_SPEED, FINGER_COMMAND_SPEED);
     }
 
-    /// True when the finger servo pushes at (98% of) its force limit.
+    /// The mean finger opening (per finger), m.
+    pub fn finger_opening<M: ModelType>(&self, data: &MjData<M>) -> f64 {
+        let q = data.qpos();
+        0.5 * (q[self.finger_qpos[0]] + q[self.finger_qpos[1]])
+    }
+
+    /// True when the finger drive pushes at (98% of) its force limit.
     pub fn finger_saturated<M: ModelType>(&self, data: &MjData<M>) -> bool {
         data.actuator_force()[self.finger_act].abs() >= 0.98 * self.finger_force_limit
     }
