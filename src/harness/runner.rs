@@ -314,12 +314,18 @@ mod tests {
         kinds.push(spinner);
         let planner = by_name("random").unwrap();
         let out = temp("diverge");
-        let s = run(&request(planner.as_ref(), &kinds, &out, 4, 1)).unwrap();
-        assert_eq!(s.trials, 4);
+        // Each scene gets one 6 s drop (the settling this test was written against; with more
+        // time every one of these scenes diverges).
+        let mut req = request(planner.as_ref(), &kinds, &out, 12, 1);
+        req.settle = SettleConfig { max_time: 6.0, max_rebuilds: 0, ..SettleConfig::default() };
+        let s = run(&req).unwrap();
+        assert_eq!(s.trials, 12);
         let rows = outcome_columns(&out);
         let failed: Vec<u64> = rows.iter().filter(|r| r.3 == Outcome::SimError).map(|r| r.0).collect();
         assert!(!failed.is_empty(), "no trial diverged: the test no longer tests anything");
-        assert!(rows.iter().any(|r| r.0 > failed[0] && r.3 != Outcome::SimError), "no trial ran on after a divergence: {rows:?}");
+        // The spinner never rests: its scenes either diverge or are refused as never at rest;
+        // either way every trial after the first failure still ran and has its row.
+        assert_eq!(rows.iter().map(|r| r.0).collect::<Vec<_>>(), (0..12).collect::<Vec<_>>(), "the run went on after a failure: {rows:?}");
         for r in rows.iter().filter(|r| r.3 == Outcome::SimError) {
             assert_eq!((r.2.as_str(), r.5), ("", None), "a scene that never settled has no target and no settling figures");
         }
@@ -327,10 +333,12 @@ mod tests {
         let lines: Vec<&str> = log.lines().skip(1).collect();
         assert_eq!(lines.len(), failed.len(), "{log}");
         for (line, t) in lines.iter().zip(&failed) {
-            assert!(line.starts_with(&format!("{t}\t")) && line.contains("unstable while settling") && line.contains("bad qacc"), "{line}");
+            let diverged = line.contains("unstable while settling") && line.contains("bad qacc");
+            assert!(line.starts_with(&format!("{t}\t")) && (diverged || line.contains("did not come to rest")), "{line}");
         }
+        assert!(lines.iter().any(|l| l.contains("bad qacc")), "no trial diverged: {log}");
         // A resume keeps the failed rows: the same seed would fail the same way.
-        run(&request(planner.as_ref(), &kinds, &out, 4, 1)).unwrap();
+        run(&req).unwrap();
         assert_eq!(outcome_columns(&out), rows);
         assert_eq!(std::fs::read_to_string(out.join("errors.log")).unwrap(), log);
         let _ = std::fs::remove_dir_all(&out);
