@@ -51,7 +51,7 @@ fn replays_reproduce_the_recorded_outcomes_and_disturbance() {
         assert!(!row["x"].is_empty(), "trial {t} executed no grasp: nothing to replay, the test tests nothing");
         let out = root.join(format!("replay{t}"));
         let mut cmd = bin();
-        cmd.args(["replay"]).arg(&run).args(["--trial", t, "--every", "100", "--width", "64", "--out"]).arg(&out);
+        cmd.args(["replay"]).arg(&run).args(["--trial", t, "--every", "50", "--width", "64", "--out"]).arg(&out);
         // The second replay runs without ffmpeg on PATH: frames, no MP4, and it says so.
         let without_ffmpeg = t == "1";
         if without_ffmpeg {
