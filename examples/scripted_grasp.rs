@@ -42,7 +42,7 @@ fn main() -> anyhow::Result<()> {
                 e.outcome,
                 d.tcp_error_m.unwrap_or(f64::NAN) * 1e3,
                 d.tcp_error_rad.unwrap_or(f64::NAN).to_degrees(),
-                d.max_finger_speed,
+                d.max_finger_speed(),
                 d.contact_finger_speed.map(|v| format!("{v:.3}")).unwrap_or_default(),
                 d.max_pad_penetration * 1e3,
                 e.steps

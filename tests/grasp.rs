@@ -24,9 +24,9 @@ fn top_down(at: Vector3<f64>, closing: Vector3<f64>) -> clutterbench::math::Pose
 fn assert_faithful(e: &Execution) {
     let d = e.diagnostics;
     assert_finger_speed_within_limit(e, "lone blocks");
-    assert!(d.max_finger_speed <= FINGER_SPEED + 1e-6, "finger speed {} m/s over the hand's {FINGER_SPEED}", d.max_finger_speed);
+    assert!(d.max_finger_speed() <= FINGER_SPEED + 1e-6, "finger speed {} m/s over the hand's {FINGER_SPEED}", d.max_finger_speed());
     assert!(d.reflex.is_none() && d.peak_load_ratio < 0.5, "a free-standing grasp loaded the arm: {d:?}");
-    assert!(d.max_finger_speed > 0.5 * FINGER_SPEED, "the fingers hardly moved: {d:?}");
+    assert!(d.max_finger_speed() > 0.5 * FINGER_SPEED, "the fingers hardly moved: {d:?}");
     assert_eq!(d.arrived, Some(true), "{d:?}");
     assert!(d.tcp_error_m.unwrap() < 0.002 && d.tcp_error_rad.unwrap() < 2f64.to_radians(), "TCP error at closing {d:?}");
 }

@@ -133,7 +133,7 @@ pub fn execute_recorded(rehearsal: &mut Rehearsal<'_>, pose: &Pose, width: f64, 
     rec.peak_torque_ratio = Some(d.peak_torque_ratio);
     rec.peak_force_n = Some(d.peak_force_n);
     rec.peak_load_ratio = Some(d.peak_load_ratio);
-    rec.peak_finger_speed = Some(d.peak_finger_speed().1);
+    rec.peak_finger_speed = Some(d.peak_finger_speed());
     rec.finger_speed_by_phase = Some(d.finger_speeds_text());
     rec.reflex_phase = d.reflex.map(|t| t.phase.name().to_string());
     rec.reflex_axis = d.reflex.map(|t| t.axis.to_string());

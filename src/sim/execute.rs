@@ -202,11 +202,6 @@ impl Phase {
         }
     }
 
-    /// Parses a CSV name.
-    pub fn parse(s: &str) -> Option<Phase> {
-        Phase::ALL.into_iter().find(|p| p.name() == s)
-    }
-
     fn index(self) -> usize {
         self as usize
     }
@@ -240,8 +235,6 @@ pub struct ExecDiagnostics {
     pub tcp_error_rad: Option<f64>,
     /// The arm reached the pre-grasp and the grasp within tolerance before closing.
     pub arrived: Option<bool>,
-    /// Fastest finger speed while closing, m/s (from qvel).
-    pub max_finger_speed: f64,
     /// Fastest finger speed in each phase ([`Phase::ALL`] order), m/s.
     pub finger_speed_by_phase: [f64; 7],
     /// The last phase the execution entered.
@@ -262,9 +255,14 @@ pub struct ExecDiagnostics {
 }
 
 impl ExecDiagnostics {
-    /// The fastest finger speed over every phase, and the phase it came in.
-    pub fn peak_finger_speed(&self) -> (Phase, f64) {
-        Phase::ALL.into_iter().map(|p| (p, self.finger_speed_by_phase[p.index()])).fold((Phase::Move, 0.0), |a, b| if b.1 > a.1 { b } else { a })
+    /// The fastest finger speed over every phase, m/s.
+    pub fn peak_finger_speed(&self) -> f64 {
+        self.finger_speed_by_phase.into_iter().fold(0.0, f64::max)
+    }
+
+    /// The fastest finger speed while closing, m/s (from qvel).
+    pub fn max_finger_speed(&self) -> f64 {
+        self.finger_speed_by_phase[Phase::Close.index()]
     }
 
     /// The per-phase finger speed maxima as `move=0.0490;...` (m/s, 4 decimals), up to the
@@ -276,10 +274,9 @@ impl ExecDiagnostics {
 }
 
 /// Per-step bookkeeping for [`ExecDiagnostics`], and the reflex's watch.
+/// The phase now is `diag.last_phase`.
 struct Monitor {
     diag: ExecDiagnostics,
-    closing: bool,
-    phase: Phase,
     reflex: ReflexConfig,
     /// The external loads of the last steps (the reflex's averaging window).
     recent: LoadWindow,
@@ -297,14 +294,12 @@ impl Monitor {
                 self.diag.max_pad_penetration = self.diag.max_pad_penetration.max(-c.dist);
             }
         }
+        let phase = self.diag.last_phase;
         let v = layout.finger_speed(data);
-        let peak = &mut self.diag.finger_speed_by_phase[self.phase.index()];
+        let peak = &mut self.diag.finger_speed_by_phase[phase.index()];
         *peak = peak.max(v);
-        if self.closing {
-            self.diag.max_finger_speed = self.diag.max_finger_speed.max(v);
-            if pad_contact && self.diag.contact_finger_speed.is_none() {
-                self.diag.contact_finger_speed = Some(v);
-            }
+        if phase == Phase::Close && pad_contact && self.diag.contact_finger_speed.is_none() {
+            self.diag.contact_finger_speed = Some(v);
         }
         let load = self.recent.push(external_load(data, layout));
         let t = &self.reflex.thresholds;
@@ -312,7 +307,7 @@ impl Monitor {
         self.diag.peak_torque_ratio = self.diag.peak_torque_ratio.max(load.joint_ratio(t));
         self.diag.peak_force_n = self.diag.peak_force_n.max(load.force_norm());
         self.diag.peak_load_ratio = self.diag.peak_load_ratio.max(ratio);
-        (self.reflex.enabled && ratio > 1.0).then_some(ReflexTrip { phase: self.phase, axis, value, ratio })
+        (self.reflex.enabled && ratio > 1.0).then_some(ReflexTrip { phase, axis, value, ratio })
     }
 }
 
@@ -546,7 +541,6 @@ impl<M: ModelType> Stepper<'_, '_, M> {
 
     /// Enters `phase` (for the per-phase records and the reflex's report).
     fn enter(&mut self, phase: Phase) {
-        self.mon.phase = phase;
         self.mon.diag.last_phase = phase;
     }
 
@@ -576,7 +570,6 @@ impl<M: ModelType> Stepper<'_, '_, M> {
     /// passes. The drive goes on squeezing through the lift and the hold.
     fn close(&mut self, q: &[f64; 7], cfg: &ExecConfig) -> Result<(), Stop> {
         self.fingers = Fingers::Squeeze;
-        self.mon.closing = true;
         let n = (cfg.t_close_max / self.dt).round() as usize;
         let window = (0.03 / self.dt).round() as usize;
         let mut stalled = 0;
@@ -588,7 +581,6 @@ impl<M: ModelType> Stepper<'_, '_, M> {
                 break;
             }
         }
-        self.mon.closing = false;
         Ok(())
     }
 }
@@ -625,7 +617,7 @@ pub fn execute_observed<M: ModelType>(
     let start = layout.arm_q(data);
     let open = ((width + cfg.open_margin) / 2.0).min(FINGER_MAX);
     observer(data, 0);
-    let mon = Monitor { diag: ExecDiagnostics::default(), closing: false, phase: Phase::Move, reflex: cfg.reflex, recent: LoadWindow::new(dt) };
+    let mon = Monitor { diag: ExecDiagnostics::default(), reflex: cfg.reflex, recent: LoadWindow::new(dt) };
     let mut run = Stepper { data, layout, dt, steps: 0, mon, fingers: Fingers::To(open), observer };
     let result = (|| -> Result<(Outcome, Option<usize>), Stop> {
         let pregrasp_tcp = offset_along_approach(&plan.tcp, cfg.pregrasp_distance);

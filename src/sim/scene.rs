@@ -200,14 +200,7 @@ impl Dropped {
         for (i, inst) in instances.iter_mut().enumerate() {
             inst.id = i;
         }
-        let mut placed = Vec::new();
-        let mut initial = Vec::new();
-        for inst in &instances {
-            let r = kinds[inst.kind].bounding_radius();
-            let p = drop_position(&mut rng, r, &placed);
-            placed.push((p, r));
-            initial.push(Isometry3::from_parts(Translation3::new(p[0], p[1], p[2]), random_rotation(&mut rng)));
-        }
+        let initial = drop_poses(&mut rng, kinds, &instances);
         let fragments = mjcf::standard_fragments()?;
         let xml = scene_xml(&fragments, kinds, &instances, &initial, None);
         let model = MjModel::from_xml_string(&xml).map_err(|e| anyhow::anyhow!("MuJoCo rejected the scene model: {e}"))?;
@@ -369,21 +362,36 @@ fn scene_xml(fragments: &[Fragment], kinds: &[ObjectKind], instances: &[Instance
     mjcf::assemble("clutterbench_scene", fragments, &assets, &bodies, key.unwrap_or(""))
 }
 
-/// Puts every object at a new drop pose (as the first drop places them, from the scene's
-/// stream), at rest.
-fn redrop_pile<R: Rng>(data: &mut MjData<Arc<MjModel>>, layout: &Layout, kinds: &[ObjectKind], instances: &[Instance], rng: &mut R) {
+/// A drop pose for every instance, in order: stacked over the footprint so that bounding
+/// spheres do not overlap, each turned at random.
+fn drop_poses<R: Rng>(rng: &mut R, kinds: &[ObjectKind], instances: &[Instance]) -> Vec<Pose> {
     let mut placed = Vec::new();
-    for (i, inst) in instances.iter().enumerate() {
+    let mut poses = Vec::new();
+    for inst in instances {
         let r = kinds[inst.kind].bounding_radius();
         let p = drop_position(rng, r, &placed);
         placed.push((p, r));
-        let q = random_rotation(rng);
-        let a = layout.object_qpos[i];
-        let qp = data.qpos_mut();
-        qp[a..a + 3].copy_from_slice(&p);
-        qp[a + 3..a + 7].copy_from_slice(&[q.w, q.i, q.j, q.k]);
-        let d = layout.object_dof[i];
-        data.qvel_mut()[d..d + 6].fill(0.0);
+        poses.push(Isometry3::from_parts(Translation3::new(p[0], p[1], p[2]), random_rotation(rng)));
+    }
+    poses
+}
+
+/// Puts object `i` at `pose`, at rest.
+fn place_object(data: &mut MjData<Arc<MjModel>>, layout: &Layout, i: usize, pose: &Pose) {
+    let (p, q) = (pose.translation.vector, pose.rotation);
+    let a = layout.object_qpos[i];
+    let qp = data.qpos_mut();
+    qp[a..a + 3].copy_from_slice(&[p.x, p.y, p.z]);
+    qp[a + 3..a + 7].copy_from_slice(&[q.w, q.i, q.j, q.k]);
+    let d = layout.object_dof[i];
+    data.qvel_mut()[d..d + 6].fill(0.0);
+}
+
+/// Puts every object at a new drop pose (drawn as the first drop's, from the scene's
+/// stream), at rest.
+fn redrop_pile<R: Rng>(data: &mut MjData<Arc<MjModel>>, layout: &Layout, kinds: &[ObjectKind], instances: &[Instance], rng: &mut R) {
+    for (i, pose) in drop_poses(rng, kinds, instances).iter().enumerate() {
+        place_object(data, layout, i, pose);
     }
     data.qacc_warmstart_mut().fill(0.0);
 }
@@ -423,14 +431,8 @@ fn settle_objects<R: Rng>(
                 let top = (0..instances.len()).map(|j| layout.object_pose(data, j).translation.vector.z).fold(TABLE_HEIGHT, f64::max);
                 let r = kinds[inst.kind].bounding_radius();
                 let [x, y] = footprint_xy(rng, r);
-                let pos = Vector3::new(x, y, top + 2.0 * r + 0.02);
-                let q = random_rotation(rng);
-                let a = layout.object_qpos[i];
-                let qp = data.qpos_mut();
-                qp[a..a + 3].copy_from_slice(&[pos.x, pos.y, pos.z]);
-                qp[a + 3..a + 7].copy_from_slice(&[q.w, q.i, q.j, q.k]);
-                let d = layout.object_dof[i];
-                data.qvel_mut()[d..d + 6].fill(0.0);
+                let pos = Translation3::new(x, y, top + 2.0 * r + 0.02);
+                place_object(data, layout, i, &Isometry3::from_parts(pos, random_rotation(rng)));
                 redropped = true;
             }
         }
