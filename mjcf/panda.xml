@@ -5,19 +5,32 @@
   turns about its body's z axis. Collision geometry: capsules along each link's shell and joint
   housings, boxes for the palm and fingers. Robot geoms use contype 2 / conaffinity 0, so the robot
   collides with the table and objects (contype 1, conaffinity 3) but not with itself.
-  Control: joint-space position servos with gravity compensation (body gravcomp); the two fingers
-  are coupled by an equality and driven through a tendon by one speed-limited, force-limited
-  drive, as the Franka Hand's self-locking spindle is: a velocity servo whose command is the
-  finger speed (at most 0.05 m/s, the hand's limit) and whose force saturates at 70 N per
-  finger (tendon force 140 N, each finger gets half). Blocked by an object, the servo
-  pushes with that force; when the object goes, the fingers go on at the commanded speed,
-  never faster. kv = 2850 N s/m: stalled at the 0.049 m/s command the drive pushes 139.7 N,
-  just under its limit, so it is never saturated while it closes or squeezes, and MuJoCo's
-  implicit integration of its damping cannot overshoot the command (a saturated servo's
-  force is integrated explicitly: 70 N on 2 kg for one 2 ms step is 0.07 m/s).
-  The execution closes a position loop around it (command = gain x error, capped at the
-  speed limit). Reflected inertia of the spindle: armature 2 kg per finger (with a bare 15 g
-  finger MuJoCo's soft contacts and joint limits give way under 70 N).
+  Control: joint-space position servos with gravity compensation (body gravcomp). The Franka
+  Hand moves both fingers with one self-locking spindle: a speed-limited drive with a force
+  limit that loads cannot backdrive. Modelled per finger by two actuators:
+  - act_finger_*: a velocity servo whose command is the finger speed (at most 0.05 m/s, the
+    hand's limit; the execution commands 0.0475) and whose force saturates at 70 N per finger
+    (the hand's continuous grasp force). kv = 1465 N s/m: stalled at the 0.0475 m/s command
+    it pushes 69.6 N, just under its limit, so it is not saturated while it closes or
+    squeezes and MuJoCo's implicit integration of its damping cannot overshoot the command
+    when an object slips away (a saturated servo's force is integrated explicitly: 70 N on
+    2 kg for one 2 ms step is 0.07 m/s). One servo per finger caps each finger's own speed
+    (a servo on the fingers' mean lets one finger run ahead when the other is blocked).
+  - lock_finger_*: the spindle's self-locking while the hand holds an opening, a damper
+    -1e6 N s/m x finger speed x ctrl (ctrl 1 = locked, 0 = turning) up to 1000 N: a load on
+    a finger (a pad on the table, an object) moves it by at most its force / 1e6 m/s. The
+    execution locks it once the fingers are at their opening.
+  - open_stop_finger_* and close_stop_finger_*: the speed band the spindle lets a finger
+    move in, as two one-sided velocity servos of 2e4 N s/m up to 1000 N whose commands are
+    the band's edges: one pushes back only when the finger opens faster than the upper edge,
+    the other only when it closes faster than the lower. Squeezing, the band is [-0.05, 0]:
+    the motor closes the finger, an object jammed against the pads cannot push it open, and
+    a load cannot drag it closed faster than the hand's speed (faster than a few mm/s of
+    excess, for a force of 1000 N at most). Otherwise the band is [-0.05, 0.05].
+  The fingers are coupled by an equality (the spindle moves both). The execution closes a
+  position loop around the servos (command = gain x error, capped at the speed limit).
+  Reflected inertia of the spindle: armature 2 kg per finger (with a bare 15 g finger
+  MuJoCo's soft contacts and joint limits give way under 70 N).
   Finger pads: priority 1, so their own friction, solref and solimp apply to every contact
   (MuJoCo otherwise takes the larger friction and mixes solref); sliding 1.0 (elastomer pad on
   wood, cardboard, plastic), torsional 0.005 m = (2/3) mu a for a uniformly loaded contact patch
@@ -102,13 +115,6 @@
     </body>
   </worldbody>
 
-  <tendon>
-    <fixed name="finger_split">
-      <joint joint="finger_left" coef="0.5"/>
-      <joint joint="finger_right" coef="0.5"/>
-    </fixed>
-  </tendon>
-
   <equality>
     <joint joint1="finger_left" joint2="finger_right" solref="0.005 1" solimp="0.95 0.99 0.001"/>
   </equality>
@@ -121,13 +127,22 @@
     <position name="act_joint5" joint="joint5" kp="1000" kv="100" forcerange="-12 12" ctrlrange="-2.8973 2.8973"/>
     <position name="act_joint6" joint="joint6" kp="1000" kv="100" forcerange="-12 12" ctrlrange="-0.0175 3.7525"/>
     <position name="act_joint7" joint="joint7" kp="1000" kv="100" forcerange="-12 12" ctrlrange="-2.8973 2.8973"/>
-    <!-- Tendon length = mean finger opening; force on each finger = 0.5 x tendon force.
-         Command: the fingers' speed, m/s (negative closes). -->
-    <velocity name="act_fingers" tendon="finger_split" kv="2850" forcerange="-140 140" ctrlrange="-0.05 0.05"/>
+    <!-- Command: the finger's speed, m/s (negative closes). -->
+    <velocity name="act_finger_left" joint="finger_left" kv="1465" forcerange="-70 70" ctrlrange="-0.05 0.05"/>
+    <velocity name="act_finger_right" joint="finger_right" kv="1465" forcerange="-70 70" ctrlrange="-0.05 0.05"/>
+    <!-- Command: 1 = spindle locked, 0 = turning. Force = -1e6 x ctrl x finger speed. -->
+    <general name="lock_finger_left" joint="finger_left" gaintype="affine" gainprm="0 0 -1e6" forcerange="-1000 1000" ctrlrange="0 1"/>
+    <general name="lock_finger_right" joint="finger_right" gaintype="affine" gainprm="0 0 -1e6" forcerange="-1000 1000" ctrlrange="0 1"/>
+    <!-- The speed band the spindle lets each finger move in: stops that act only outside it
+         (one-sided velocity servos, command = the band's edge, m/s). -->
+    <velocity name="open_stop_finger_left" joint="finger_left" kv="2e4" forcerange="-1000 0" ctrlrange="-0.05 0.05"/>
+    <velocity name="open_stop_finger_right" joint="finger_right" kv="2e4" forcerange="-1000 0" ctrlrange="-0.05 0.05"/>
+    <velocity name="close_stop_finger_left" joint="finger_left" kv="2e4" forcerange="0 1000" ctrlrange="-0.05 0.05"/>
+    <velocity name="close_stop_finger_right" joint="finger_right" kv="2e4" forcerange="0 1000" ctrlrange="-0.05 0.05"/>
   </actuator>
 
   <keyframe>
     <key name="ready" qpos="0 -0.78539816 0 -2.35619449 0 1.57079633 0.78539816 0.04 0.04"
-         ctrl="0 -0.78539816 0 -2.35619449 0 1.57079633 0.78539816 0"/>
+         ctrl="0 -0.78539816 0 -2.35619449 0 1.57079633 0.78539816 0 0 1 1"/>
   </keyframe>
 </mujoco>

@@ -24,7 +24,6 @@ fn top_down(at: Vector3<f64>, closing: Vector3<f64>) -> clutterbench::math::Pose
 fn assert_faithful(e: &Execution) {
     let d = e.diagnostics;
     assert_finger_speed_within_limit(e, "lone blocks");
-    assert!(d.max_finger_speed() <= FINGER_SPEED + 1e-6, "finger speed {} m/s over the hand's {FINGER_SPEED}", d.max_finger_speed());
     assert!(d.reflex.is_none() && d.peak_load_ratio < 0.5, "a free-standing grasp loaded the arm: {d:?}");
     assert!(d.max_finger_speed() > 0.5 * FINGER_SPEED, "the fingers hardly moved: {d:?}");
     assert_eq!(d.arrived, Some(true), "{d:?}");
@@ -181,18 +180,26 @@ fn the_fingers_never_outrun_the_hand_in_any_phase_even_after_a_slip() {
     assert!(after_slip > 0.8 * FINGER_SPEED, "the fingers closed after the slip: {:?}", e.diagnostics);
     assert_finger_speed_within_limit(&e, "forced slip");
 
-    // Clutter: top-down grasps at every instance of a block-dense pile, the pads pushing into
-    // neighbours and onto the table (the reflex on, as on the robot: with it off the arm can
-    // ram the pads into the pile with hundreds of newtons, more than the drive's 70 N, and
-    // push the fingers open).
+    // Clutter: top-down grasps at every third instance of a block-dense pile, the pads
+    // pushing into neighbours and onto the table; with the reflex off too, so that the arm
+    // rams the pads into the pile with hundreds of newtons, more than the drive's 70 N: the
+    // self-locking spindle must hold the fingers against that.
     let blocks = load_set(&library_dir().join("blocks")).unwrap();
     let pile = Scene::build(Scenario::BlockDense, 3, blocks, &SettleConfig::default()).unwrap();
-    let mut rehearsal = Rehearsal::new(&pile, ExecConfig::default()).unwrap();
     let mut outcomes = std::collections::BTreeSet::new();
-    for (i, p) in pile.rest_poses.iter().enumerate().step_by(3) {
-        let e = rehearsal.attempt(&top_down(p.translation.vector, p.rotation * Vector3::x()), 0.07);
-        assert_finger_speed_within_limit(&e, &format!("block-dense instance {i}: {:?}", e.outcome));
-        outcomes.insert(e.outcome.name());
+    let mut rammed = 0.0f64;
+    for enabled in [true, false] {
+        let exec = ExecConfig { reflex: ReflexConfig { enabled, ..ReflexConfig::default() }, ..ExecConfig::default() };
+        let mut rehearsal = Rehearsal::new(&pile, exec).unwrap();
+        for (i, p) in pile.rest_poses.iter().enumerate().step_by(3) {
+            let e = rehearsal.attempt(&top_down(p.translation.vector, p.rotation * Vector3::x()), 0.07);
+            assert_finger_speed_within_limit(&e, &format!("block-dense instance {i}, reflex {enabled}: {:?}", e.outcome));
+            outcomes.insert(e.outcome.name());
+            if !enabled {
+                rammed = rammed.max(e.diagnostics.peak_force_n);
+            }
+        }
     }
+    assert!(rammed > 140.0, "without the reflex some grasp pressed on the arm with more than twice the drive's force: {rammed} N");
     assert!(outcomes.len() >= 2, "the grasps ended in more than one way: {outcomes:?}");
 }

@@ -12,6 +12,7 @@ use crate::objects::ObjectKind;
 use crate::rng;
 use crate::observation::Observation;
 use crate::sim::camera::Frame;
+use crate::sim::error::SimError;
 use crate::sim::scene::Scene;
 use crate::sim::execute::{ExecConfig, Outcome};
 use crate::sim::rehearsal::Rehearsal;
@@ -142,7 +143,14 @@ pub fn collect_arrangement(cfg: &CollectConfig, world: &World, blocks: &[ObjectK
         clock = Instant::now();
     };
     let seed = cfg.arrangement_seed(a);
-    let scene = cfg.build(a, blocks, &world.settle).with_context(|| format!("building arrangement {a} (seed {seed})"))?;
+    let scene = match cfg.build(a, blocks, &world.settle) {
+        Ok(scene) => scene,
+        Err(e) if matches!(e.downcast_ref::<SimError>(), Some(SimError::NeverSettled { .. })) => {
+            lap(&mut times.build);
+            return Ok((ArrangementRecord::skipped(a, seed, format!("{e:#}")), Vec::new(), times));
+        }
+        Err(e) => return Err(e.context(format!("building arrangement {a} (seed {seed})"))),
+    };
     let exec = ExecConfig { stop_when_hopeless: cfg.shortcut, ..world.exec };
     let mut rehearsal = if cfg.sleep { Rehearsal::sleeping(&scene, exec)? } else { Rehearsal::new(&scene, exec)? };
     let mut full = if cfg.verify_shortcut { Some(Rehearsal::new(&scene, ExecConfig { stop_when_hopeless: false, ..world.exec })?) } else { None };
@@ -205,6 +213,7 @@ pub fn collect_arrangement(cfg: &CollectConfig, world: &World, blocks: &[ObjectK
         observation_hash: observation_hash(&frame),
         unreachable,
         settled_qpos: encode_f64s(&scene.settled_qpos),
+        skipped: None,
     };
     times.mujoco = *rehearsal.mujoco_times();
     if let Some(hook) = hook {
@@ -391,6 +400,31 @@ mod tests {
         other.config.attempts = 4;
         let err = run(&other).unwrap_err().to_string();
         assert!(err.contains("collect.attempts"), "{err}");
+        let _ = std::fs::remove_dir_all(&tmp);
+    }
+
+    #[test]
+    fn an_arrangement_that_never_comes_to_rest_is_recorded_as_skipped_and_the_collection_goes_on() {
+        // 0.3 s per drop is too short for any pile to rest.
+        let blocks = test_kinds::three();
+        let quick = SettleConfig { max_time: 0.3, max_rebuilds: 0, ..SettleConfig::default() };
+        let world = World { camera: CameraConfig { width: 160, height: 120, ..Default::default() }, settle: quick, exec: ExecConfig::default() };
+        let config = CollectConfig { arrangements: 2, attempts: 2, min_objects: 6, max_objects: 8, ..Default::default() };
+        let tmp = std::env::temp_dir().join(format!("cb_collect_skip_{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&tmp);
+        let req = CollectRequest { config: config.clone(), shard: Shard::ALL, out: tmp.clone(), jobs: 1, blocks: &blocks, world, on_collected: None, completion: None };
+        let s = run(&req).unwrap();
+        assert_eq!((s.arrangements, s.candidates), (2, 0));
+        let (_, arrangements, _) = super::super::store::read(&tmp).unwrap();
+        for a in &arrangements {
+            let why = a.skipped.as_deref().expect("skipped");
+            assert!(why.contains("did not come to rest") && !a.at_rest && a.settled_qpos.is_empty(), "{a:?}");
+            assert_eq!(a.seed, config.arrangement_seed(a.index));
+        }
+        let stats = super::super::stats::compute(&arrangements, &[]);
+        assert!(stats.iter().any(|r| r.group == "skipped" && r.arrangements == 2), "{stats:?}");
+        // Resuming does not retry them.
+        assert_eq!(run(&req).unwrap().new_candidates, 0);
         let _ = std::fs::remove_dir_all(&tmp);
     }
 

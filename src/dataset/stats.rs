@@ -51,6 +51,8 @@ pub fn compute(arrangements: &[ArrangementRecord], candidates: &[CandidateRecord
         let arrs = arrangements.iter().filter(|a| (lo..=hi).contains(&a.n_objects)).count();
         rows.push(StatsRow { arrangements: arrs, ..row("objects", &format!("{lo}-{hi}"), &cands) });
     }
+    let skipped = arrangements.iter().filter(|a| a.skipped.is_some()).count();
+    rows.push(StatsRow { arrangements: skipped, ..row("skipped", "never at rest", &[]) });
     rows
 }
 

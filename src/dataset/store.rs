@@ -45,6 +45,31 @@ pub struct ArrangementRecord {
     pub unreachable: usize,
     /// Settled qpos, f64 bit patterns as 16 hex digits each.
     pub settled_qpos: String,
+    /// Why the arrangement has no attempts, when it was skipped (its pile never came to rest:
+    /// a scene is never used frozen in motion). Skipped arrangements are recorded so that a
+    /// resumed collection does not retry them, and counted by `dataset-stats`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub skipped: Option<String>,
+}
+
+impl ArrangementRecord {
+    /// The record of arrangement `index` (scene seed `seed`), skipped for `reason`.
+    pub fn skipped(index: usize, seed: u64, reason: String) -> ArrangementRecord {
+        ArrangementRecord {
+            index,
+            seed,
+            n_objects: 0,
+            target_kind: String::new(),
+            target_instances: Vec::new(),
+            visible_targets: 0,
+            at_rest: false,
+            settle_steps: 0,
+            observation_hash: String::new(),
+            unreachable: 0,
+            settled_qpos: String::new(),
+            skipped: Some(reason),
+        }
+    }
 }
 
 /// One attempt.

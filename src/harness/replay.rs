@@ -57,6 +57,10 @@ pub struct Executed {
     pub disturb_max_mm: Option<f64>,
     /// Bystanders moved more than 1 cm.
     pub disturb_moved: Option<usize>,
+    /// Fastest finger speed per phase, m/s (`move=0.0490;...`).
+    pub finger_speed_by_phase: Option<String>,
+    /// The phase and axis where the collision reflex tripped.
+    pub reflex: Option<(String, String)>,
 }
 
 impl Executed {
@@ -71,6 +75,8 @@ impl Executed {
             disturb_mean_mm: r.disturb_mean_mm,
             disturb_max_mm: r.disturb_max_mm,
             disturb_moved: r.disturb_moved,
+            finger_speed_by_phase: r.finger_speed_by_phase.clone(),
+            reflex: r.reflex_phase.clone().zip(r.reflex_axis.clone()),
         }
     }
 }

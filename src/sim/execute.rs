@@ -5,7 +5,7 @@
 //! watches the external load on the arm and ends the trial as `collision` when it trips.
 use super::ik::ArmIk;
 use super::reflex::{external_load, ExternalLoad, LoadAxis, ReflexConfig};
-use super::world::{Layout, FINGER_COMMAND_SPEED, FINGER_MAX, FINGER_POSITION_GAIN, READY_Q};
+use super::world::{Layout, FINGER_COMMAND_SPEED, FINGER_MAX, FINGER_POSITION_GAIN, FINGER_SPEED, READY_Q};
 use crate::math::Pose;
 use mujoco_rs::prelude::*;
 use mujoco_rs::wrappers::mj_model::traits::ModelType;
@@ -483,7 +483,14 @@ struct Stepper<'d, 'o, M: ModelType> {
     observer: &'d mut StepObserver<'o, M>,
     /// What the fingers are doing.
     fingers: Fingers,
+    /// Whether the spindle is locked at the opening of [`Fingers::To`].
+    locked: bool,
 }
+
+/// Finger position error under which the spindle locks at its opening, m.
+const FINGER_LOCK_ERROR: f64 = 2e-5;
+/// Finger position error over which a locked spindle turns again, m.
+const FINGER_UNLOCK_ERROR: f64 = 2e-4;
 
 /// The finger drive's task.
 #[derive(Clone, Copy)]
@@ -507,10 +514,27 @@ impl<M: ModelType> Stepper<'_, '_, M> {
     fn step(&mut self, q: &[f64; 7], qdot: &[f64; 7]) -> Result<(), Stop> {
         self.layout.set_arm_target(self.data, q, qdot);
         let speed = match self.fingers {
-            Fingers::To(opening) => FINGER_POSITION_GAIN * (opening - self.layout.finger_opening(self.data)),
+            Fingers::To(opening) => {
+                // Self-locking: the spindle locks once the fingers are at the opening and
+                // turns again only when they are told to move (or a load crept them away).
+                let error = (opening - self.layout.finger_opening(self.data)).abs();
+                self.locked = if self.locked { error < FINGER_UNLOCK_ERROR } else { error < FINGER_LOCK_ERROR };
+                FINGER_POSITION_GAIN * (opening - self.layout.finger_opening(self.data))
+            }
             Fingers::Squeeze => -FINGER_COMMAND_SPEED,
         };
+        // A self-locking spindle turns only when its motor turns it: held at an opening, the
+        // fingers are locked both ways; squeezing, they can close no faster than the hand's
+        // speed and cannot be pushed open.
+        let band = match self.fingers {
+            Fingers::To(_) => (-FINGER_SPEED, FINGER_SPEED),
+            Fingers::Squeeze => {
+                self.locked = false;
+                (-FINGER_SPEED, 0.0)
+            }
+        };
         self.layout.set_finger_speed(self.data, speed);
+        self.layout.set_finger_spindle(self.data, self.locked, band);
         self.data.step();
         self.steps += 1;
         let trip = self.mon.observe(self.data, self.layout);
@@ -618,7 +642,7 @@ pub fn execute_observed<M: ModelType>(
     let open = ((width + cfg.open_margin) / 2.0).min(FINGER_MAX);
     observer(data, 0);
     let mon = Monitor { diag: ExecDiagnostics::default(), reflex: cfg.reflex, recent: LoadWindow::new(dt) };
-    let mut run = Stepper { data, layout, dt, steps: 0, mon, fingers: Fingers::To(open), observer };
+    let mut run = Stepper { data, layout, dt, steps: 0, mon, fingers: Fingers::To(open), locked: false, observer };
     let result = (|| -> Result<(Outcome, Option<usize>), Stop> {
         let pregrasp_tcp = offset_along_approach(&plan.tcp, cfg.pregrasp_distance);
         run.follow(cfg.t_move, |s| lerp(&start, &plan.pregrasp, smoothstep(s)))?;

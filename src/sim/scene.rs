@@ -4,7 +4,7 @@
 use super::error::{check_stable, SimError};
 use super::mjcf::{self, Fragment};
 use super::scenario::Scenario;
-use super::world::{Layout, FINGER_MAX, READY_Q};
+use super::world::{Layout, FINGER_MAX, FINGER_SPEED, READY_Q};
 use crate::math::Pose;
 use crate::objects::ObjectKind;
 use crate::rng;
@@ -218,6 +218,7 @@ fn ready_data(model: &Arc<MjModel>, layout: &Layout) -> MjData<Arc<MjModel>> {
     data.qpos_mut()[layout.finger_qpos[0]] = FINGER_MAX;
     data.qpos_mut()[layout.finger_qpos[1]] = FINGER_MAX;
     layout.set_finger_speed(&mut data, 0.0);
+    layout.set_finger_spindle(&mut data, true, (-FINGER_SPEED, FINGER_SPEED));
     data
 }
 

@@ -23,9 +23,10 @@ pub const FINGER_MAX: f64 = 0.04;
 /// The Franka Hand's finger speed limit, m/s per finger (Franka Emika, Franka Hand product
 /// manual / datasheet: 0.05 m/s per finger; libfranka's `Gripper::move` speed).
 pub const FINGER_SPEED: f64 = 0.05;
-/// The finger speed the execution commands: 2% under the limit, the margin the drive needs
-/// so that its transients (contact, arm motion) stay under it.
-pub const FINGER_COMMAND_SPEED: f64 = 0.98 * FINGER_SPEED;
+/// The finger speed the execution commands: 5% under the limit, the margin the drive needs
+/// so that its transients stay under it (a finger catching up with the other through their
+/// coupling, or leaving its stop, runs up to 3 mm/s faster than its servo's command).
+pub const FINGER_COMMAND_SPEED: f64 = 0.95 * FINGER_SPEED;
 /// Gain of the execution's finger position loop, 1/s: the speed commanded per metre of
 /// error (capped at [`FINGER_COMMAND_SPEED`]), so the fingers slow down over the last 2 mm.
 pub const FINGER_POSITION_GAIN: f64 = 25.0;
@@ -45,9 +46,14 @@ pub struct Layout {
     pub finger_dof: [usize; 2],
     /// Actuator index of each arm joint servo.
     pub arm_act: [usize; 7],
-    /// Actuator index of the finger drive (command = finger speed, m/s).
-    pub finger_act: usize,
-    /// The finger servo's force limit (tendon force; each finger gets half).
+    /// Actuator index of each finger's drive (command = finger speed, m/s).
+    pub finger_act: [usize; 2],
+    /// Actuator index of each finger's spindle lock (command 1 = locked, 0 = turning).
+    pub finger_lock: [usize; 2],
+    /// Actuator indices of each finger's stops against opening and closing faster than the
+    /// spindle's speed band (command = the band's upper and lower edge, m/s).
+    pub finger_stops: [[usize; 2]; 2],
+    /// The finger drive's force limit, N per finger.
     pub finger_force_limit: f64,
     /// Per arm joint: (kv + joint damping) / kp of its servo, the lag per unit joint speed
     /// that the velocity feed-forward adds to the target.
@@ -106,8 +112,11 @@ impl Layout {
         let fr = id(model, MjtObjBase::mjOBJ_JOINT, "finger_right")?;
         let finger_qpos = [model.jnt_qposadr()[fl] as usize, model.jnt_qposadr()[fr] as usize];
         let finger_dof = [model.jnt_dofadr()[fl] as usize, model.jnt_dofadr()[fr] as usize];
-        let finger_act = id(model, MjtObjBase::mjOBJ_ACTUATOR, "act_fingers")?;
-        let finger_force_limit = model.actuator_forcerange()[finger_act][1];
+        let finger_act = [id(model, MjtObjBase::mjOBJ_ACTUATOR, "act_finger_left")?, id(model, MjtObjBase::mjOBJ_ACTUATOR, "act_finger_right")?];
+        let finger_lock = [id(model, MjtObjBase::mjOBJ_ACTUATOR, "lock_finger_left")?, id(model, MjtObjBase::mjOBJ_ACTUATOR, "lock_finger_right")?];
+        let stop = |kind: &str, side: &str| id(model, MjtObjBase::mjOBJ_ACTUATOR, &format!("{kind}_stop_finger_{side}"));
+        let finger_stops = [[stop("open", "left")?, stop("close", "left")?], [stop("open", "right")?, stop("close", "right")?]];
+        let finger_force_limit = model.actuator_forcerange()[finger_act[0]][1];
         let arm_lead = std::array::from_fn(|i| {
             let a = arm_act[i];
             let (kp, kv) = (model.actuator_gainprm()[a][0], -model.actuator_biasprm()[a][2]);
@@ -151,6 +160,8 @@ impl Layout {
             finger_dof,
             arm_act,
             finger_act,
+            finger_lock,
+            finger_stops,
             finger_force_limit,
             arm_lead,
             tcp_site,
@@ -190,7 +201,20 @@ impl Layout {
     /// Commands the finger drive's speed, m/s per finger (negative closes), capped at the
     /// hand's speed.
     pub fn set_finger_speed<M: ModelType>(&self, data: &mut MjData<M>, speed: f64) {
-        data.ctrl_mut()[self.finger_act] = speed.clamp(-FINGER_COMMAND_SPEED, FINGER_COMMAND_SPEED);
+        for a in self.finger_act {
+            data.ctrl_mut()[a] = speed.clamp(-FINGER_COMMAND_SPEED, FINGER_COMMAND_SPEED);
+        }
+    }
+
+    /// Engages the spindle's lock (the fingers hold their opening against loads either way)
+    /// or frees it, and sets the speed band `(lower, upper)` (m/s, positive opens) the
+    /// spindle lets the fingers move in.
+    pub fn set_finger_spindle<M: ModelType>(&self, data: &mut MjData<M>, locked: bool, band: (f64, f64)) {
+        for i in 0..2 {
+            data.ctrl_mut()[self.finger_lock[i]] = if locked { 1.0 } else { 0.0 };
+            data.ctrl_mut()[self.finger_stops[i][0]] = band.1;
+            data.ctrl_mut()[self.finger_stops[i][1]] = band.0;
+        }
     }
 
     /// The mean finger opening (per finger), m.
@@ -199,9 +223,9 @@ impl Layout {
         0.5 * (q[self.finger_qpos[0]] + q[self.finger_qpos[1]])
     }
 
-    /// True when the finger drive pushes at (98% of) its force limit.
+    /// True when both finger drives push at (98% of) their force limit.
     pub fn finger_saturated<M: ModelType>(&self, data: &MjData<M>) -> bool {
-        data.actuator_force()[self.finger_act].abs() >= 0.98 * self.finger_force_limit
+        self.finger_act.iter().all(|&a| data.actuator_force()[a].abs() >= 0.98 * self.finger_force_limit)
     }
 
     /// The faster finger's speed, m/s.

@@ -207,7 +207,8 @@ pub fn regenerate(files: &DatasetFiles, world: &World, blocks: &[ObjectKind], ne
     for v in by_arrangement.values_mut() {
         v.sort_by_key(|c| c.attempt);
     }
-    let records: Vec<&ArrangementRecord> = files.arrangements.iter().take(limit.unwrap_or(usize::MAX)).collect();
+    // Skipped arrangements (never at rest) have no scene to rebuild and no attempts.
+    let records: Vec<&ArrangementRecord> = files.arrangements.iter().take(limit.unwrap_or(usize::MAX)).filter(|a| a.skipped.is_none()).collect();
     let pool = rayon::ThreadPoolBuilder::new().num_threads(jobs.max(1)).build().map_err(|e| anyhow!("starting {jobs} worker threads: {e}"))?;
     let parts: Vec<Examples> = pool.install(|| {
         records
