@@ -20,6 +20,7 @@ cargo bench --bench collect_speed -- 8 "$JOBS"
 echo "== perception speed and collision-check quality (results/bench/perception_*.csv)"
 cargo bench --bench perception_speed
 cargo bench --bench rehearsal_speed
+cargo bench --bench scene_cache_speed
 cargo run --release --example scripted_grasp -- 1 6 > results/bench/scripted_grasp.csv
 
 echo "== one scene per scenario (results/scenes/)"

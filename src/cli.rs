@@ -777,6 +777,7 @@ pub fn run(cli: Cli) -> Result<()> {
                 objects_dir: objects.source().manifest_dir(scenario),
                 force_resume,
                 save_candidates,
+                scenes: None,
             };
             let s = clutterbench::harness::runner::run(&req)?;
             println!(

@@ -115,6 +115,37 @@ fn a_tiny_suite_runs_every_pair_and_its_summary_is_its_trials() {
 }
 
 #[test]
+fn a_suite_settles_each_scene_once_and_its_pairs_equal_separate_runs() {
+    // The suite settled every scene for random (its first planner) and restored it for the
+    // oracle: each pair's rows must be those of a `run` of that pair alone, which settles
+    // every scene itself, in every column but the wall-clock times.
+    let (file, _) = whole();
+    let dir = temp_dir("suite-vs-runs");
+    let out = dir.join("suite");
+    let o = suite(file, &out, &[]).output().unwrap();
+    let log = String::from_utf8_lossy(&o.stderr).to_string();
+    ok(o);
+    assert!(log.contains("6 scenes settled once and restored 6 times"), "{log}");
+    for p in PLANNERS {
+        for s in SCENARIOS {
+            let alone = dir.join(p).join(s);
+            let args = ["run", "--planner", p, "--scenario", s, "--trials", "3", "--seed", "1", "--candidates", "10", "--noise-model", "giga", "--width", "160", "--height", "120", "--jobs", "2"];
+            ok(bin().args(args).arg("--out").arg(&alone).output().unwrap());
+            let (h, mut a) = trial_rows(&out.join("runs").join(p).join(s));
+            let (hb, mut b) = trial_rows(&alone);
+            assert_eq!(h, hb);
+            for rows in [&mut a, &mut b] {
+                rows.sort_by_key(|r| r[2].parse::<u64>().unwrap());
+            }
+            let kept: Vec<usize> = (0..h.len()).filter(|&i| !h[i].ends_with("_ms")).collect();
+            let strip = |rows: &[csv::StringRecord]| rows.iter().map(|r| kept.iter().map(|&i| r[i].to_string()).collect::<Vec<_>>()).collect::<Vec<_>>();
+            assert_eq!(strip(&a), strip(&b), "{p} on {s}: the suite's rows differ from a run of the pair alone");
+        }
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
 fn shards_merged_equal_the_whole_run() {
     let (file, whole) = whole();
     let dir = temp_dir("suite-shards");

@@ -15,6 +15,7 @@ pub mod replay;
 pub mod report;
 pub mod runner;
 pub mod sample_quality;
+pub mod scene_cache;
 pub mod suite;
 pub mod suite_run;
 pub mod trial;

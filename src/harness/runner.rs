@@ -8,6 +8,7 @@
 //! other error (planner, I/O) ends the run: it is a bug or the user's to fix.
 use super::manifest::{self, Manifest};
 use super::progress::Progress;
+use super::scene_cache::SceneCache;
 use super::records::{append_error, read_trials, summarize, write_summary, TrialRecord, TrialWriter};
 use super::trial::{run_trial, trial_seed, TrialContext};
 use super::trial_set::TrialSet;
@@ -57,6 +58,8 @@ pub struct RunRequest<'a> {
     pub force_resume: bool,
     /// Write each trial's ranked candidates to OUT/candidates/trial_NNNN.csv.
     pub save_candidates: bool,
+    /// Settled scenes shared with the other pairs of a suite (None: settle every scene).
+    pub scenes: Option<&'a SceneCache>,
 }
 
 impl RunRequest<'_> {
@@ -132,6 +135,7 @@ pub fn run(req: &RunRequest<'_>) -> Result<SummaryRow> {
         settle: req.settle,
         exec: req.exec,
         save_candidates: req.save_candidates.then(|| req.out.join("candidates")),
+        scenes: req.scenes,
     };
     if let Some(dir) = &ctx.save_candidates {
         std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
@@ -195,6 +199,7 @@ mod tests {
             objects_dir: PathBuf::from("test"),
             force_resume: false,
             save_candidates: false,
+            scenes: None,
         }
     }
 

@@ -237,6 +237,6 @@ mod tests {
         // A planner that parses but cannot be built names its line too.
         let s = parse(&GOOD.replace("spec = \"oracle\"", "spec = \"oracle:refine=3\"")).unwrap();
         let e = s.build_planners().err().unwrap().to_string();
-        assert!(e.starts_with("s.toml:12: ") && e.contains("oracle: takes no options"), "{e}");
+        assert!(e.starts_with("s.toml:12: ") && e.contains("oracle: unknown option 'refine'"), "{e}");
     }
 }

@@ -11,6 +11,7 @@
 use super::collect::{write_tables, TableNames};
 use super::object_source::ObjectSource;
 use super::runner::{self, RunRequest};
+use super::scene_cache::SceneCache;
 use super::suite::Suite;
 use super::trial_set::TrialSet;
 use crate::dataset::Shard;
@@ -114,6 +115,9 @@ pub fn run(req: &SuiteRequest<'_>) -> Result<Vec<SummaryRow>> {
     admit(&req.out, &want, suite, req.force_resume)?;
 
     let trials = TrialSet { count: suite.trials, shard: req.shard };
+    // Every planner meets the same scenes: settle each once (the first planner), restore it
+    // for the others.
+    let scenes = SceneCache::default();
     let mut summaries = Vec::new();
     for (p, planner) in suite.planners.iter().zip(&planners) {
         for (&scenario, kinds) in suite.scenarios.iter().zip(&kinds) {
@@ -133,10 +137,13 @@ pub fn run(req: &SuiteRequest<'_>) -> Result<Vec<SummaryRow>> {
                 objects_dir: req.objects.manifest_dir(scenario),
                 force_resume: req.force_resume,
                 save_candidates: false,
+                scenes: Some(&scenes),
             };
             summaries.push(runner::run(&run).with_context(|| format!("{} on {} (suite {})", p.label, scenario, suite.path.display()))?);
         }
     }
+    let (settled, restored) = scenes.counts();
+    eprintln!("suite: {settled} scenes settled once and restored {restored} times for the other planners");
     if !trials.is_shard() {
         write_suite_outputs(&req.out, suite, req.jobs)?;
     }

@@ -7,6 +7,7 @@
 //! A simulation failure while settling is returned as a [`crate::sim::error::SimError`] (in
 //! the error chain); the runner turns it into a `sim_error` row.
 use super::records::TrialRecord;
+use super::scene_cache::SceneCache;
 use crate::math::{pos, quat_wxyz, Pose};
 use crate::objects::ObjectKind;
 use crate::planner::{PlanConfig, PlanInput, PlanTimes, Planner, Privileged};
@@ -44,6 +45,8 @@ pub struct TrialContext<'a> {
     pub exec: ExecConfig,
     /// Write every trial's ranked candidates to `DIR/trial_NNNN.csv` (`--save-candidates`).
     pub save_candidates: Option<std::path::PathBuf>,
+    /// Settled scenes shared with the other pairs of a suite (None: settle every scene).
+    pub scenes: Option<&'a SceneCache>,
 }
 
 /// Trial `index`'s seed: a function of (S0, scenario, index) alone, so every planner meets
@@ -56,7 +59,11 @@ pub fn trial_seed(base_seed: u64, scenario: Scenario, index: u64) -> u64 {
 pub fn run_trial(ctx: &TrialContext<'_>, index: u64) -> Result<TrialRecord> {
     let seed = trial_seed(ctx.base_seed, ctx.scenario, index);
     let t0 = Instant::now();
-    let scene = Scene::build(ctx.scenario, seed, ctx.kinds.to_vec(), &ctx.settle).with_context(|| format!("building the scene of trial {index} (seed {seed})"))?;
+    let scene = match ctx.scenes {
+        Some(cache) => cache.scene(ctx.scenario, seed, ctx.kinds, &ctx.settle),
+        None => Scene::build(ctx.scenario, seed, ctx.kinds.to_vec(), &ctx.settle),
+    }
+    .with_context(|| format!("building the scene of trial {index} (seed {seed})"))?;
     let mut rehearsal = Rehearsal::new(&scene, ctx.exec)?;
     let (_, obs) = scene.observe(rehearsal.data_mut(), &ctx.camera)?;
     let settle_ms = t0.elapsed().as_secs_f64() * 1e3;

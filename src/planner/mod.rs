@@ -170,10 +170,7 @@ pub fn by_name(spec: &str) -> Result<Box<dyn Planner>> {
             spec.only(&[])?;
             Box::new(RandomPlanner)
         }
-        "oracle" => {
-            spec.only(&[])?;
-            Box::new(OraclePlanner::default())
-        }
+        "oracle" => Box::new(OraclePlanner::from_spec(&spec)?),
         "gsp" => Box::new(GspPlanner::from_spec(&spec, false)?),
         "gsp-as" => Box::new(GspPlanner::from_spec(&spec, true)?),
         n if G2N2Planner::NAMES.contains(&n) => Box::new(G2N2Planner::from_spec(&spec)?),

@@ -8,7 +8,8 @@ use super::sampling::{round_robin, sample_all, SamplerKind, Sources};
 use super::{Candidate, Lap, PlanInput, Planner};
 use crate::sim::execute::{ExecConfig, Outcome};
 use crate::sim::rehearsal::Rehearsal;
-use anyhow::{anyhow, Result};
+use super::spec::PlannerSpec;
+use anyhow::{anyhow, bail, Result};
 use rand::Rng;
 use rand_chacha::ChaCha8Rng;
 
@@ -16,11 +17,29 @@ use rand_chacha::ChaCha8Rng;
 pub struct OraclePlanner {
     /// Most candidates simulated per trial (each is a full grasp execution).
     pub budget: usize,
+    /// Rehearse with MuJoCo's sleeping on (objects at rest are not simulated until touched):
+    /// the rehearsals only search for a candidate; the trial the harness then executes is
+    /// the normal one, so sleeping can change which candidate is picked but never how a
+    /// trial is judged.
+    pub sleep: bool,
 }
 
 impl Default for OraclePlanner {
     fn default() -> Self {
-        OraclePlanner { budget: 60 }
+        OraclePlanner { budget: 60, sleep: true }
+    }
+}
+
+impl OraclePlanner {
+    /// The oracle of a spec: `oracle[:sleep=1|0]`.
+    pub fn from_spec(spec: &PlannerSpec) -> Result<OraclePlanner> {
+        spec.only(&["sleep"])?;
+        let sleep = match spec.options.get("sleep").map(String::as_str) {
+            None | Some("1") => true,
+            Some("0") => false,
+            Some(v) => bail!("--planner {}: sleep={v} must be 1 (rehearse with sleeping) or 0", spec.name),
+        };
+        Ok(OraclePlanner { sleep, ..OraclePlanner::default() })
     }
 }
 
@@ -34,7 +53,7 @@ impl Planner for OraclePlanner {
     }
 
     fn config(&self) -> serde_json::Value {
-        serde_json::json!({ "budget": self.budget })
+        serde_json::json!({ "budget": self.budget, "sleep": self.sleep })
     }
 
     fn plan(&self, input: PlanInput<'_>, rng: &mut ChaCha8Rng) -> Result<Vec<Candidate>> {
@@ -45,7 +64,8 @@ impl Planner for OraclePlanner {
         // The rehearsals that follow are the oracle's own phase (recorded as `other`).
         lap.lap(&mut input.times.sampling);
         // A rehearsal stops once no target is between the pads (it cannot succeed then).
-        let mut rehearsal = Rehearsal::new(sim.scene, ExecConfig { stop_when_hopeless: true, ..*sim.exec })?;
+        let exec = ExecConfig { stop_when_hopeless: true, ..*sim.exec };
+        let mut rehearsal = if self.sleep { Rehearsal::sleeping(sim.scene, exec)? } else { Rehearsal::new(sim.scene, exec)? };
         let mut tried = 0;
         for (sampler, instance, g) in round_robin(all) {
             if tried >= self.budget {

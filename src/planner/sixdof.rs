@@ -35,6 +35,11 @@ pub const THRESHOLD: f64 = 0.8;
 /// instance at once held 10 GB for two workers.
 const CHUNK: usize = 25;
 
+/// Samples refined per trial unless the spec says otherwise: the trial's best 10 by the
+/// first score, what the published suites run (refining every sample took over 8 minutes a
+/// block-normal trial on this machine).
+pub const DEFAULT_REFINE_BEST: usize = 10;
+
 /// The planner.
 pub struct SixDofPlanner {
     sampler: GraspVae,
@@ -46,17 +51,19 @@ pub struct SixDofPlanner {
 
 impl SixDofPlanner {
     /// From a spec: options `sampler`, `evaluator` (weights) and `refine` (the trial's K best
-    /// refined; 0: none).
+    /// refined, default [`DEFAULT_REFINE_BEST`]; 0: none; `all`: every sample).
     pub fn from_spec(spec: &PlannerSpec) -> Result<SixDofPlanner> {
         spec.only(&["sampler", "evaluator", "refine"])?;
         let (sp, ep) = (spec.weights("sampler", "6gn-sampler"), spec.weights("evaluator", "6gn-evaluator"));
         let sampler: GraspVae = load_weights(&spec.name, &sp, "6gn-sampler", "sampler")?;
         let evaluator: GraspEvaluator = load_weights(&spec.name, &ep, "6gn-evaluator", "evaluator")?;
-        let refine_best = match spec.options.get("refine") {
-            None => None,
+        // The default is what the published tables ran: the trial's 10 best samples.
+        let refine_best = match spec.options.get("refine").map(String::as_str) {
+            None => Some(DEFAULT_REFINE_BEST),
+            Some("all") => None,
             Some(v) => match v.parse::<usize>() {
                 Ok(k) => Some(k),
-                Err(_) => bail!("--planner {}: refine={v} must be a whole number of candidates (0: no refinement)", spec.name),
+                Err(_) => bail!("--planner {}: refine={v} must be a whole number of candidates (0: no refinement) or `all`", spec.name),
             },
         };
         Ok(SixDofPlanner { sampler, evaluator, refine: RefineConfig::default(), refine_best, weights: vec![sp, ep] })

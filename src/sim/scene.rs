@@ -225,8 +225,12 @@ fn ready_data(model: &Arc<MjModel>, layout: &Layout) -> MjData<Arc<MjModel>> {
 impl Scene {
     /// Builds and settles the scene of `scenario` with `seed` from the set's kinds.
     pub fn build(scenario: Scenario, seed: u64, kinds: Vec<ObjectKind>, settle: &SettleConfig) -> Result<Scene> {
-        let population = Population { label: scenario.name().to_string(), count: scenario.copies() * kinds.len() };
-        Scene::build_population(population, seed, kinds, settle)
+        Scene::build_population(Scene::population(scenario, kinds.len()), seed, kinds, settle)
+    }
+
+    /// The objects `scenario` drops from a set of `n_kinds` kinds.
+    pub fn population(scenario: Scenario, n_kinds: usize) -> Population {
+        Population { label: scenario.name().to_string(), count: scenario.copies() * n_kinds }
     }
 
     /// Builds and settles `population.count` objects of the set's kinds (whole copies of the
