@@ -17,16 +17,19 @@
     2 kg for one 2 ms step is 0.07 m/s). One servo per finger caps each finger's own speed
     (a servo on the fingers' mean lets one finger run ahead when the other is blocked).
   - lock_finger_*: the spindle's self-locking while the hand holds an opening, a damper
-    -1e6 N s/m x finger speed x ctrl (ctrl 1 = locked, 0 = turning) up to 1000 N: a load on
-    a finger (a pad on the table, an object) moves it by at most its force / 1e6 m/s. The
-    execution locks it once the fingers are at their opening.
+    -1e6 N s/m x finger speed x ctrl (ctrl 1 = locked, 0 = turning): a load on a finger (a
+    pad on the table, an object) moves it by at most its force / 1e6 m/s. The execution locks
+    it once the fingers are at their opening.
   - open_stop_finger_* and close_stop_finger_*: the speed band the spindle lets a finger
-    move in, as two one-sided velocity servos of 2e4 N s/m up to 1000 N whose commands are
-    the band's edges: one pushes back only when the finger opens faster than the upper edge,
+    move in, as two one-sided velocity servos of 2e4 N s/m whose commands are the band's
+    edges: one pushes back only when the finger opens faster than the upper edge,
     the other only when it closes faster than the lower. Squeezing, the band is [-0.05, 0]:
     the motor closes the finger, an object jammed against the pads cannot push it open, and
-    a load cannot drag it closed faster than the hand's speed (faster than a few mm/s of
-    excess, for a force of 1000 N at most). Otherwise the band is [-0.05, 0.05].
+    a load cannot drag it closed faster than the hand's speed. Otherwise the band is
+    [-0.05, 0.05].
+  The lock's and the stops' force limits (1e5 N) are never reached: a saturated damper is
+  integrated explicitly, and 1000 N on 2 kg for one 2 ms step is 1 m/s (with a 1000 N limit
+  the stops of a finger jolted by an object rang at +-0.75 m/s).
   The fingers are coupled by an equality (the spindle moves both). The execution closes a
   position loop around the servos (command = gain x error, capped at the speed limit).
   Reflected inertia of the spindle: armature 2 kg per finger (with a bare 15 g finger
@@ -131,14 +134,14 @@
     <velocity name="act_finger_left" joint="finger_left" kv="1465" forcerange="-70 70" ctrlrange="-0.05 0.05"/>
     <velocity name="act_finger_right" joint="finger_right" kv="1465" forcerange="-70 70" ctrlrange="-0.05 0.05"/>
     <!-- Command: 1 = spindle locked, 0 = turning. Force = -1e6 x ctrl x finger speed. -->
-    <general name="lock_finger_left" joint="finger_left" gaintype="affine" gainprm="0 0 -1e6" forcerange="-1000 1000" ctrlrange="0 1"/>
-    <general name="lock_finger_right" joint="finger_right" gaintype="affine" gainprm="0 0 -1e6" forcerange="-1000 1000" ctrlrange="0 1"/>
+    <general name="lock_finger_left" joint="finger_left" gaintype="affine" gainprm="0 0 -1e6" forcerange="-1e5 1e5" ctrlrange="0 1"/>
+    <general name="lock_finger_right" joint="finger_right" gaintype="affine" gainprm="0 0 -1e6" forcerange="-1e5 1e5" ctrlrange="0 1"/>
     <!-- The speed band the spindle lets each finger move in: stops that act only outside it
          (one-sided velocity servos, command = the band's edge, m/s). -->
-    <velocity name="open_stop_finger_left" joint="finger_left" kv="2e4" forcerange="-1000 0" ctrlrange="-0.05 0.05"/>
-    <velocity name="open_stop_finger_right" joint="finger_right" kv="2e4" forcerange="-1000 0" ctrlrange="-0.05 0.05"/>
-    <velocity name="close_stop_finger_left" joint="finger_left" kv="2e4" forcerange="0 1000" ctrlrange="-0.05 0.05"/>
-    <velocity name="close_stop_finger_right" joint="finger_right" kv="2e4" forcerange="0 1000" ctrlrange="-0.05 0.05"/>
+    <velocity name="open_stop_finger_left" joint="finger_left" kv="2e4" forcerange="-1e5 0" ctrlrange="-0.05 0.05"/>
+    <velocity name="open_stop_finger_right" joint="finger_right" kv="2e4" forcerange="-1e5 0" ctrlrange="-0.05 0.05"/>
+    <velocity name="close_stop_finger_left" joint="finger_left" kv="2e4" forcerange="0 1e5" ctrlrange="-0.05 0.05"/>
+    <velocity name="close_stop_finger_right" joint="finger_right" kv="2e4" forcerange="0 1e5" ctrlrange="-0.05 0.05"/>
   </actuator>
 
   <keyframe>
