@@ -33,13 +33,17 @@ def counts(rs):
     return ", ".join(f"{n} {o.replace('_', ' ')}" for o, n in c.most_common() if o != "success")
 
 
+PHASES = ["move", "pregrasp_wait", "approach", "grasp_wait", "close", "lift", "hold"]
+
+
 def main():
     before_dir, after_dir = Path(sys.argv[1]), Path(sys.argv[2])
     out = ["# The execution-realism change, cell by cell", "",
            f"Before: `{before_dir}` (the published runs, old execution). After: `{after_dir}` (collision reflex, "
            "speed-limited finger drive, piles at rest). Same trial seeds; only trials present in both are compared.", "",
-           "| planner | scenario | trials | success before | success after | outcomes before | outcomes after | reflex trips (phase) | not arrived before | peak finger speed before / after (m/s) | only before / only after | McNemar p |",
-           "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+           "| planner | scenario | trials | success before | success after | outcomes before | outcomes after | reflex trips (phase) | not arrived before | peak finger speed before / after (m/s) | trials over 0.0505 m/s after | scenes not at rest before / re-dropped after / never at rest after | only before / only after | McNemar p |",
+           "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    phase_rows = []
     for tf in sorted(after_dir.glob("*/*/trials.csv")):
         planner, scenario = tf.parent.parent.name, tf.parent.name
         bf = before_dir / planner / scenario / "trials.csv"
@@ -60,9 +64,22 @@ def main():
         not_arrived = sum(r.get("arrived") == "0" for r in rb)
         speeds_a = [float(r["peak_finger_speed"]) for r in ra if r.get("peak_finger_speed")]
         peak_a = f"{max(speeds_a):.4f}" if speeds_a else "-"
+        over = sum(v > 0.0505 for v in speeds_a)
+        frozen_b = sum(r.get("scene_at_rest") == "0" for r in rb)
+        redropped_a = sum(int(r.get("settle_rebuilds") or 0) > 0 for r in ra)
+        never_a = sum(r["outcome"] == "sim_error" and r.get("n_objects") == "0" for r in ra)
         out.append(f"| {planner} | {scenario} | {len(common)} | {sb} ({100*sb/len(common):.1f}%) | {sa} ({100*sa/len(common):.1f}%) | "
-                   f"{counts(rb)} | {counts(ra)} | {trips}" + (f" ({ph})" if ph else "") + f" | {not_arrived} | - / {peak_a} | {only_b} / {only_a} | {mcnemar(only_b, only_a):.2g} |")
-    out += ["", "The old execution recorded the finger speed only while closing, so its peak over every phase is not known (`-`).", ""]
+                   f"{counts(rb)} | {counts(ra)} | {trips}" + (f" ({ph})" if ph else "") + f" | {not_arrived} | - / {peak_a} | {over} | {frozen_b} / {redropped_a} / {never_a} | {only_b} / {only_a} | {mcnemar(only_b, only_a):.2g} |")
+        by_phase = {}
+        for r in ra:
+            for part in filter(None, (r.get("finger_speed_by_phase") or "").split(";")):
+                name, v = part.split("=")
+                by_phase[name] = max(by_phase.get(name, 0.0), float(v))
+        phase_rows.append(f"| {planner} | {scenario} | " + " | ".join(f"{by_phase[p]:.4f}" if p in by_phase else "-" for p in PHASES) + " |")
+    out += ["", "The old execution recorded the finger speed only while closing, so its peak over every phase is not known (`-`).",
+            "A scene not at rest before was frozen in motion after 6 s; after, a pile not at rest after 15 s is dropped again (up to 3 times), and one that never rests is a `sim_error` trial.", "",
+            "Fastest finger per phase after, m/s (the hand's limit is 0.05):", "",
+            "| planner | scenario | " + " | ".join(PHASES) + " |", "|---|---|" + "---|" * len(PHASES)] + phase_rows + [""]
     print("\n".join(out))
 
 
