@@ -17,26 +17,29 @@ use rand_chacha::ChaCha8Rng;
 pub struct OraclePlanner {
     /// Most candidates simulated per trial (each is a full grasp execution).
     pub budget: usize,
-    /// Rehearse with MuJoCo's sleeping on (objects at rest are not simulated until touched):
-    /// the rehearsals only search for a candidate; the trial the harness then executes is
-    /// the normal one, so sleeping can change which candidate is picked but never how a
-    /// trial is judged.
+    /// Rehearse with MuJoCo's sleeping on (objects at rest are not simulated until touched),
+    /// `oracle:sleep=1`: the rehearsals only search for a candidate and the trial the harness
+    /// then executes is the normal one, so sleeping can change which candidate is picked but
+    /// never how a trial is judged. Off by default: 4.3x faster, but on 120 trials (seed 2,
+    /// results/speed/oracle-sleep) 4 candidates that succeeded in a sleeping rehearsal failed
+    /// when executed (3 collisions, 1 slip), all against the oracle; without sleeping a
+    /// rehearsal is the trial's own physics, so the ceiling is exact.
     pub sleep: bool,
 }
 
 impl Default for OraclePlanner {
     fn default() -> Self {
-        OraclePlanner { budget: 60, sleep: true }
+        OraclePlanner { budget: 60, sleep: false }
     }
 }
 
 impl OraclePlanner {
-    /// The oracle of a spec: `oracle[:sleep=1|0]`.
+    /// The oracle of a spec: `oracle[:sleep=0|1]`.
     pub fn from_spec(spec: &PlannerSpec) -> Result<OraclePlanner> {
         spec.only(&["sleep"])?;
         let sleep = match spec.options.get("sleep").map(String::as_str) {
-            None | Some("1") => true,
-            Some("0") => false,
+            Some("1") => true,
+            None | Some("0") => false,
             Some(v) => bail!("--planner {}: sleep={v} must be 1 (rehearse with sleeping) or 0", spec.name),
         };
         Ok(OraclePlanner { sleep, ..OraclePlanner::default() })
