@@ -20,7 +20,7 @@ pub struct OraclePlanner {
     /// Rehearse with MuJoCo's sleeping on (objects at rest are not simulated until touched),
     /// `oracle:sleep=1`: the rehearsals only search for a candidate and the trial the harness
     /// then executes is the normal one, so sleeping can change which candidate is picked but
-    /// never how a trial is judged. Off by default: 4.3x faster, but on 120 trials (seed 2,
+    /// never how a trial is judged. Off by default: 4.7x faster, but on 120 trials (seed 2,
     /// results/speed/oracle-sleep) 4 candidates that succeeded in a sleeping rehearsal failed
     /// when executed (3 collisions, 1 slip), all against the oracle; without sleeping a
     /// rehearsal is the trial's own physics, so the ceiling is exact.
