@@ -7,7 +7,7 @@
   collides with the table and objects (contype 1, conaffinity 3) but not with itself.
   Control: joint-space position servos with gravity compensation (body gravcomp). The Franka
   Hand moves both fingers with one self-locking spindle: a speed-limited drive with a force
-  limit that loads cannot backdrive. Modelled per finger by two actuators:
+  limit that loads cannot backdrive. Modelled per finger by four actuators:
   - act_finger_*: a velocity servo whose command is the finger speed (at most 0.05 m/s, the
     hand's limit; the execution commands 0.0475) and whose force saturates at 70 N per finger
     (the hand's continuous grasp force). kv = 1465 N s/m: stalled at the 0.0475 m/s command
@@ -146,6 +146,6 @@
 
   <keyframe>
     <key name="ready" qpos="0 -0.78539816 0 -2.35619449 0 1.57079633 0.78539816 0.04 0.04"
-         ctrl="0 -0.78539816 0 -2.35619449 0 1.57079633 0.78539816 0 0 1 1"/>
+         ctrl="0 -0.78539816 0 -2.35619449 0 1.57079633 0.78539816 0 0 1 1 0.05 0.05 -0.05 -0.05"/>
   </keyframe>
 </mujoco>

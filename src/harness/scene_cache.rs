@@ -14,7 +14,8 @@ use crate::sim::scenario::Scenario;
 use crate::sim::scene::{Scene, SettleConfig, SettleStats};
 use anyhow::Result;
 use std::collections::HashMap;
-use std::sync::{Arc, Mutex};
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::{Arc, Mutex, MutexGuard};
 
 /// What settling one scene gave.
 enum Settled {
@@ -28,14 +29,18 @@ enum Settled {
 #[derive(Default)]
 pub struct SceneCache {
     scenes: Mutex<HashMap<(Scenario, u64), Arc<Settled>>>,
-    /// Scenes settled, scenes restored.
-    counts: Mutex<(usize, usize)>,
+    /// Scenes restored for a later planner.
+    restored: AtomicUsize,
 }
 
 impl SceneCache {
+    fn scenes(&self) -> Result<MutexGuard<'_, HashMap<(Scenario, u64), Arc<Settled>>>> {
+        self.scenes.lock().map_err(|_| anyhow::anyhow!("a worker panicked"))
+    }
+
     /// The scene of `scenario` and `seed`: settled now if no pair met it before, else restored.
     pub fn scene(&self, scenario: Scenario, seed: u64, kinds: &[ObjectKind], settle: &SettleConfig) -> Result<Scene> {
-        let known = self.scenes.lock().map_err(|_| anyhow::anyhow!("a worker panicked"))?.get(&(scenario, seed)).cloned();
+        let known = self.scenes()?.get(&(scenario, seed)).cloned();
         let Some(settled) = known else {
             let built = Scene::build(scenario, seed, kinds.to_vec(), settle);
             let entry = match &built {
@@ -45,11 +50,10 @@ impl SceneCache {
                     None => return built,
                 },
             };
-            self.scenes.lock().map_err(|_| anyhow::anyhow!("a worker panicked"))?.insert((scenario, seed), Arc::new(entry));
-            self.counts.lock().map_err(|_| anyhow::anyhow!("a worker panicked"))?.0 += 1;
+            self.scenes()?.insert((scenario, seed), Arc::new(entry));
             return built;
         };
-        self.counts.lock().map_err(|_| anyhow::anyhow!("a worker panicked"))?.1 += 1;
+        self.restored.fetch_add(1, Ordering::Relaxed);
         match &*settled {
             Settled::Ok { qpos, target_kind, target_instances, stats } => {
                 let mut scene = Scene::restore_population(Scene::population(scenario, kinds.len()), seed, kinds.to_vec(), qpos, target_kind, target_instances.clone())?;
@@ -62,6 +66,7 @@ impl SceneCache {
 
     /// (scenes settled, scenes restored) so far.
     pub fn counts(&self) -> (usize, usize) {
-        self.counts.lock().map(|c| *c).unwrap_or_default()
+        let settled = self.scenes.lock().map(|s| s.len()).unwrap_or_default();
+        (settled, self.restored.load(Ordering::Relaxed))
     }
 }

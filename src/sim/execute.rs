@@ -513,24 +513,19 @@ impl<M: ModelType> Stepper<'_, '_, M> {
     /// One step towards arm target `q` moving at `qdot`.
     fn step(&mut self, q: &[f64; 7], qdot: &[f64; 7]) -> Result<(), Stop> {
         self.layout.set_arm_target(self.data, q, qdot);
-        let speed = match self.fingers {
-            Fingers::To(opening) => {
-                // Self-locking: the spindle locks once the fingers are at the opening and
-                // turns again only when they are told to move (or a load crept them away).
-                let error = (opening - self.layout.finger_opening(self.data)).abs();
-                self.locked = if self.locked { error < FINGER_UNLOCK_ERROR } else { error < FINGER_LOCK_ERROR };
-                FINGER_POSITION_GAIN * (opening - self.layout.finger_opening(self.data))
-            }
-            Fingers::Squeeze => -FINGER_COMMAND_SPEED,
-        };
         // A self-locking spindle turns only when its motor turns it: held at an opening, the
-        // fingers are locked both ways; squeezing, they can close no faster than the hand's
-        // speed and cannot be pushed open.
-        let band = match self.fingers {
-            Fingers::To(_) => (-FINGER_SPEED, FINGER_SPEED),
+        // fingers are locked both ways (from when they reach it until a command or a load
+        // moves them away); squeezing, they can close no faster than the hand's speed and
+        // cannot be pushed open.
+        let (speed, band) = match self.fingers {
+            Fingers::To(opening) => {
+                let error = opening - self.layout.finger_opening(self.data);
+                self.locked = error.abs() < if self.locked { FINGER_UNLOCK_ERROR } else { FINGER_LOCK_ERROR };
+                (FINGER_POSITION_GAIN * error, (-FINGER_SPEED, FINGER_SPEED))
+            }
             Fingers::Squeeze => {
                 self.locked = false;
-                (-FINGER_SPEED, 0.0)
+                (-FINGER_COMMAND_SPEED, (-FINGER_SPEED, 0.0))
             }
         };
         self.layout.set_finger_speed(self.data, speed);
