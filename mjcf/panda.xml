@@ -19,7 +19,11 @@
   - lock_finger_*: the spindle's self-locking while the hand holds an opening, a damper
     -1e6 N s/m x finger speed x ctrl (ctrl 1 = locked, 0 = turning): a load on a finger (a
     pad on the table, an object) moves it by at most its force / 1e6 m/s. The execution locks
-    it once the fingers are at their opening.
+    it once the fingers are at their opening, and while squeezing once both fingers have
+    stalled on an object for 10 ms (a jolt of the object cannot kick a finger: a one-sided
+    stop that is not pushing at a step's start is integrated explicitly for that step) until
+    the locks, not the object, take a quarter of the drive's force (the object slipped: the
+    motor closes on).
   - open_stop_finger_* and close_stop_finger_*: the speed band the spindle lets a finger
     move in, as two one-sided velocity servos of 2e4 N s/m whose commands are the band's
     edges: one pushes back only when the finger opens faster than the upper edge,

@@ -483,14 +483,26 @@ struct Stepper<'d, 'o, M: ModelType> {
     observer: &'d mut StepObserver<'o, M>,
     /// What the fingers are doing.
     fingers: Fingers,
-    /// Whether the spindle is locked at the opening of [`Fingers::To`].
+    /// Whether the spindle is locked: at the opening of [`Fingers::To`], or with the
+    /// fingers stalled on an object while squeezing.
     locked: bool,
+    /// Steps both fingers have been stalled while squeezing.
+    stalled_steps: usize,
 }
 
 /// Finger position error under which the spindle locks at its opening, m.
 const FINGER_LOCK_ERROR: f64 = 2e-5;
 /// Finger position error over which a locked spindle turns again, m.
 const FINGER_UNLOCK_ERROR: f64 = 2e-4;
+/// Finger speed under which squeezing fingers count as stalled, m/s.
+const SQUEEZE_STALL_SPEED: f64 = 1e-3;
+/// Steps both squeezing fingers must stay stalled before the spindle locks (10 ms at 2 ms).
+const SQUEEZE_LOCK_STEPS: usize = 5;
+/// Share of the drive's force the lock may take before a locked squeezing spindle turns
+/// again: more means the object no longer holds the fingers back (it slipped or left), so
+/// the motor closes them onto it. The two fingers' lock forces are summed: an object
+/// jolted sideways pushes one finger open and drags the other closed, which cancels.
+const SQUEEZE_UNLOCK_SHARE: f64 = 0.25;
 
 /// The finger drive's task.
 #[derive(Clone, Copy)]
@@ -515,8 +527,9 @@ impl<M: ModelType> Stepper<'_, '_, M> {
         self.layout.set_arm_target(self.data, q, qdot);
         // A self-locking spindle turns only when its motor turns it: held at an opening, the
         // fingers are locked both ways (from when they reach it until a command or a load
-        // moves them away); squeezing, they can close no faster than the hand's speed and
-        // cannot be pushed open.
+        // moves them away); squeezing, they close no faster than the hand's speed, cannot be
+        // pushed open, and a finger stalled on an object is locked where it stands (a jolt
+        // of the object cannot kick it) until the object no longer holds it back.
         let (speed, band) = match self.fingers {
             Fingers::To(opening) => {
                 let error = opening - self.layout.finger_opening(self.data);
@@ -524,7 +537,15 @@ impl<M: ModelType> Stepper<'_, '_, M> {
                 (FINGER_POSITION_GAIN * error, (-FINGER_SPEED, FINGER_SPEED))
             }
             Fingers::Squeeze => {
-                self.locked = false;
+                if self.locked {
+                    let limit = 2.0 * self.layout.finger_force_limit;
+                    self.locked = self.layout.finger_lock_force(self.data) <= SQUEEZE_UNLOCK_SHARE * limit;
+                    self.stalled_steps = 0;
+                } else {
+                    let stalled = self.layout.finger_speed(self.data) < SQUEEZE_STALL_SPEED;
+                    self.stalled_steps = if stalled { self.stalled_steps + 1 } else { 0 };
+                    self.locked = self.stalled_steps >= SQUEEZE_LOCK_STEPS;
+                }
                 (-FINGER_COMMAND_SPEED, (-FINGER_SPEED, 0.0))
             }
         };
@@ -589,6 +610,7 @@ impl<M: ModelType> Stepper<'_, '_, M> {
     /// passes. The drive goes on squeezing through the lift and the hold.
     fn close(&mut self, q: &[f64; 7], cfg: &ExecConfig) -> Result<(), Stop> {
         self.fingers = Fingers::Squeeze;
+        (self.locked, self.stalled_steps) = (false, 0);
         let n = (cfg.t_close_max / self.dt).round() as usize;
         let window = (0.03 / self.dt).round() as usize;
         let mut stalled = 0;
@@ -637,7 +659,7 @@ pub fn execute_observed<M: ModelType>(
     let open = ((width + cfg.open_margin) / 2.0).min(FINGER_MAX);
     observer(data, 0);
     let mon = Monitor { diag: ExecDiagnostics::default(), reflex: cfg.reflex, recent: LoadWindow::new(dt) };
-    let mut run = Stepper { data, layout, dt, steps: 0, mon, fingers: Fingers::To(open), locked: false, observer };
+    let mut run = Stepper { data, layout, dt, steps: 0, mon, fingers: Fingers::To(open), locked: false, stalled_steps: 0, observer };
     let result = (|| -> Result<(Outcome, Option<usize>), Stop> {
         let pregrasp_tcp = offset_along_approach(&plan.tcp, cfg.pregrasp_distance);
         run.follow(cfg.t_move, |s| lerp(&start, &plan.pregrasp, smoothstep(s)))?;

@@ -228,6 +228,11 @@ impl Layout {
         self.finger_act.iter().all(|&a| data.actuator_force()[a].abs() >= 0.98 * self.finger_force_limit)
     }
 
+    /// The force both fingers' spindle locks apply together, N (positive holds them open).
+    pub fn finger_lock_force<M: ModelType>(&self, data: &MjData<M>) -> f64 {
+        self.finger_lock.iter().map(|&a| data.actuator_force()[a]).sum()
+    }
+
     /// The faster finger's speed, m/s.
     pub fn finger_speed<M: ModelType>(&self, data: &MjData<M>) -> f64 {
         let v = data.qvel();
