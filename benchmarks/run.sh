@@ -33,5 +33,5 @@ echo "== candidates and collision flags of one scene (results/inspect/), sample 
 [ -f results/sample_quality/block-dense/summary.csv ] ||
   "$BIN" sample-quality --scenario block-dense --scenes 5 --seed 1 --candidates 10 --jobs "$JOBS" --out results/sample_quality/block-dense
 
-echo "== trial time breakdown (results/bench/trial_breakdown.md)"
-python3 benchmarks/trial_breakdown.py
+echo "== trial time breakdown of the published paper-sim runs (results/bench/trial_breakdown.md)"
+python3 benchmarks/trial_breakdown.py results/paper-sim/runs --out results/bench/trial_breakdown.md
