@@ -1,13 +1,15 @@
 //! Collection speed: labelled grasps per second over the training density mix, with the
 //! shortcuts (MuJoCo sleeping, stop once no target is between the pads) against full arm
 //! execution, measured in the same run on the same arrangements, and where the worker time
-//! goes (collection phases and MuJoCo's own stage timers). Writes
-//! results/bench/collect_speed.csv. Run: `cargo bench --bench collect_speed [-- ARRANGEMENTS JOBS]`.
+//! goes (collection phases and MuJoCo's own stage timers), and per execution phase what MuJoCo
+//! simulated (steps, microseconds a step, awake trees and dofs, islands, constraints,
+//! contacts). Writes results/bench/collect_speed.csv and collect_profile.csv. Run: `cargo bench --bench collect_speed [-- ARRANGEMENTS JOBS]`.
 use clutterbench::dataset::arrangement::World;
 use clutterbench::dataset::collect::{self, CollectRequest};
 use clutterbench::dataset::{CollectConfig, Shard};
 use clutterbench::objects::{library_dir, load_set};
 use clutterbench::sim::scenario::Scenario;
+use clutterbench::sim::step_profile;
 
 fn main() -> anyhow::Result<()> {
     let args: Vec<usize> = std::env::args().skip(1).filter_map(|a| a.parse().ok()).collect();
@@ -18,12 +20,22 @@ fn main() -> anyhow::Result<()> {
     let world = World { camera: Default::default(), settle: Default::default(), exec: Default::default() };
     let tmp = std::env::temp_dir().join(format!("cb_collect_speed_{}", std::process::id()));
     let mut csv = String::from("variant,arrangements,jobs,grasps,positives,wall_s,grasps_per_s,phase,worker_s,share\n");
+    let mut profile_csv = String::new();
     let mut rates = Vec::new();
     for (variant, shortcut, sleep) in [("shortcuts", true, true), ("sleep_only", false, true), ("full", false, false)] {
         let config = CollectConfig { arrangements, shortcut, sleep, ..Default::default() };
         let out = tmp.join(variant);
         let _ = std::fs::remove_dir_all(&out);
+        step_profile::enable();
         let s = collect::run(&CollectRequest { config, shard: Shard::ALL, out, jobs, blocks: &blocks, world: world.clone(), on_collected: None, completion: None })?;
+        let profile = step_profile::take();
+        for (k, line) in profile.csv().lines().enumerate() {
+            if k == 0 && profile_csv.is_empty() {
+                profile_csv.push_str(&format!("variant,executions,{line}\n"));
+            } else if k > 0 {
+                profile_csv.push_str(&format!("{variant},{},{line}\n", profile.executions));
+            }
+        }
         let rate = s.new_candidates as f64 / s.seconds;
         rates.push((variant, rate));
         println!("{variant}: {} grasps in {:.1} s = {rate:.2} grasps/s on {jobs} workers, {} positive", s.new_candidates, s.seconds, s.positives);
@@ -38,6 +50,9 @@ fn main() -> anyhow::Result<()> {
     let _ = std::fs::remove_dir_all(&tmp);
     let path = root.join("results/bench/collect_speed.csv");
     std::fs::write(&path, csv)?;
+    println!("wrote {}", path.display());
+    let path = root.join("results/bench/collect_profile.csv");
+    std::fs::write(&path, profile_csv)?;
     println!("wrote {}", path.display());
     Ok(())
 }

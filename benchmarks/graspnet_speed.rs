@@ -55,7 +55,7 @@ fn main() -> anyhow::Result<()> {
     let vae = GraspVae::new(clutterbench::train::optim::SeededInit::var_builder(&vm2, 2, &dev), &cfg)?;
     let mut opt2 = AdamW::new(vm2.all_vars(), ParamsAdamW { lr: 2e-4, weight_decay: 0.0, ..Default::default() })?;
     let eps = Tensor::zeros((batch, cfg.latent), DType::F32, &dev)?;
-    let (res, vae_s) = secs(|| (0..steps).try_for_each(|_| opt2.backward_step(&vae.loss(&xyz, &r, &t, &eps)?)));
+    let (res, vae_s) = secs(|| (0..steps).try_for_each(|_| opt2.backward_step(&vae.loss(&xyz, &r, &t, &eps, clutterbench::nn::graspnet::KL_WEIGHT)?)));
     res?;
 
     let per = |s: f64| (batch * steps) as f64 / s;

@@ -5,6 +5,7 @@
 //! watches the external load on the arm and ends the trial as `collision` when it trips.
 use super::ik::ArmIk;
 use super::reflex::{external_load, ExternalLoad, LoadAxis, ReflexConfig};
+use super::step_profile::{self, StepProfile};
 use super::world::{Layout, FINGER_COMMAND_SPEED, FINGER_MAX, FINGER_POSITION_GAIN, FINGER_SPEED, READY_Q};
 use crate::math::Pose;
 use mujoco_rs::prelude::*;
@@ -12,6 +13,7 @@ use mujoco_rs::wrappers::mj_model::traits::ModelType;
 use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3};
 use serde::{Deserialize, Serialize};
 use std::fmt;
+use std::time::Instant;
 
 /// How a trial ended.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
@@ -34,11 +36,14 @@ pub enum Outcome {
     /// The collision reflex stopped the arm: an external joint torque or end-effector
     /// wrench crossed its threshold, and the grasp was over.
     Collision,
+    /// The planner failed on this trial (its error, or an external planner that exited,
+    /// hung or replied with something malformed; set by the harness, message in errors.log).
+    PlannerError,
 }
 
 impl Outcome {
     /// Every outcome, in report order.
-    pub const ALL: [Outcome; 8] = [Outcome::Success, Outcome::WrongObject, Outcome::Empty, Outcome::IkFailed, Outcome::Slipped, Outcome::SimError, Outcome::NoGrasp, Outcome::Collision];
+    pub const ALL: [Outcome; 9] = [Outcome::Success, Outcome::WrongObject, Outcome::Empty, Outcome::IkFailed, Outcome::Slipped, Outcome::SimError, Outcome::NoGrasp, Outcome::Collision, Outcome::PlannerError];
 
     /// The CSV name.
     pub fn name(self) -> &'static str {
@@ -51,6 +56,7 @@ impl Outcome {
             Outcome::SimError => "sim_error",
             Outcome::NoGrasp => "no_grasp",
             Outcome::Collision => "collision",
+            Outcome::PlannerError => "planner_error",
         }
     }
 
@@ -202,7 +208,8 @@ impl Phase {
         }
     }
 
-    fn index(self) -> usize {
+    /// Position in [`Phase::ALL`].
+    pub fn index(self) -> usize {
         self as usize
     }
 }
@@ -488,6 +495,8 @@ struct Stepper<'d, 'o, M: ModelType> {
     locked: bool,
     /// Steps both fingers have been stalled while squeezing.
     stalled_steps: usize,
+    /// This execution's step profile, when [`step_profile`] is enabled.
+    profile: Option<(StepProfile, Instant)>,
 }
 
 /// Finger position error under which the spindle locks at its opening, m.
@@ -553,6 +562,11 @@ impl<M: ModelType> Stepper<'_, '_, M> {
         self.layout.set_finger_spindle(self.data, self.locked, band);
         self.data.step();
         self.steps += 1;
+        if let Some((p, last)) = self.profile.as_mut() {
+            let now = Instant::now();
+            p.record(self.mon.diag.last_phase, (now - *last).as_secs_f64(), self.data);
+            *last = now;
+        }
         let trip = self.mon.observe(self.data, self.layout);
         (self.observer)(self.data, self.steps);
         if self.steps % 25 == 0 && unstable(self.data) {
@@ -659,7 +673,7 @@ pub fn execute_observed<M: ModelType>(
     let open = ((width + cfg.open_margin) / 2.0).min(FINGER_MAX);
     observer(data, 0);
     let mon = Monitor { diag: ExecDiagnostics::default(), reflex: cfg.reflex, recent: LoadWindow::new(dt) };
-    let mut run = Stepper { data, layout, dt, steps: 0, mon, fingers: Fingers::To(open), locked: false, stalled_steps: 0, observer };
+    let mut run = Stepper { data, layout, dt, steps: 0, mon, fingers: Fingers::To(open), locked: false, stalled_steps: 0, profile: step_profile::start(), observer };
     let result = (|| -> Result<(Outcome, Option<usize>), Stop> {
         let pregrasp_tcp = offset_along_approach(&plan.tcp, cfg.pregrasp_distance);
         run.follow(cfg.t_move, |s| lerp(&start, &plan.pregrasp, smoothstep(s)))?;
@@ -705,6 +719,7 @@ pub fn execute_observed<M: ModelType>(
             (Outcome::Collision, None)
         }
     };
+    step_profile::finish(run.profile.take());
     Execution { outcome, held_instance, steps: run.steps, diagnostics: run.mon.diag }
 }
 

@@ -15,4 +15,5 @@ pub mod reflex;
 pub mod rehearsal;
 pub mod scenario;
 pub mod scene;
+pub mod step_profile;
 pub mod timers;
