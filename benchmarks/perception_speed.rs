@@ -75,6 +75,7 @@ fn observe(spheres: &[(Point3<f64>, f64)]) -> Observation {
         world_from_camera: cam,
         depth,
         instance_mask: mask,
+        rgb: vec![0; 3 * 640 * 480],
         clouds,
         target_instances: vec![0, 1, 2],
         table_height: 0.0,

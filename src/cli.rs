@@ -330,6 +330,29 @@ pub enum Command {
     Scenarios(ObjectArgs),
     /// Build, settle and render one scene; write scene.xml, rgb.png, depth.png, mask.png, scene.json.
     Scene(SceneArgs),
+    /// Write one trial's observation exactly as an external planner receives it
+    /// (OUT/observation.msg, docs/planner-protocol.md), for developing a planner offline.
+    Observe {
+        /// Scenario name (see `clutterbench scenarios`).
+        #[arg(long)]
+        scenario: Scenario,
+        /// Base seed, as `run --seed`.
+        #[arg(long)]
+        seed: u64,
+        /// Trial index, as in trials.csv.
+        #[arg(long)]
+        trial: u64,
+        /// Candidates per target instance, as `run --candidates`.
+        #[arg(long, default_value_t = 100)]
+        candidates: usize,
+        /// Output folder (created if missing).
+        #[arg(long)]
+        out: PathBuf,
+        #[command(flatten)]
+        objects: ObjectArgs,
+        #[command(flatten)]
+        camera: CameraArgs,
+    },
     /// Collect labelled grasp attempts on random clutter of the training blocks (resumable
     /// per arrangement): OUT/manifest.json, arrangements.jsonl, candidates.csv.
     Collect {
@@ -792,6 +815,21 @@ pub fn run(cli: Cli) -> Result<()> {
                 let n = objects.load(s)?.len();
                 println!("{:<14} {:<7} {:>7} {:>8}", s.name(), s.object_set(), s.copies(), n * s.copies());
             }
+            Ok(())
+        }
+        Command::Observe { scenario, seed, trial, candidates, out, objects, camera } => {
+            use clutterbench::harness::trial::trial_seed;
+            use clutterbench::planner::{protocol, TrialInfo};
+            let scene_seed = trial_seed(seed, scenario, trial);
+            let scene = Scene::build(scenario, scene_seed, objects.load(scenario)?, &SettleConfig::default())?;
+            let mut rehearsal = clutterbench::sim::rehearsal::Rehearsal::new(&scene, Default::default())?;
+            let (_, obs) = scene.observe(rehearsal.data_mut(), &camera.config())?;
+            let info = TrialInfo { scenario: scenario.name(), index: trial, seed: scene_seed };
+            let bytes = protocol::plan_message(&obs, &info, candidates);
+            std::fs::create_dir_all(&out).with_context(|| format!("creating {}", out.display()))?;
+            let path = out.join("observation.msg");
+            clutterbench::report::write_atomic(&path, &bytes)?;
+            eprintln!("{scenario} trial {trial} (seed {scene_seed}): {} targets, {} instances seen; wrote {} ({} bytes)", obs.target_instances.len(), obs.clouds.len(), path.display(), bytes.len());
             Ok(())
         }
         Command::Scene(args) => {

@@ -61,6 +61,8 @@ pub struct Observation {
     pub depth: Vec<f32>,
     /// Instance id per pixel, row-major; [`NO_INSTANCE`] where no object is seen.
     pub instance_mask: Vec<i32>,
+    /// Colour per pixel, row-major RGB (3 bytes a pixel).
+    pub rgb: Vec<u8>,
     /// Per visible instance, its world-frame point cloud (instances sorted by id).
     pub clouds: Vec<InstanceCloud>,
     /// The instances of the target kind (every instance of that kind in the scene,

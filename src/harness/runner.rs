@@ -13,7 +13,7 @@ use super::records::{append_error, read_trials, summarize, write_summary, TrialR
 use super::trial::{run_trial, trial_seed, TrialContext};
 use super::trial_set::TrialSet;
 use crate::objects::ObjectKind;
-use crate::planner::{PlanConfig, Planner};
+use crate::planner::{PlanConfig, Planner, PlannerFailure};
 use crate::report::table::SummaryRow;
 use crate::sim::camera::CameraConfig;
 use crate::sim::error::SimError;
@@ -92,7 +92,8 @@ impl RunRequest<'_> {
     }
 }
 
-/// Runs trial `i`; a simulation failure becomes a `sim_error` row and its message.
+/// Runs trial `i`; a simulation failure becomes a `sim_error` row and its message, a
+/// planner's failure a `planner_error` row.
 fn trial_row(ctx: &TrialContext<'_>, i: u64) -> Result<(TrialRecord, Option<String>)> {
     match run_trial(ctx, i) {
         Ok(rec) if rec.outcome == Outcome::SimError => Ok((rec, Some("MuJoCo flagged an instability while executing the grasp".to_string()))),
@@ -100,6 +101,11 @@ fn trial_row(ctx: &TrialContext<'_>, i: u64) -> Result<(TrialRecord, Option<Stri
         Err(e) if e.downcast_ref::<SimError>().is_some() => {
             let mut rec = TrialRecord::new(ctx.scenario.name(), ctx.label, i, trial_seed(ctx.base_seed, ctx.scenario, i));
             rec.set_outcome(Outcome::SimError);
+            Ok((rec, Some(format!("{e:#}"))))
+        }
+        Err(e) if e.downcast_ref::<PlannerFailure>().is_some() => {
+            let mut rec = TrialRecord::new(ctx.scenario.name(), ctx.label, i, trial_seed(ctx.base_seed, ctx.scenario, i));
+            rec.set_outcome(Outcome::PlannerError);
             Ok((rec, Some(format!("{e:#}"))))
         }
         Err(e) => Err(e),
@@ -124,6 +130,7 @@ pub fn run(req: &RunRequest<'_>) -> Result<SummaryRow> {
     let done: std::collections::BTreeSet<u64> = existing.iter().map(|r| r.trial).collect();
     let todo: Vec<u64> = req.trials.iter().filter(|i| !done.contains(i)).collect();
 
+    req.planner.set_output_dir(&req.out);
     let ctx = TrialContext {
         scenario: req.scenario,
         base_seed: req.seed,

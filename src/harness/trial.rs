@@ -10,7 +10,7 @@ use super::records::TrialRecord;
 use super::scene_cache::SceneCache;
 use crate::math::{pos, quat_wxyz, Pose};
 use crate::objects::ObjectKind;
-use crate::planner::{PlanConfig, PlanInput, PlanTimes, Planner, Privileged};
+use crate::planner::{PlanConfig, PlanInput, PlanTimes, Planner, PlannerFailure, Privileged, TrialInfo};
 use crate::sim::disturbance::disturbance;
 use crate::rng;
 use crate::sim::camera::CameraConfig;
@@ -74,7 +74,12 @@ pub fn run_trial(ctx: &TrialContext<'_>, index: u64) -> Result<TrialRecord> {
     let mut times = PlanTimes::default();
     let candidates = ctx
         .planner
-        .plan(PlanInput { obs: &obs, config: ctx.plan, privileged, times: &mut times }, &mut planner_rng)
+        .plan(PlanInput { obs: &obs, config: ctx.plan, privileged, times: &mut times, trial: TrialInfo { scenario: ctx.scenario.name(), index, seed } }, &mut planner_rng)
+        .map_err(|e| match e.downcast::<PlannerFailure>() {
+            Ok(f) => anyhow::Error::new(f),
+            // A built-in planner's error is a failure of this trial too, not of the run.
+            Err(e) => anyhow::Error::new(PlannerFailure(format!("{e:#}"))),
+        })
         .with_context(|| format!("planner '{}' failed on trial {index}", ctx.planner.name()))?;
     let plan_ms = t1.elapsed().as_secs_f64() * 1e3;
 

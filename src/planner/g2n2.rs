@@ -166,7 +166,7 @@ mod tests {
         let scene = Scene::build(Scenario::BlockNormal, 11, test_kinds::three(), &SettleConfig::default()).unwrap();
         let (_, obs) = scene.observe(&mut scene.settled_data(), &CameraConfig { width: 160, height: 120, ..Default::default() }).unwrap();
         let mut times = PlanTimes::default();
-        let input = PlanInput { obs: &obs, config: PlanConfig { candidates_per_instance: 40 }, privileged: None, times: &mut times };
+        let input = PlanInput { obs: &obs, config: PlanConfig { candidates_per_instance: 40 }, privileged: None, times: &mut times, trial: Default::default() };
         let ranked = planner.plan(input, &mut crate::rng::stream(5)).unwrap();
         assert!(ranked.len() > SCORE_CHUNK, "{} candidates: too few to span two chunks", ranked.len());
         assert!(times.completion > 0.0 && times.network > 0.0 && times.sampling > 0.0, "{times:?}");

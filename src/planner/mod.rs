@@ -19,15 +19,19 @@ use rand_chacha::ChaCha8Rng;
 use std::path::PathBuf;
 use std::time::Instant;
 
+pub mod external;
 mod g2n2;
 mod gsp;
 mod oracle;
+pub mod protocol;
 mod random;
 pub mod sampling;
 mod sixdof;
 pub mod spec;
 
+pub use external::ExternalPlanner;
 pub use g2n2::G2N2Planner;
+pub use protocol::TrialInfo;
 pub use gsp::{collision_free_first, scene_collider, GspPlanner};
 pub use oracle::OraclePlanner;
 pub use random::RandomPlanner;
@@ -124,7 +128,22 @@ pub struct PlanInput<'a> {
     pub privileged: Option<Privileged<'a>>,
     /// Where the planner books its time.
     pub times: &'a mut PlanTimes,
+    /// Which trial this is (scenario, index, seed).
+    pub trial: TrialInfo,
 }
+
+/// A planner's failure on one trial (its own error, or an external planner's fault): the
+/// trial becomes a `planner_error` row with this message, and the run goes on.
+#[derive(Debug, Clone)]
+pub struct PlannerFailure(pub String);
+
+impl std::fmt::Display for PlannerFailure {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.0)
+    }
+}
+
+impl std::error::Error for PlannerFailure {}
 
 /// A grasp planner.
 pub trait Planner: Send + Sync {
@@ -145,10 +164,14 @@ pub trait Planner: Send + Sync {
     fn weights(&self) -> Vec<PathBuf> {
         Vec::new()
     }
+
+    /// The run's output folder, given before its trials (an external planner keeps its
+    /// processes' stderr there).
+    fn set_output_dir(&self, _dir: &std::path::Path) {}
 }
 
 /// Every planner: (name, one-line description).
-pub const PLANNERS: [(&str, &str); 10] = [
+pub const PLANNERS: [(&str, &str); 11] = [
     ("random", "floor: uniform (GSP-sampler) 6-DoF candidates on the target clouds, one picked at random"),
     ("oracle", "ceiling: every sampler's candidates rehearsed in a copy of the simulation (PRIVILEGED)"),
     ("gsp", "GSP: uniform candidates, GSP score of the target's grasp-frame grid, best collision-free first"),
@@ -159,6 +182,7 @@ pub const PLANNERS: [(&str, &str); 10] = [
     ("g2n2-fcn", "ablation FCN: g2n2 with fully connected layers instead of the graph network"),
     ("g2n2-gcn", "ablation GCN: g2n2 with GCN layers instead of GENConv"),
     ("6gn", "6-DoF GraspNet-style: VAE samples on the target cloud, evaluator refinement, best collision-free first"),
+    ("external", "any planner in another process: external:cmd=COMMAND[,timeout=SECONDS,name=LABEL] (docs/planner-protocol.md)"),
 ];
 
 /// Builds a planner from a spec, `NAME[:KEY=VALUE,...]` (see [`spec`]): learned planners
@@ -175,6 +199,7 @@ pub fn by_name(spec: &str) -> Result<Box<dyn Planner>> {
         "gsp-as" => Box::new(GspPlanner::from_spec(&spec, true)?),
         n if G2N2Planner::NAMES.contains(&n) => Box::new(G2N2Planner::from_spec(&spec)?),
         "6gn" => Box::new(SixDofPlanner::from_spec(&spec)?),
+        "external" => Box::new(ExternalPlanner::from_spec(&spec)?),
         name => bail!(
             "unknown planner '{name}' (--planner); known: {}",
             PLANNERS.iter().map(|p| p.0).collect::<Vec<_>>().join(", ")

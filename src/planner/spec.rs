@@ -24,9 +24,9 @@ impl PlannerSpec {
             bail!("--planner '{s}': no planner name (expected NAME[:KEY=VALUE,...], e.g. g2n2:weights=PATH)");
         }
         let mut options = BTreeMap::new();
-        for part in rest.split(',').filter(|p| !p.trim().is_empty()) {
+        for part in split_options(rest).map_err(|e| anyhow::anyhow!("--planner '{s}': {e}"))?.iter().filter(|p| !p.trim().is_empty()) {
             let Some((k, v)) = part.split_once('=') else { bail!("--planner '{s}': option '{part}' is not KEY=VALUE") };
-            if options.insert(k.trim().to_string(), v.trim().to_string()).is_some() {
+            if options.insert(k.trim().to_string(), unquote(v.trim()).to_string()).is_some() {
                 bail!("--planner '{s}': option '{}' given twice", k.trim());
             }
         }
@@ -50,6 +50,41 @@ impl PlannerSpec {
     pub fn weights(&self, key: &str, default: &str) -> PathBuf {
         self.options.get(key).map(PathBuf::from).unwrap_or_else(|| committed_weights(default))
     }
+}
+
+/// Splits `KEY=VALUE,...` at the commas outside quotes (a value in "..." or '...' may hold
+/// commas and `=`, e.g. `cmd="python3 p.py --k=3,4"`).
+fn split_options(rest: &str) -> Result<Vec<String>, String> {
+    let (mut parts, mut cur, mut quote) = (Vec::new(), String::new(), None);
+    for c in rest.chars() {
+        match (quote, c) {
+            (None, ',') => parts.push(std::mem::take(&mut cur)),
+            (None, '"' | '\'') => {
+                quote = Some(c);
+                cur.push(c);
+            }
+            (Some(q), c) if c == q => {
+                quote = None;
+                cur.push(c);
+            }
+            _ => cur.push(c),
+        }
+    }
+    if let Some(q) = quote {
+        return Err(format!("a {q} quote is not closed"));
+    }
+    parts.push(cur);
+    Ok(parts)
+}
+
+/// A value without the quotes around it.
+fn unquote(v: &str) -> &str {
+    for q in ['"', '\''] {
+        if v.len() >= 2 && v.starts_with(q) && v.ends_with(q) {
+            return &v[1..v.len() - 1];
+        }
+    }
+    v
 }
 
 /// The committed weights of a network: `weights/<net>.safetensors` under the repository root
@@ -96,5 +131,14 @@ mod tests {
         assert!(PlannerSpec::parse("g:a=1,a=2").unwrap_err().to_string().contains("twice"));
         let err = load_weights::<crate::nn::Gsp>("gsp", Path::new("/nonexistent/gsp.safetensors"), "gsp", "weights").unwrap_err().to_string();
         assert!(err.contains("/nonexistent/gsp.safetensors") && err.contains("clutterbench train gsp"), "{err}");
+    }
+
+    #[test]
+    fn quoted_values_keep_their_commas_and_equals_signs() {
+        let s = PlannerSpec::parse(r#"external:cmd="python3 p.py --k=3,4",timeout=30,name=mine"#).unwrap();
+        assert_eq!(s.options["cmd"], "python3 p.py --k=3,4");
+        assert_eq!((s.options["timeout"].as_str(), s.options["name"].as_str()), ("30", "mine"));
+        assert_eq!(PlannerSpec::parse("external:cmd='a, b'").unwrap().options["cmd"], "a, b");
+        assert!(PlannerSpec::parse(r#"external:cmd="python3 p.py"#).unwrap_err().to_string().contains("not closed"));
     }
 }

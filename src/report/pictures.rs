@@ -77,7 +77,7 @@ pub fn outcome_colour(o: Outcome) -> [u8; 3] {
         Outcome::WrongObject => [250, 150, 30],
         Outcome::Empty => [235, 45, 45],
         Outcome::Slipped => [245, 225, 40],
-        Outcome::SimError => [170, 70, 210],
+        Outcome::SimError | Outcome::PlannerError => [170, 70, 210],
         Outcome::Collision => [30, 120, 245],
         Outcome::IkFailed | Outcome::NoGrasp => [160, 160, 160],
     }

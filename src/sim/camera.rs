@@ -137,6 +137,7 @@ pub fn observation(frame: &Frame, target_instances: &[usize], table_height: f64)
         world_from_camera: frame.world_from_camera,
         depth: frame.depth.clone(),
         instance_mask: frame.instance_mask.clone(),
+        rgb: frame.rgb.clone(),
         clouds: crate::perception::back_project(&frame.intrinsics, &frame.world_from_camera, &frame.depth, &frame.instance_mask),
         target_instances: target_instances.to_vec(),
         table_height,
