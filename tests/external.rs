@@ -139,3 +139,9 @@ fn the_protocol_executes_exactly_what_the_built_in_planner_does() {
     assert_eq!(a.len(), 3);
     assert_eq!(a, b, "built-in gsp and its saved candidates through the protocol");
 }
+
+#[test]
+fn the_python_clients_own_tests_pass() {
+    let out = std::process::Command::new(python()).args(["-m", "unittest", "discover", "-s", "python/tests"]).current_dir(root()).output().unwrap();
+    assert!(out.status.success(), "python/tests failed:\n{}", String::from_utf8_lossy(&out.stderr));
+}
