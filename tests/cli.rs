@@ -239,3 +239,14 @@ fn sixdof_graspnet_runs_on_block_normal() {
     assert!(e.contains("6gn") && e.contains("refine=some"), "{e}");
     let _ = std::fs::remove_dir_all(&root);
 }
+
+#[test]
+fn a_second_writer_into_a_run_folder_is_refused_at_once() {
+    let dir = temp_dir("second-writer");
+    let held = clutterbench::harness::folder_lock::FolderLock::acquire(&dir, "run").unwrap();
+    let e = err(bin().args(["run", "--planner", "random", "--scenario", "block-normal", "--trials", "1", "--width", "160", "--height", "120", "--out"]).arg(&dir).output().unwrap());
+    assert!(e.contains("in use by another clutterbench process") && e.contains(&format!("PID {}", std::process::id())), "{e}");
+    assert!(!dir.join("trials.csv").exists(), "the refused writer wrote nothing");
+    drop(held);
+    ok(bin().args(["run", "--planner", "random", "--scenario", "block-normal", "--trials", "1", "--width", "160", "--height", "120", "--out"]).arg(&dir).output().unwrap());
+}

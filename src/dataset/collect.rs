@@ -231,6 +231,7 @@ pub fn run(req: &CollectRequest<'_>) -> Result<CollectSummary> {
     }
     let t0 = Instant::now();
     timers::enable();
+    let _lock = crate::harness::folder_lock::FolderLock::acquire(&req.out, "collect")?;
     let mut dataset = Dataset::open(&req.out, &req.config, &req.world)?;
     let done = dataset.finished();
     let todo: Vec<usize> = (0..req.config.arrangements).filter(|&a| req.shard.contains(a) && !done.contains(&a)).collect();

@@ -189,7 +189,7 @@ mod tests {
         let a = vec![row("g2n2", 0, Outcome::Success, true), row("g2n2", 1, Outcome::Success, false), row("g2n2", 2, Outcome::Slipped, true)];
         let b = vec![row("gsp", 0, Outcome::Empty, false), row("gsp", 1, Outcome::Success, false), row("gsp", 2, Outcome::Empty, false)];
         let c = Cell::of(&a).unwrap();
-        assert_eq!(c.outcomes, [2, 0, 0, 0, 1, 0, 0, 0]);
+        assert_eq!(c.outcomes, [2, 0, 0, 0, 1, 0, 0, 0, 0]);
         assert_eq!(c.phases_ms, Some([1.0, 2.0, 3.0, 0.0, 0.0, 4.0]), "the rest of plan_ms is 'other'");
         assert_eq!((c.disturb_mean_mm, c.disturb_moved), (Some(2.0), Some(1.0)));
         assert_eq!(Cell::of(&b).unwrap().phases_ms, None, "rows of older files record no split");

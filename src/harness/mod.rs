@@ -4,6 +4,7 @@
 pub mod collect;
 pub mod cells;
 pub mod compare;
+pub mod folder_lock;
 pub mod inspect;
 pub mod manifest;
 pub mod merge;

@@ -117,7 +117,7 @@ pub fn run(req: &RunRequest<'_>) -> Result<SummaryRow> {
     if req.jobs == 0 {
         bail!("--jobs must be at least 1");
     }
-    std::fs::create_dir_all(&req.out).with_context(|| format!("creating output folder {}", req.out.display()))?;
+    let _lock = super::folder_lock::FolderLock::acquire(&req.out, "run")?;
     let manifest_path = req.out.join("run.json");
     let want = req.manifest()?;
     let admission = manifest::admit(&manifest_path, &want, req.force_resume)?;
