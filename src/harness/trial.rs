@@ -75,11 +75,8 @@ pub fn run_trial(ctx: &TrialContext<'_>, index: u64) -> Result<TrialRecord> {
     let candidates = ctx
         .planner
         .plan(PlanInput { obs: &obs, config: ctx.plan, privileged, times: &mut times, trial: TrialInfo { scenario: ctx.scenario.name(), index, seed } }, &mut planner_rng)
-        .map_err(|e| match e.downcast::<PlannerFailure>() {
-            Ok(f) => anyhow::Error::new(f),
-            // A built-in planner's error is a failure of this trial too, not of the run.
-            Err(e) => anyhow::Error::new(PlannerFailure(format!("{e:#}"))),
-        })
+        // Any planner's error is a failure of this trial (a planner_error row), not of the run.
+        .map_err(|e| if e.is::<PlannerFailure>() { e } else { anyhow::Error::new(PlannerFailure(format!("{e:#}"))) })
         .with_context(|| format!("planner '{}' failed on trial {index}", ctx.planner.name()))?;
     let plan_ms = t1.elapsed().as_secs_f64() * 1e3;
 

@@ -4,14 +4,14 @@
 //! The harness keeps a pool of running processes: a trial takes one (starting a new one when
 //! none is free, so there is one per worker), sends the observation and waits for the reply
 //! at most `timeout`. A process that exits, hangs or replies with something malformed is
-//! killed and dropped (the next trial starts a fresh one), and the trial fails with a
-//! [`super::PlannerFailure`]: a `planner_error` row. The command is started once when the
+//! killed and dropped (the next trial starts a fresh one), and the trial fails: a
+//! `planner_error` row. The command is started once when the
 //! planner is built, so a command that cannot start or fails the handshake is an error before
 //! the first trial (that process is stopped when the run starts, and each worker's
 //! process keeps its stderr in OUT/external/worker-K.stderr); its handshake goes into run.json, and so does the sha256 of every file the
 //! command names ([`Planner::weights`]), so a resume with a changed script is refused.
 use super::protocol::{self, Handshake};
-use super::{Candidate, PlanInput, Planner, PlannerFailure, PlannerSpec};
+use super::{Candidate, PlanInput, Planner, PlannerSpec};
 use anyhow::{anyhow, bail, Context, Result};
 use rand_chacha::ChaCha8Rng;
 use std::io::{BufRead, BufReader, Write};
@@ -263,7 +263,8 @@ impl Planner for ExternalPlanner {
     }
 
     fn plan(&self, input: PlanInput<'_>, _rng: &mut ChaCha8Rng) -> Result<Vec<Candidate>> {
-        self.ask(&input).map_err(|e| anyhow::Error::new(PlannerFailure(format!("{e:#}"))))
+        // The trial turns any planner error into a planner_error row.
+        self.ask(&input)
     }
 
     fn config(&self) -> serde_json::Value {

@@ -215,12 +215,15 @@ fn finite(x: &Value, what: &str, i: usize) -> Result<f64> {
 /// The candidates of a `candidates` reply, checked: finite numbers, a unit quaternion, an
 /// opening in [0, 0.08] m, a target instance. An `error` reply is an error with its message.
 pub fn parse_candidates(line: &str, targets: &[usize]) -> Result<Vec<Candidate>> {
-    // NaN and Infinity are not JSON: serde refuses them, which is the check we want, but the
-    // message should say what was wrong.
-    if line.contains("NaN") || line.contains("Infinity") {
-        bail!("the reply holds a non-finite number (NaN or Infinity): {}", preview(line));
-    }
-    let v = parse_line(line)?;
+    let v = parse_line(line).map_err(|e| {
+        // NaN and Infinity are not JSON: serde refuses them, which is the check we want, but
+        // the message should say what was wrong.
+        if line.contains("NaN") || line.contains("Infinity") {
+            anyhow!("the reply holds a non-finite number (NaN or Infinity): {}", preview(line))
+        } else {
+            e
+        }
+    })?;
     if let Some(m) = error_reply(&v) {
         bail!("the planner reported an error: {m}");
     }
