@@ -495,6 +495,8 @@ struct Stepper<'d, 'o, M: ModelType> {
     locked: bool,
     /// Steps both fingers have been stalled while squeezing.
     stalled_steps: usize,
+    /// Steps the squeezing spindle has been locked.
+    locked_steps: usize,
     /// This execution's step profile, when [`step_profile`] is enabled.
     profile: Option<(StepProfile, Instant)>,
 }
@@ -547,10 +549,16 @@ impl<M: ModelType> Stepper<'_, '_, M> {
             }
             Fingers::Squeeze => {
                 if self.locked {
+                    // The lock's force in its first step is the damping of the creep it
+                    // stopped (1e6 N s/m times under 1 mm/s: up to 1 kN), not a load it
+                    // holds; from the second step on it is the load, so judge only then.
+                    self.locked_steps += 1;
                     let limit = 2.0 * self.layout.finger_force_limit;
-                    self.locked = self.layout.finger_lock_force(self.data) <= SQUEEZE_UNLOCK_SHARE * limit;
+                    let holds = self.layout.finger_lock_force(self.data) <= SQUEEZE_UNLOCK_SHARE * limit;
+                    self.locked = self.locked_steps < 2 || holds;
                     self.stalled_steps = 0;
                 } else {
+                    self.locked_steps = 0;
                     let stalled = self.layout.finger_speed(self.data) < SQUEEZE_STALL_SPEED;
                     self.stalled_steps = if stalled { self.stalled_steps + 1 } else { 0 };
                     self.locked = self.stalled_steps >= SQUEEZE_LOCK_STEPS;
@@ -624,7 +632,7 @@ impl<M: ModelType> Stepper<'_, '_, M> {
     /// passes. The drive goes on squeezing through the lift and the hold.
     fn close(&mut self, q: &[f64; 7], cfg: &ExecConfig) -> Result<(), Stop> {
         self.fingers = Fingers::Squeeze;
-        (self.locked, self.stalled_steps) = (false, 0);
+        (self.locked, self.stalled_steps, self.locked_steps) = (false, 0, 0);
         let n = (cfg.t_close_max / self.dt).round() as usize;
         let window = (0.03 / self.dt).round() as usize;
         let mut stalled = 0;
@@ -673,7 +681,7 @@ pub fn execute_observed<M: ModelType>(
     let open = ((width + cfg.open_margin) / 2.0).min(FINGER_MAX);
     observer(data, 0);
     let mon = Monitor { diag: ExecDiagnostics::default(), reflex: cfg.reflex, recent: LoadWindow::new(dt) };
-    let mut run = Stepper { data, layout, dt, steps: 0, mon, fingers: Fingers::To(open), locked: false, stalled_steps: 0, profile: step_profile::start(), observer };
+    let mut run = Stepper { data, layout, dt, steps: 0, mon, fingers: Fingers::To(open), locked: false, stalled_steps: 0, locked_steps: 0, profile: step_profile::start(), observer };
     let result = (|| -> Result<(Outcome, Option<usize>), Stop> {
         let pregrasp_tcp = offset_along_approach(&plan.tcp, cfg.pregrasp_distance);
         run.follow(cfg.t_move, |s| lerp(&start, &plan.pregrasp, smoothstep(s)))?;
