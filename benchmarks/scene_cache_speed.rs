@@ -4,7 +4,7 @@
 //! with the restored state checked equal to the settled one. Writes
 //! results/bench/scene_cache_speed.csv. Run: `cargo bench --bench scene_cache_speed -- [SCENES]`.
 use clutterbench::harness::scene_cache::SceneCache;
-use clutterbench::harness::trial::trial_seed;
+use clutterbench::harness::split::{Split, TrialSeeds};
 use clutterbench::objects::{library_dir, load_set};
 use clutterbench::sim::scenario::Scenario;
 use clutterbench::sim::scene::SettleConfig;
@@ -20,7 +20,7 @@ fn main() -> anyhow::Result<()> {
         let cache = SceneCache::default();
         let (mut settle_s, mut restore_s) = (0.0, 0.0);
         for i in 0..scenes {
-            let seed = trial_seed(2, scenario, i);
+            let seed = TrialSeeds { split: Split::Dev, seed: 2 }.trial(scenario, i);
             let t = Instant::now();
             let first = cache.scene(scenario, seed, &kinds, &settle)?;
             settle_s += t.elapsed().as_secs_f64();

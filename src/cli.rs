@@ -296,10 +296,14 @@ pub enum Command {
         /// Scenario name (see `clutterbench scenarios`).
         #[arg(long)]
         scenario: Scenario,
-        /// Number of trials (0..N); trial i's seed depends only on (--seed, scenario, i).
-        #[arg(long, default_value_t = 101)]
+        /// Number of trials (0..N); trial i's seed depends only on (--split, --seed, scenario, i).
+        #[arg(long, default_value_t = 101, value_parser = clap::value_parser!(u64).range(1..))]
         trials: u64,
-        /// Base seed S0.
+        /// Seed split: dev (debugging, tests, tuning) or test (published tables only; never
+        /// tune on it).
+        #[arg(long, default_value = "dev")]
+        split: clutterbench::harness::split::Split,
+        /// Base seed S0 within the split.
         #[arg(long, default_value_t = 1)]
         seed: u64,
         /// Output folder: trials.csv, summary.csv, run.json, errors.log. Rerunning resumes.
@@ -336,6 +340,9 @@ pub enum Command {
         /// Scenario name (see `clutterbench scenarios`).
         #[arg(long)]
         scenario: Scenario,
+        /// Seed split, as `run --split`.
+        #[arg(long, default_value = "dev")]
+        split: clutterbench::harness::split::Split,
         /// Base seed, as `run --seed`.
         #[arg(long)]
         seed: u64,
@@ -780,7 +787,7 @@ pub fn run(cli: Cli) -> Result<()> {
             println!("merged {} shards into {}; tables: {}", shards.len(), out.display(), out.join("table.md").display());
             Ok(())
         }
-        Command::Run { planner, label, scenario, trials, seed, out, jobs, candidates, objects, camera, force_resume, save_candidates, reflex } => {
+        Command::Run { planner, label, scenario, trials, split, seed, out, jobs, candidates, objects, camera, force_resume, save_candidates, reflex } => {
             let reflex = reflex.config()?;
             let planner = clutterbench::planner::by_name(&planner)?;
             let kinds = objects.load(scenario)?;
@@ -789,7 +796,7 @@ pub fn run(cli: Cli) -> Result<()> {
                 label,
                 scenario,
                 trials: clutterbench::harness::trial_set::TrialSet::all(trials),
-                seed,
+                seeds: clutterbench::harness::split::TrialSeeds { split, seed },
                 out: out.clone(),
                 jobs,
                 plan: clutterbench::planner::PlanConfig { candidates_per_instance: candidates as usize },
@@ -817,10 +824,9 @@ pub fn run(cli: Cli) -> Result<()> {
             }
             Ok(())
         }
-        Command::Observe { scenario, seed, trial, candidates, out, objects, camera } => {
-            use clutterbench::harness::trial::trial_seed;
+        Command::Observe { scenario, split, seed, trial, candidates, out, objects, camera } => {
             use clutterbench::planner::{protocol, TrialInfo};
-            let scene_seed = trial_seed(seed, scenario, trial);
+            let scene_seed = clutterbench::harness::split::TrialSeeds { split, seed }.trial(scenario, trial);
             let scene = Scene::build(scenario, scene_seed, objects.load(scenario)?, &SettleConfig::default())?;
             let mut rehearsal = clutterbench::sim::rehearsal::Rehearsal::new(&scene, Default::default())?;
             let (_, obs) = scene.observe(rehearsal.data_mut(), &camera.config())?;

@@ -250,3 +250,60 @@ fn a_second_writer_into_a_run_folder_is_refused_at_once() {
     drop(held);
     ok(bin().args(["run", "--planner", "random", "--scenario", "block-normal", "--trials", "1", "--width", "160", "--height", "120", "--out"]).arg(&dir).output().unwrap());
 }
+
+/// The run-folder defects an outside audit found (issue 27), through the binary: each is now
+/// refused or reported, and the refused command writes nothing.
+#[test]
+fn a_run_folder_is_never_mixed_silently() {
+    let dir = temp_dir("identity");
+    let run = |out: &Path, trials: &str| {
+        let mut c = bin();
+        c.args(["run", "--planner", "random", "--scenario", "block-normal", "--trials", trials, "--width", "160", "--height", "120", "--candidates", "10", "--out"]).arg(out);
+        c.output().unwrap()
+    };
+    let a = dir.join("a");
+    ok(run(&a, "2"));
+    let rows = std::fs::read_to_string(a.join("trials.csv")).unwrap();
+    // --trials 0 is refused.
+    let e = err(run(&dir.join("zero"), "0"));
+    assert!(e.contains("'0' for '--trials"), "{e}");
+    assert!(!dir.join("zero").exists());
+    // A folder with trials.csv but no run.json is not adopted by another planner.
+    let bare = dir.join("bare");
+    std::fs::create_dir_all(&bare).unwrap();
+    std::fs::copy(a.join("trials.csv"), bare.join("trials.csv")).unwrap();
+    let e = err(bin().args(["run", "--planner", "gsp", "--scenario", "block-normal", "--trials", "1", "--out"]).arg(&bare).output().unwrap());
+    assert!(e.contains("no run.json") && e.contains("trials.csv"), "{e}");
+    assert_eq!(std::fs::read_to_string(bare.join("trials.csv")).unwrap(), rows);
+    // --force-resume accepts other settings, never another scenario, split or seed.
+    for extra in [&["--scenario", "block-medium"][..], &["--split", "test"], &["--seed", "2"]] {
+        let mut args = vec!["--force-resume"];
+        args.extend_from_slice(extra);
+        let mut c = bin();
+        c.args(["run", "--planner", "random", "--trials", "2", "--width", "160", "--height", "120", "--candidates", "10", "--out"]).arg(&a).args(&args);
+        if !extra.contains(&"--scenario") {
+            c.args(["--scenario", "block-normal"]);
+        }
+        let e = err(c.output().unwrap());
+        assert!(e.contains("never changes") && e.contains(&extra[0][2..]), "{extra:?}: {e}");
+        assert_eq!(std::fs::read_to_string(a.join("trials.csv")).unwrap(), rows, "{extra:?} wrote");
+    }
+    // A torn last row is reported when it is dropped, and its trial runs again.
+    std::fs::write(a.join("trials.csv"), format!("{rows}block-normal,random,2,9")).unwrap();
+    let out = run(&a, "3");
+    let e = String::from_utf8_lossy(&out.stderr).to_string();
+    ok(out);
+    assert!(e.contains("unfinished line") && e.contains("block-normal,random,2,9"), "{e}");
+    let now = std::fs::read_to_string(a.join("trials.csv")).unwrap();
+    assert!(now.starts_with(&rows) && now.lines().count() == 4, "{now}");
+    // A table that cannot be made names the file and writes nothing.
+    let runs = dir.join("runs");
+    std::fs::create_dir_all(runs.join("x")).unwrap();
+    std::fs::copy(a.join("trials.csv"), runs.join("x/trials.csv")).unwrap();
+    std::fs::write(runs.join("x/summary.csv"), "scenario,planner\nblock-normal\n").unwrap();
+    let tables = dir.join("tables");
+    let e = err(bin().args(["table", "--runs"]).arg(&runs).arg("--out").arg(&tables).output().unwrap());
+    assert!(e.contains("x/summary.csv"), "{e}");
+    assert!(!tables.exists(), "a failed table writes nothing");
+    let _ = std::fs::remove_dir_all(&dir);
+}

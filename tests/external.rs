@@ -65,7 +65,7 @@ fn the_python_heuristic_runs_trials_and_a_suite() {
 
     let suite = dir.join("tiny.toml");
     let text = format!(
-        "trials = 2\nseed = 3\ncandidates = 20\nnoise = \"none\"\nwidth = 160\nheight = 120\nscenarios = [\"block-normal\"]\n\n[[planners]]\nspec = '{planner}'\nlabel = \"centroid\"\n"
+        "trials = 2\nsplit = \"dev\"\nseed = 3\ncandidates = 20\nnoise = \"none\"\nwidth = 160\nheight = 120\nscenarios = [\"block-normal\"]\n\n[[planners]]\nspec = '{planner}'\nlabel = \"centroid\"\n"
     );
     std::fs::write(&suite, text).unwrap();
     ok(bin().arg("suite").arg(&suite).arg("--out").arg(dir.join("suite")).args(["--jobs", "2"]).output().unwrap());

@@ -12,6 +12,7 @@ const SCENARIOS: [&str; 2] = ["block-normal", "novel-single"];
 /// The tiny suite: both planners on both scenarios, 3 trials, with the GIGA noise model.
 const TINY: &str = r#"# Tests' tiny suite.
 trials = 3
+split = "dev"
 seed = 1
 candidates = 10
 noise = "giga"
@@ -197,9 +198,10 @@ fn shards_merged_equal_the_whole_run() {
 #[test]
 fn a_bad_suite_file_names_its_line_and_runs_nothing() {
     let cases = [
-        (TINY.replace("seed = 1", "seed = 1\ntrails = 3"), "tiny.toml:4:", "unknown field `trails`"),
-        (TINY.replace("spec = \"oracle\"", "spec = \"orakel\""), "tiny.toml:14:", "unknown planner 'orakel'"),
-        (TINY.replace("spec = \"oracle\"", "spec = \"6gn:sampler=/nonexistent/s.safetensors\""), "tiny.toml:14:", "/nonexistent/s.safetensors does not exist"),
+        (TINY.replace("seed = 1", "seed = 1\ntrails = 3"), "tiny.toml:5:", "unknown field `trails`"),
+        (TINY.replace("split = \"dev\"", "split = \"val\""), "tiny.toml:3:", "split: unknown split 'val' (dev or test)"),
+        (TINY.replace("spec = \"oracle\"", "spec = \"orakel\""), "tiny.toml:15:", "unknown planner 'orakel'"),
+        (TINY.replace("spec = \"oracle\"", "spec = \"6gn:sampler=/nonexistent/s.safetensors\""), "tiny.toml:15:", "/nonexistent/s.safetensors does not exist"),
     ];
     for (k, (text, line, what)) in cases.iter().enumerate() {
         let (dir, file) = suite_file(&format!("suite-bad{k}"), text);
@@ -213,7 +215,7 @@ fn a_bad_suite_file_names_its_line_and_runs_nothing() {
 
 #[test]
 fn merge_refuses_shards_of_two_suites_and_missing_shards() {
-    let one = "trials = 2\nseed = 1\ncandidates = 10\nwidth = 160\nheight = 120\nscenarios = [\"block-normal\"]\n\n[[planners]]\nspec = \"random\"\n";
+    let one = "trials = 2\nsplit = \"dev\"\nseed = 1\ncandidates = 10\nwidth = 160\nheight = 120\nscenarios = [\"block-normal\"]\n\n[[planners]]\nspec = \"random\"\n";
     let (dir, a) = suite_file("suite-two", one);
     let b = dir.join("other.toml");
     std::fs::write(&b, one.replace("seed = 1", "seed = 2")).unwrap();
@@ -253,5 +255,12 @@ fn merge_refuses_shards_of_two_suites_and_missing_shards() {
     // A shard folder resumed as another shard is refused, naming both.
     let e = err(suite(&a, &dir.join("a1"), &["--shard", "2/2"]).output().unwrap());
     assert!(e.contains("shard: folder has 1/2, command asks 2/2"), "{e}");
+    // merge never overwrites a folder that is not an earlier merge of the same suite.
+    let busy = dir.join("busy");
+    std::fs::create_dir_all(&busy).unwrap();
+    std::fs::write(busy.join("summary.csv"), "mine\n").unwrap();
+    let e = err(bin().arg("merge").arg(dir.join("a1")).arg(dir.join("a2")).arg("--out").arg(&busy).output().unwrap());
+    assert!(e.contains("is not empty") && e.contains("summary.csv"), "{e}");
+    assert_eq!(std::fs::read_to_string(busy.join("summary.csv")).unwrap(), "mine\n");
     let _ = std::fs::remove_dir_all(&dir);
 }

@@ -6,7 +6,7 @@ use super::compare::{compare_rows, Comparison};
 use super::records::{read_trials, TrialRecord};
 use crate::sim::execute::Outcome;
 use crate::sim::scenario::Scenario;
-use anyhow::Result;
+use anyhow::{Context, Result};
 use std::fmt::Write as _;
 use std::path::Path;
 
@@ -95,7 +95,8 @@ pub fn against(runs: &[Vec<TrialRecord>], reference: &str) -> Result<Vec<(String
     let mut out = Vec::new();
     for r in runs.iter().filter(|r| r[0].planner == reference) {
         for o in runs.iter().filter(|o| o[0].scenario == r[0].scenario && o[0].planner != reference) {
-            out.push((r[0].scenario.clone(), compare_rows(r, o)?));
+            let c = compare_rows(r, o).with_context(|| format!("{} against {} on {}", reference, o[0].planner, r[0].scenario))?;
+            out.push((r[0].scenario.clone(), c));
         }
     }
     Ok(out)

@@ -82,13 +82,15 @@ impl TableNames {
 /// disturbance, and g2n2 against every other planner on the same trials. Planners in `order`
 /// come first. Returns the files written.
 pub fn write_tables(runs: &Path, out: &Path, names: &TableNames, order: &[String]) -> Result<Vec<PathBuf>> {
-    let table = table(read_summaries(&find_summaries(runs)?)?, order)?;
+    // Everything is read and computed before the first file is written: a folder that cannot
+    // be read leaves no partial tables behind.
+    let table = table(read_summaries(&find_summaries(runs)?)?, order).with_context(|| format!("making the table of the runs under {}", runs.display()))?;
+    let runs_read = cells::read_runs(runs, order)?;
+    let all: Vec<cells::Cell> = runs_read.iter().filter_map(|r| cells::Cell::of(r)).collect();
+    let comparisons = cells::against(&runs_read, "g2n2").with_context(|| format!("comparing g2n2 with the other planners under {}", runs.display()))?;
     std::fs::create_dir_all(out).with_context(|| format!("creating {}", out.display()))?;
     let ext_path = |ext: &str| if ext == "csv" { out.join(&names.csv) } else { out.join(format!("{}.{ext}", names.stem)) };
     let mut written = crate::report::write_all_named(&table, ext_path)?;
-    let runs = cells::read_runs(runs, order)?;
-    let all: Vec<cells::Cell> = runs.iter().filter_map(|r| cells::Cell::of(r)).collect();
-    let comparisons = cells::against(&runs, "g2n2")?;
     for (file, text) in [(format!("{}-cells.csv", names.stem), cells::cells_csv(&all)), (format!("{}-details.md", names.stem), cells::cells_markdown(&all, &comparisons))] {
         crate::report::write_atomic(&out.join(&file), text.as_bytes())?;
         written.push(out.join(file));

@@ -41,6 +41,10 @@ pub struct Manifest {
     pub scenario: String,
     /// Base seed S0.
     pub seed: u64,
+    /// The seed split the trials come from (absent in run.json files made before splits
+    /// existed: their trials are the dev split's).
+    #[serde(default)]
+    pub split: super::split::Split,
     /// The slice of the trials the folder holds, `K/N` with K from 1 (`suite --shard`);
     /// absent for a whole run.
     #[serde(default, skip_serializing_if = "Option::is_none")]
@@ -71,6 +75,10 @@ pub struct Manifest {
 
 /// Fields of the manifest that are history, not configuration: never compared.
 const HISTORY: [&str; 2] = ["forced_resumes", "merged_shards"];
+
+/// Fields that say which trials a folder holds, of what: `--force-resume` may accept other
+/// code or settings, never another of these (the rows would mix two runs).
+const IDENTITY: [&str; 7] = ["planner", "label", "scenario", "split", "seed", "shard", "objects"];
 
 /// One shard folder that `merge` took a run's rows from.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -106,6 +114,14 @@ pub enum ResumeError {
     OldFormat {
         /// The run folder.
         dir: PathBuf,
+    },
+    /// The manifests differ in what the folder's trials are.
+    #[error("{} holds another run ({}); --force-resume never changes a folder's planner, label, scenario, split, seed, shard or object set, so choose another --out", dir.display(), differences.join("; "))]
+    Identity {
+        /// The run folder.
+        dir: PathBuf,
+        /// One entry per differing identity field.
+        differences: Vec<String>,
     },
     /// The manifests differ.
     #[error("{} holds a run made with different code, configuration or arguments ({}); rerun with the same build and arguments to resume, choose another --out, or pass --force-resume to resume anyway (recorded in run.json)", dir.display(), differences.join("; "))]
@@ -185,13 +201,21 @@ pub fn admit(path: &Path, want: &Manifest, force: bool) -> Result<Admission> {
     }
     let dir = path.parent().unwrap_or(path).to_path_buf();
     let text = std::fs::read_to_string(path).with_context(|| format!("reading {}", path.display()))?;
-    let folder: Value = serde_json::from_str(&text).with_context(|| format!("{} is not a clutterbench run manifest", path.display()))?;
+    let mut folder: Value = serde_json::from_str(&text).with_context(|| format!("{} is not a clutterbench run manifest", path.display()))?;
     if folder.get("planner").is_none() {
         anyhow::bail!("{} is not a clutterbench run manifest (no planner)", path.display());
+    }
+    // Made before splits existed: its trials are the dev split's (the same derivation).
+    if let Some(m) = folder.as_object_mut() {
+        m.entry("split").or_insert_with(|| Value::from(super::split::Split::Dev.name()));
     }
     // Both sides through the same text form, so a float parsed back compares equal.
     let command: Value = serde_json::from_str(&serde_json::to_string(want)?)?;
     let diffs = differences(&folder, &command);
+    let identity: Vec<String> = diffs.iter().filter(|d| IDENTITY.iter().any(|k| d.starts_with(&format!("{k}:")) || d.starts_with(&format!("{k}.")))).cloned().collect();
+    if !identity.is_empty() {
+        return Err(ResumeError::Identity { dir, differences: identity }.into());
+    }
     let (earlier, merged) = match serde_json::from_value::<Manifest>(folder) {
         Ok(m) => (m.forced_resumes, m.merged_shards),
         Err(_) if force => (Vec::new(), Vec::new()),

@@ -84,6 +84,10 @@ pub fn merge(shards: &[PathBuf], out: &Path) -> Result<Vec<SummaryRow>> {
         if have.suite_sha256 != record.suite_sha256 {
             bail!("{} already holds another suite (sha256 {}); merge into a new --out", out.display(), have.suite_sha256);
         }
+    } else if let Some(found) = std::fs::read_dir(out).ok().and_then(|mut d| d.next()).and_then(|e| e.ok()) {
+        // Only an earlier merge of the same suite may be merged into again (it is rewritten
+        // from the same shards); anything else would be overwritten.
+        bail!("--out {} is not empty (it holds {} and is not a merge of this suite); merge into a new or empty folder", out.display(), found.file_name().to_string_lossy());
     }
     let n = shards[0].shard.count;
     let all = TrialSet::all(suite.trials);

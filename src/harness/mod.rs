@@ -17,6 +17,7 @@ pub mod report;
 pub mod runner;
 pub mod sample_quality;
 pub mod scene_cache;
+pub mod split;
 pub mod suite;
 pub mod suite_run;
 pub mod trial;

@@ -3,7 +3,7 @@
 //! scenario, seed, object set and settling rules alone). Replays and the report start here.
 use super::manifest::Manifest;
 use super::records::{read_trials, TrialRecord};
-use super::trial::trial_seed;
+use super::split::TrialSeeds;
 use crate::objects::ObjectKind;
 use crate::sim::camera::CameraConfig;
 use crate::sim::execute::ExecConfig;
@@ -69,9 +69,9 @@ impl RecordedRun {
 
     /// Builds and settles the scene of `row` from its seed, as its trial did.
     pub fn scene(&self, row: &TrialRecord, kinds: &[ObjectKind]) -> Result<Scene> {
-        let expected = trial_seed(self.manifest.seed, self.scenario, row.trial);
+        let expected = TrialSeeds { split: self.manifest.split, seed: self.manifest.seed }.trial(self.scenario, row.trial);
         if row.seed != expected {
-            bail!("{}: trial {} has seed {}, but run.json's seed {} gives {expected}; the folder mixes runs", self.dir.display(), row.trial, row.seed, self.manifest.seed);
+            bail!("{}: trial {} has seed {}, but run.json's seed {} ({} split) gives {expected}; the folder mixes runs", self.dir.display(), row.trial, row.seed, self.manifest.seed, self.manifest.split);
         }
         Scene::build(self.scenario, row.seed, kinds.to_vec(), &self.settle).with_context(|| format!("rebuilding the scene of trial {} (seed {})", row.trial, row.seed))
     }

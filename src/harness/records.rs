@@ -237,11 +237,9 @@ pub fn read_trials(path: &Path) -> Result<Vec<TrialRecord>> {
         return Ok(Vec::new());
     }
     let mut text = std::fs::read_to_string(path).with_context(|| format!("reading {}", path.display()))?;
-    if !text.is_empty() && !text.ends_with('\n') {
-        let keep = text.rfind('\n').map(|i| i + 1).unwrap_or(0);
-        text.truncate(keep);
-        std::fs::write(path, &text).with_context(|| format!("dropping the unfinished last line of {}", path.display()))?;
-    }
+    // An unfinished last line (a run killed mid-write, or one being written now) is not a
+    // row yet: readers skip it; only the run that resumes the folder drops it.
+    text.truncate(finished_len(&text));
     let mut rdr = csv::ReaderBuilder::new().from_reader(text.as_bytes());
     let mut rows = Vec::new();
     let mut seen = BTreeSet::new();
@@ -256,6 +254,26 @@ pub fn read_trials(path: &Path) -> Result<Vec<TrialRecord>> {
         rows.push(row);
     }
     Ok(rows)
+}
+
+/// Bytes of `text` up to and including its last newline.
+fn finished_len(text: &str) -> usize {
+    text.rfind('\n').map(|i| i + 1).unwrap_or(0)
+}
+
+/// Drops an unfinished last line of trials.csv (a run killed mid-write) and returns it, so
+/// the resuming run can say so; its trial runs again. Call only while holding the folder's
+/// lock: a line being written by a live run looks the same.
+pub fn drop_torn_tail(path: &Path) -> Result<Option<String>> {
+    let Ok(text) = std::fs::read_to_string(path) else { return Ok(None) };
+    let keep = finished_len(&text);
+    if keep == text.len() {
+        return Ok(None);
+    }
+    let torn = text[keep..].to_string();
+    let file = std::fs::OpenOptions::new().write(true).open(path).with_context(|| format!("opening {}", path.display()))?;
+    file.set_len(keep as u64).with_context(|| format!("dropping the unfinished last line of {}", path.display()))?;
+    Ok(Some(torn))
 }
 
 /// Appends rows to trials.csv, one flushed line per trial.

@@ -9,8 +9,9 @@
 use super::manifest::{self, Manifest};
 use super::progress::Progress;
 use super::scene_cache::SceneCache;
-use super::records::{append_error, read_trials, summarize, write_summary, TrialRecord, TrialWriter};
-use super::trial::{run_trial, trial_seed, TrialContext};
+use super::records::{append_error, drop_torn_tail, read_trials, summarize, write_summary, TrialRecord, TrialWriter};
+use super::split::TrialSeeds;
+use super::trial::{run_trial, TrialContext};
 use super::trial_set::TrialSet;
 use crate::objects::ObjectKind;
 use crate::planner::{PlanConfig, Planner, PlannerFailure};
@@ -36,8 +37,8 @@ pub struct RunRequest<'a> {
     pub scenario: Scenario,
     /// The trials: 0..n, or a shard's slice of them.
     pub trials: TrialSet,
-    /// Base seed.
-    pub seed: u64,
+    /// Where the trial seeds come from (split and base seed).
+    pub seeds: TrialSeeds,
     /// Output folder.
     pub out: PathBuf,
     /// Worker threads.
@@ -76,7 +77,8 @@ impl RunRequest<'_> {
             label: Some(self.row_name()).filter(|l| *l != self.planner.name()).map(str::to_string),
             weights: manifest::weights_sha256(&self.planner.weights())?,
             scenario: self.scenario.name().to_string(),
-            seed: self.seed,
+            seed: self.seeds.seed,
+            split: self.seeds.split,
             shard: self.trials.is_shard().then(|| self.trials.shard.one_based()),
             candidates: self.plan.candidates_per_instance,
             objects: self.objects_dir.display().to_string(),
@@ -99,17 +101,48 @@ fn trial_row(ctx: &TrialContext<'_>, i: u64) -> Result<(TrialRecord, Option<Stri
         Ok(rec) if rec.outcome == Outcome::SimError => Ok((rec, Some("MuJoCo flagged an instability while executing the grasp".to_string()))),
         Ok(rec) => Ok((rec, None)),
         Err(e) if e.downcast_ref::<SimError>().is_some() => {
-            let mut rec = TrialRecord::new(ctx.scenario.name(), ctx.label, i, trial_seed(ctx.base_seed, ctx.scenario, i));
+            let mut rec = TrialRecord::new(ctx.scenario.name(), ctx.label, i, ctx.seeds.trial(ctx.scenario, i));
             rec.set_outcome(Outcome::SimError);
             Ok((rec, Some(format!("{e:#}"))))
         }
         Err(e) if e.downcast_ref::<PlannerFailure>().is_some() => {
-            let mut rec = TrialRecord::new(ctx.scenario.name(), ctx.label, i, trial_seed(ctx.base_seed, ctx.scenario, i));
+            let mut rec = TrialRecord::new(ctx.scenario.name(), ctx.label, i, ctx.seeds.trial(ctx.scenario, i));
             rec.set_outcome(Outcome::PlannerError);
             Ok((rec, Some(format!("{e:#}"))))
         }
         Err(e) => Err(e),
     }
+}
+
+/// A folder without run.json is a new run only when it holds nothing (its lock file aside):
+/// rows without a manifest could be any planner's.
+fn refuse_unless_empty(dir: &std::path::Path) -> Result<()> {
+    let Ok(entries) = std::fs::read_dir(dir) else { return Ok(()) };
+    let mut found: Vec<String> = entries.filter_map(|e| e.ok()).map(|e| e.file_name().to_string_lossy().to_string()).filter(|n| n != super::folder_lock::LOCK_FILE).collect();
+    if found.is_empty() {
+        return Ok(());
+    }
+    found.sort();
+    bail!("{} holds {} but no run.json, so nothing says which run its files belong to; choose an empty or new --out (or move those files away)", dir.display(), found.join(", "))
+}
+
+/// Every row already in trials.csv must be this run's: its scenario, planner name, trial seed
+/// and (for a shard) trial slice.
+fn check_rows(req: &RunRequest<'_>, path: &std::path::Path, rows: &[TrialRecord]) -> Result<()> {
+    for (k, r) in rows.iter().enumerate() {
+        let line = k + 2;
+        if r.scenario != req.scenario.name() || r.planner != req.row_name() {
+            bail!("{}: line {line} is a row of {} on {}, but run.json says {} on {}; the folder mixes runs", path.display(), r.planner, r.scenario, req.row_name(), req.scenario.name());
+        }
+        let seed = req.seeds.trial(req.scenario, r.trial);
+        if r.seed != seed {
+            bail!("{}: line {line} (trial {}) has seed {}, but the {} split with seed {} gives {seed}; the folder mixes runs", path.display(), r.trial, r.seed, req.seeds.split, req.seeds.seed);
+        }
+        if r.trial as usize % req.trials.shard.count != req.trials.shard.index {
+            bail!("{}: line {line} holds trial {}, which is not in shard {}; the folder mixes runs", path.display(), r.trial, req.trials.shard.one_based());
+        }
+    }
+    Ok(())
 }
 
 /// Runs (or resumes) the trials and returns the summary of the request's trial set.
@@ -120,11 +153,18 @@ pub fn run(req: &RunRequest<'_>) -> Result<SummaryRow> {
     let _lock = super::folder_lock::FolderLock::acquire(&req.out, "run")?;
     let manifest_path = req.out.join("run.json");
     let want = req.manifest()?;
+    if !manifest_path.exists() {
+        refuse_unless_empty(&req.out)?;
+    }
     let admission = manifest::admit(&manifest_path, &want, req.force_resume)?;
     let trials_path = req.out.join("trials.csv");
     let summary_path = req.out.join("summary.csv");
     let errors_path = req.out.join("errors.log");
+    if let Some(torn) = drop_torn_tail(&trials_path)? {
+        eprintln!("note: {} ended in an unfinished line (a run stopped mid-write); dropped it, and its trial runs again: {:?}", trials_path.display(), torn.chars().take(80).collect::<String>());
+    }
     let existing = read_trials(&trials_path)?;
+    check_rows(req, &trials_path, &existing)?;
     let writer = TrialWriter::open(&trials_path)?;
     manifest::record(&manifest_path, &want, admission, existing.len())?;
     let done: std::collections::BTreeSet<u64> = existing.iter().map(|r| r.trial).collect();
@@ -133,7 +173,7 @@ pub fn run(req: &RunRequest<'_>) -> Result<SummaryRow> {
     req.planner.set_output_dir(&req.out);
     let ctx = TrialContext {
         scenario: req.scenario,
-        base_seed: req.seed,
+        seeds: req.seeds,
         kinds: req.kinds,
         planner: req.planner,
         label: req.row_name(),
@@ -195,7 +235,7 @@ mod tests {
             label: None,
             scenario: Scenario::BlockNormal,
             trials: TrialSet::all(trials),
-            seed: 7,
+            seeds: TrialSeeds { split: super::super::split::Split::Dev, seed: 7 },
             out: out.to_path_buf(),
             jobs,
             plan: PlanConfig { candidates_per_instance: 20 },
@@ -260,9 +300,22 @@ mod tests {
         assert_eq!(read_trials(&path).unwrap().len(), 4, "rows beyond --trials stay in trials.csv");
         // Different arguments into the same folder are refused, naming the difference.
         let mut other = request(planner.as_ref(), &kinds, &c, 4, 1);
-        other.seed = 8;
+        other.seeds.seed = 8;
         let err = run(&other).unwrap_err().to_string();
         assert!(err.contains("seed: folder has 7, command asks 8"), "{err}");
+        // ... and --force-resume never mixes another run's trials into it: not another seed,
+        // split or scenario.
+        other.force_resume = true;
+        let err = run(&other).unwrap_err().to_string();
+        assert!(err.contains("seed: folder has 7, command asks 8") && err.contains("never changes"), "{err}");
+        other.seeds = TrialSeeds { split: super::super::split::Split::Test, seed: 7 };
+        let err = run(&other).unwrap_err().to_string();
+        assert!(err.contains("split: folder has \"dev\", command asks \"test\"") && err.contains("never changes"), "{err}");
+        other.seeds.split = super::super::split::Split::Dev;
+        other.scenario = Scenario::BlockMedium;
+        let err = run(&other).unwrap_err().to_string();
+        assert!(err.contains("scenario: folder has \"block-normal\", command asks \"block-medium\"") && err.contains("never changes"), "{err}");
+        assert_eq!(read_trials(&path).unwrap().len(), 4, "a refused run writes nothing");
         assert!(summary.starts_with("scenario,planner,trials,successes,success_pct,ci95_low,ci95_high,mean_plan_ms\n"), "{summary}");
         let _ = std::fs::remove_dir_all(&tmp);
     }
@@ -431,5 +484,34 @@ mod tests {
         assert!(diffs.iter().any(|d| d == "width: folder has 160, command asks nothing"), "{diffs:?}");
         assert!(diffs.iter().any(|d| d.as_str().unwrap().starts_with("exec: folder has nothing")), "{diffs:?}");
         let _ = std::fs::remove_dir_all(&dir);
+    }
+
+    #[test]
+    fn rows_without_a_manifest_or_of_another_run_are_refused() {
+        let kinds = test_kinds::three();
+        let planner = by_name("random").unwrap();
+        let dir = temp("identity");
+        run(&request(planner.as_ref(), &kinds, &dir, 2, 1)).unwrap();
+        let rows = std::fs::read_to_string(dir.join("trials.csv")).unwrap();
+        // trials.csv without run.json: nothing says whose rows they are.
+        let bare = temp("identity_bare");
+        std::fs::create_dir_all(&bare).unwrap();
+        std::fs::write(bare.join("trials.csv"), &rows).unwrap();
+        let err = run(&request(planner.as_ref(), &kinds, &bare, 2, 1)).unwrap_err().to_string();
+        assert!(err.contains("holds trials.csv but no run.json") && err.contains("--out"), "{err}");
+        assert_eq!(std::fs::read_to_string(bare.join("trials.csv")).unwrap(), rows, "nothing written");
+        assert!(!bare.join("run.json").exists());
+        // A row whose seed is not this run's (pasted from another run) is named by its line.
+        let trial1 = rows.lines().nth(2).unwrap();
+        let seed = trial1.split(',').nth(3).unwrap();
+        std::fs::write(dir.join("trials.csv"), rows.replacen(seed, "12345", 1)).unwrap();
+        let err = run(&request(planner.as_ref(), &kinds, &dir, 3, 1)).unwrap_err().to_string();
+        assert!(err.contains("trials.csv: line 3 (trial 1) has seed 12345") && err.contains("mixes runs"), "{err}");
+        // ... and so is another planner's row.
+        std::fs::write(dir.join("trials.csv"), rows.replacen("block-normal,random,1,", "block-normal,g2n2,1,", 1)).unwrap();
+        let err = run(&request(planner.as_ref(), &kinds, &dir, 3, 1)).unwrap_err().to_string();
+        assert!(err.contains("line 3 is a row of g2n2 on block-normal, but run.json says random"), "{err}");
+        let _ = std::fs::remove_dir_all(&dir);
+        let _ = std::fs::remove_dir_all(&bare);
     }
 }

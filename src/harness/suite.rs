@@ -6,7 +6,8 @@
 //!
 //! ```toml
 //! trials = 101                               # trials 0..101 of every (planner, scenario)
-//! seed = 1                                   # base seed S0
+//! split = "test"                             # seed split: dev (debugging, tuning) or test
+//! seed = 1                                   # base seed S0 within the split
 //! candidates = 100                           # per target instance (default 100)
 //! noise = "giga"                             # none (default), d415 or giga
 //! width = 640                                # image size (default 640 x 480)
@@ -21,6 +22,7 @@
 //! label = "g2n2-round1"                      # row name and folder (default: the planner name)
 //! ```
 use super::manifest::sha256_hex;
+use super::split::{Split, TrialSeeds};
 use crate::planner::{self, Planner, PlannerSpec};
 use crate::sim::camera::CameraConfig;
 use crate::sim::depth_noise::DepthNoise;
@@ -49,6 +51,7 @@ struct SuiteToml {
     planners: Spanned<Vec<PlannerToml>>,
     scenarios: Spanned<Vec<Spanned<String>>>,
     trials: Spanned<u64>,
+    split: Spanned<String>,
     seed: u64,
     candidates: Option<Spanned<u64>>,
     noise: Option<Spanned<String>>,
@@ -89,8 +92,8 @@ pub struct Suite {
     pub scenarios: Vec<Scenario>,
     /// Trials 0..n of every pair.
     pub trials: u64,
-    /// Base seed S0.
-    pub seed: u64,
+    /// Where the trial seeds come from: the split and the base seed S0.
+    pub seeds: TrialSeeds,
     /// Candidates per target instance.
     pub candidates: usize,
     /// Camera: resolution and noise model.
@@ -163,6 +166,7 @@ impl Suite {
             None => None,
             Some(n) => DepthNoise::by_name(n.get_ref()).map_err(|e| at(n.span(), format!("noise: {e}")))?,
         };
+        let split: Split = raw.split.get_ref().parse().map_err(|e: String| at(raw.split.span(), format!("split: {e}")))?;
         let sha256 = sha256_hex(text.as_bytes());
         Ok(Suite {
             path: path.to_path_buf(),
@@ -171,7 +175,7 @@ impl Suite {
             planners,
             scenarios,
             trials,
-            seed: raw.seed,
+            seeds: TrialSeeds { split, seed: raw.seed },
             candidates,
             camera: CameraConfig { width, height, noise, ..defaults },
         })
@@ -200,15 +204,15 @@ mod tests {
         Suite::parse(Path::new("s.toml"), text.to_string())
     }
 
-    const GOOD: &str = "trials = 3\nseed = 1\nscenarios = [\"block-normal\", \"novel-single\"]\nnoise = \"giga\"\nwidth = 160\nheight = 120\n\n[[planners]]\nspec = \"random\"\n\n[[planners]]\nspec = \"oracle\"\nlabel = \"ceiling\"\n";
+    const GOOD: &str = "trials = 3\nsplit = \"dev\"\nseed = 1\nscenarios = [\"block-normal\", \"novel-single\"]\nnoise = \"giga\"\nwidth = 160\nheight = 120\n\n[[planners]]\nspec = \"random\"\n\n[[planners]]\nspec = \"oracle\"\nlabel = \"ceiling\"\n";
 
     #[test]
     fn a_suite_reads_with_defaults_and_labels() {
         let s = parse(GOOD).unwrap();
-        assert_eq!((s.trials, s.seed, s.candidates, s.camera.width, s.camera.height), (3, 1, 100, 160, 120));
+        assert_eq!((s.trials, s.seeds, s.candidates, s.camera.width, s.camera.height), (3, TrialSeeds { split: Split::Dev, seed: 1 }, 100, 160, 120));
         assert_eq!(s.scenarios, [Scenario::BlockNormal, Scenario::NovelSingle]);
         assert_eq!(s.labels(), ["random", "ceiling"]);
-        assert_eq!((s.planners[0].line, s.planners[1].line), (9, 12));
+        assert_eq!((s.planners[0].line, s.planners[1].line), (10, 13));
         assert!(matches!(s.camera.noise, Some(DepthNoise::Giga(_))));
         assert_eq!(s.sha256, sha256_hex(GOOD.as_bytes()));
         assert_eq!(s.build_planners().unwrap()[1].name(), "oracle");
@@ -217,18 +221,20 @@ mod tests {
     #[test]
     fn mistakes_name_their_line() {
         let cases = [
-            (GOOD.replace("seed = 1", "seed = 1\ntrails = 4"), 3, "unknown field `trails`"),
-            (GOOD.replace("spec = \"oracle\"", "spec = \"orakel\""), 12, "unknown planner 'orakel'"),
-            (GOOD.replace("label = \"ceiling\"", "label = \"ceiling\"\nweights = \"x\""), 14, "unknown field `weights`"),
-            (GOOD.replace("\"novel-single\"", "\"novel-huge\""), 3, "unknown scenario 'novel-huge'"),
-            (GOOD.replace("\"novel-single\"", "\"block-normal\""), 3, "listed twice"),
-            (GOOD.replace("\"giga\"", "\"kinect\""), 4, "unknown noise model 'kinect'"),
-            (GOOD.replace("width = 160", "width = 8"), 5, "width = 8: must be 16 to 4096"),
+            (GOOD.replace("seed = 1", "seed = 1\ntrails = 4"), 4, "unknown field `trails`"),
+            (GOOD.replace("\"dev\"", "\"train\""), 2, "split: unknown split 'train' (dev or test)"),
+            (GOOD.replace("split = \"dev\"\n", ""), 1, "missing field `split`"),
+            (GOOD.replace("spec = \"oracle\"", "spec = \"orakel\""), 13, "unknown planner 'orakel'"),
+            (GOOD.replace("label = \"ceiling\"", "label = \"ceiling\"\nweights = \"x\""), 15, "unknown field `weights`"),
+            (GOOD.replace("\"novel-single\"", "\"novel-huge\""), 4, "unknown scenario 'novel-huge'"),
+            (GOOD.replace("\"novel-single\"", "\"block-normal\""), 4, "listed twice"),
+            (GOOD.replace("\"giga\"", "\"kinect\""), 5, "unknown noise model 'kinect'"),
+            (GOOD.replace("width = 160", "width = 8"), 6, "width = 8: must be 16 to 4096"),
             (GOOD.replace("trials = 3", "trials = 0"), 1, "trials = 0"),
             (GOOD.replace("trials = 3", "trials = -3"), 1, "u64"),
-            (GOOD.replace("label = \"ceiling\"", "label = \"random\""), 13, "two planners are labelled 'random'"),
-            (GOOD.replace("label = \"ceiling\"", "label = \"../x\""), 13, "names a folder"),
-            (GOOD.replace("spec = \"oracle\"", "spec = \"oracle:x\""), 12, "KEY=VALUE"),
+            (GOOD.replace("label = \"ceiling\"", "label = \"random\""), 14, "two planners are labelled 'random'"),
+            (GOOD.replace("label = \"ceiling\"", "label = \"../x\""), 14, "names a folder"),
+            (GOOD.replace("spec = \"oracle\"", "spec = \"oracle:x\""), 13, "KEY=VALUE"),
         ];
         for (text, line, what) in cases {
             let e = parse(&text).err().unwrap_or_else(|| panic!("accepted:\n{text}"));
@@ -237,6 +243,6 @@ mod tests {
         // A planner that parses but cannot be built names its line too.
         let s = parse(&GOOD.replace("spec = \"oracle\"", "spec = \"oracle:refine=3\"")).unwrap();
         let e = s.build_planners().err().unwrap().to_string();
-        assert!(e.starts_with("s.toml:12: ") && e.contains("oracle: unknown option 'refine'"), "{e}");
+        assert!(e.starts_with("s.toml:13: ") && e.contains("oracle: unknown option 'refine'"), "{e}");
     }
 }

@@ -126,7 +126,7 @@ pub fn run(req: &SuiteRequest<'_>) -> Result<Vec<SummaryRow>> {
                 label: Some(p.label.clone()),
                 scenario,
                 trials,
-                seed: suite.seed,
+                seeds: suite.seeds,
                 out: run_dir(&req.out, &p.label, scenario),
                 jobs: req.jobs,
                 plan: PlanConfig { candidates_per_instance: suite.candidates },

@@ -12,6 +12,7 @@ use crate::math::{pos, quat_wxyz, Pose};
 use crate::objects::ObjectKind;
 use crate::planner::{PlanConfig, PlanInput, PlanTimes, Planner, PlannerFailure, Privileged, TrialInfo};
 use crate::sim::disturbance::disturbance;
+use super::split::TrialSeeds;
 use crate::rng;
 use crate::sim::camera::CameraConfig;
 use crate::sim::execute::{ExecConfig, Outcome, StepObserver};
@@ -27,8 +28,8 @@ use std::time::Instant;
 pub struct TrialContext<'a> {
     /// Scenario.
     pub scenario: Scenario,
-    /// Base seed S0.
-    pub base_seed: u64,
+    /// Where the trial seeds come from (split and base seed S0).
+    pub seeds: TrialSeeds,
     /// The object set.
     pub kinds: &'a [ObjectKind],
     /// The planner.
@@ -49,15 +50,9 @@ pub struct TrialContext<'a> {
     pub scenes: Option<&'a SceneCache>,
 }
 
-/// Trial `index`'s seed: a function of (S0, scenario, index) alone, so every planner meets
-/// the same scenes and targets, whatever the number of jobs or the order of completion.
-pub fn trial_seed(base_seed: u64, scenario: Scenario, index: u64) -> u64 {
-    rng::derive_index(rng::derive(base_seed, scenario.name()), index)
-}
-
 /// Runs trial `index`.
 pub fn run_trial(ctx: &TrialContext<'_>, index: u64) -> Result<TrialRecord> {
-    let seed = trial_seed(ctx.base_seed, ctx.scenario, index);
+    let seed = ctx.seeds.trial(ctx.scenario, index);
     let t0 = Instant::now();
     let scene = match ctx.scenes {
         Some(cache) => cache.scene(ctx.scenario, seed, ctx.kinds, &ctx.settle),
