@@ -152,12 +152,14 @@ impl SceneArgs {
 pub enum Command {
     /// List the planners, one line each.
     Planners,
-    /// Paired comparison of two run folders (same scenario and --seed): success counts on
-    /// the shared trials and the exact McNemar p-value.
+    /// Paired comparison of two run folders (same scenario, split and --seed): success counts
+    /// on the shared trials and the exact McNemar p-value; given two planners' folders of run
+    /// folders (e.g. OUT/runs/g2n2 and OUT/runs/gsp), one comparison per scenario in both, with
+    /// p also adjusted by Holm's correction across them.
     Compare {
-        /// First run folder (holding trials.csv).
+        /// First run folder (holding trials.csv), or a folder of scenario run folders.
         a: PathBuf,
-        /// Second run folder.
+        /// Second run folder, or folder of scenario run folders.
         b: PathBuf,
     },
     /// Write a random G2N2, graph batches and our outputs for benchmarks/torch_parity.py.
@@ -744,22 +746,29 @@ pub fn run(cli: Cli) -> Result<()> {
         }
         Command::NnParityDump { out, seed } => clutterbench::nn::parity::dump(&out, seed),
         Command::Compare { a, b } => {
-            let c = clutterbench::harness::compare::compare_dirs(&a, &b).with_context(|| format!("comparing {} with {}", a.display(), b.display()))?;
-            println!(
-                "{} vs {} on {} paired trials: {} vs {} successes; only {} {}, only {} {}, both {}, neither {}; exact McNemar p = {}",
-                c.planner_a,
-                c.planner_b,
-                c.paired,
-                c.both + c.only_a,
-                c.both + c.only_b,
-                c.planner_a,
-                c.only_a,
-                c.planner_b,
-                c.only_b,
-                c.both,
-                c.neither,
-                if c.p_value >= 1e-4 { format!("{:.4}", c.p_value) } else { format!("{:.2e}", c.p_value) }
-            );
+            let all = clutterbench::harness::compare::compare_planner_dirs(&a, &b).with_context(|| format!("comparing {} with {}", a.display(), b.display()))?;
+            let p = |p: f64| if p >= 1e-4 { format!("{p:.4}") } else { format!("{p:.2e}") };
+            for (c, holm) in &all {
+                println!(
+                    "{}: {} vs {} on {} paired trials: {} vs {} successes; only {} {}, only {} {}, both {}, neither {}; exact McNemar p = {}, Holm-adjusted over {} scenario{} = {}",
+                    c.scenario,
+                    c.planner_a,
+                    c.planner_b,
+                    c.paired,
+                    c.both + c.only_a,
+                    c.both + c.only_b,
+                    c.planner_a,
+                    c.only_a,
+                    c.planner_b,
+                    c.only_b,
+                    c.both,
+                    c.neither,
+                    p(c.p_value),
+                    all.len(),
+                    if all.len() == 1 { "" } else { "s" },
+                    p(*holm)
+                );
+            }
             Ok(())
         }
         Command::Planners => {

@@ -100,19 +100,21 @@ fn tiny_runs_write_wellformed_csvs_and_repeat_exactly() {
     // Fewer trials than the folder holds: the summary counts only those asked for.
     ok(bin().args(["run", "--planner", "random", "--scenario", "block-dense", "--trials", "2", "--seed", "1", "--candidates", "20", "--width", "160", "--height", "120", "--out"]).arg(&a).output().unwrap());
     assert!(std::fs::read_to_string(a.join("summary.csv")).unwrap().lines().nth(1).unwrap().starts_with("block-dense,random,2,"));
-    // Different arguments into the same folder are refused, naming what differs; --force-resume
-    // goes on and says so in run.json.
-    let other = |d: &Path| {
+    // Different settings into the same folder are refused, naming what differs; --force-resume
+    // goes on and says so in run.json (another seed is another run: refused even then).
+    let other = |d: &Path, seed: &str| {
         let mut c = bin();
-        c.args(["run", "--planner", "random", "--scenario", "block-dense", "--trials", "3", "--seed", "2", "--candidates", "20", "--width", "160", "--height", "120", "--out"]).arg(d);
+        c.args(["run", "--planner", "random", "--scenario", "block-dense", "--trials", "3", "--seed", seed, "--candidates", "30", "--width", "160", "--height", "120", "--out"]).arg(d);
         c
     };
-    let e = err(other(&a).output().unwrap());
-    assert!(e.contains("seed: folder has 1, command asks 2") && e.contains("--force-resume"), "{e}");
-    ok(other(&a).arg("--force-resume").output().unwrap());
+    let e = err(other(&a, "1").output().unwrap());
+    assert!(e.contains("candidates: folder has 20, command asks 30") && e.contains("--force-resume"), "{e}");
+    let e = err(other(&a, "2").arg("--force-resume").output().unwrap());
+    assert!(e.contains("seed: folder has 1, command asks 2") && e.contains("never changes"), "{e}");
+    ok(other(&a, "1").arg("--force-resume").output().unwrap());
     let manifest: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(a.join("run.json")).unwrap()).unwrap();
-    assert_eq!(manifest["seed"], 2);
-    assert_eq!(manifest["forced_resumes"][0]["differences"][0], "seed: folder has 1, command asks 2");
+    assert_eq!(manifest["candidates"], 30);
+    assert_eq!(manifest["forced_resumes"][0]["differences"][0], "candidates: folder has 20, command asks 30");
     assert_eq!(manifest["forced_resumes"][0]["kept_trials"], 3);
     for d in [a, b, c] {
         let _ = std::fs::remove_dir_all(d);
@@ -306,4 +308,47 @@ fn a_run_folder_is_never_mixed_silently() {
     assert!(e.contains("x/summary.csv"), "{e}");
     assert!(!tables.exists(), "a failed table writes nothing");
     let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// Object files are part of a run's provenance: run.json holds the sha256 of every URDF and
+/// mesh of the set, and a run whose objects were edited since is refused on resume.
+#[test]
+fn an_edited_object_file_refuses_a_resume() {
+    let dir = temp_dir("object-files");
+    let lib = dir.join("objects");
+    std::fs::create_dir_all(lib.join("blocks/meshes")).unwrap();
+    let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("objects/blocks");
+    for e in std::fs::read_dir(&src).unwrap().chain(std::fs::read_dir(src.join("meshes")).unwrap()) {
+        let p = e.unwrap().path();
+        if p.is_file() {
+            let rel = p.strip_prefix(&src).unwrap();
+            std::fs::copy(&p, lib.join("blocks").join(rel)).unwrap();
+        }
+    }
+    let out = dir.join("run");
+    let run = || {
+        bin().args(["run", "--planner", "random", "--scenario", "block-normal", "--trials", "1", "--width", "160", "--height", "120", "--candidates", "10", "--objects"]).arg(&lib).arg("--out").arg(&out).output().unwrap()
+    };
+    ok(run());
+    let m: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(out.join("run.json")).unwrap()).unwrap();
+    let files = m["object_files"].as_object().unwrap();
+    assert!(files.contains_key("blocks/cube.urdf") && files.keys().any(|k| k.starts_with("blocks/meshes/")), "{files:?}");
+    assert!(files.values().all(|v| v.as_str().unwrap().len() == 64));
+    // Ten times the mass of the cube: another object, refused on resume.
+    let cube = lib.join("blocks/cube.urdf");
+    let text = std::fs::read_to_string(&cube).unwrap();
+    let edited = with_mass_times_ten(&text);
+    assert_ne!(edited, text);
+    std::fs::write(&cube, edited).unwrap();
+    let e = err(run());
+    assert!(e.contains("object_files.blocks/cube.urdf: folder has"), "{e}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// The URDF with its `<mass value="M"/>` times ten.
+fn with_mass_times_ten(urdf: &str) -> String {
+    let at = urdf.find("<mass value=\"").unwrap() + "<mass value=\"".len();
+    let end = at + urdf[at..].find('"').unwrap();
+    let mass: f64 = urdf[at..end].parse().unwrap();
+    format!("{}{}{}", &urdf[..at], mass * 10.0, &urdf[end..])
 }

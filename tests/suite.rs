@@ -113,6 +113,12 @@ fn a_tiny_suite_runs_every_pair_and_its_summary_is_its_trials() {
     let before = outcome_columns(&out.join("runs/oracle/novel-single"));
     ok(suite(file, out, &[]).output().unwrap());
     assert_eq!(outcome_columns(&out.join("runs/oracle/novel-single")), before);
+    // Two planners' folders compare scenario by scenario, Holm-adjusted across the two.
+    let cmp = ok(bin().arg("compare").arg(out.join("runs/oracle")).arg(out.join("runs/random")).output().unwrap());
+    let lines: Vec<&str> = cmp.lines().collect();
+    assert_eq!(lines.len(), 2, "{cmp}");
+    assert!(lines[0].starts_with("block-normal: oracle vs random on 3 paired trials") && lines[1].starts_with("novel-single: oracle vs random"), "{cmp}");
+    assert!(lines.iter().all(|l| l.contains("Holm-adjusted over 2 scenarios")), "{cmp}");
 }
 
 #[test]

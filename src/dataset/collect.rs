@@ -214,6 +214,7 @@ pub fn collect_arrangement(cfg: &CollectConfig, world: &World, blocks: &[ObjectK
         unreachable,
         settled_qpos: encode_f64s(&scene.settled_qpos),
         skipped: None,
+        commit: None,
     };
     times.mujoco = *rehearsal.mujoco_times();
     if let Some(hook) = hook {
@@ -232,7 +233,7 @@ pub fn run(req: &CollectRequest<'_>) -> Result<CollectSummary> {
     let t0 = Instant::now();
     timers::enable();
     let _lock = crate::harness::folder_lock::FolderLock::acquire(&req.out, "collect")?;
-    let mut dataset = Dataset::open(&req.out, &req.config, &req.world)?;
+    let mut dataset = Dataset::open(&req.out, &req.config, &req.world, req.blocks)?;
     let done = dataset.finished();
     let todo: Vec<usize> = (0..req.config.arrangements).filter(|&a| req.shard.contains(a) && !done.contains(&a)).collect();
     let in_shard = (0..req.config.arrangements).filter(|&a| req.shard.contains(a)).count();

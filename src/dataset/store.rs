@@ -50,6 +50,10 @@ pub struct ArrangementRecord {
     /// resumed collection does not retry them, and counted by `dataset-stats`.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub skipped: Option<String>,
+    /// The code that collected it (git commit, "+dirty" with uncommitted changes); absent in
+    /// datasets collected before it was recorded.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub commit: Option<String>,
 }
 
 impl ArrangementRecord {
@@ -68,6 +72,7 @@ impl ArrangementRecord {
             unreachable: 0,
             settled_qpos: String::new(),
             skipped: Some(reason),
+            commit: None,
         }
     }
 }
@@ -123,7 +128,12 @@ pub struct Manifest {
     /// Git commits of the code that collected into the folder, with "+dirty" where it had
     /// uncommitted changes: provenance, not compared on resume (a later commit that leaves
     /// the execution alone may extend a collection; the world settings above are compared).
+    /// Each arrangement records its own.
     pub commits: Vec<String>,
+    /// sha256 of every file the training blocks are made from (URDFs, meshes), by path within
+    /// the library: an edited block refuses a resume.
+    #[serde(default)]
+    pub object_files: std::collections::BTreeMap<String, String>,
 }
 
 /// A dataset folder opened for appending.
@@ -135,6 +145,8 @@ pub struct Dataset {
     pub candidates: Vec<CandidateRecord>,
     cand_writer: csv::Writer<std::fs::File>,
     arr_file: std::fs::File,
+    /// This code's commit, recorded on every arrangement appended.
+    code: String,
 }
 
 /// f64 bit patterns as hex.
@@ -200,7 +212,7 @@ pub fn read(dir: &Path) -> Result<(Manifest, Vec<ArrangementRecord>, Vec<Candida
 impl Dataset {
     /// Opens (or creates) a dataset folder for the collection `collect` in `world`. A folder
     /// made with other settings is refused, naming the differing field.
-    pub fn open(dir: &Path, collect: &CollectConfig, world: &World) -> Result<Dataset> {
+    pub fn open(dir: &Path, collect: &CollectConfig, world: &World, blocks: &[crate::objects::ObjectKind]) -> Result<Dataset> {
         std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
         use crate::harness::manifest::{git_dirty, GIT_COMMIT};
         let this_code = format!("{GIT_COMMIT}{}", if git_dirty() == Some(false) { "" } else { "+dirty" });
@@ -209,6 +221,7 @@ impl Dataset {
             world: serde_json::to_value(world)?,
             version: env!("CARGO_PKG_VERSION").to_string(),
             commits: vec![this_code.clone()],
+            object_files: crate::harness::manifest::object_files_sha256(blocks)?,
         };
         let mpath = dir.join("manifest.json");
         if mpath.exists() {
@@ -224,7 +237,7 @@ impl Dataset {
             }
             want.commits = have.commits;
             if !want.commits.contains(&this_code) {
-                want.commits.push(this_code);
+                want.commits.push(this_code.clone());
             }
         }
         crate::report::write_atomic(&mpath, (serde_json::to_string_pretty(&want)? + "\n").as_bytes())?;
@@ -248,7 +261,7 @@ impl Dataset {
         let file = std::fs::OpenOptions::new().create(true).append(true).open(&cpath).with_context(|| format!("opening {}", cpath.display()))?;
         let cand_writer = csv::WriterBuilder::new().has_headers(fresh).from_writer(file);
         let arr_file = std::fs::OpenOptions::new().create(true).append(true).open(&apath).with_context(|| format!("opening {}", apath.display()))?;
-        Ok(Dataset { dir: dir.to_path_buf(), arrangements, candidates, cand_writer, arr_file })
+        Ok(Dataset { dir: dir.to_path_buf(), arrangements, candidates, cand_writer, arr_file, code: this_code })
     }
 
     /// The folder.
@@ -262,7 +275,8 @@ impl Dataset {
     }
 
     /// Appends one finished arrangement: its candidates first, then its line.
-    pub fn append(&mut self, arrangement: ArrangementRecord, candidates: Vec<CandidateRecord>) -> Result<()> {
+    pub fn append(&mut self, mut arrangement: ArrangementRecord, candidates: Vec<CandidateRecord>) -> Result<()> {
+        arrangement.commit.get_or_insert_with(|| self.code.clone());
         for c in &candidates {
             self.cand_writer.serialize(c)?;
         }

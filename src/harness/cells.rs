@@ -162,9 +162,14 @@ pub fn cells_markdown(cells: &[Cell], comparisons: &[(String, Comparison)]) -> S
         let _ = writeln!(s, "| {} | {} | {} | {} | {} |", c.scenario, c.planner, opt(c.disturb_mean_mm, 1), opt(c.disturb_max_mm, 1), opt(c.disturb_moved, 2));
     }
     if !comparisons.is_empty() {
-        s.push_str("\n## Paired comparisons (same trials, exact McNemar)\n\n| scenario | A | B | paired | A succ. | B succ. | only A | only B | p |\n|---|---|---|---|---|---|---|---|---|\n");
-        for (scen, c) in comparisons {
-            let _ = writeln!(s, "| {scen} | {} | {} | {} | {} | {} | {} | {} | {:.2e} |", c.planner_a, c.planner_b, c.paired, c.both + c.only_a, c.both + c.only_b, c.only_a, c.only_b, c.p_value);
+        let adjusted = crate::report::stats::holm(&comparisons.iter().map(|(_, c)| c.p_value).collect::<Vec<_>>());
+        let _ = write!(
+            s,
+            "\n## Paired comparisons (same trials, exact McNemar)\n\nRaw p, and p adjusted with Holm's step-down correction over the {} comparisons of this table (every scenario and every planner compared with the same one), so the family-wise error rate is at most the level you read them at.\n\n| scenario | A | B | paired | A succ. | B succ. | only A | only B | p | p (Holm) |\n|---|---|---|---|---|---|---|---|---|---|\n",
+            comparisons.len()
+        );
+        for ((scen, c), holm) in comparisons.iter().zip(adjusted) {
+            let _ = writeln!(s, "| {scen} | {} | {} | {} | {} | {} | {} | {} | {:.2e} | {:.2e} |", c.planner_a, c.planner_b, c.paired, c.both + c.only_a, c.both + c.only_b, c.only_a, c.only_b, c.p_value, holm);
         }
     }
     s
@@ -198,6 +203,6 @@ mod tests {
         assert_eq!(cmp.len(), 1);
         assert_eq!((cmp[0].1.only_a, cmp[0].1.only_b, cmp[0].1.both), (1, 0, 1));
         let md = cells_markdown(&[c], &cmp);
-        assert!(md.contains("| block-dense | g2n2 | 3 | 2 | 0 | 0 | 0 | 1 | 0 | 0 |") && md.contains("| block-dense | g2n2 | gsp | 3 | 2 | 1 | 1 | 0 |"), "{md}");
+        assert!(md.contains("| block-dense | g2n2 | 3 | 2 | 0 | 0 | 0 | 1 | 0 | 0 |") && md.contains("| block-dense | g2n2 | gsp | 3 | 2 | 1 | 1 | 0 | 1.00e0 | 1.00e0 |") && md.contains("Holm's step-down correction over the 1 comparisons"), "{md}");
     }
 }

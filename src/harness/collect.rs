@@ -60,6 +60,16 @@ pub fn table(rows: Vec<SummaryRow>, planner_order: &[String]) -> Result<ResultTa
     Ok(ResultTable::with_order(planners, scenarios, rows)?)
 }
 
+/// [`table`] of the summary files `files`, its caption stating the assumptions of their runs
+/// (the run.json beside each: masks, depth noise, camera, trials, split).
+pub fn table_of_runs(files: &[PathBuf], planner_order: &[String]) -> Result<ResultTable> {
+    let rows = read_summaries(files)?;
+    let trials: Vec<u64> = rows.iter().map(|r| r.trials).collect();
+    let dirs: Vec<PathBuf> = files.iter().filter_map(|f| f.parent().map(Path::to_path_buf)).collect();
+    let protocol = super::protocol::describe(&dirs, &trials)?;
+    Ok(table(rows, planner_order)?.with_protocol(protocol))
+}
+
 /// File names of the tables [`write_tables`] writes into one folder.
 pub struct TableNames {
     /// Stem of the success tables (STEM.md, STEM.tex) and of the details (STEM-cells.csv,
@@ -84,7 +94,7 @@ impl TableNames {
 pub fn write_tables(runs: &Path, out: &Path, names: &TableNames, order: &[String]) -> Result<Vec<PathBuf>> {
     // Everything is read and computed before the first file is written: a folder that cannot
     // be read leaves no partial tables behind.
-    let table = table(read_summaries(&find_summaries(runs)?)?, order).with_context(|| format!("making the table of the runs under {}", runs.display()))?;
+    let table = table_of_runs(&find_summaries(runs)?, order).with_context(|| format!("making the table of the runs under {}", runs.display()))?;
     let runs_read = cells::read_runs(runs, order)?;
     let all: Vec<cells::Cell> = runs_read.iter().filter_map(|r| cells::Cell::of(r)).collect();
     let comparisons = cells::against(&runs_read, "g2n2").with_context(|| format!("comparing g2n2 with the other planners under {}", runs.display()))?;

@@ -1,8 +1,8 @@
 //! Paired comparison of two runs: trials are matched by seed (every planner meets the same
 //! scenes), and the exact McNemar test says whether their success rates differ.
 use super::records::{read_trials, TrialRecord};
-use crate::report::stats::{mcnemar_exact, paired_counts};
-use anyhow::{bail, Result};
+use crate::report::stats::{holm, mcnemar_exact, paired_counts};
+use anyhow::{bail, Context, Result};
 use std::collections::BTreeMap;
 use std::path::Path;
 
@@ -25,6 +25,8 @@ pub struct Comparison {
     pub neither: u64,
     /// Two-sided exact McNemar p-value.
     pub p_value: f64,
+    /// The scenario.
+    pub scenario: String,
 }
 
 /// Pairs two sets of trial rows by seed; errors when they share no scenario or no seed.
@@ -54,6 +56,7 @@ pub fn compare_rows(a: &[TrialRecord], b: &[TrialRecord]) -> Result<Comparison> 
         only_b,
         neither,
         p_value: mcnemar_exact(only_a, only_b),
+        scenario: fa.scenario.clone(),
     })
 }
 
@@ -65,6 +68,31 @@ pub fn compare_dirs(a: &Path, b: &Path) -> Result<Comparison> {
         }
     }
     compare_rows(&read_trials(&a.join("trials.csv"))?, &read_trials(&b.join("trials.csv"))?)
+}
+
+/// The paired comparisons of two planners' folders: two run folders give one; two folders of
+/// run folders (a planner's `runs/LABEL/`, one subfolder per scenario) give one per scenario
+/// present in both, in the paper's scenario order, each with its p adjusted by Holm's
+/// correction across them.
+pub fn compare_planner_dirs(a: &Path, b: &Path) -> Result<Vec<(Comparison, f64)>> {
+    let is_run = |d: &Path| d.join("trials.csv").is_file();
+    let comparisons = if is_run(a) || is_run(b) {
+        vec![compare_dirs(a, b)?]
+    } else {
+        let mut out = Vec::new();
+        for s in crate::sim::scenario::Scenario::ALL {
+            let (da, db) = (a.join(s.name()), b.join(s.name()));
+            if is_run(&da) && is_run(&db) {
+                out.push(compare_dirs(&da, &db).with_context(|| format!("comparing {} with {}", da.display(), db.display()))?);
+            }
+        }
+        if out.is_empty() {
+            bail!("{} and {} are not run folders (no trials.csv) and hold no scenario folders in common (block-normal/, ...)", a.display(), b.display());
+        }
+        out
+    };
+    let adjusted = holm(&comparisons.iter().map(|c| c.p_value).collect::<Vec<_>>());
+    Ok(comparisons.into_iter().zip(adjusted).collect())
 }
 
 #[cfg(test)]

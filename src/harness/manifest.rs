@@ -53,6 +53,10 @@ pub struct Manifest {
     pub candidates: usize,
     /// Object set folder.
     pub objects: String,
+    /// sha256 of every file the set's kinds are made from (URDFs and meshes), by path within
+    /// the library (`blocks/arch.urdf`), so an edited object refuses a resume.
+    #[serde(default)]
+    pub object_files: BTreeMap<String, String>,
     /// Camera settings (resolution, noise model, range).
     pub camera: Value,
     /// Settling rules.
@@ -264,6 +268,23 @@ pub fn weights_sha256(paths: &[PathBuf]) -> Result<BTreeMap<String, String>> {
         let bytes = std::fs::read(p).with_context(|| format!("reading weights file {}", p.display()))?;
         if out.insert(name.clone(), sha256_hex(&bytes)).is_some() {
             anyhow::bail!("two weights files are named '{name}'; rename one so run.json can tell them apart");
+        }
+    }
+    Ok(out)
+}
+
+/// sha256 of every file the kinds are made from ([`crate::objects::source_files`]), keyed by
+/// the path below the set folder's parent (`blocks/arch.urdf`, `novel/meshes/mug.obj`), so a
+/// folder resumes from any clone.
+pub fn object_files_sha256(kinds: &[crate::objects::ObjectKind]) -> Result<BTreeMap<String, String>> {
+    let mut out = BTreeMap::new();
+    // Kinds built in code (tests) have no files: their code is the commit's.
+    for k in kinds.iter().filter(|k| !k.urdf_path.as_os_str().is_empty()) {
+        let library = k.urdf_path.parent().and_then(Path::parent).unwrap_or(Path::new(""));
+        for f in crate::objects::source_files(&k.urdf_path)? {
+            let bytes = std::fs::read(&f).with_context(|| format!("reading object file {}", f.display()))?;
+            let key = f.strip_prefix(library).unwrap_or(&f).to_string_lossy().replace('\\', "/");
+            out.insert(key, sha256_hex(&bytes));
         }
     }
     Ok(out)

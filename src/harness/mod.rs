@@ -10,6 +10,7 @@ pub mod manifest;
 pub mod merge;
 pub mod object_source;
 pub mod progress;
+pub mod protocol;
 pub mod recorded;
 pub mod records;
 pub mod replay;

@@ -132,7 +132,7 @@ pub fn write_report(runs_dir: &Path, out_dir: &Path, options: &ReportOptions) ->
         bail!("--jobs must be at least 1");
     }
     let files = collect::find_summaries(runs_dir)?;
-    let table = collect::table(collect::read_summaries(&files)?, &options.order)?;
+    let table = collect::table_of_runs(&files, &options.order)?;
     let mut cells = Vec::new();
     for f in &files {
         let dir = f.parent().unwrap_or(runs_dir).to_path_buf();

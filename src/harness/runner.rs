@@ -82,6 +82,7 @@ impl RunRequest<'_> {
             shard: self.trials.is_shard().then(|| self.trials.shard.one_based()),
             candidates: self.plan.candidates_per_instance,
             objects: self.objects_dir.display().to_string(),
+            object_files: manifest::object_files_sha256(self.kinds)?,
             camera: serde_json::to_value(self.camera)?,
             settle: serde_json::to_value(self.settle)?,
             exec: serde_json::to_value(self.exec)?,

@@ -245,4 +245,17 @@ mod tests {
         let e = s.build_planners().err().unwrap().to_string();
         assert!(e.starts_with("s.toml:13: ") && e.contains("oracle: unknown option 'refine'"), "{e}");
     }
+
+    #[test]
+    fn the_committed_suites_parse_and_the_published_ones_run_on_the_test_split() {
+        let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("benchmarks/suites");
+        for name in ["paper-sim", "ablation", "noise", "quick"] {
+            let s = Suite::load(&dir.join(format!("{name}.toml"))).unwrap_or_else(|e| panic!("{name}: {e:#}"));
+            let want = if name == "quick" { Split::Dev } else { Split::Test };
+            assert_eq!(s.seeds.split, want, "{name}");
+        }
+        let paper = Suite::load(&dir.join("paper-sim.toml")).unwrap();
+        let specs: Vec<&str> = paper.planners.iter().map(|p| p.spec.as_str()).collect();
+        assert!(specs.contains(&"6gn:refine=10") && specs.contains(&"6gn:refine=0"), "both 6gn rows: {specs:?}");
+    }
 }

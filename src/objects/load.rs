@@ -245,6 +245,26 @@ pub fn load_kind(urdf_path: &Path) -> Result<ObjectKind, ObjectError> {
     })
 }
 
+/// The files a kind is made from: its URDF and every mesh the URDF names (visual and
+/// collision), each once, URDF first. What a run's provenance fingerprints.
+pub fn source_files(urdf_path: &Path) -> Result<Vec<PathBuf>, ObjectError> {
+    let text = std::fs::read_to_string(urdf_path).map_err(|source| ObjectError::Io { path: urdf_path.to_path_buf(), source })?;
+    let robot = urdf_rs::read_from_string(&text).map_err(|e| ObjectError::Urdf { path: urdf_path.to_path_buf(), message: e.to_string() })?;
+    let mut files = vec![urdf_path.to_path_buf()];
+    for link in &robot.links {
+        let geometries = link.visual.iter().map(|v| &v.geometry).chain(link.collision.iter().map(|c| &c.geometry));
+        for g in geometries {
+            if let urdf_rs::Geometry::Mesh { filename, .. } = g {
+                let full = mesh_path(urdf_path, filename)?;
+                if !files.contains(&full) {
+                    files.push(full);
+                }
+            }
+        }
+    }
+    Ok(files)
+}
+
 /// Loads every `*.urdf` in `dir`, sorted by file name (not directory order).
 pub fn load_set(dir: &Path) -> Result<Vec<ObjectKind>, ObjectError> {
     let entries = std::fs::read_dir(dir).map_err(|source| ObjectError::Io { path: dir.to_path_buf(), source })?;

@@ -10,7 +10,7 @@
 //!   collision parts; `material`: the friction table; `error`: [`ObjectError`].
 pub use error::ObjectError;
 pub use kind::{CollisionPart, CollisionShape, ObjectKind};
-pub use load::{library_dir, load_kind, load_set};
+pub use load::{library_dir, load_kind, load_set, source_files};
 pub use material::{Material, MATERIALS};
 pub use mesh::{MassProperties, TriMesh};
 

@@ -132,7 +132,8 @@ pub fn page(p: &Page<'_>) -> String {
 
 fn success_table(t: &ResultTable, galleries: &[Gallery]) -> String {
     let e = xml_escape;
-    let mut s = String::from("<table class=\"success\" id=\"success\">\n<caption>Success, % [95% Wilson interval] (successes / trials); best method per scenario in bold (the oracle, a ground-truth reference, is not marked)</caption>\n<tr><th>planner</th>");
+    let protocol = t.protocol().map(|p| format!("<br><small>{}</small>", e(p))).unwrap_or_default();
+    let mut s = format!("<table class=\"success\" id=\"success\">\n<caption>Success, % [95% Wilson interval] (successes / trials); best method per scenario in bold (the oracle, a ground-truth reference, is not marked){protocol}</caption>\n<tr><th>planner</th>");
     for sc in t.scenarios() {
         let _ = write!(s, "<th>{}</th>", e(sc));
     }

@@ -40,6 +40,9 @@ impl Exporter for LatexExporter {
         let mut out = String::from(
             "% Success rate in % with its 95% Wilson score interval; best method per scenario in bold (the oracle, a ground-truth reference, is not marked).\n",
         );
+        if let Some(p) = table.protocol() {
+            out += &format!("% {p}\n");
+        }
         out += &format!(
             "\\begin{{tabular}}{{l{}}}\n\\toprule\nMethod",
             "c".repeat(table.scenarios().len())

@@ -48,6 +48,9 @@ impl Exporter for MarkdownExporter {
         }
         out += "\nSuccess rate in % with its 95% Wilson score interval; \
                 best method per scenario in bold (the oracle, a ground-truth reference, is not marked); `-`: not run.\n";
+        if let Some(p) = table.protocol() {
+            out += &format!("{}\n", markdown_escape(p));
+        }
         Ok(out)
     }
 }

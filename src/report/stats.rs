@@ -292,6 +292,26 @@ pub fn mcnemar_exact(b: u64, c: u64) -> f64 {
         .min(1.0)
 }
 
+/// Holm's step-down adjustment of a family of p-values (Holm 1979), in the input's order:
+/// sorted ascending, the i-th smallest (from 0) becomes `max over j <= i of min(1, (m - j) *
+/// p_(j))`, so the adjusted values keep the raw order and control the family-wise error rate
+/// at any level without assuming independence. A family of one is unchanged. NaN stays NaN.
+pub fn holm(p: &[f64]) -> Vec<f64> {
+    let m = p.len();
+    let mut order: Vec<usize> = (0..m).collect();
+    order.sort_by(|&a, &b| p[a].total_cmp(&p[b]));
+    let mut out = vec![f64::NAN; m];
+    let mut running: f64 = 0.0;
+    for (j, &i) in order.iter().enumerate() {
+        if p[i].is_nan() {
+            continue;
+        }
+        running = running.max(((m - j) as f64 * p[i]).min(1.0));
+        out[i] = running;
+    }
+    out
+}
+
 /// Counts of a paired comparison of two per-trial outcome lists, in McNemar table order:
 /// `(both succeeded, only a, only b, neither)`. Trial `i` of `a` and of `b` must be the same
 /// scene (same seed).
@@ -525,5 +545,22 @@ mod tests {
         assert_eq!(paired_counts(&[], &[]).unwrap(), (0, 0, 0, 0));
         let err = paired_counts(&a, &b[..3]).unwrap_err();
         assert!(matches!(err, ReportError::UnequalLengths { a: 5, b: 3 }));
+    }
+
+    #[test]
+    fn holm_matches_a_hand_computed_family() {
+        // The audit's six raw p of g2n2 vs gsp (issue 28), by hand: sorted 0.0005, 0.0005,
+        // 0.011, 0.035, 0.044, 0.065 times 6, 5, 4, 3, 2, 1 = 0.003, 0.0025 -> 0.003 (kept
+        // monotone), 0.044, 0.105, 0.088 -> 0.105, 0.065 -> 0.105; three stay under 0.05.
+        let raw = [0.0005, 0.065, 0.0005, 0.044, 0.035, 0.011];
+        let adj = holm(&raw);
+        let want = [0.003, 0.105, 0.003, 0.105, 0.105, 0.044];
+        for (a, w) in adj.iter().zip(want) {
+            assert!((a - w).abs() < 1e-12, "{adj:?}");
+        }
+        assert_eq!(adj.iter().filter(|&&p| p < 0.05).count(), 3);
+        assert_eq!(holm(&[0.2]), vec![0.2]);
+        assert_eq!(holm(&[0.6, 0.9]), vec![1.0, 1.0]);
+        assert!(holm(&[]).is_empty());
     }
 }

@@ -68,6 +68,9 @@ pub struct ResultTable {
     scenarios: Vec<String>,
     /// Planner-major: cell (p, s) is `cells[p * scenarios.len() + s]`.
     cells: Vec<Option<SummaryRow>>,
+    /// The assumptions behind the numbers (masks, depth noise, camera, trials, split), for
+    /// the captions; None when unknown.
+    protocol: Option<String>,
 }
 
 impl ResultTable {
@@ -133,7 +136,19 @@ impl ResultTable {
             planners,
             scenarios,
             cells,
+            protocol: None,
         })
+    }
+
+    /// The table with the assumptions behind its numbers, for the captions.
+    pub fn with_protocol(mut self, protocol: String) -> Self {
+        self.protocol = Some(protocol);
+        self
+    }
+
+    /// The assumptions behind the numbers, when known.
+    pub fn protocol(&self) -> Option<&str> {
+        self.protocol.as_deref()
     }
 
     /// Planner (row) names, in table order.
