@@ -71,6 +71,15 @@ fn the_python_heuristic_runs_trials_and_a_suite() {
     ok(bin().arg("suite").arg(&suite).arg("--out").arg(dir.join("suite")).args(["--jobs", "2"]).output().unwrap());
     let cell = dir.join("suite/runs/centroid/block-normal");
     assert_eq!(outcomes(&cell), rows, "the suite's cell and the run give the same outcomes");
+    assert!(dir.join("suite/index.html").exists() && dir.join("suite/table.md").exists(), "the suite's report and tables");
+    // Shards of the external suite merge into the whole suite's cell; compare pairs them.
+    for k in ["1/2", "2/2"] {
+        ok(bin().arg("suite").arg(&suite).arg("--out").arg(dir.join(format!("shard{}", &k[..1]))).args(["--shard", k]).output().unwrap());
+    }
+    ok(bin().arg("merge").arg(dir.join("shard1")).arg(dir.join("shard2")).arg("--out").arg(dir.join("merged")).output().unwrap());
+    assert_eq!(outcomes(&dir.join("merged/runs/centroid/block-normal")), rows, "merged shards equal the whole suite");
+    let cmp = ok(bin().arg("compare").arg(&cell).arg(dir.join("run")).output().unwrap());
+    assert!(cmp.contains("on 2 paired trials") && cmp.contains("p = 1.0000"), "{cmp}");
 }
 
 #[test]
