@@ -64,19 +64,21 @@ def main():
         not_arrived = sum(r.get("arrived") == "0" for r in rb)
         speeds_a = [float(r["peak_finger_speed"]) for r in ra if r.get("peak_finger_speed")]
         peak_a = f"{max(speeds_a):.4f}" if speeds_a else "-"
+        speeds_b = [float(r["peak_finger_speed"]) for r in rb if r.get("peak_finger_speed")]
+        peak_b = f"{max(speeds_b):.4f}" if speeds_b else "-"
         over = sum(v > 0.0505 for v in speeds_a)
         frozen_b = sum(r.get("scene_at_rest") == "0" for r in rb)
         redropped_a = sum(int(r.get("settle_rebuilds") or 0) > 0 for r in ra)
         never_a = sum(r["outcome"] == "sim_error" and r.get("n_objects") == "0" for r in ra)
         out.append(f"| {planner} | {scenario} | {len(common)} | {sb} ({100*sb/len(common):.1f}%) | {sa} ({100*sa/len(common):.1f}%) | "
-                   f"{counts(rb)} | {counts(ra)} | {trips}" + (f" ({ph})" if ph else "") + f" | {not_arrived} | - / {peak_a} | {over} | {frozen_b} / {redropped_a} / {never_a} | {only_b} / {only_a} | {mcnemar(only_b, only_a):.2g} |")
+                   f"{counts(rb)} | {counts(ra)} | {trips}" + (f" ({ph})" if ph else "") + f" | {not_arrived} | {peak_b} / {peak_a} | {over} | {frozen_b} / {redropped_a} / {never_a} | {only_b} / {only_a} | {mcnemar(only_b, only_a):.2g} |")
         by_phase = {}
         for r in ra:
             for part in filter(None, (r.get("finger_speed_by_phase") or "").split(";")):
                 name, v = part.split("=")
                 by_phase[name] = max(by_phase.get(name, 0.0), float(v))
         phase_rows.append(f"| {planner} | {scenario} | " + " | ".join(f"{by_phase[p]:.4f}" if p in by_phase else "-" for p in PHASES) + " |")
-    out += ["", "The old execution recorded the finger speed only while closing, so its peak over every phase is not known (`-`).",
+    out += ["", "Runs of the old execution recorded the finger speed only while closing, so their peak over every phase is not known (`-`).",
             "A scene not at rest before was frozen in motion after 6 s; after, a pile not at rest after 15 s is dropped again (up to 3 times), and one that never rests is a `sim_error` trial.", "",
             "Fastest finger per phase after, m/s (the hand's limit is 0.05):", "",
             "| planner | scenario | " + " | ".join(PHASES) + " |", "|---|---|" + "---|" * len(PHASES)] + phase_rows + [""]
