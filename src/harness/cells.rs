@@ -32,6 +32,9 @@ pub struct Cell {
     pub disturb_max_mm: Option<f64>,
     /// Mean number of bystanders moved more than 1 cm per executed trial.
     pub disturb_moved: Option<f64>,
+    /// Clean successes (nothing co-lifted, nothing else moved over 10 cm) and co-lifts, over
+    /// the trials that record them (None when none does: runs made before the columns).
+    pub clean: Option<(usize, usize)>,
 }
 
 fn mean(v: impl Iterator<Item = f64>) -> Option<f64> {
@@ -69,6 +72,10 @@ impl Cell {
             disturb_mean_mm: mean(rows.iter().filter_map(|r| r.disturb_mean_mm)),
             disturb_max_mm: mean(rows.iter().filter_map(|r| r.disturb_max_mm)),
             disturb_moved: mean(rows.iter().filter_map(|r| r.disturb_moved.map(|m| m as f64))),
+            clean: rows.iter().any(|r| r.clean_success.is_some()).then(|| {
+                let count = |f: fn(&TrialRecord) -> Option<u8>| rows.iter().filter(|r| f(r) == Some(1)).count();
+                (count(|r| r.clean_success), count(|r| r.co_lifted))
+            }),
         })
     }
 }
@@ -118,7 +125,7 @@ pub fn cells_csv(cells: &[Cell]) -> String {
     for p in PHASES {
         let _ = write!(s, ",plan_{p}_ms");
     }
-    s.push_str(",disturb_mean_mm,disturb_max_mm,disturb_moved\n");
+    s.push_str(",disturb_mean_mm,disturb_max_mm,disturb_moved,clean_successes,co_lifted\n");
     for c in cells {
         let _ = write!(s, "{},{},{}", c.scenario, c.planner, c.trials);
         for n in c.outcomes {
@@ -128,7 +135,8 @@ pub fn cells_csv(cells: &[Cell]) -> String {
         for k in 0..6 {
             let _ = write!(s, ",{}", opt(c.phases_ms.map(|p| p[k]), 1));
         }
-        let _ = writeln!(s, ",{},{},{}", opt(c.disturb_mean_mm, 2), opt(c.disturb_max_mm, 2), opt(c.disturb_moved, 2));
+        let (clean, co) = c.clean.map_or((String::new(), String::new()), |(a, b)| (a.to_string(), b.to_string()));
+        let _ = writeln!(s, ",{},{},{},{clean},{co}", opt(c.disturb_mean_mm, 2), opt(c.disturb_max_mm, 2), opt(c.disturb_moved, 2));
     }
     s
 }
@@ -148,6 +156,20 @@ pub fn cells_markdown(cells: &[Cell], comparisons: &[(String, Comparison)]) -> S
             let _ = write!(s, " {n} |");
         }
         s.push('\n');
+    }
+    if cells.iter().any(|c| c.clean.is_some()) {
+        s.push_str("\n## Clean success\n\nA success is clean when nothing came up with the held target (no other object ends 5 cm or more above its settled height) and no other object moved more than 10 cm (FetchBench's rule); `co-lifted` counts trials where another object came up with the lift. Blank: the run predates these columns.\n\n| scenario | planner | trials | successes | clean successes | clean % | co-lifted |\n|---|---|---|---|---|---|---|\n");
+        for c in cells {
+            let successes = c.outcomes[0];
+            match c.clean {
+                Some((clean, co)) => {
+                    let _ = writeln!(s, "| {} | {} | {} | {successes} | {clean} | {:.1} | {co} |", c.scenario, c.planner, c.trials, 100.0 * clean as f64 / c.trials.max(1) as f64);
+                }
+                None => {
+                    let _ = writeln!(s, "| {} | {} | {} | {successes} |  |  |  |", c.scenario, c.planner, c.trials);
+                }
+            }
+        }
     }
     s.push_str("\n## Mean planning time per trial, ms\n\n| scenario | planner | total | sampling | completion | graphs | network | collision | other |\n|---|---|---|---|---|---|---|---|---|\n");
     for c in cells {
@@ -186,6 +208,7 @@ mod tests {
         if split {
             (r.plan_sampling_ms, r.plan_completion_ms, r.plan_graphs_ms, r.plan_network_ms, r.plan_collision_ms) = (Some(1.0), Some(2.0), Some(3.0), Some(0.0), Some(0.0));
             (r.disturb_mean_mm, r.disturb_max_mm, r.disturb_moved) = (Some(2.0), Some(12.0), Some(1));
+            (r.clean_success, r.co_lifted) = (Some((outcome == Outcome::Success) as u8), Some(0));
         }
         r
     }
@@ -199,10 +222,11 @@ mod tests {
         assert_eq!(c.phases_ms, Some([1.0, 2.0, 3.0, 0.0, 0.0, 4.0]), "the rest of plan_ms is 'other'");
         assert_eq!((c.disturb_mean_mm, c.disturb_moved), (Some(2.0), Some(1.0)));
         assert_eq!(Cell::of(&b).unwrap().phases_ms, None, "rows of older files record no split");
+        assert_eq!((c.clean, Cell::of(&b).unwrap().clean), (Some((1, 0)), None), "clean successes over the rows that record them");
         let cmp = against(&[a, b], "g2n2").unwrap();
         assert_eq!(cmp.len(), 1);
         assert_eq!((cmp[0].1.only_a, cmp[0].1.only_b, cmp[0].1.both), (1, 0, 1));
         let md = cells_markdown(&[c], &cmp);
-        assert!(md.contains("| block-dense | g2n2 | 3 | 2 | 0 | 0 | 0 | 1 | 0 | 0 |") && md.contains("| block-dense | g2n2 | gsp | 3 | 2 | 1 | 1 | 0 | 1.00e0 | 1.00e0 |") && md.contains("Holm's step-down correction over the 1 comparisons"), "{md}");
+        assert!(md.contains("| block-dense | g2n2 | 3 | 2 | 0 | 0 | 0 | 1 | 0 | 0 |") && md.contains("| block-dense | g2n2 | gsp | 3 | 2 | 1 | 1 | 0 | 1.00e0 | 1.00e0 |") && md.contains("Holm's step-down correction over the 1 comparisons") && md.contains("| block-dense | g2n2 | 3 | 2 | 1 | 33.3 | 0 |"), "{md}");
     }
 }

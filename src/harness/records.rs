@@ -137,6 +137,11 @@ pub struct TrialRecord {
     pub reflex_value: Option<f64>,
     /// Times the pile was dropped again while settling because it had not come to rest.
     pub settle_rebuilds: Option<usize>,
+    /// 1: a success in which nothing came up with the held target and no other object moved
+    /// more than 10 cm (`sim::disturbance::LiftCleanliness`); 0 otherwise.
+    pub clean_success: Option<u8>,
+    /// 1: another object ended 5 cm or more above its settled height while something was held.
+    pub co_lifted: Option<u8>,
 }
 
 impl TrialRecord {
@@ -200,6 +205,8 @@ impl TrialRecord {
             reflex_axis: None,
             reflex_value: None,
             settle_rebuilds: None,
+            clean_success: None,
+            co_lifted: None,
         }
     }
 
@@ -419,7 +426,7 @@ mod tests {
         assert_eq!((rows[0].outcome, rows[0].scene_at_rest, rows[0].arrived), (Outcome::NoGrasp, None, None));
         let err = TrialWriter::open(&path).err().expect("an old header is refused").to_string();
         assert!(err.contains("older version") && err.contains("--out"), "{err}");
-        assert!(trials_header().ends_with("held_instance,scene_at_rest,still_moving,redrops,off_table,exec_qw,exec_qx,exec_qy,exec_qz,tcp_error_mm,tcp_error_deg,arrived,sampler,plan_sampling_ms,plan_completion_ms,plan_graphs_ms,plan_network_ms,plan_collision_ms,disturb_mean_mm,disturb_max_mm,disturb_moved,peak_torque_ratio,peak_force_n,peak_load_ratio,peak_finger_speed,finger_speed_by_phase,reflex_phase,reflex_axis,reflex_value,settle_rebuilds"));
+        assert!(trials_header().ends_with("held_instance,scene_at_rest,still_moving,redrops,off_table,exec_qw,exec_qx,exec_qy,exec_qz,tcp_error_mm,tcp_error_deg,arrived,sampler,plan_sampling_ms,plan_completion_ms,plan_graphs_ms,plan_network_ms,plan_collision_ms,disturb_mean_mm,disturb_max_mm,disturb_moved,peak_torque_ratio,peak_force_n,peak_load_ratio,peak_finger_speed,finger_speed_by_phase,reflex_phase,reflex_axis,reflex_value,settle_rebuilds,clean_success,co_lifted"));
         let log = dir.join("errors.log");
         append_error(&log, 3, 99, "settling\ndiverged").unwrap();
         append_error(&log, 4, 100, "again").unwrap();

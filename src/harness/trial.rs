@@ -11,7 +11,7 @@ use super::scene_cache::SceneCache;
 use crate::math::{pos, quat_wxyz, Pose};
 use crate::objects::ObjectKind;
 use crate::planner::{PlanConfig, PlanInput, PlanTimes, Planner, PlannerFailure, Privileged, TrialInfo};
-use crate::sim::disturbance::disturbance;
+use crate::sim::disturbance::{disturbance, lift_cleanliness};
 use super::split::TrialSeeds;
 use crate::rng;
 use crate::sim::camera::CameraConfig;
@@ -100,6 +100,10 @@ pub fn run_trial(ctx: &TrialContext<'_>, index: u64) -> Result<TrialRecord> {
         rec.sampler = Some(c.sampler.to_string());
         break;
     }
+    if executed.is_none() {
+        // Nothing executed: nothing lifted, nothing moved.
+        (rec.clean_success, rec.co_lifted) = (Some(0), Some(0));
+    }
     rec.plan_ms = plan_ms;
     let ms = |s: f64| Some(s * 1e3);
     (rec.plan_sampling_ms, rec.plan_completion_ms, rec.plan_graphs_ms, rec.plan_network_ms, rec.plan_collision_ms) = (ms(times.sampling), ms(times.completion), ms(times.graphs), ms(times.network), ms(times.collision));
@@ -147,6 +151,9 @@ pub fn execute_recorded(rehearsal: &mut Rehearsal<'_>, pose: &Pose, width: f64, 
     exclude.extend([Some(instance), e.held_instance].into_iter().flatten());
     let moved = disturbance(&scene.rest_poses, &after, &exclude);
     (rec.disturb_mean_mm, rec.disturb_max_mm, rec.disturb_moved) = (Some(moved.mean * 1e3), Some(moved.max * 1e3), Some(moved.moved));
+    let lift = lift_cleanliness(&scene.rest_poses, &after, e.held_instance, &scene.stats.off_table);
+    rec.co_lifted = Some(lift.co_lifted as u8);
+    rec.clean_success = Some((e.outcome == Outcome::Success && lift.clean()) as u8);
     true
 }
 
