@@ -23,7 +23,7 @@ pub struct TrialRecord {
     pub planner: String,
     /// Trial index i.
     pub trial: u64,
-    /// Trial seed, derived from (S0, scenario, i).
+    /// Trial seed, derived from (split, S0, scenario, i).
     pub seed: u64,
     /// Target kind.
     pub target_kind: String,
@@ -35,7 +35,8 @@ pub struct TrialRecord {
     pub chosen_instance: Option<usize>,
     /// 1 when the outcome is success (kept for readers of the CSV; must agree with `outcome`).
     pub success: u8,
-    /// success, wrong_object, empty, ik_failed, slipped, sim_error or no_grasp.
+    /// success, wrong_object, empty, ik_failed, slipped, sim_error, no_grasp, collision or
+    /// planner_error.
     pub outcome: Outcome,
     /// Planner score of the executed candidate.
     pub score: Option<f64>,
