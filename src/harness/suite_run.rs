@@ -119,8 +119,11 @@ pub fn run(req: &SuiteRequest<'_>) -> Result<Vec<SummaryRow>> {
     // for the others.
     let scenes = SceneCache::default();
     let mut summaries = Vec::new();
+    let cells = suite.planners.len() * suite.scenarios.len();
+    let mut suite_progress = SuiteProgress::new(cells);
     for (p, planner) in suite.planners.iter().zip(&planners) {
         for (&scenario, kinds) in suite.scenarios.iter().zip(&kinds) {
+            suite_progress.start(&p.label, scenario, &run_dir(&req.out, &p.label, scenario), trials.len());
             let run = RunRequest {
                 planner: planner.as_ref(),
                 label: Some(p.label.clone()),
@@ -140,6 +143,7 @@ pub fn run(req: &SuiteRequest<'_>) -> Result<Vec<SummaryRow>> {
                 scenes: Some(&scenes),
             };
             summaries.push(runner::run(&run).with_context(|| format!("{} on {} (suite {})", p.label, scenario, suite.path.display()))?);
+            suite_progress.finish();
         }
     }
     let (settled, restored) = scenes.counts();
@@ -148,6 +152,51 @@ pub fn run(req: &SuiteRequest<'_>) -> Result<Vec<SummaryRow>> {
         write_suite_outputs(&req.out, suite, req.jobs)?;
     }
     Ok(summaries)
+}
+
+/// Suite-level progress on stderr: which cell of how many, and a rough time left (this
+/// session's seconds per trial computed times the trials left; cells differ in cost, so it
+/// firms up as the suite goes).
+struct SuiteProgress {
+    cells: usize,
+    cell: usize,
+    started: std::time::Instant,
+    /// Trials this session has computed, and at most how many are left after the current
+    /// cell's.
+    computed: u64,
+    pending: u64,
+    /// The current cell's trials to compute.
+    current: u64,
+}
+
+impl SuiteProgress {
+    fn new(cells: usize) -> SuiteProgress {
+        SuiteProgress { cells, cell: 0, started: std::time::Instant::now(), computed: 0, pending: 0, current: 0 }
+    }
+
+    /// A cell starts: `todo` of its trials are not in its folder yet (a rough count: the
+    /// folder's rows beyond the set are not subtracted).
+    fn start(&mut self, label: &str, scenario: Scenario, dir: &Path, trials: u64) {
+        self.cell += 1;
+        let done = super::records::read_trials(&dir.join("trials.csv")).map(|r| r.len() as u64).unwrap_or(0);
+        self.current = trials.saturating_sub(done);
+        // Later cells are counted whole: a resumed suite's estimate runs high.
+        self.pending = trials * (self.cells - self.cell) as u64;
+        let eta = match self.computed {
+            0 => String::from("time left: known after the first computed cell"),
+            n => {
+                let per = self.started.elapsed().as_secs_f64() / n as f64;
+                let left = per * (self.current + self.pending) as f64;
+                let left = if left < 120.0 { format!("{left:.0} s") } else { format!("{:.0} min", left / 60.0) };
+                format!("roughly {left} left at this session's {per:.1} s a trial")
+            }
+        };
+        eprintln!("suite: cell {} of {}: {label} on {scenario}, {} of {trials} trials to run; {eta}", self.cell, self.cells, self.current);
+    }
+
+    fn finish(&mut self) {
+        self.computed += self.current;
+    }
 }
 
 /// Refuses a folder made by another suite file or another shard unless `force`; writes
