@@ -21,14 +21,23 @@ pub struct Cli {
 /// Where objects come from.
 #[derive(Args, Debug, Clone)]
 pub struct ObjectArgs {
-    /// Object library root holding blocks/ and novel/ folders of URDF files.
+    /// Object library root holding blocks/ and novel/ folders of URDF files; for the
+    /// custom-normal, custom-medium and custom-dense scenarios, your own set: one URDF, or
+    /// one subfolder holding a URDF and its meshes, per kind (README: your own objects).
     #[arg(long, value_name = "DIR")]
     pub objects: Option<PathBuf>,
+    /// Only this kind is ever the target (default: drawn from every kind on the table).
+    #[arg(long, value_name = "KIND")]
+    pub target_kind: Option<String>,
+    /// Refuse a non-convex collision mesh instead of decomposing it into convex parts.
+    #[arg(long)]
+    pub exact_collision: bool,
 }
 
 impl ObjectArgs {
     fn source(&self) -> ObjectSource {
-        ObjectSource { root: self.objects.clone() }
+        let load = clutterbench::objects::LoadOptions { exact_collision: self.exact_collision };
+        ObjectSource { root: self.objects.clone(), target_kind: self.target_kind.clone(), load }
     }
 
     fn load(&self, scenario: Scenario) -> Result<Vec<clutterbench::objects::ObjectKind>> {
@@ -713,6 +722,7 @@ pub fn run(cli: Cli) -> Result<()> {
             write_creating_parent(&out, &text)
         }
         Command::Table { runs, out, name, order } => {
+            clutterbench::harness::merge::refuse_unfinished(&runs)?;
             let names = clutterbench::harness::collect::TableNames::stem(&name);
             for p in clutterbench::harness::collect::write_tables(&runs, &out, &names, &order)? {
                 println!("wrote {}", p.display());
@@ -721,6 +731,7 @@ pub fn run(cli: Cli) -> Result<()> {
         }
         Command::Report { runs, out, per_cell, image_width, order, jobs, title } => {
             use clutterbench::harness::report::{write_report, ReportOptions};
+            clutterbench::harness::merge::refuse_unfinished(&runs)?;
             let options = ReportOptions { per_cell, image_width: image_width as usize, order, jobs, title };
             let s = write_report(&runs, &out, &options)?;
             for n in &s.notes {
@@ -827,9 +838,18 @@ pub fn run(cli: Cli) -> Result<()> {
         }
         Command::Scenarios(objects) => {
             println!("{:<14} {:<7} {:>7} {:>8}", "scenario", "set", "copies", "objects");
+            // --objects is a library root for the paper's six, a set of your own for the
+            // custom three: list whichever it is (the shipped library when it is neither).
+            let custom = objects.objects.as_ref().is_some_and(|d| !d.join("blocks").is_dir() && !d.join("novel").is_dir());
+            let paper = if custom { ObjectArgs { objects: None, ..objects.clone() } } else { objects.clone() };
             for s in Scenario::ALL {
-                let n = objects.load(s)?.len();
+                let n = paper.load(s)?.len();
                 println!("{:<14} {:<7} {:>7} {:>8}", s.name(), s.object_set(), s.copies(), n * s.copies());
+            }
+            for s in Scenario::EVERY.into_iter().filter(|s| s.is_custom()) {
+                let n = if custom { objects.load(s)?.len().to_string() } else { "-".into() };
+                let total = n.parse::<usize>().map(|n| (n * s.copies()).to_string()).unwrap_or_else(|_| "--objects DIR".into());
+                println!("{:<14} {:<7} {:>7} {:>8}", s.name(), s.object_set(), s.copies(), total);
             }
             Ok(())
         }

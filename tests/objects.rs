@@ -165,12 +165,14 @@ fn missing_mesh_is_an_error_naming_both_files() {
 }
 
 #[test]
-fn unknown_material_is_an_error_listing_known_ones() {
+fn unknown_material_gets_the_default_friction_and_a_warning_listing_known_ones() {
     let d = temp_dir("material");
     let urdf = copy_kind("novel", "mug", &d);
     let text = std::fs::read_to_string(&urdf).unwrap().replace("name=\"plastic\"", "name=\"porcelain\"");
     std::fs::write(&urdf, text).unwrap();
-    let msg = load_kind(&urdf).unwrap_err().to_string();
+    let k = load_kind(&urdf).unwrap();
+    assert_eq!(k.material.friction, clutterbench::objects::DEFAULT_FRICTION);
+    let msg = k.warnings.join("\n");
     assert!(msg.contains("mug.urdf") && msg.contains("porcelain") && msg.contains("wood, cardboard, metal, plastic"), "{msg}");
     let _ = std::fs::remove_dir_all(&d);
 }
@@ -179,10 +181,14 @@ fn unknown_material_is_an_error_listing_known_ones() {
 fn non_convex_collision_mesh_and_bad_obj_line_are_errors() {
     let d = temp_dir("nonconvex");
     let urdf = copy_kind("blocks", "arch", &d);
-    // Use the concave visual mesh as a collision mesh.
+    // Use the concave visual mesh as a collision mesh: refused when exact parts are asked
+    // for, decomposed (with a note) by default.
     std::fs::copy(d.join("meshes/arch.obj"), d.join("meshes/arch_collision_2.obj")).unwrap();
-    let e = load_kind(&urdf).unwrap_err();
+    let e = clutterbench::objects::load_kind_with(&urdf, &clutterbench::objects::LoadOptions { exact_collision: true }).unwrap_err();
     assert!(matches!(e, ObjectError::NonConvex { .. }), "{e}");
+    let k = load_kind(&urdf).unwrap();
+    assert!(k.collision.len() > 4 && k.warnings.iter().any(|w| w.contains("arch_collision_2.obj") && w.contains("convex parts")), "{:?}", k.warnings);
+    assert!(d.join("meshes/arch_collision_2.obj.parts/decomposition.json").exists());
     std::fs::write(d.join("meshes/arch_collision_2.obj"), "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n").unwrap();
     let msg = load_kind(&urdf).unwrap_err().to_string();
     assert!(msg.contains("arch_collision_2.obj:4:"), "{msg}");
@@ -217,8 +223,8 @@ fn user_folder_with_own_primitive_object_loads_sorted() {
 </link></robot>"#,
     )
     .unwrap();
-    // Unknown material first...
-    assert!(matches!(load_set(&d), Err(ObjectError::UnknownMaterial { .. })));
+    // Unknown material first (the default friction, a warning)...
+    assert!(load_set(&d).unwrap()[0].warnings.iter().any(|w| w.contains("rubber_duck_yellow")));
     // ...then a known one, defined at robot level.
     let text = std::fs::read_to_string(d.join("a_ball.urdf")).unwrap().replace(
         "<material name=\"rubber_duck_yellow\"><color rgba=\"1 1 0 1\"/></material>",

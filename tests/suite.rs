@@ -198,6 +198,18 @@ fn shards_merged_equal_the_whole_run() {
     }
     assert_eq!(std::fs::read_to_string(merged.join("table.md")).unwrap(), std::fs::read_to_string(whole.join("table.md")).unwrap());
     assert_eq!(json(&merged.join("suite.json"))["suite_sha256"], json(&whole.join("suite.json"))["suite_sha256"]);
+    assert!(!merged.join("merge-unfinished").exists(), "a whole merge leaves no marker");
+    // A merge killed part-way (its marker there, suite.json not yet written): tables refuse
+    // the folder, and the same merge command finishes it.
+    let sha = json(&whole.join("suite.json"))["suite_sha256"].as_str().unwrap().to_string();
+    std::fs::write(merged.join("merge-unfinished"), format!("{sha}\n")).unwrap();
+    std::fs::remove_file(merged.join("suite.json")).unwrap();
+    std::fs::remove_dir_all(merged.join("runs").join("oracle")).unwrap();
+    let e = err(bin().arg("table").arg("--runs").arg(merged.join("runs")).arg("--out").arg(dir.join("t")).output().unwrap());
+    assert!(e.contains("unfinished merge"), "{e}");
+    ok(bin().arg("merge").arg(&shards[0]).arg(&shards[1]).arg("--out").arg(&merged).output().unwrap());
+    assert!(!merged.join("merge-unfinished").exists() && merged.join("suite.json").exists());
+    assert_eq!(std::fs::read_to_string(merged.join("table.md")).unwrap(), std::fs::read_to_string(whole.join("table.md")).unwrap());
     let _ = std::fs::remove_dir_all(&dir);
 }
 

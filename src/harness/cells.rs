@@ -92,7 +92,7 @@ pub fn read_runs(root: &Path, order: &[String]) -> Result<Vec<Vec<TrialRecord>>>
         }
     }
     let rank = |p: &str| order.iter().position(|o| o == p).unwrap_or(order.len());
-    let scen = |s: &str| Scenario::ALL.iter().position(|x| x.name() == s).unwrap_or(usize::MAX);
+    let scen = |s: &str| Scenario::EVERY.iter().position(|x| x.name() == s).unwrap_or(usize::MAX);
     runs.sort_by(|a, b| (scen(&a[0].scenario), rank(&a[0].planner), &a[0].planner).cmp(&(scen(&b[0].scenario), rank(&b[0].planner), &b[0].planner)));
     Ok(runs)
 }

@@ -51,7 +51,7 @@ pub fn table(rows: Vec<SummaryRow>, planner_order: &[String]) -> Result<ResultTa
             planners.push(r.planner.clone());
         }
     }
-    let mut scenarios: Vec<String> = Scenario::ALL.iter().map(|s| s.name().to_string()).filter(|s| rows.iter().any(|r| &r.scenario == s)).collect();
+    let mut scenarios: Vec<String> = Scenario::EVERY.iter().map(|s| s.name().to_string()).filter(|s| rows.iter().any(|r| &r.scenario == s)).collect();
     for r in &rows {
         if !scenarios.contains(&r.scenario) {
             scenarios.push(r.scenario.clone());

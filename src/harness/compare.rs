@@ -80,7 +80,7 @@ pub fn compare_planner_dirs(a: &Path, b: &Path) -> Result<Vec<(Comparison, f64)>
         vec![compare_dirs(a, b)?]
     } else {
         let mut out = Vec::new();
-        for s in crate::sim::scenario::Scenario::ALL {
+        for s in crate::sim::scenario::Scenario::EVERY {
             let (da, db) = (a.join(s.name()), b.join(s.name()));
             if is_run(&da) && is_run(&db) {
                 out.push(compare_dirs(&da, &db).with_context(|| format!("comparing {} with {}", da.display(), db.display()))?);

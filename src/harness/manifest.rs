@@ -53,6 +53,9 @@ pub struct Manifest {
     pub candidates: usize,
     /// Object set folder.
     pub objects: String,
+    /// The only kind drawn as the target (`--target-kind`); absent: drawn from every kind.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub target_kind: Option<String>,
     /// sha256 of every file the set's kinds are made from (URDFs and meshes), by path within
     /// the library (`blocks/arch.urdf`), so an edited object refuses a resume.
     #[serde(default)]
@@ -82,7 +85,7 @@ const HISTORY: [&str; 2] = ["forced_resumes", "merged_shards"];
 
 /// Fields that say which trials a folder holds, of what: `--force-resume` may accept other
 /// code or settings, never another of these (the rows would mix two runs).
-const IDENTITY: [&str; 7] = ["planner", "label", "scenario", "split", "seed", "shard", "objects"];
+const IDENTITY: [&str; 8] = ["planner", "label", "scenario", "split", "seed", "shard", "objects", "target_kind"];
 
 /// One shard folder that `merge` took a run's rows from.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]

@@ -17,6 +17,41 @@ use anyhow::{bail, Context, Result};
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
+/// Written into `--out` before anything else and removed when the merge is whole: a folder
+/// holding it is an unfinished merge (killed part-way), which the same merge may finish.
+pub const MERGING: &str = "merge-unfinished";
+
+/// What a folder holds, for a message (a few names, sorted; a run's lock file left out);
+/// None when it is empty or missing.
+fn holdings(dir: &Path) -> Option<String> {
+    let mut names: Vec<String> = std::fs::read_dir(dir).ok()?.filter_map(|e| e.ok()).map(|e| e.file_name().to_string_lossy().into_owned()).filter(|n| n != super::folder_lock::LOCK_FILE).collect();
+    names.sort();
+    match names.len() {
+        0 => None,
+        n if n <= 4 => Some(names.join(", ")),
+        n => Some(format!("{}, ... ({n} entries)", names[..4].join(", "))),
+    }
+}
+
+/// Refuses a folder (a suite folder or the runs/ folder in it) that an unfinished merge left.
+pub fn refuse_unfinished(dir: &Path) -> Result<()> {
+    for d in [Some(dir), dir.parent()].into_iter().flatten() {
+        if d.join(MERGING).exists() {
+            bail!("{} is an unfinished merge (it holds {MERGING}): run the same merge command again to finish it", d.display());
+        }
+    }
+    Ok(())
+}
+
+/// One pair's joined run, ready to be written.
+struct MergedPair {
+    dir: PathBuf,
+    rows: Vec<TrialRecord>,
+    errors: Vec<(u64, String)>,
+    summary: SummaryRow,
+    manifest: Manifest,
+}
+
 /// One shard folder, checked against the others.
 struct ShardDir {
     dir: PathBuf,
@@ -79,19 +114,28 @@ pub fn merge(shards: &[PathBuf], out: &Path) -> Result<Vec<SummaryRow>> {
     if suite.sha256 != record.suite_sha256 {
         bail!("{} does not match the hash in its suite.json (edited after the run?)", suite_file.display());
     }
-    if out.join("suite.json").exists() {
+    // A merge killed part-way left its marker (suite.json is written last): the same merge
+    // may finish it, as it may rewrite an earlier finished merge of the same suite.
+    let marker = out.join(MERGING);
+    let unfinished = std::fs::read_to_string(&marker).ok();
+    if out.join("suite.json").exists() && unfinished.is_none() {
         let have = SuiteRecord::read(out)?;
         if have.suite_sha256 != record.suite_sha256 {
             bail!("{} already holds another suite (sha256 {}); merge into a new --out", out.display(), have.suite_sha256);
         }
-    } else if let Some(found) = std::fs::read_dir(out).ok().and_then(|mut d| d.next()).and_then(|e| e.ok()) {
+    } else if let Some(sha) = unfinished {
+        if sha.trim() != record.suite_sha256 {
+            bail!("{} holds an unfinished merge of another suite (sha256 {}); merge into a new --out", out.display(), sha.trim());
+        }
+    } else if let Some(found) = holdings(out) {
         // Only an earlier merge of the same suite may be merged into again (it is rewritten
         // from the same shards); anything else would be overwritten.
-        bail!("--out {} is not empty (it holds {} and is not a merge of this suite); merge into a new or empty folder", out.display(), found.file_name().to_string_lossy());
+        bail!("--out {} is not empty (it holds {found} and is not a merge of this suite); merge into a new or empty folder", out.display());
     }
     let n = shards[0].shard.count;
     let all = TrialSet::all(suite.trials);
     let mut summaries = Vec::new();
+    let mut pairs = Vec::new();
     for p in &suite.planners {
         for &scenario in &suite.scenarios {
             let pair = format!("{} on {}", p.label, scenario);
@@ -140,21 +184,29 @@ pub fn merge(shards: &[PathBuf], out: &Path) -> Result<Vec<SummaryRow>> {
             }
             let rows: Vec<TrialRecord> = rows.into_values().collect();
             errors.sort_by_key(|e| e.0);
-            let dir = run_dir(out, &p.label, scenario);
-            std::fs::create_dir_all(&dir).with_context(|| format!("creating {}", dir.display()))?;
-            write_trials(&dir.join("trials.csv"), &rows)?;
-            if !errors.is_empty() {
-                write_errors(&dir.join("errors.log"), &errors)?;
-            }
             let summary = summarize(scenario.name(), &p.label, &rows, &all);
-            write_summary(&dir.join("summary.csv"), &summary)?;
             let whole = whole.expect("at least one shard");
-            manifest::write(&dir.join("run.json"), &Manifest { shard: None, forced_resumes: forced, merged_shards: merged, ..whole })?;
-            summaries.push(summary);
+            let manifest = Manifest { shard: None, forced_resumes: forced, merged_shards: merged, ..whole };
+            pairs.push(MergedPair { dir: run_dir(out, &p.label, scenario), rows, errors, summary, manifest });
         }
+    }
+    // Every pair was read and checked before the first byte is written: a refused merge
+    // leaves --out as it was.
+    std::fs::create_dir_all(out).with_context(|| format!("creating {}", out.display()))?;
+    crate::report::write_atomic(&marker, format!("{}\n", record.suite_sha256).as_bytes())?;
+    for pair in pairs {
+        std::fs::create_dir_all(&pair.dir).with_context(|| format!("creating {}", pair.dir.display()))?;
+        write_trials(&pair.dir.join("trials.csv"), &pair.rows)?;
+        if !pair.errors.is_empty() {
+            write_errors(&pair.dir.join("errors.log"), &pair.errors)?;
+        }
+        write_summary(&pair.dir.join("summary.csv"), &pair.summary)?;
+        manifest::write(&pair.dir.join("run.json"), &pair.manifest)?;
+        summaries.push(pair.summary);
     }
     let merged_from = shards.iter().map(|s| s.dir.display().to_string()).collect();
     SuiteRecord { shard: None, merged_from, ..record }.write(out, &suite.text)?;
     write_suite_outputs(out, &suite, 1)?;
+    std::fs::remove_file(&marker).with_context(|| format!("removing {}", marker.display()))?;
     Ok(summaries)
 }

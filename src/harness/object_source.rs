@@ -1,31 +1,85 @@
 //! Where a run's objects come from: the shipped library or another folder (`--objects`),
 //! loaded by scenario, and recorded in run.json relative to the shipped library when it is
 //! the shipped one, so a run folder resumes from any clone.
-use crate::objects::ObjectKind;
+//!
+//! `--objects DIR` is a library root holding blocks/ and novel/ for the paper's six
+//! scenarios, and the user's own set (one URDF, or one subfolder holding a URDF, per kind)
+//! for custom-normal, custom-medium and custom-dense. `--target-kind` fixes which kind is
+//! the target (any scenario; recorded in run.json).
+use crate::objects::{LoadOptions, ObjectKind};
 use crate::sim::scenario::Scenario;
-use anyhow::{Context, Result};
+use anyhow::{bail, Context, Result};
 use std::path::PathBuf;
 
-/// An object library root holding blocks/ and novel/ folders of URDF files.
+/// An object library root holding blocks/ and novel/ folders of URDF files, or a user's set.
 #[derive(Clone, Debug, Default)]
 pub struct ObjectSource {
-    /// The library root; None: the shipped `objects/`.
+    /// The library root (paper scenarios) or the set folder (custom scenarios); None: the
+    /// shipped `objects/`.
     pub root: Option<PathBuf>,
+    /// The only kind drawn as the target (None: drawn from every kind on the table).
+    pub target_kind: Option<String>,
+    /// How the URDFs are read (exact collision meshes or automatic decomposition).
+    pub load: LoadOptions,
 }
 
 impl ObjectSource {
     /// The set folder as recorded in run manifests.
     pub fn manifest_dir(&self, scenario: Scenario) -> PathBuf {
-        match &self.root {
-            None => PathBuf::from("objects").join(scenario.object_set()),
-            Some(root) => std::path::absolute(root).unwrap_or_else(|_| root.clone()).join(scenario.object_set()),
+        match (&self.root, scenario.is_custom()) {
+            (None, _) => PathBuf::from("objects").join(scenario.object_set()),
+            (Some(root), false) => absolute(root).join(scenario.object_set()),
+            (Some(root), true) => absolute(root),
         }
     }
 
-    /// The kinds of the scenario's object set.
-    pub fn load(&self, scenario: Scenario) -> Result<Vec<ObjectKind>> {
-        let root = self.root.clone().unwrap_or_else(crate::objects::library_dir);
-        let dir = root.join(scenario.object_set());
-        crate::objects::load_set(&dir).with_context(|| format!("loading the '{}' object set (--objects)", scenario.object_set()))
+    /// The set folder the kinds of `scenario` are read from.
+    pub fn set_dir(&self, scenario: Scenario) -> Result<PathBuf> {
+        match (&self.root, scenario.is_custom()) {
+            (None, true) => bail!("{scenario} drops your own objects: name their folder with --objects DIR (one URDF, or one subfolder holding a URDF, per kind)"),
+            (None, false) => Ok(crate::objects::library_dir().join(scenario.object_set())),
+            (Some(root), true) => Ok(root.clone()),
+            (Some(root), false) => {
+                let dir = root.join(scenario.object_set());
+                if !dir.is_dir() {
+                    bail!(
+                        "{}: no {}/ folder. For the paper's scenarios --objects names a library root holding blocks/ and novel/; a set of your own kinds runs as custom-normal, custom-medium or custom-dense",
+                        root.display(),
+                        scenario.object_set()
+                    );
+                }
+                Ok(dir)
+            }
+        }
     }
+
+    /// The kinds of the scenario's object set (loader warnings printed once, to stderr), with
+    /// only `target_kind` drawn as the target when it is set.
+    pub fn load(&self, scenario: Scenario) -> Result<Vec<ObjectKind>> {
+        let dir = self.set_dir(scenario)?;
+        let what = if scenario.is_custom() { format!("the object set {}", dir.display()) } else { format!("the '{}' object set", scenario.object_set()) };
+        let mut kinds = crate::objects::load_set_with(&dir, &self.load).with_context(|| format!("loading {what} (--objects)"))?;
+        for w in kinds.iter().flat_map(|k| &k.warnings) {
+            eprintln!("warning: {w}");
+        }
+        restrict_target(&mut kinds, self.target_kind.as_deref()).with_context(|| format!("--target-kind, in {what}"))?;
+        Ok(kinds)
+    }
+}
+
+/// Marks every kind but `target` as never the target; an unknown name lists the set's kinds.
+pub fn restrict_target(kinds: &mut [ObjectKind], target: Option<&str>) -> Result<()> {
+    let Some(target) = target else { return Ok(()) };
+    if !kinds.iter().any(|k| k.name == target) {
+        let names: Vec<&str> = kinds.iter().map(|k| k.name.as_str()).collect();
+        bail!("no kind '{target}' in the set; its kinds are: {}", names.join(", "));
+    }
+    for k in kinds.iter_mut() {
+        k.targetable = k.name == target;
+    }
+    Ok(())
+}
+
+fn absolute(p: &std::path::Path) -> PathBuf {
+    std::path::absolute(p).unwrap_or_else(|_| p.to_path_buf())
 }

@@ -59,7 +59,9 @@ impl RecordedRun {
     /// Loads the object set.
     pub fn load_kinds(&self) -> Result<Vec<ObjectKind>> {
         let dir = self.objects_dir();
-        crate::objects::load_set(&dir).with_context(|| format!("loading the object set {} of {}", dir.display(), self.dir.display()))
+        let mut kinds = crate::objects::load_set(&dir).with_context(|| format!("loading the object set {} of {}", dir.display(), self.dir.display()))?;
+        super::object_source::restrict_target(&mut kinds, self.manifest.target_kind.as_deref()).with_context(|| format!("{}: its target_kind", self.dir.display()))?;
+        Ok(kinds)
     }
 
     /// The row of trial `index`.

@@ -82,6 +82,8 @@ impl RunRequest<'_> {
             shard: self.trials.is_shard().then(|| self.trials.shard.one_based()),
             candidates: self.plan.candidates_per_instance,
             objects: self.objects_dir.display().to_string(),
+            // --target-kind leaves one kind targetable (ObjectSource::load).
+            target_kind: (!self.kinds.iter().all(|k| k.targetable)).then(|| self.kinds.iter().filter(|k| k.targetable).map(|k| k.name.clone()).collect::<Vec<_>>().join(",")),
             object_files: manifest::object_files_sha256(self.kinds)?,
             camera: serde_json::to_value(self.camera)?,
             settle: serde_json::to_value(self.settle)?,
@@ -151,9 +153,14 @@ pub fn run(req: &RunRequest<'_>) -> Result<SummaryRow> {
     if req.jobs == 0 {
         bail!("--jobs must be at least 1");
     }
-    let _lock = super::folder_lock::FolderLock::acquire(&req.out, "run")?;
     let manifest_path = req.out.join("run.json");
     let want = req.manifest()?;
+    // Refused before the lock file is made (a folder that is not ours is left as it was),
+    // and checked again under the lock.
+    if !manifest_path.exists() {
+        refuse_unless_empty(&req.out)?;
+    }
+    let _lock = super::folder_lock::FolderLock::acquire(&req.out, "run")?;
     if !manifest_path.exists() {
         refuse_unless_empty(&req.out)?;
     }

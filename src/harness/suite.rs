@@ -249,9 +249,9 @@ mod tests {
     #[test]
     fn the_committed_suites_parse_and_the_published_ones_run_on_the_test_split() {
         let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("benchmarks/suites");
-        for name in ["paper-sim", "ablation", "noise", "quick"] {
+        for name in ["paper-sim", "ablation", "noise", "quick", "memory"] {
             let s = Suite::load(&dir.join(format!("{name}.toml"))).unwrap_or_else(|e| panic!("{name}: {e:#}"));
-            let want = if name == "quick" { Split::Dev } else { Split::Test };
+            let want = if matches!(name, "quick" | "memory") { Split::Dev } else { Split::Test };
             assert_eq!(s.seeds.split, want, "{name}");
         }
         let paper = Suite::load(&dir.join("paper-sim.toml")).unwrap();

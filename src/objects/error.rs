@@ -47,18 +47,8 @@ pub enum ObjectError {
         /// What is wrong on that line.
         message: String,
     },
-    /// The visual material name is not in the friction table.
-    #[error("{path}: unknown material '{name}' (known materials: {known})")]
-    UnknownMaterial {
-        /// The URDF file.
-        path: PathBuf,
-        /// The name found.
-        name: String,
-        /// The known names, comma separated.
-        known: String,
-    },
     /// A collision mesh is not convex (MuJoCo would silently use its hull).
-    #[error("{path}: collision mesh {mesh} is not convex (a vertex lies {violation_mm:.3} mm outside a face plane); split it into convex parts, one <collision> each")]
+    #[error("{path}: collision mesh {mesh} is not convex (a vertex lies {violation_mm:.3} mm outside a face plane); split it into convex parts, one <collision> each, or load without --exact-collision to have it decomposed")]
     NonConvex {
         /// The URDF file.
         path: PathBuf,

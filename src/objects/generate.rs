@@ -214,8 +214,10 @@ fn readme(kinds: &[GeneratedKind]) -> String {
     let _ = writeln!(s, "One URDF per kind, one link, frame origin at the centre of the visual bounding box;");
     let _ = writeln!(s, "the visual mesh is one closed surface, every `<collision>` is convex. Inertia is computed");
     let _ = writeln!(s, "from the visual mesh at uniform density. Blocks are wood at 600 kg/m^3; household objects use");
-    let _ = writeln!(s, "YCB masses spread over the visual volume (the density column). Add your own kinds by");
-    let _ = writeln!(s, "dropping a URDF (primitives or OBJ meshes, material wood|cardboard|metal|plastic) into a set folder.\n");
+    let _ = writeln!(s, "YCB masses spread over the visual volume (the density column). Leave these folders as they");
+    let _ = writeln!(s, "are: every benchmark scene draws from them and run.json fingerprints each file. Your own");
+    let _ = writeln!(s, "objects go in a folder of their own, run as custom-normal/medium/dense with `--objects DIR`");
+    let _ = writeln!(s, "(the main README: \"Your own objects\").\n");
     let _ = writeln!(s, "| set | kind | material | size x y z (mm) | mass (g) | density (kg/m^3) | collision parts | graspable width (mm) | description |");
     let _ = writeln!(s, "|---|---|---|---|---|---|---|---|---|");
     for k in kinds {

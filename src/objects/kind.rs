@@ -113,6 +113,12 @@ pub struct ObjectKind {
     pub visual: TriMesh,
     /// Convex collision parts.
     pub collision: Vec<CollisionPart>,
+    /// Whether scenes may draw this kind as the target (all may, unless `--target-kind`
+    /// names one).
+    pub targetable: bool,
+    /// What the loader assumed or did that the user should know (a material it did not
+    /// know, a decomposed mesh); printed once when the set is loaded.
+    pub warnings: Vec<String>,
 }
 
 impl ObjectKind {

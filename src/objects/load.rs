@@ -1,10 +1,19 @@
 //! Loads object kinds from URDF files (urdf-rs 0.10): one link, an `<inertial>`, one or more
-//! `<visual>` (merged into one closed surface), a material from the friction table, and
-//! convex `<collision>` parts (box, cylinder, sphere, capsule or OBJ mesh). Never panics on
-//! bad input: every problem is an [`ObjectError`] naming the file.
+//! `<visual>` (merged into one closed surface), a material, and `<collision>` parts (box,
+//! cylinder, sphere, capsule or OBJ mesh; a non-convex mesh is split into convex parts,
+//! [`super::decompose`], unless [`LoadOptions::exact_collision`]). Never panics on bad
+//! input: every problem is an [`ObjectError`] naming the file.
+//!
+//! The friction of an object, first found of: the URDF's own `<contact><lateral_friction
+//! value=".."/>` (PyBullet's extension, common in object URDFs from elsewhere); the material
+//! name in a `materials.toml` beside the URDF or in its set folder (`steel = 0.4`, or
+//! `steel = [0.4, 0.005, 0.0005]` as MuJoCo's sliding, torsional, rolling); the built-in
+//! table ([`MATERIALS`](super::MATERIALS)); else [`DEFAULT_FRICTION`], with a warning
+//! naming the material.
 use super::error::ObjectError;
 use super::kind::{CollisionPart, CollisionShape, ObjectKind};
-use super::material::{known_materials, material};
+use super::decompose::convex_parts;
+use super::material::{known_materials, material, Material};
 use super::mesh::TriMesh;
 use super::obj::read_obj;
 use super::shapes;
@@ -14,6 +23,20 @@ use std::path::{Path, PathBuf};
 
 /// Segments used when a URDF primitive visual (cylinder, sphere, capsule) is meshed.
 const PRIMITIVE_SEGMENTS: usize = 32;
+
+/// The friction given to a material found nowhere (sliding, torsional, rolling): mid-range
+/// dry sliding friction, and the built-in materials' torsional and rolling values.
+pub const DEFAULT_FRICTION: [f64; 3] = [0.5, 0.005, 0.0005];
+
+/// The colour of an object whose URDF gives none.
+const DEFAULT_RGBA: [f64; 4] = [0.6, 0.6, 0.6, 1.0];
+
+/// How URDFs are read.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct LoadOptions {
+    /// Refuse a non-convex collision mesh (the user splits it) instead of decomposing it.
+    pub exact_collision: bool,
+}
 
 /// The committed object library folder (`objects/` at the crate root).
 pub fn library_dir() -> PathBuf {
@@ -96,7 +119,8 @@ fn geometry_mesh(urdf: &Path, g: &urdf_rs::Geometry) -> Result<TriMesh, ObjectEr
     })
 }
 
-fn collision_part(urdf: &Path, index: usize, c: &urdf_rs::Collision) -> Result<CollisionPart, ObjectError> {
+/// The convex parts of collision element `index` (one, or a decomposed mesh's several).
+fn collision_parts(urdf: &Path, index: usize, c: &urdf_rs::Collision, options: &LoadOptions, notes: &mut Vec<String>) -> Result<Vec<CollisionPart>, ObjectError> {
     if !finite(&c.origin.xyz.0) || !finite(&c.origin.rpy.0) {
         return Err(invalid(urdf, format!("collision {index}: non-finite origin")));
     }
@@ -126,16 +150,93 @@ fn collision_part(urdf: &Path, index: usize, c: &urdf_rs::Collision) -> Result<C
             let (lo, hi) = m.aabb();
             let diag = ((hi[0] - lo[0]).powi(2) + (hi[1] - lo[1]).powi(2) + (hi[2] - lo[2]).powi(2)).sqrt();
             let violation = m.convexity_violation();
-            if violation > 2e-5 + 1e-4 * diag {
-                return Err(ObjectError::NonConvex { path: urdf.to_path_buf(), mesh: full, violation_mm: violation * 1e3 });
-            }
             if m.volume() <= 0.0 {
                 return Err(invalid(urdf, format!("collision {index}: mesh {} encloses no volume", full.display())));
+            }
+            if violation > 2e-5 + 1e-4 * diag {
+                if options.exact_collision || !m.is_closed() {
+                    return Err(ObjectError::NonConvex { path: urdf.to_path_buf(), mesh: full, violation_mm: violation * 1e3 });
+                }
+                let (parts, report) = convex_parts(&full, &m)?;
+                notes.push(format!(
+                    "{}: collision mesh {} is not convex ({:.1} mm): decomposed into {} convex parts, at most {:.1} mm outside the mesh, {:.0}% more volume (cached in {}; --exact-collision refuses instead)",
+                    urdf.display(),
+                    full.display(),
+                    violation * 1e3,
+                    report.parts,
+                    report.max_outside_mm,
+                    (report.parts_volume_m3 / report.mesh_volume_m3 - 1.0) * 100.0,
+                    super::decompose::parts_dir(&full).display()
+                ));
+                return Ok(parts.into_iter().map(|p| CollisionPart { origin, shape: CollisionShape::ConvexMesh(p) }).collect());
             }
             CollisionShape::ConvexMesh(m)
         }
     };
-    Ok(CollisionPart { origin, shape })
+    Ok(vec![CollisionPart { origin, shape }])
+}
+
+/// The value of `<lateral_friction value=".."/>` inside the URDF's `<contact>`, if any.
+fn urdf_friction(urdf: &Path, text: &str) -> Result<Option<f64>, ObjectError> {
+    let Some(at) = text.find("<lateral_friction") else { return Ok(None) };
+    let rest = &text[at..];
+    let end = rest.find('>').unwrap_or(rest.len());
+    let value = rest[..end].split("value=").nth(1).map(|v| v.trim_start_matches(['"', '\'']).split(['"', '\'']).next().unwrap_or(""));
+    match value.and_then(|v| v.trim().parse::<f64>().ok()) {
+        Some(f) if f.is_finite() && f >= 0.0 => Ok(Some(f)),
+        _ => Err(invalid(urdf, format!("<lateral_friction>: expected value=\"<non-negative number>\", found {}", &rest[..end.min(80)]))),
+    }
+}
+
+/// The friction of material `name` from a `materials.toml` beside the URDF or in its set
+/// folder (the nearer first); an unreadable table is an error naming its line.
+fn table_friction(urdf: &Path, name: &str) -> Result<Option<[f64; 3]>, ObjectError> {
+    let near = urdf.parent().map(|d| d.join("materials.toml"));
+    let set = urdf.parent().and_then(Path::parent).map(|d| d.join("materials.toml"));
+    for file in [near, set].into_iter().flatten().filter(|f| f.is_file()) {
+        let text = std::fs::read_to_string(&file).map_err(|source| ObjectError::Io { path: file.clone(), source })?;
+        let table: toml::Table = toml::from_str(&text).map_err(|e| {
+            let line = e.span().map(|s| text[..s.start].lines().count().max(1)).unwrap_or(1);
+            ObjectError::Obj { path: file.clone(), line, message: format!("not a materials table (name = sliding friction, or name = [sliding, torsional, rolling]): {}", e.message()) }
+        })?;
+        let Some(v) = table.get(name) else { continue };
+        let num = |x: &toml::Value| x.as_float().or_else(|| x.as_integer().map(|i| i as f64)).filter(|f| f.is_finite() && *f >= 0.0);
+        let friction = match v {
+            toml::Value::Array(a) if a.len() == 3 => a.iter().map(num).collect::<Option<Vec<f64>>>().map(|f| [f[0], f[1], f[2]]),
+            other => num(other).map(|f| [f, DEFAULT_FRICTION[1], DEFAULT_FRICTION[2]]),
+        };
+        return match friction {
+            Some(f) => Ok(Some(f)),
+            None => Err(invalid(&file, format!("material '{name}': expected a non-negative number or [sliding, torsional, rolling], found {v}"))),
+        };
+    }
+    Ok(None)
+}
+
+/// The object's material (see the module docs for where its friction comes from).
+fn resolve_material(urdf: &Path, text: &str, name: Option<&str>, notes: &mut Vec<String>) -> Result<Material, ObjectError> {
+    let label = name.unwrap_or("(none)").to_string();
+    if let Some(f) = urdf_friction(urdf, text)? {
+        return Ok(Material { name: label, friction: [f, DEFAULT_FRICTION[1], DEFAULT_FRICTION[2]] });
+    }
+    if let Some(name) = name {
+        if let Some(f) = table_friction(urdf, name)? {
+            return Ok(Material { name: label, friction: f });
+        }
+        if let Some(m) = material(name) {
+            return Ok(m);
+        }
+    }
+    let [s, t, r] = DEFAULT_FRICTION;
+    let what = match name {
+        Some(n) => format!("material '{n}' is not known (built in: {})", known_materials()),
+        None => "no <material name=...> on the visual".to_string(),
+    };
+    notes.push(format!(
+        "{}: {what}: friction {s} sliding, {t} torsional, {r} rolling used; set it with <contact><lateral_friction value=\"..\"/></contact> in the URDF or a materials.toml beside it",
+        urdf.display()
+    ));
+    Ok(Material { name: label, friction: DEFAULT_FRICTION })
 }
 
 /// Rotates an inertia tensor given in the inertial frame into the link frame.
@@ -146,9 +247,15 @@ fn rotate_inertia(i: &urdf_rs::Inertia, rot: &UnitQuaternion<f64>) -> [f64; 6] {
     [l[(0, 0)], l[(1, 1)], l[(2, 2)], l[(0, 1)], l[(0, 2)], l[(1, 2)]]
 }
 
-/// Loads one object kind from a URDF file (see the module docs for the rules).
+/// Loads one object kind from a URDF file with the default options.
 pub fn load_kind(urdf_path: &Path) -> Result<ObjectKind, ObjectError> {
+    load_kind_with(urdf_path, &LoadOptions::default())
+}
+
+/// Loads one object kind from a URDF file (see the module docs for the rules).
+pub fn load_kind_with(urdf_path: &Path, options: &LoadOptions) -> Result<ObjectKind, ObjectError> {
     let path = urdf_path;
+    let mut notes = Vec::new();
     let text = std::fs::read_to_string(path).map_err(|source| ObjectError::Io { path: path.to_path_buf(), source })?;
     let robot = urdf_rs::read_from_string(&text).map_err(|e| ObjectError::Urdf { path: path.to_path_buf(), message: e.to_string() })?;
     let link = match robot.links.as_slice() {
@@ -198,13 +305,8 @@ pub fn load_kind(urdf_path: &Path) -> Result<ObjectKind, ObjectError> {
             }
         }
     }
-    let name_found = mat_name.ok_or_else(|| invalid(path, format!("no <material name=...> on the visual (one of: {})", known_materials())))?;
-    let material = material(&name_found).ok_or_else(|| ObjectError::UnknownMaterial {
-        path: path.to_path_buf(),
-        name: name_found.clone(),
-        known: known_materials(),
-    })?;
-    let rgba = rgba.ok_or_else(|| invalid(path, format!("material '{name_found}' has no <color rgba=...>")))?;
+    let material = resolve_material(path, &text, mat_name.as_deref(), &mut notes)?;
+    let rgba = rgba.unwrap_or(DEFAULT_RGBA);
     if !finite(&rgba) {
         return Err(invalid(path, "colour is not finite"));
     }
@@ -216,12 +318,10 @@ pub fn load_kind(urdf_path: &Path) -> Result<ObjectKind, ObjectError> {
     if link.collision.is_empty() {
         return Err(invalid(path, "no <collision> element"));
     }
-    let collision = link
-        .collision
-        .iter()
-        .enumerate()
-        .map(|(i, c)| collision_part(path, i, c))
-        .collect::<Result<Vec<_>, _>>()?;
+    let mut collision = Vec::new();
+    for (i, c) in link.collision.iter().enumerate() {
+        collision.extend(collision_parts(path, i, c, options, &mut notes)?);
+    }
 
     let stem = |p: &Path| p.file_stem().and_then(|s| s.to_str()).map(str::to_string);
     let name = stem(path).ok_or_else(|| invalid(path, "file name is not valid UTF-8"))?;
@@ -242,6 +342,8 @@ pub fn load_kind(urdf_path: &Path) -> Result<ObjectKind, ObjectError> {
         rgba,
         visual,
         collision,
+        targetable: true,
+        warnings: notes,
     })
 }
 
@@ -265,8 +367,12 @@ pub fn source_files(urdf_path: &Path) -> Result<Vec<PathBuf>, ObjectError> {
     Ok(files)
 }
 
-/// Loads every `*.urdf` in `dir`, sorted by file name (not directory order).
+/// Loads a set with the default options ([`load_set_with`]).
 pub fn load_set(dir: &Path) -> Result<Vec<ObjectKind>, ObjectError> {
+    load_set_with(dir, &LoadOptions::default())
+}
+
+fn urdfs_in(dir: &Path) -> Result<Vec<PathBuf>, ObjectError> {
     let entries = std::fs::read_dir(dir).map_err(|source| ObjectError::Io { path: dir.to_path_buf(), source })?;
     let mut files = Vec::new();
     for e in entries {
@@ -275,11 +381,42 @@ pub fn load_set(dir: &Path) -> Result<Vec<ObjectKind>, ObjectError> {
             files.push(p);
         }
     }
-    files.sort_by(|a, b| a.file_name().cmp(&b.file_name()));
-    if files.is_empty() {
-        return Err(invalid(dir, "no *.urdf files in this folder"));
+    files.sort();
+    Ok(files)
+}
+
+/// The kinds of the set folder `dir`: every `*.urdf` in it, and the URDF in each subfolder
+/// (one kind a subfolder, its meshes beside it; a subfolder with none is skipped, one with
+/// several is an error). Sorted by kind name (not directory order); every kind's `set` is
+/// the folder's name.
+pub fn load_set_with(dir: &Path, options: &LoadOptions) -> Result<Vec<ObjectKind>, ObjectError> {
+    let mut files = urdfs_in(dir)?;
+    let entries = std::fs::read_dir(dir).map_err(|source| ObjectError::Io { path: dir.to_path_buf(), source })?;
+    let mut subdirs: Vec<PathBuf> = entries.filter_map(|e| e.ok().map(|e| e.path())).filter(|p| p.is_dir()).collect();
+    subdirs.sort();
+    for sub in subdirs {
+        match urdfs_in(&sub)?.as_slice() {
+            [] => {}
+            [one] => files.push(one.clone()),
+            many => {
+                let names: Vec<String> = many.iter().filter_map(|p| p.file_name()).map(|n| n.to_string_lossy().into_owned()).collect();
+                return Err(invalid(&sub, format!("holds {} URDF files ({}); a subfolder holds one kind, one URDF", many.len(), names.join(", "))));
+            }
+        }
     }
-    files.iter().map(|p| load_kind(p)).collect()
+    if files.is_empty() {
+        return Err(invalid(dir, "no *.urdf files in this folder or its subfolders (one URDF, or one subfolder holding a URDF, per kind)"));
+    }
+    let set = dir.file_name().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default();
+    let mut kinds = files.iter().map(|p| load_kind_with(p, options)).collect::<Result<Vec<_>, _>>()?;
+    kinds.sort_by(|a, b| a.name.cmp(&b.name));
+    if let Some(w) = kinds.windows(2).find(|w| w[0].name == w[1].name) {
+        return Err(invalid(&w[1].urdf_path, format!("two kinds are named '{}' ({} and {}); kind names come from the URDF file names", w[0].name, w[0].urdf_path.display(), w[1].urdf_path.display())));
+    }
+    for k in &mut kinds {
+        k.set = set.clone();
+    }
+    Ok(kinds)
 }
 
 #[cfg(test)]
@@ -316,12 +453,63 @@ mod tests {
     }
 
     #[test]
-    fn unknown_material_lists_known_ones() {
+    fn an_unknown_material_gets_the_default_friction_with_a_warning_naming_it() {
         let d = temp_dir("mat");
         let p = d.join("b.urdf");
         std::fs::write(&p, PRIMITIVE.replace("MAT", "granite")).unwrap();
+        let k = load_kind(&p).unwrap();
+        assert_eq!(k.material.friction, DEFAULT_FRICTION);
+        let w = k.warnings.join("\n");
+        assert!(w.contains("b.urdf") && w.contains("granite") && w.contains("wood, cardboard, metal, plastic") && w.contains("0.5 sliding"), "{w}");
+        assert!(load_kind(&d.join("b.urdf")).is_ok());
+        // A built-in name gives no warning.
+        std::fs::write(&p, PRIMITIVE.replace("MAT", "wood")).unwrap();
+        assert!(load_kind(&p).unwrap().warnings.is_empty());
+        let _ = std::fs::remove_dir_all(&d);
+    }
+
+    #[test]
+    fn friction_comes_from_the_urdf_then_materials_toml_then_the_table() {
+        let d = temp_dir("friction");
+        let sub = d.join("kind");
+        std::fs::create_dir_all(&sub).unwrap();
+        let p = sub.join("b.urdf");
+        std::fs::write(&p, PRIMITIVE.replace("MAT", "steel")).unwrap();
+        std::fs::write(d.join("materials.toml"), "steel = 0.3\nwood = [0.9, 0.01, 0.001]\n").unwrap();
+        let k = load_kind(&p).unwrap();
+        assert_eq!(k.material.friction, [0.3, DEFAULT_FRICTION[1], DEFAULT_FRICTION[2]]);
+        assert!(k.warnings.is_empty(), "{:?}", k.warnings);
+        // The nearer table wins, and it may name a built-in material.
+        std::fs::write(sub.join("materials.toml"), "steel = [0.25, 0.002, 0.0001]\n").unwrap();
+        assert_eq!(load_kind(&p).unwrap().material.friction, [0.25, 0.002, 0.0001]);
+        std::fs::write(&p, PRIMITIVE.replace("MAT", "wood")).unwrap();
+        assert_eq!(load_kind(&p).unwrap().material.friction, [0.9, 0.01, 0.001]);
+        // The URDF's own contact friction comes first.
+        let with_contact = PRIMITIVE.replace("MAT", "steel").replace("</link>", "<contact><lateral_friction value=\"0.8\"/></contact></link>");
+        std::fs::write(&p, with_contact).unwrap();
+        assert_eq!(load_kind(&p).unwrap().material.friction[0], 0.8);
+        // A broken table names its file and line.
+        std::fs::write(&p, PRIMITIVE.replace("MAT", "steel")).unwrap();
+        std::fs::write(sub.join("materials.toml"), "steel = 0.3\nsteel =\n").unwrap();
         let e = load_kind(&p).unwrap_err().to_string();
-        assert!(e.contains("b.urdf") && e.contains("granite") && e.contains("wood, cardboard, metal, plastic"), "{e}");
+        assert!(e.contains("materials.toml:2"), "{e}");
+        let _ = std::fs::remove_dir_all(&d);
+    }
+
+    #[test]
+    fn a_set_takes_one_kind_per_subfolder_and_names_a_crowded_one() {
+        let d = temp_dir("set");
+        std::fs::write(d.join("a.urdf"), PRIMITIVE.replace("MAT", "wood")).unwrap();
+        std::fs::create_dir_all(d.join("b_kind")).unwrap();
+        std::fs::write(d.join("b_kind/b.urdf"), PRIMITIVE.replace("MAT", "wood")).unwrap();
+        std::fs::create_dir_all(d.join("empty")).unwrap();
+        let kinds = load_set(&d).unwrap();
+        let names: Vec<&str> = kinds.iter().map(|k| k.name.as_str()).collect();
+        assert_eq!(names, ["a", "b"]);
+        assert!(kinds.iter().all(|k| k.set == d.file_name().unwrap().to_str().unwrap() && k.targetable));
+        std::fs::write(d.join("b_kind/c.urdf"), PRIMITIVE.replace("MAT", "wood")).unwrap();
+        let e = load_set(&d).unwrap_err().to_string();
+        assert!(e.contains("b_kind") && e.contains("b.urdf, c.urdf"), "{e}");
         let _ = std::fs::remove_dir_all(&d);
     }
 

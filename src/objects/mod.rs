@@ -6,11 +6,12 @@
 //! - [`obj`]: OBJ writer and reader.
 //! - [`catalog`]: the 15 kinds (7 blocks, 8 household objects).
 //! - [`generate`]: writes the catalogue as URDF + OBJ (`clutterbench gen-objects`).
+//! - [`decompose`]: convex parts of a non-convex collision mesh (VHACD), cached beside it.
 //! - `load`: reads URDF kinds ([`load_kind`], [`load_set`]); `kind`: [`ObjectKind`] and its
 //!   collision parts; `material`: the friction table; `error`: [`ObjectError`].
 pub use error::ObjectError;
 pub use kind::{CollisionPart, CollisionShape, ObjectKind};
-pub use load::{library_dir, load_kind, load_set, source_files};
+pub use load::{library_dir, load_kind, load_kind_with, load_set, load_set_with, source_files, LoadOptions, DEFAULT_FRICTION};
 pub use material::{Material, MATERIALS};
 pub use mesh::{MassProperties, TriMesh};
 
@@ -18,6 +19,7 @@ pub mod catalog;
 mod error;
 pub mod generate;
 pub mod hull;
+pub mod decompose;
 mod kind;
 mod load;
 pub mod material;

@@ -70,7 +70,27 @@ pub fn write_atomic(path: &Path, contents: &[u8]) -> Result<(), ReportError> {
     if let Ok(d) = File::open(dir) {
         let _ = d.sync_all();
     }
+    remove_stale_temporaries(dir, &name.to_string_lossy());
     Ok(())
+}
+
+/// Removes the temporaries of `name` that writers killed mid-write left behind (kill -9
+/// between create and rename): those whose process no longer runs. Only where /proc tells
+/// which processes run; a temporary of a live process is never touched.
+fn remove_stale_temporaries(dir: &Path, name: &str) {
+    if !Path::new("/proc/self").exists() {
+        return;
+    }
+    let prefix = format!(".{name}.tmp-");
+    let Ok(entries) = fs::read_dir(dir) else { return };
+    for e in entries.flatten() {
+        let file = e.file_name();
+        let Some(rest) = file.to_str().and_then(|f| f.strip_prefix(&prefix)) else { continue };
+        let Some(pid) = rest.split('-').next().and_then(|p| p.parse::<u32>().ok()) else { continue };
+        if pid != std::process::id() && !Path::new(&format!("/proc/{pid}")).exists() {
+            let _ = fs::remove_file(e.path());
+        }
+    }
 }
 
 /// Renders `table` in every format (CSV, Markdown, LaTeX) and writes `dir/stem.csv`,
@@ -146,6 +166,22 @@ mod tests {
         write_atomic(&path, b"new\n").unwrap();
         assert_eq!(fs::read(&path).unwrap(), b"new\n");
         assert_eq!(entries(&dir.0), ["t.md"]);
+    }
+
+    #[test]
+    fn a_killed_writers_temporary_is_removed_by_the_next_write() {
+        let dir = TempDir::new("atomic-stale");
+        let path = dir.0.join("t.md");
+        // pid_max is at most 2^22 on Linux: this pid runs nowhere. Our own temporary (a live
+        // writer) and another file's are left alone.
+        fs::write(dir.0.join(".t.md.tmp-4294967295-0"), b"half").unwrap();
+        let ours = format!(".t.md.tmp-{}-999999", std::process::id());
+        fs::write(dir.0.join(&ours), b"mine").unwrap();
+        fs::write(dir.0.join(".u.md.tmp-4294967295-0"), b"other").unwrap();
+        write_atomic(&path, b"new\n").unwrap();
+        let mut want = vec![ours, ".u.md.tmp-4294967295-0".to_string(), "t.md".to_string()];
+        want.sort();
+        assert_eq!(entries(&dir.0), want);
     }
 
     #[test]

@@ -26,8 +26,8 @@ pub enum SimError {
         /// Kinds of the objects still moving at the end of the last drop.
         moving: String,
     },
-    /// Every object left the table and stayed off: no target can be drawn.
-    #[error("every object left the table while settling, so no target kind can be drawn")]
+    /// Every object of a kind that may be the target left the table and stayed off.
+    #[error("every object that may be the target (of every kind, or of --target-kind's) left the table while settling, so no target can be drawn")]
     NothingOnTable,
 }
 

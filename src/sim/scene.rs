@@ -247,7 +247,8 @@ impl Scene {
         stats.settle_s = t1.elapsed().as_secs_f64();
 
         let target_seed = rng::derive(rng::derive(seed, &population.label), "target");
-        let (target_kind, target_instances) = draw_target(&instances, &stats.off_table, &mut rng::stream(target_seed))?;
+        let targetable: Vec<bool> = kinds.iter().map(|k| k.targetable).collect();
+        let (target_kind, target_instances) = draw_target(&instances, &stats.off_table, &targetable, &mut rng::stream(target_seed))?;
         Ok(Scene::assemble(population, seed, kinds, instances, (target_kind, target_instances), model, layout, &data, stats, fragments))
     }
 
@@ -351,9 +352,11 @@ impl Scene {
 /// Draws the target kind uniformly among the kinds with at least one instance on the table;
 /// returns it with its on-table instances. With nothing off the table this is the draw among
 /// all kinds present, so scenes keep their targets.
-fn draw_target<R: Rng>(instances: &[Instance], off: &[usize], rng: &mut R) -> Result<(usize, Vec<usize>), SimError> {
+fn draw_target<R: Rng>(instances: &[Instance], off: &[usize], targetable: &[bool], rng: &mut R) -> Result<(usize, Vec<usize>), SimError> {
     let on_table = || instances.iter().filter(|i| !off.contains(&i.id));
-    let mut kinds: Vec<usize> = on_table().map(|i| i.kind).collect();
+    // Only targetable kinds (every kind unless --target-kind names one): with all of them
+    // targetable the draw is the one every published scene made.
+    let mut kinds: Vec<usize> = on_table().map(|i| i.kind).filter(|&k| targetable[k]).collect();
     kinds.sort_unstable();
     kinds.dedup();
     let &kind = kinds.choose(rng).ok_or(SimError::NothingOnTable)?;
@@ -522,6 +525,8 @@ pub(crate) mod test_kinds {
             rgba,
             visual: TriMesh { vertices, faces },
             collision: vec![CollisionPart { origin: Pose::identity(), shape: CollisionShape::Box { half_extents: h } }],
+            targetable: true,
+            warnings: Vec::new(),
         }
     }
 
@@ -577,16 +582,22 @@ mod tests {
             present.sort_unstable();
             present.dedup();
             let old_kind = *present.choose(&mut old_rng).unwrap();
-            let (kind, targets) = draw_target(&instances, &[], &mut rng::stream(seed)).unwrap();
+            let all = [true; 3];
+            let (kind, targets) = draw_target(&instances, &[], &all, &mut rng::stream(seed)).unwrap();
             assert_eq!(kind, old_kind);
             assert_eq!(targets, instances.iter().filter(|i| i.kind == kind).map(|i| i.id).collect::<Vec<_>>());
             // Both instances of kind 1 off the table, and one of kind 2: kind 1 is never drawn,
             // and the fallen kind-2 instance is not a target.
-            let (kind, targets) = draw_target(&instances, &[2, 3, 5], &mut rng::stream(seed)).unwrap();
+            let (kind, targets) = draw_target(&instances, &[2, 3, 5], &all, &mut rng::stream(seed)).unwrap();
             assert_ne!(kind, 1);
             assert!(!targets.is_empty() && targets.iter().all(|t| ![2, 3, 5].contains(t) && instances[*t].kind == kind), "{kind} {targets:?}");
+            // --target-kind: only kind 2 is ever drawn, whatever the stream.
+            let (kind, targets) = draw_target(&instances, &[], &[false, false, true], &mut rng::stream(seed)).unwrap();
+            assert_eq!((kind, targets), (2, vec![0, 5]));
         }
-        assert_eq!(draw_target(&instances, &[0, 1, 2, 3, 4, 5], &mut rng::stream(0)), Err(SimError::NothingOnTable));
+        assert_eq!(draw_target(&instances, &[0, 1, 2, 3, 4, 5], &[true; 3], &mut rng::stream(0)), Err(SimError::NothingOnTable));
+        // The only targetable kind all off the table: no target either.
+        assert_eq!(draw_target(&instances, &[0, 5], &[false, false, true], &mut rng::stream(0)), Err(SimError::NothingOnTable));
     }
 
     #[test]
