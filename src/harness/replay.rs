@@ -128,6 +128,7 @@ pub fn replay(req: &ReplayRequest) -> Result<ReplayReport> {
         bail!("trial {} of {} executed no grasp (outcome {}); there is nothing to replay", req.trial, req.run_dir.display(), row.outcome);
     };
     let kinds = run.load_kinds()?;
+    eprintln!("replay: settling the scene of trial {} (seed {}), {} objects", req.trial, row.seed, row.n_objects);
     let scene = run.scene(row, &kinds)?;
     let frames_dir = req.out.join("frames");
     std::fs::create_dir_all(&frames_dir).with_context(|| format!("creating {}", frames_dir.display()))?;
@@ -144,9 +145,16 @@ pub fn replay(req: &ReplayRequest) -> Result<ReplayReport> {
     // execution is the unfilmed one.
     let mut frames = 0usize;
     let mut failed: Option<anyhow::Error> = None;
+    // Progress about once a second: the recorded trial says how many steps it ran.
+    let expected = row.exec_steps.div_ceil(req.every).max(1);
+    let mut last_note = std::time::Instant::now();
     let mut film = |data: &mut MjData<Arc<MjModel>>, step: usize| {
         if step % req.every != 0 || failed.is_some() {
             return;
+        }
+        if last_note.elapsed().as_secs_f64() >= 1.0 {
+            eprintln!("replay: frame {frames} of about {expected} (step {step} of {})", row.exec_steps);
+            last_note = std::time::Instant::now();
         }
         for (name, pose, k) in &views {
             let f = render_view(data, &scene.layout, pose, k, &cfg, &mut crate::rng::stream(0));
