@@ -2,7 +2,7 @@
 CARGO ?= cargo
 MUJOCO_LIB := third_party/mujoco/lib/libmujoco.so
 
-.PHONY: all build test bench bench-quick publish speed weights mujoco clean
+.PHONY: all build test bench bench-quick publish galleries speed weights mujoco clean
 
 all: build
 
@@ -28,6 +28,11 @@ bench-quick: build
 # Copies finished suites from out/ to results/ (the committed results change only here).
 publish:
 	./scripts/publish.sh
+
+# The full report pages of the published suites, rebuilt from their recorded seeds into
+# out/galleries/ (results/ keeps two pictures a cell).
+galleries: build
+	./scripts/galleries.sh
 
 # Speed and quality measurements of the parts (results/bench/, results/scenes/ ...).
 speed: build
