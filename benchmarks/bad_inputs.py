@@ -145,6 +145,8 @@ def main():
         "`python3 benchmarks/bad_inputs.py`: each case through the binary; `$T` is the case's temporary folder.",
         "\"kept\": whether the folder the command must not harm has the same bytes afterwards.",
         "",
+        f"Code: commit {subprocess.run(['git', 'rev-parse', '--short', 'HEAD'], cwd=ROOT, capture_output=True, text=True).stdout.strip()} (the binary given, copied before the first case).",
+        "",
         "| case | command | exit | message | kept | result |",
         "|---|---|---:|---|---|---|",
     ]

@@ -166,6 +166,8 @@ def main():
         "",
         f"`python3 benchmarks/kill_campaign.py --kills {a.kills} --seed {a.seed}`: each command killed with SIGKILL at random moments, then run to the end; its outputs against one uninterrupted run.",
         "",
+        f"Code: commit {subprocess.run(['git', 'rev-parse', '--short', 'HEAD'], cwd=ROOT, capture_output=True, text=True).stdout.strip()} (the binary given, copied before the first case).",
+        "",
         "| command | reference s | kills landed | starts | records | duplicates | differing | result |",
         "|---|---:|---:|---:|---:|---:|---:|---|",
     ]
