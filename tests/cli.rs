@@ -352,3 +352,70 @@ fn with_mass_times_ten(urdf: &str) -> String {
     let mass: f64 = urdf[at..end].parse().unwrap();
     format!("{}{}{}", &urdf[..at], mass * 10.0, &urdf[end..])
 }
+
+/// The rows of a CSV file as (header, rows).
+fn csv_rows(path: &Path) -> (Vec<String>, Vec<Vec<String>>) {
+    let mut rdr = csv::Reader::from_path(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    let header = rdr.headers().unwrap().iter().map(str::to_string).collect();
+    (header, rdr.records().map(|r| r.unwrap().iter().map(str::to_string).collect()).collect())
+}
+
+/// Rewrites a CSV file keeping only the columns `keep` allows (a file as an older version
+/// wrote it), renaming the planner.
+fn as_older_file(path: &Path, keep: impl Fn(&str) -> bool, planner: &str) {
+    let (header, rows) = csv_rows(path);
+    let cols: Vec<usize> = (0..header.len()).filter(|&i| keep(&header[i])).collect();
+    let mut w = csv::Writer::from_path(path).unwrap();
+    w.write_record(cols.iter().map(|&i| header[i].as_str())).unwrap();
+    for r in rows {
+        w.write_record(cols.iter().map(|&i| if header[i] == "planner" { planner } else { r[i].as_str() })).unwrap();
+    }
+    w.flush().unwrap();
+}
+
+/// Clean success through summary.csv and the tables (issue 28, item 2): two tiny runs carry
+/// it; a run made before the columns existed still reads, and shows `-`, never 0.
+#[test]
+fn tiny_runs_carry_clean_success_into_summary_and_tables() {
+    let dir = temp_dir("clean");
+    let runs = dir.join("runs");
+    for scenario in ["block-normal", "novel-single"] {
+        ok(bin().args(["run", "--planner", "random", "--scenario", scenario, "--trials", "2", "--candidates", "10", "--width", "160", "--height", "120", "--out"]).arg(runs.join("random").join(scenario)).output().unwrap());
+    }
+    let (header, rows) = csv_rows(&runs.join("random/block-normal/summary.csv"));
+    assert_eq!(header.join(","), "scenario,planner,trials,successes,success_pct,ci95_low,ci95_high,mean_plan_ms,clean_successes,clean_pct,clean_ci95_low,clean_ci95_high,co_lifted");
+    let col = |name: &str| header.iter().position(|h| h == name).unwrap();
+    let (successes, clean): (u64, u64) = (rows[0][col("successes")].parse().unwrap(), rows[0][col("clean_successes")].parse().expect("a new run knows its clean successes"));
+    assert!(clean <= successes && rows[0][col("co_lifted")].parse::<u64>().is_ok(), "{rows:?}");
+    let (_, trials) = csv_rows(&runs.join("random/block-normal/trials.csv"));
+    assert_eq!(trials.len(), 2);
+    // The same run as an older version wrote it: no clean columns anywhere.
+    let old = runs.join("old/block-normal");
+    std::fs::create_dir_all(&old).unwrap();
+    for f in ["trials.csv", "summary.csv", "run.json"] {
+        std::fs::copy(runs.join("random/block-normal").join(f), old.join(f)).unwrap();
+    }
+    let new_column = |h: &str| ["clean_success", "co_lifted", "clean_successes", "clean_pct", "clean_ci95_low", "clean_ci95_high"].contains(&h);
+    as_older_file(&old.join("trials.csv"), |h| !new_column(h), "old");
+    as_older_file(&old.join("summary.csv"), |h| !new_column(h), "old");
+    let tables = dir.join("tables");
+    ok(bin().args(["table", "--name", "results", "--order", "random,old", "--runs"]).arg(&runs).arg("--out").arg(&tables).output().unwrap());
+    let (h, table_rows) = csv_rows(&tables.join("results.csv"));
+    assert_eq!(h, header, "the table's CSV has summary.csv's columns");
+    let old_row = table_rows.iter().find(|r| r[1] == "old").unwrap();
+    assert!(old_row[col("clean_successes")].is_empty() && old_row[col("clean_pct")].is_empty() && old_row[col("co_lifted")].is_empty(), "unknown is empty, not 0: {old_row:?}");
+    assert_eq!(old_row[col("successes")], rows[0][col("successes")], "the success figures are unchanged");
+    let md = std::fs::read_to_string(tables.join("results.md")).unwrap();
+    let (success, clean_table) = md.split_once("**Clean success**").unwrap_or_else(|| panic!("no clean table:\n{md}"));
+    let pct = |i: &str| format!("{:.1} [", rows[0][col(i)].parse::<f64>().unwrap());
+    let random_line = |t: &str| t.lines().find(|l| l.starts_with("| random |")).unwrap().to_string();
+    assert!(random_line(success).contains(&pct("success_pct")), "{md}");
+    assert!(random_line(clean_table).contains(&pct("clean_pct")) && clean_table.contains("| old | - | - |"), "{md}");
+    assert!(clean_table.contains("none moved more than 10 cm"), "{md}");
+    let tex = std::fs::read_to_string(tables.join("results.tex")).unwrap();
+    let (_, clean_panel) = tex.split_once(r"\emph{Clean success}").unwrap_or_else(|| panic!("no clean panel:\n{tex}"));
+    assert!(clean_panel.contains(&format!("random & {}", pct("clean_pct"))) && clean_panel.contains(r"old & - & - \\"), "{tex}");
+    let details = std::fs::read_to_string(tables.join("results-details.md")).unwrap();
+    assert!(details.contains("| block-normal | old | 2 |") && details.contains(" | - | - | - |"), "{details}");
+    let _ = std::fs::remove_dir_all(&dir);
+}

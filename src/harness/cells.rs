@@ -2,6 +2,7 @@
 //! trials failed (outcome counts), where planning time went (mean per phase), how much the
 //! grasps disturbed the other objects, and g2n2 against every other planner on the same
 //! trials (exact McNemar). Read from each run folder's trials.csv.
+use super::clean::CleanCounts;
 use super::compare::{compare_rows, Comparison};
 use super::records::{read_trials, TrialRecord};
 use crate::sim::execute::Outcome;
@@ -32,9 +33,9 @@ pub struct Cell {
     pub disturb_max_mm: Option<f64>,
     /// Mean number of bystanders moved more than 1 cm per executed trial.
     pub disturb_moved: Option<f64>,
-    /// Clean successes (nothing co-lifted, nothing else moved over 10 cm) and co-lifts, over
-    /// the trials that record them (None when none does: runs made before the columns).
-    pub clean: Option<(usize, usize)>,
+    /// Clean successes (nothing co-lifted, nothing else moved over 10 cm) and co-lifts, each
+    /// None when unknown (runs made before the columns; see [`CleanCounts::of`]).
+    pub clean: CleanCounts,
 }
 
 fn mean(v: impl Iterator<Item = f64>) -> Option<f64> {
@@ -72,10 +73,7 @@ impl Cell {
             disturb_mean_mm: mean(rows.iter().filter_map(|r| r.disturb_mean_mm)),
             disturb_max_mm: mean(rows.iter().filter_map(|r| r.disturb_max_mm)),
             disturb_moved: mean(rows.iter().filter_map(|r| r.disturb_moved.map(|m| m as f64))),
-            clean: rows.iter().any(|r| r.clean_success.is_some()).then(|| {
-                let count = |f: fn(&TrialRecord) -> Option<u8>| rows.iter().filter(|r| f(r) == Some(1)).count();
-                (count(|r| r.clean_success), count(|r| r.co_lifted))
-            }),
+            clean: CleanCounts::of(rows),
         })
     }
 }
@@ -135,7 +133,8 @@ pub fn cells_csv(cells: &[Cell]) -> String {
         for k in 0..6 {
             let _ = write!(s, ",{}", opt(c.phases_ms.map(|p| p[k]), 1));
         }
-        let (clean, co) = c.clean.map_or((String::new(), String::new()), |(a, b)| (a.to_string(), b.to_string()));
+        let known = |n: Option<u64>| n.map(|n| n.to_string()).unwrap_or_default();
+        let (clean, co) = (known(c.clean.clean_successes), known(c.clean.co_lifted));
         let _ = writeln!(s, ",{},{},{},{clean},{co}", opt(c.disturb_mean_mm, 2), opt(c.disturb_max_mm, 2), opt(c.disturb_moved, 2));
     }
     s
@@ -157,18 +156,12 @@ pub fn cells_markdown(cells: &[Cell], comparisons: &[(String, Comparison)]) -> S
         }
         s.push('\n');
     }
-    if cells.iter().any(|c| c.clean.is_some()) {
-        s.push_str("\n## Clean success\n\nA success is clean when nothing came up with the held target (no other object ends 5 cm or more above its settled height) and no other object moved more than 10 cm (FetchBench's rule); `co-lifted` counts trials where another object came up with the lift. Blank: the run predates these columns.\n\n| scenario | planner | trials | successes | clean successes | clean % | co-lifted |\n|---|---|---|---|---|---|---|\n");
+    if cells.iter().any(|c| c.clean.clean_successes.is_some()) {
+        s.push_str("\n## Clean success\n\nA success is clean when nothing came up with the held target (no other object ends 5 cm or more above its settled height) and no other object moved more than 10 cm (FetchBench's rule); `co-lifted` counts trials where another object came up with the lift. `-`: unknown (the run predates these columns).\n\n| scenario | planner | trials | successes | clean successes | clean % | co-lifted |\n|---|---|---|---|---|---|---|\n");
+        let shown = |n: Option<u64>| n.map_or_else(|| "-".to_string(), |n| n.to_string());
         for c in cells {
-            let successes = c.outcomes[0];
-            match c.clean {
-                Some((clean, co)) => {
-                    let _ = writeln!(s, "| {} | {} | {} | {successes} | {clean} | {:.1} | {co} |", c.scenario, c.planner, c.trials, 100.0 * clean as f64 / c.trials.max(1) as f64);
-                }
-                None => {
-                    let _ = writeln!(s, "| {} | {} | {} | {successes} |  |  |  |", c.scenario, c.planner, c.trials);
-                }
-            }
+            let pct = c.clean.clean_successes.map_or_else(|| "-".to_string(), |n| format!("{:.1}", 100.0 * n as f64 / c.trials.max(1) as f64));
+            let _ = writeln!(s, "| {} | {} | {} | {} | {} | {pct} | {} |", c.scenario, c.planner, c.trials, c.outcomes[0], shown(c.clean.clean_successes), shown(c.clean.co_lifted));
         }
     }
     s.push_str("\n## Mean planning time per trial, ms\n\n| scenario | planner | total | sampling | completion | graphs | network | collision | other |\n|---|---|---|---|---|---|---|---|---|\n");
@@ -215,14 +208,17 @@ mod tests {
 
     #[test]
     fn cells_count_outcomes_split_time_and_pair_trials() {
-        let a = vec![row("g2n2", 0, Outcome::Success, true), row("g2n2", 1, Outcome::Success, false), row("g2n2", 2, Outcome::Slipped, true)];
+        let mut a = vec![row("g2n2", 0, Outcome::Success, true), row("g2n2", 1, Outcome::Success, false), row("g2n2", 2, Outcome::Slipped, true)];
+        // A success of unknown cleanliness makes the cell's count unknown, never a smaller one.
+        assert_eq!(Cell::of(&a).unwrap().clean, CleanCounts { clean_successes: None, co_lifted: Some(0) });
+        a[1].clean_success = Some(0);
         let b = vec![row("gsp", 0, Outcome::Empty, false), row("gsp", 1, Outcome::Success, false), row("gsp", 2, Outcome::Empty, false)];
         let c = Cell::of(&a).unwrap();
         assert_eq!(c.outcomes, [2, 0, 0, 0, 1, 0, 0, 0, 0]);
         assert_eq!(c.phases_ms, Some([1.0, 2.0, 3.0, 0.0, 0.0, 4.0]), "the rest of plan_ms is 'other'");
         assert_eq!((c.disturb_mean_mm, c.disturb_moved), (Some(2.0), Some(1.0)));
         assert_eq!(Cell::of(&b).unwrap().phases_ms, None, "rows of older files record no split");
-        assert_eq!((c.clean, Cell::of(&b).unwrap().clean), (Some((1, 0)), None), "clean successes over the rows that record them");
+        assert_eq!((c.clean, Cell::of(&b).unwrap().clean), (CleanCounts { clean_successes: Some(1), co_lifted: Some(0) }, CleanCounts::default()), "clean successes over the rows that record them");
         let cmp = against(&[a, b], "g2n2").unwrap();
         assert_eq!(cmp.len(), 1);
         assert_eq!((cmp[0].1.only_a, cmp[0].1.only_b, cmp[0].1.both), (1, 0, 1));

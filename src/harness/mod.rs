@@ -3,6 +3,7 @@
 //! back for replays and the browsable report.
 pub mod collect;
 pub mod cells;
+pub mod clean;
 pub mod compare;
 pub mod folder_lock;
 pub mod inspect;

@@ -1,5 +1,6 @@
 //! trials.csv rows, errors.log lines and summary.csv. One row per trial, appended and flushed
 //! as each trial finishes; summary.csv is derived from the rows and rewritten after every trial.
+use super::clean::CleanCounts;
 use super::trial_set::TrialSet;
 use crate::grasp::Grasp;
 use crate::math::Pose;
@@ -315,13 +316,15 @@ impl TrialWriter {
 }
 
 /// The summary of the trials in `set` of one scenario and planner (other rows, e.g. from a
-/// longer earlier run into the same folder, are left out): Wilson 95% interval in percent.
-/// The runner and `merge` both summarise with it, so a merged summary equals a whole run's.
+/// longer earlier run into the same folder, are left out): Wilson 95% intervals in percent,
+/// of success and of clean success (unknown for rows made before it was recorded). The
+/// runner and `merge` both summarise with it, so a merged summary equals a whole run's.
 pub fn summarize(scenario: &str, planner: &str, rows: &[TrialRecord], set: &TrialSet) -> SummaryRow {
     let rows: Vec<&TrialRecord> = rows.iter().filter(|r| set.contains(r.trial)).collect();
     let successes = rows.iter().filter(|r| r.outcome == Outcome::Success).count() as u64;
     let mean_plan = if rows.is_empty() { 0.0 } else { rows.iter().map(|r| r.plan_ms).sum::<f64>() / rows.len() as f64 };
-    SummaryRow::from_counts(scenario, planner, successes, rows.len() as u64, mean_plan)
+    let clean = CleanCounts::of(rows.iter().copied());
+    SummaryRow::from_counts(scenario, planner, successes, rows.len() as u64, mean_plan).with_clean(clean.clean_successes, clean.co_lifted)
 }
 
 /// Writes summary.csv atomically.
@@ -418,6 +421,39 @@ mod tests {
     }
 
     #[test]
+    fn the_summary_counts_clean_successes_over_the_trial_set_and_keeps_unknown_apart() {
+        // Trials 0..4 of the set: 3 successes, 2 of them clean, one co-lift (on a slip);
+        // trial 5 is outside the set and is not counted.
+        let mut rows = Vec::new();
+        for (trial, outcome, clean, co) in [(0, Outcome::Success, 1, 0), (1, Outcome::Success, 0, 0), (2, Outcome::Success, 1, 0), (3, Outcome::Slipped, 0, 1), (5, Outcome::Success, 1, 1)] {
+            let mut r = TrialRecord::new("block-dense", "g2n2", trial, trial);
+            r.set_outcome(outcome);
+            (r.chosen_instance, r.clean_success, r.co_lifted) = (Some(0), Some(clean), Some(co));
+            rows.push(r);
+        }
+        let set = TrialSet::all(4);
+        let s = summarize("block-dense", "g2n2", &rows, &set);
+        assert_eq!((s.trials, s.successes, s.clean_successes, s.co_lifted), (4, 3, Some(2), Some(1)));
+        assert_eq!(s.clean_pct, Some(50.0));
+        // Wilson 2 of 4 (see report::table's hand computation): [15.0, 85.0] %.
+        assert!((s.clean_ci95_low.unwrap() - 15.0039).abs() < 1e-3 && (s.clean_ci95_high.unwrap() - 84.9961).abs() < 1e-3, "{s:?}");
+        // The success figures are as before the clean columns.
+        let plain = SummaryRow::from_counts("block-dense", "g2n2", 3, 4, 0.0);
+        assert_eq!((s.success_pct, s.ci95_low, s.ci95_high), (plain.success_pct, plain.ci95_low, plain.ci95_high));
+        // Rows of an older file (no clean columns): unknown, written as empty fields.
+        for r in &mut rows {
+            (r.clean_success, r.co_lifted) = (None, None);
+        }
+        let old = summarize("block-dense", "g2n2", &rows, &set);
+        assert_eq!((old.successes, old.clean_successes, old.clean_pct, old.co_lifted), (3, None, None, None));
+        let dir = temp("summary");
+        write_summary(&dir.join("summary.csv"), &old).unwrap();
+        let text = std::fs::read_to_string(dir.join("summary.csv")).unwrap();
+        assert!(text.starts_with("scenario,planner,trials,successes,success_pct,ci95_low,ci95_high,mean_plan_ms,clean_successes,clean_pct,clean_ci95_low,clean_ci95_high,co_lifted\n") && text.ends_with(",,,,,\n"), "{text}");
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+
+    #[test]
     fn older_files_read_but_are_never_appended_to() {
         let dir = temp("old");
         let path = dir.join("trials.csv");
@@ -425,6 +461,10 @@ mod tests {
         std::fs::write(&path, format!("{header}\nblock-dense,random,0,5,cube,35,5,,0,no_grasp,,,,,,,,,,1.0,2.0,3.0,100,0,0,0,5,\n")).unwrap();
         let rows = read_trials(&path).unwrap();
         assert_eq!((rows[0].outcome, rows[0].scene_at_rest, rows[0].arrived), (Outcome::NoGrasp, None, None));
+        // Columns added since (clean success) read as unknown, and stay unknown in the summary.
+        assert_eq!((rows[0].clean_success, rows[0].co_lifted), (None, None));
+        let s = summarize("block-dense", "random", &rows, &TrialSet::all(1));
+        assert_eq!((s.trials, s.successes, s.clean_successes, s.co_lifted), (1, 0, None, None));
         let err = TrialWriter::open(&path).err().expect("an old header is refused").to_string();
         assert!(err.contains("older version") && err.contains("--out"), "{err}");
         assert!(trials_header().ends_with("held_instance,scene_at_rest,still_moving,redrops,off_table,exec_qw,exec_qx,exec_qy,exec_qz,tcp_error_mm,tcp_error_deg,arrived,sampler,plan_sampling_ms,plan_completion_ms,plan_graphs_ms,plan_network_ms,plan_collision_ms,disturb_mean_mm,disturb_max_mm,disturb_moved,peak_torque_ratio,peak_force_n,peak_load_ratio,peak_finger_speed,finger_speed_by_phase,reflex_phase,reflex_axis,reflex_value,settle_rebuilds,clean_success,co_lifted"));

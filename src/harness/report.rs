@@ -9,6 +9,7 @@
 //!
 //! Planners meet the same scenes (a trial's seed depends on the run's seed, the scenario
 //! and the index), so each distinct scene is built and rendered once for every cell.
+use super::clean::CleanCounts;
 use super::collect;
 use super::recorded::RecordedRun;
 use super::records::TrialRecord;
@@ -196,7 +197,7 @@ pub fn write_report(runs_dir: &Path, out_dir: &Path, options: &ReportOptions) ->
     let mut galleries = Vec::new();
     for c in &cells {
         let cell_dir = PathBuf::from("cells").join(file_part(&c.planner)).join(file_part(&c.scenario));
-        let mut g = Gallery { planner: c.planner.clone(), scenario: c.scenario.clone(), run_dir: c.dir.display().to_string(), trials: 0, outcomes: Vec::new(), entries: Vec::new(), note: None };
+        let mut g = Gallery { planner: c.planner.clone(), scenario: c.scenario.clone(), run_dir: c.dir.display().to_string(), trials: 0, outcomes: Vec::new(), entries: Vec::new(), clean: None, provenance: None, note: None };
         match &c.run {
             Err(e) => {
                 g.note = Some(format!("no pictures: {e}"));
@@ -205,6 +206,8 @@ pub fn write_report(runs_dir: &Path, out_dir: &Path, options: &ReportOptions) ->
             Ok(run) => {
                 g.trials = run.rows.len();
                 g.outcomes = outcomes(&run.rows);
+                let clean = CleanCounts::of(&run.rows);
+                g.clean = clean.clean_successes.zip(clean.co_lifted).map(|(a, b)| (a as usize, b as usize));
                 std::fs::create_dir_all(out_dir.join(&cell_dir)).with_context(|| format!("creating {}", out_dir.join(&cell_dir).display()))?;
                 for row in c.shown(options.per_cell) {
                     let mut entry = Entry { trial: row.trial, seed: row.seed, outcome: row.outcome, score: row.score, disturb_mean_mm: row.disturb_mean_mm, disturb_max_mm: row.disturb_max_mm, disturb_moved: row.disturb_moved, image: None, note: None };

@@ -1,5 +1,6 @@
 //! CSV export: one [`SummaryRow`](super::SummaryRow) per line in table order, full
-//! precision, for analysis scripts (the pivot is for humans; this is for machines).
+//! precision, for analysis scripts (the pivot is for humans; this is for machines). Clean
+//! success columns are empty where the runs did not record it (unknown, never 0).
 use super::export::Exporter;
 use super::table::ResultTable;
 use super::ReportError;
@@ -28,6 +29,11 @@ impl Exporter for CsvExporter {
             "ci95_low",
             "ci95_high",
             "mean_plan_ms",
+            "clean_successes",
+            "clean_pct",
+            "clean_ci95_low",
+            "clean_ci95_high",
+            "co_lifted",
         ])?;
         for row in table.rows() {
             writer.serialize(row)?;
@@ -49,11 +55,11 @@ mod tests {
     #[test]
     fn snapshot() {
         let expected = "\
-scenario,planner,trials,successes,success_pct,ci95_low,ci95_high,mean_plan_ms
-Block_Dense,G2N2,100,80,80.0,71.1,86.7,120.5
-Novel-Single,G2N2,100,50,50.0,40.4,59.6,98.0
-Block_Dense,GSP+AS,100,60,60.0,50.2,69.1,40.25
-Novel-Single,6GN & 10% refine,100,50,50.0,40.4,59.6,300.0
+scenario,planner,trials,successes,success_pct,ci95_low,ci95_high,mean_plan_ms,clean_successes,clean_pct,clean_ci95_low,clean_ci95_high,co_lifted
+Block_Dense,G2N2,100,80,80.0,71.1,86.7,120.5,,,,,
+Novel-Single,G2N2,100,50,50.0,40.4,59.6,98.0,,,,,
+Block_Dense,GSP+AS,100,60,60.0,50.2,69.1,40.25,,,,,
+Novel-Single,6GN & 10% refine,100,50,50.0,40.4,59.6,300.0,,,,,
 ";
         assert_eq!(CsvExporter.render(&sample_table()).unwrap(), expected);
     }
@@ -69,6 +75,14 @@ Novel-Single,6GN & 10% refine,100,50,50.0,40.4,59.6,300.0
             .collect::<Result<_, _>>()
             .unwrap();
         assert_eq!(back, [row]);
+        // Clean columns: counts and rate where known, empty (unknown, not 0) where not.
+        let table = crate::report::table::tests::sample_table_with_clean();
+        let text = CsvExporter.render(&table).unwrap();
+        assert!(text.contains("\nBlock_Dense,G2N2,100,80,80.0,") && text.contains(",70,70.0,60.41"), "{text}");
+        assert!(text.contains("\nNovel-Single,G2N2,100,50,50.0,") && text.contains(",1.0,,,,,\n"), "{text}");
+        let back: Vec<SummaryRow> = csv::Reader::from_reader(text.as_bytes()).deserialize().collect::<Result<_, _>>().unwrap();
+        assert_eq!(back, table.rows().cloned().collect::<Vec<_>>());
+        assert_eq!(back.iter().map(|r| r.clean_successes).collect::<Vec<_>>(), [Some(70), None, Some(40), Some(45)]);
     }
 
     #[test]
@@ -76,7 +90,7 @@ Novel-Single,6GN & 10% refine,100,50,50.0,40.4,59.6,300.0
         let t = ResultTable::from_rows([]).unwrap();
         assert_eq!(
             CsvExporter.render(&t).unwrap(),
-            "scenario,planner,trials,successes,success_pct,ci95_low,ci95_high,mean_plan_ms\n"
+            "scenario,planner,trials,successes,success_pct,ci95_low,ci95_high,mean_plan_ms,clean_successes,clean_pct,clean_ci95_low,clean_ci95_high,co_lifted\n"
         );
     }
 }

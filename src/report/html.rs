@@ -46,6 +46,10 @@ pub struct Gallery {
     pub outcomes: Vec<(Outcome, usize)>,
     /// The trials shown: failures first.
     pub entries: Vec<Entry>,
+    /// Clean successes and co-lifts among the trials; None when the run did not record them.
+    pub clean: Option<(usize, usize)>,
+    /// Where the run came from: the commit that made it, who adopted it, its weights.
+    pub provenance: Option<String>,
     /// Why the gallery is empty or partial.
     pub note: Option<String>,
 }
@@ -82,7 +86,7 @@ const STYLE: &str = "body{font-family:system-ui,sans-serif;margin:1.5em;color:#2
 table.success{border-collapse:collapse;margin:1em 0}\
 table.success th,table.success td{border:1px solid #ccc;padding:4px 8px;text-align:center}\
 table.success th{background:#f3f3f3}td.best{font-weight:bold}\
-td small{color:#666}a{color:#1f5fa8}\
+td small{color:#666}td small.clean{font-weight:normal}a{color:#1f5fa8}\
 img.chart,img.strip{max-width:100%;border:1px solid #ddd}\
 .gallery{display:grid;grid-template-columns:repeat(auto-fill,minmax(260px,1fr));gap:10px}\
 figure{margin:0;border:1px solid #ddd;padding:4px;background:#fafafa}\
@@ -133,7 +137,11 @@ pub fn page(p: &Page<'_>) -> String {
 fn success_table(t: &ResultTable, galleries: &[Gallery]) -> String {
     let e = xml_escape;
     let protocol = t.protocol().map(|p| format!("<br><small>{}</small>", e(p))).unwrap_or_default();
-    let mut s = format!("<table class=\"success\" id=\"success\">\n<caption>Success, % [95% Wilson interval] (successes / trials); best method per scenario in bold (the oracle, a ground-truth reference, is not marked){protocol}</caption>\n<tr><th>planner</th>");
+    let notes: String = t.notes().iter().map(|n| format!("<br><small class=\"note\">Note: {}</small>", e(n))).collect();
+    // Both figures per cell: the page has room for a second line, and a cell's clean success
+    // reads best beside its success.
+    let clean_words = if t.has_clean() { "; under it, clean success (no other object lifted 5 cm or more or moved over 10 cm), % [95% Wilson interval] (clean successes / trials), and the trials where another object came up with the lift; `-`: not recorded by the run" } else { "" };
+    let mut s = format!("<table class=\"success\" id=\"success\">\n<caption>Success, % [95% Wilson interval] (successes / trials){clean_words}; best method per scenario in bold (the oracle, a ground-truth reference, is not marked){protocol}{notes}</caption>\n<tr><th>planner</th>");
     for sc in t.scenarios() {
         let _ = write!(s, "<th>{}</th>", e(sc));
     }
@@ -145,12 +153,27 @@ fn success_table(t: &ResultTable, galleries: &[Gallery]) -> String {
             let count = t.cell(pi, si).map(|r| format!(" <small>({}/{})</small>", r.successes, r.trials)).unwrap_or_default();
             let linked = if galleries.iter().any(|g| &g.planner == planner && &g.scenario == sc) { format!("<a href=\"#{}\">{text}</a>", anchor(planner, sc)) } else { text };
             let class = if t.is_best(pi, si) { " class=\"best\"" } else { "" };
-            let _ = write!(s, "<td{class}>{linked}{count}</td>");
+            let clean = if t.has_clean() { clean_line(t, pi, si) } else { String::new() };
+            let _ = write!(s, "<td{class}>{linked}{count}{clean}</td>");
         }
         s.push_str("</tr>\n");
     }
     s.push_str("</table>\n");
     s
+}
+
+/// A cell's clean success under its success: rate, interval, counts and co-lifts.
+fn clean_line(t: &ResultTable, pi: usize, si: usize) -> String {
+    let Some(row) = t.cell(pi, si) else { return String::new() };
+    let text = xml_escape(&t.clean_text(pi, si));
+    let text = if t.is_best_clean(pi, si) { format!("<b>{text}</b>") } else { text };
+    match (row.clean_successes, row.co_lifted) {
+        (Some(c), co) => {
+            let co = co.map_or_else(|| "-".to_string(), |n| n.to_string());
+            format!("<br><small class=\"clean\">clean {text} ({c}/{}), co-lifted {co}</small>", row.trials)
+        }
+        (None, _) => "<br><small class=\"clean\">clean -</small>".to_string(),
+    }
 }
 
 fn gallery(g: &Gallery) -> String {
@@ -162,7 +185,13 @@ fn gallery(g: &Gallery) -> String {
     if s.ends_with(';') {
         s.pop();
     }
+    if let Some((clean, co)) = g.clean {
+        let _ = write!(s, "; clean successes {clean}, co-lifted {co}");
+    }
     let _ = writeln!(s, ". Showing {} of them.</p>", g.entries.len());
+    if let Some(p) = &g.provenance {
+        let _ = writeln!(s, "<p><small>{}</small></p>", e(p));
+    }
     if let Some(n) = &g.note {
         let _ = writeln!(s, "<p class=\"note\">{}</p>", e(n));
     }
@@ -202,8 +231,8 @@ mod tests {
     fn the_page_links_cells_to_galleries_and_escapes_names() {
         let t = ResultTable::from_rows([SummaryRow::from_counts("block-normal", "random", 1, 2, 1.0), SummaryRow::from_counts("block-normal", "a<b", 2, 2, 1.0)]).unwrap();
         let entry = Entry { trial: 1, seed: 9, outcome: Outcome::Empty, score: Some(0.5), disturb_mean_mm: Some(1.5), disturb_max_mm: Some(3.0), disturb_moved: Some(0), image: Some("cells/random/block-normal/trial_0001.png".into()), note: None };
-        let g = Gallery { planner: "random".into(), scenario: "block-normal".into(), run_dir: "runs/random/block-normal".into(), trials: 2, outcomes: vec![(Outcome::Success, 1), (Outcome::Empty, 1)], entries: vec![entry], note: None };
-        let html = page(&Page { title: "Report", subtitle: "two runs", table: &t, chart: Some("plots/success"), strip: Some("scenes/strip.png"), galleries: &[g] });
+        let g = Gallery { planner: "random".into(), scenario: "block-normal".into(), run_dir: "runs/random/block-normal".into(), trials: 2, outcomes: vec![(Outcome::Success, 1), (Outcome::Empty, 1)], entries: vec![entry], clean: None, provenance: None, note: None };
+        let html = page(&Page { title: "Report", subtitle: "two runs", table: &t, chart: Some("plots/success"), strip: Some("scenes/strip.png"), galleries: &[g.clone()] });
         assert!(html.contains("<td><a href=\"#cell-random-block-normal\">50.0 [9.5, 90.5]</a> <small>(1/2)</small></td>"), "{html}");
         assert!(html.contains("<tr><th>a&lt;b</th><td class=\"best\">100.0"), "{html}");
         assert!(html.contains("<section class=\"cell\" id=\"cell-random-block-normal\">"));
@@ -212,5 +241,14 @@ mod tests {
         assert!(html.contains("disturbance 1.5 / 3.0 mm, 0 moved"), "{html}");
         assert!(html.contains("<img class=\"chart\" src=\"plots/success.svg\"") && html.contains("data-images-ok"));
         assert!(!html.contains("http://") && !html.contains("https://"), "no network");
+        assert!(!html.contains("class=\"clean\"") && !html.contains("clean success"), "runs without clean success add nothing about it");
+        // With clean success: a second line per cell, `-` where the run did not record it.
+        let t = ResultTable::from_rows([SummaryRow::from_counts("block-normal", "random", 1, 2, 1.0).with_clean(Some(1), Some(0)), SummaryRow::from_counts("block-normal", "a<b", 2, 2, 1.0)]).unwrap().with_note("mixed <weights>".into());
+        let g = Gallery { clean: Some((1, 0)), provenance: Some("made by commit abc".into()), ..g };
+        let html = page(&Page { title: "Report", subtitle: "two runs", table: &t, chart: None, strip: None, galleries: &[g] });
+        assert!(html.contains("<small>(1/2)</small><br><small class=\"clean\">clean 50.0 [9.5, 90.5] (1/2), co-lifted 0</small></td>"), "{html}");
+        assert!(html.contains("<small>(2/2)</small><br><small class=\"clean\">clean -</small></td>"), "{html}");
+        assert!(html.contains("Note: mixed &lt;weights&gt;") && html.contains("under it, clean success"), "{html}");
+        assert!(html.contains("empty 1; clean successes 1, co-lifted 0. Showing 1 of them.</p>\n<p><small>made by commit abc</small></p>"), "{html}");
     }
 }

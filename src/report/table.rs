@@ -26,6 +26,23 @@ pub struct SummaryRow {
     pub ci95_high: f64,
     /// Mean planning time per trial in milliseconds (observation to chosen grasp).
     pub mean_plan_ms: f64,
+    /// Clean successes (a success in which nothing else came up with the target and nothing
+    /// else moved more than 10 cm); None when unknown (runs made before trials.csv recorded
+    /// it). The clean fields come last, so older summary.csv files still read.
+    #[serde(default)]
+    pub clean_successes: Option<u64>,
+    /// `100 * clean_successes / trials`; None when unknown.
+    #[serde(default)]
+    pub clean_pct: Option<f64>,
+    /// Lower bound of the clean rate's 95% Wilson score interval, in percent.
+    #[serde(default)]
+    pub clean_ci95_low: Option<f64>,
+    /// Upper bound of the clean rate's 95% Wilson score interval, in percent.
+    #[serde(default)]
+    pub clean_ci95_high: Option<f64>,
+    /// Trials in which another object came up with the lift; None when unknown.
+    #[serde(default)]
+    pub co_lifted: Option<u64>,
 }
 
 impl SummaryRow {
@@ -38,23 +55,44 @@ impl SummaryRow {
         mean_plan_ms: f64,
     ) -> Self {
         let successes = successes.min(trials);
-        let (low, high) = wilson_interval(successes, trials, 0.95);
-        let success_pct = if trials == 0 {
-            0.0
-        } else {
-            100.0 * successes as f64 / trials as f64
-        };
+        let (success_pct, ci95_low, ci95_high) = rate_and_interval(successes, trials);
         SummaryRow {
             scenario: scenario.into(),
             planner: planner.into(),
             trials,
             successes,
             success_pct,
-            ci95_low: 100.0 * low,
-            ci95_high: 100.0 * high,
+            ci95_low,
+            ci95_high,
             mean_plan_ms,
+            clean_successes: None,
+            clean_pct: None,
+            clean_ci95_low: None,
+            clean_ci95_high: None,
+            co_lifted: None,
         }
     }
+
+    /// The row with its clean successes and co-lifts (each None when unknown), the clean
+    /// rate and its 95% Wilson interval computed like the success rate's, on the same trials.
+    pub fn with_clean(mut self, clean_successes: Option<u64>, co_lifted: Option<u64>) -> Self {
+        // A clean success is a success: never more of them than successes.
+        let clean = clean_successes.map(|c| c.min(self.successes));
+        let interval = clean.map(|c| rate_and_interval(c, self.trials));
+        self.clean_successes = clean;
+        self.clean_pct = interval.map(|i| i.0);
+        self.clean_ci95_low = interval.map(|i| i.1);
+        self.clean_ci95_high = interval.map(|i| i.2);
+        self.co_lifted = co_lifted;
+        self
+    }
+}
+
+/// `(100 x / n, Wilson 95% low, high)`, in percent; a rate of 0 when there are no trials.
+fn rate_and_interval(x: u64, n: u64) -> (f64, f64, f64) {
+    let (low, high) = wilson_interval(x, n, 0.95);
+    let pct = if n == 0 { 0.0 } else { 100.0 * x as f64 / n as f64 };
+    (pct, 100.0 * low, 100.0 * high)
 }
 
 /// The pivot of summary rows: rows are planners, columns are scenarios.
@@ -71,6 +109,8 @@ pub struct ResultTable {
     /// The assumptions behind the numbers (masks, depth noise, camera, trials, split), for
     /// the captions; None when unknown.
     protocol: Option<String>,
+    /// Notes for the captions (what `--allow-mixed-weights` accepted).
+    notes: Vec<String>,
 }
 
 impl ResultTable {
@@ -137,6 +177,7 @@ impl ResultTable {
             scenarios,
             cells,
             protocol: None,
+            notes: Vec::new(),
         })
     }
 
@@ -178,36 +219,70 @@ impl ResultTable {
     /// counts, not on rounded percentages. Cells without trials, columns whose best rate is
     /// zero, and reference planners (see [`is_reference`]) have no best cell.
     pub fn is_best(&self, planner: usize, scenario: usize) -> bool {
+        self.best_by(planner, scenario, |r| Some(r.successes))
+    }
+
+    /// [`Self::is_best`] for the clean success rate. A column where a method's clean count is
+    /// unknown has no best cell: the unknown one might be higher.
+    pub fn is_best_clean(&self, planner: usize, scenario: usize) -> bool {
+        self.best_by(planner, scenario, |r| r.clean_successes)
+    }
+
+    fn best_by(&self, planner: usize, scenario: usize, count: fn(&SummaryRow) -> Option<u64>) -> bool {
         let Some(row) = self.cell(planner, scenario) else {
             return false;
         };
-        if is_reference(&row.planner) {
+        if is_reference(&row.planner) || row.trials == 0 {
             return false;
         }
-        if row.trials == 0 || row.successes == 0 {
+        let Some(mine) = count(row).filter(|c| *c > 0) else {
             return false;
-        }
-        // a/b >= c/d  <=>  a*d >= c*b for positive denominators; u128 cannot overflow.
-        let at_least = |x: &SummaryRow, y: &SummaryRow| {
-            x.successes as u128 * y.trials as u128 >= y.successes as u128 * x.trials as u128
         };
+        // a/b >= c/d  <=>  a*d >= c*b for positive denominators; u128 cannot overflow.
         (0..self.planners.len())
             .filter_map(|p| self.cell(p, scenario))
             .filter(|other| other.trials > 0 && !is_reference(&other.planner))
-            .all(|other| at_least(row, other))
+            .all(|other| count(other).is_some_and(|c| mine as u128 * other.trials as u128 >= c as u128 * row.trials as u128))
     }
 
     /// The text of a cell, `"success% [lo, hi]"` with one decimal (e.g. `49.5 [40.0, 59.1]`),
     /// or `-` when the cell is missing or has no trials. Formats add their own bold marks.
     pub fn cell_text(&self, planner: usize, scenario: usize) -> String {
         match self.cell(planner, scenario) {
-            Some(row) if row.trials > 0 => format!(
-                "{:.1} [{:.1}, {:.1}]",
-                row.success_pct, row.ci95_low, row.ci95_high
-            ),
+            Some(row) if row.trials > 0 => interval_text(row.success_pct, row.ci95_low, row.ci95_high),
             _ => MISSING.to_string(),
         }
     }
+
+    /// The clean success rate of a cell in the form of [`Self::cell_text`], or `-` when the
+    /// cell is missing, has no trials, or its runs did not record clean success.
+    pub fn clean_text(&self, planner: usize, scenario: usize) -> String {
+        match self.cell(planner, scenario) {
+            Some(SummaryRow { trials, clean_pct: Some(pct), clean_ci95_low: Some(lo), clean_ci95_high: Some(hi), .. }) if *trials > 0 => interval_text(*pct, *lo, *hi),
+            _ => MISSING.to_string(),
+        }
+    }
+
+    /// Whether any cell knows its clean success rate (the exporters add the clean table only
+    /// then: a table of older runs alone would be all `-`).
+    pub fn has_clean(&self) -> bool {
+        self.rows().any(|r| r.clean_successes.is_some())
+    }
+
+    /// The table with one more note for the captions (e.g. what an override accepted).
+    pub fn with_note(mut self, note: String) -> Self {
+        self.notes.push(note);
+        self
+    }
+
+    /// Notes for the captions, in the order added.
+    pub fn notes(&self) -> &[String] {
+        &self.notes
+    }
+}
+
+fn interval_text(pct: f64, low: f64, high: f64) -> String {
+    format!("{pct:.1} [{low:.1}, {high:.1}]")
 }
 
 /// What a missing cell shows.
@@ -239,6 +314,11 @@ pub(crate) mod tests {
             ci95_low: lo,
             ci95_high: hi,
             mean_plan_ms: ms,
+            clean_successes: None,
+            clean_pct: None,
+            clean_ci95_low: None,
+            clean_ci95_high: None,
+            co_lifted: None,
         };
         ResultTable::from_rows([
             row("Block_Dense", "G2N2", 80, 100, 80.0, 71.1, 86.7, 120.5),
@@ -270,6 +350,45 @@ pub(crate) mod tests {
             (empty.success_pct, empty.ci95_low, empty.ci95_high),
             (0.0, 0.0, 100.0)
         );
+    }
+
+    /// [`sample_table`] with clean successes in three of its four cells (G2N2 on
+    /// Novel-Single predates them), for the exporters' clean-table snapshots.
+    pub(crate) fn sample_table_with_clean() -> ResultTable {
+        let row = |s: &str, p: &str, x, clean, co| SummaryRow::from_counts(s, p, x, 100, 1.0).with_clean(clean, co);
+        ResultTable::from_rows([
+            row("Block_Dense", "G2N2", 80, Some(70), Some(6)),
+            row("Novel-Single", "G2N2", 50, None, None),
+            row("Block_Dense", "GSP+AS", 60, Some(40), Some(12)),
+            row("Novel-Single", "6GN & 10% refine", 50, Some(45), Some(2)),
+        ])
+        .unwrap()
+    }
+
+    #[test]
+    fn clean_success_gets_its_own_rate_and_wilson_interval() {
+        // 2 clean of 4 trials, by hand: p = 0.5, z = 1.959964, z^2 = 3.841459;
+        // (p + z^2/2n +- z sqrt(p(1-p)/n + z^2/4n^2)) / (1 + z^2/n)
+        // = (0.980182 +- 0.686053) / 1.960365 = [0.150039, 0.849961].
+        let row = SummaryRow::from_counts("block-dense", "g2n2", 3, 4, 1.0).with_clean(Some(2), Some(1));
+        assert_eq!((row.successes, row.clean_successes, row.co_lifted), (3, Some(2), Some(1)));
+        assert_eq!(row.clean_pct, Some(50.0));
+        let (lo, hi) = (row.clean_ci95_low.unwrap(), row.clean_ci95_high.unwrap());
+        assert!((lo - 15.0039).abs() < 1e-3 && (hi - 84.9961).abs() < 1e-3, "{lo} {hi}");
+        // The success figures are those of from_counts alone.
+        let plain = SummaryRow::from_counts("block-dense", "g2n2", 3, 4, 1.0);
+        assert_eq!((row.success_pct, row.ci95_low, row.ci95_high), (plain.success_pct, plain.ci95_low, plain.ci95_high));
+        // Unknown stays unknown: no rate, no interval, `-` in the tables.
+        let old = SummaryRow::from_counts("block-dense", "gsp", 1, 4, 1.0).with_clean(None, None);
+        assert_eq!((old.clean_successes, old.clean_pct, old.clean_ci95_low, old.co_lifted), (None, None, None, None));
+        let t = ResultTable::from_rows([old, row]).unwrap();
+        assert_eq!((t.clean_text(0, 0), t.clean_text(1, 0)), ("-".to_string(), "50.0 [15.0, 85.0]".to_string()));
+        assert!(t.has_clean() && !t.is_best_clean(1, 0), "a column with an unknown cell has no best clean cell");
+        assert!(t.is_best(1, 0) && !t.is_best(0, 0), "success is marked as before");
+        // Old summary.csv files (no clean columns) still read, as unknown.
+        let text = "scenario,planner,trials,successes,success_pct,ci95_low,ci95_high,mean_plan_ms\nblock-dense,g2n2,4,3,75.0,30.1,95.4,1.0\n";
+        let back: Vec<SummaryRow> = csv::Reader::from_reader(text.as_bytes()).deserialize().collect::<Result<_, _>>().unwrap();
+        assert_eq!((back[0].successes, back[0].clean_successes, back[0].co_lifted), (3, None, None));
     }
 
     #[test]
