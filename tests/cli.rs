@@ -84,7 +84,7 @@ fn tiny_runs_write_wellformed_csvs_and_repeat_exactly() {
     assert_eq!(rows, outcome_columns(&b), "--jobs 1 and --jobs 2 differ");
     let summary = std::fs::read_to_string(a.join("summary.csv")).unwrap();
     let mut lines = summary.lines();
-    assert_eq!(lines.next().unwrap(), "scenario,planner,trials,successes,success_pct,ci95_low,ci95_high,mean_plan_ms");
+    assert_eq!(lines.next().unwrap(), "scenario,planner,trials,successes,success_pct,ci95_low,ci95_high,mean_plan_ms,clean_successes,clean_pct,clean_ci95_low,clean_ci95_high,co_lifted");
     assert!(lines.next().unwrap().starts_with("block-dense,random,3,"));
     // A paired comparison of two identical runs: every trial paired, nothing discordant.
     let cmp = ok(bin().arg("compare").arg(&a).arg(&b).output().unwrap());

@@ -317,7 +317,7 @@ mod tests {
         let err = run(&other).unwrap_err().to_string();
         assert!(err.contains("scenario: folder has \"block-normal\", command asks \"block-medium\"") && err.contains("never changes"), "{err}");
         assert_eq!(read_trials(&path).unwrap().len(), 4, "a refused run writes nothing");
-        assert!(summary.starts_with("scenario,planner,trials,successes,success_pct,ci95_low,ci95_high,mean_plan_ms\n"), "{summary}");
+        assert!(summary.starts_with("scenario,planner,trials,successes,success_pct,ci95_low,ci95_high,mean_plan_ms,clean_successes,clean_pct,clean_ci95_low,clean_ci95_high,co_lifted\n"), "{summary}");
         let _ = std::fs::remove_dir_all(&tmp);
     }
 
