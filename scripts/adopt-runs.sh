@@ -1,8 +1,11 @@
 #!/usr/bin/env bash
 # Seeds out/<suite>/ with the 101-trial runs of results/runs/ that the suite names, then runs
 # the suite with --force-resume: every trial already there is kept (each run.json records
-# the commit that made it, the commit that adopted it and how many trials it kept, under
-# forced_resumes), any missing trial is computed, and the suite writes its tables and report.
+# the adopting commit, the commit it adopted from and how many trials it kept under
+# adopted_by, and the differences under forced_resumes; each trials.csv row names the commit
+# that computed it), any missing trial is computed, and the suite writes its tables and report.
+# trials.csv files with fewer columns than this build writes are refused (rows would not line
+# up): only runs made since the latest column can be adopted.
 # Then it re-runs a sample of the suite's trials (shard 1/SAMPLE: trials 0, SAMPLE, ...) with
 # this checkout's code into out/<suite>-check/ and compares every column but the timings with
 # the adopted trials (scripts/compare-trials.py); it fails if any outcome or pose differs.

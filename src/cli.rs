@@ -224,6 +224,10 @@ pub enum Command {
         /// Row order of planners (comma separated); others follow.
         #[arg(long, value_delimiter = ',')]
         order: Vec<String>,
+        /// Put runs of one label whose run.json record different weights (sha256) in one
+        /// table anyway; the table's notes say so. Refused without it.
+        #[arg(long)]
+        allow_mixed_weights: bool,
     },
     /// Run (or resume) every (planner, scenario) pair of a suite file into
     /// OUT/runs/LABEL/SCENARIO (as `run` would), then write OUT/table.md, table.tex and
@@ -284,6 +288,10 @@ pub enum Command {
         /// Heading of the page.
         #[arg(long, default_value = "clutterbench report")]
         title: String,
+        /// Show runs of one label whose run.json record different weights (sha256) in one
+        /// table anyway; the table's notes say so. Refused without it.
+        #[arg(long)]
+        allow_mixed_weights: bool,
     },
     /// Run (or resume) N trials of one planner on one scenario into DIR.
     Run {
@@ -712,16 +720,16 @@ pub fn run(cli: Cli) -> Result<()> {
             print!("{text}");
             write_creating_parent(&out, &text)
         }
-        Command::Table { runs, out, name, order } => {
-            let names = clutterbench::harness::collect::TableNames::stem(&name);
-            for p in clutterbench::harness::collect::write_tables(&runs, &out, &names, &order)? {
+        Command::Table { runs, out, name, order, allow_mixed_weights } => {
+            use clutterbench::harness::collect::{write_tables, TableNames, TableOptions};
+            for p in write_tables(&runs, &out, &TableNames::stem(&name), &TableOptions { order, allow_mixed_weights })? {
                 println!("wrote {}", p.display());
             }
             Ok(())
         }
-        Command::Report { runs, out, per_cell, image_width, order, jobs, title } => {
+        Command::Report { runs, out, per_cell, image_width, order, jobs, title, allow_mixed_weights } => {
             use clutterbench::harness::report::{write_report, ReportOptions};
-            let options = ReportOptions { per_cell, image_width: image_width as usize, order, jobs, title };
+            let options = ReportOptions { per_cell, image_width: image_width as usize, order, jobs, title, allow_mixed_weights };
             let s = write_report(&runs, &out, &options)?;
             for n in &s.notes {
                 eprintln!("not shown: {n}");

@@ -8,7 +8,7 @@ const HEADER: &str = "scenario,planner,trial,seed,target_kind,n_objects,n_target
 settle_ms,settle_steps,exec_steps,candidates,ik_tried,visible_targets,held_instance,\
 scene_at_rest,still_moving,redrops,off_table,exec_qw,exec_qx,exec_qy,exec_qz,tcp_error_mm,tcp_error_deg,arrived,sampler,\
 plan_sampling_ms,plan_completion_ms,plan_graphs_ms,plan_network_ms,plan_collision_ms,disturb_mean_mm,disturb_max_mm,disturb_moved,\
-peak_torque_ratio,peak_force_n,peak_load_ratio,peak_finger_speed,finger_speed_by_phase,reflex_phase,reflex_axis,reflex_value,settle_rebuilds,clean_success,co_lifted";
+peak_torque_ratio,peak_force_n,peak_load_ratio,peak_finger_speed,finger_speed_by_phase,reflex_phase,reflex_axis,reflex_value,settle_rebuilds,clean_success,co_lifted,commit";
 const OUTCOMES: [&str; 8] = ["success", "wrong_object", "empty", "ik_failed", "slipped", "sim_error", "no_grasp", "collision"];
 
 /// Trial `t`'s saved candidates file of run `out`: the indices of the columns `names` and the
@@ -417,5 +417,62 @@ fn tiny_runs_carry_clean_success_into_summary_and_tables() {
     assert!(clean_panel.contains(&format!("random & {}", pct("clean_pct"))) && clean_panel.contains(r"old & - & - \\"), "{tex}");
     let details = std::fs::read_to_string(tables.join("results-details.md")).unwrap();
     assert!(details.contains("| block-normal | old | 2 |") && details.contains(" | - | - | - |"), "{details}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// Provenance you can read (issue 28, item 5): every row names the commit that computed it,
+/// a forced resume by other code is recorded as an adoption, and `table` refuses one label
+/// with two weights (run.json's sha256) unless `--allow-mixed-weights`, which the table notes.
+#[test]
+fn table_refuses_two_weights_under_one_label_unless_allowed() {
+    let dir = temp_dir("weights");
+    let runs = dir.join("runs");
+    let run = |scenario: &str| {
+        let mut c = bin();
+        c.args(["run", "--planner", "random", "--scenario", scenario, "--trials", "2", "--candidates", "10", "--width", "160", "--height", "120", "--out"]).arg(runs.join("random").join(scenario));
+        c
+    };
+    for scenario in ["block-normal", "novel-single"] {
+        ok(run(scenario).output().unwrap());
+    }
+    let (a, b) = (runs.join("random/block-normal"), runs.join("random/novel-single"));
+    let json = |d: &Path| -> serde_json::Value { serde_json::from_str(&std::fs::read_to_string(d.join("run.json")).unwrap()).unwrap() };
+    let commit = json(&a)["commit"].as_str().unwrap().to_string();
+    let (header, rows) = csv_rows(&a.join("trials.csv"));
+    let at = header.iter().position(|h| h == "commit").expect("trials.csv has a commit column");
+    assert!(rows.iter().all(|r| r[at] == commit), "each row names run.json's commit");
+    // As if other code had made block-normal: --force-resume adopts it, and run.json says so.
+    let mut m = json(&a);
+    m["commit"] = serde_json::json!("0".repeat(40));
+    std::fs::write(a.join("run.json"), m.to_string()).unwrap();
+    ok(run("block-normal").arg("--force-resume").output().unwrap());
+    let m = json(&a);
+    assert_eq!((m["commit"].as_str(), m["adopted_by"][0]["from_commit"].as_str(), m["adopted_by"][0]["kept_trials"].as_u64()), (Some(commit.as_str()), Some(&*"0".repeat(40)), Some(2)), "{m}");
+    assert!(json(&b).get("adopted_by").is_none(), "a run nobody adopted has no adopted_by");
+    // One label, two weights: refused, naming the label, both folders and the flag.
+    for (d, sha) in [(&a, "a"), (&b, "b")] {
+        let mut m = json(d);
+        m["weights"] = serde_json::json!({"w.safetensors": sha.repeat(64)});
+        std::fs::write(d.join("run.json"), m.to_string()).unwrap();
+    }
+    let tables = dir.join("tables");
+    let table = || {
+        let mut c = bin();
+        c.args(["table", "--name", "mixed", "--runs"]).arg(&runs).arg("--out").arg(&tables);
+        c
+    };
+    let e = err(table().output().unwrap());
+    assert!(e.contains("label 'random'") && e.contains(&a.display().to_string()) && e.contains(&b.display().to_string()), "{e}");
+    assert!(e.contains("w.safetensors: aaaaaaaaaaaa vs bbbbbbbbbbbb") && e.contains("--allow-mixed-weights"), "{e}");
+    assert!(!tables.exists(), "a refused table writes nothing");
+    // With the flag: the table is made, and its notes say what was mixed.
+    ok(table().arg("--allow-mixed-weights").output().unwrap());
+    for f in ["mixed.md", "mixed.tex"] {
+        let text = std::fs::read_to_string(tables.join(f)).unwrap();
+        assert!(text.contains("Note: mixed weights accepted (--allow-mixed-weights): label 'random'"), "{f}:\n{text}");
+    }
+    // The details name each run's provenance: commits, adoption, weights.
+    let details = std::fs::read_to_string(tables.join("mixed-details.md")).unwrap();
+    assert!(details.contains("## Provenance") && details.contains(&format!("| 000000000000 | w.safetensors aaaaaaaaaaaa |")) && details.contains("w.safetensors bbbbbbbbbbbb"), "{details}");
     let _ = std::fs::remove_dir_all(&dir);
 }

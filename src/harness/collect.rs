@@ -1,6 +1,8 @@
 //! Gathers the summary.csv of many run folders into one result table, and writes every table
-//! of a set of runs ([`write_tables`]: the `table` command's, a suite's and a merge's).
+//! of a set of runs ([`write_tables`]: the `table` command's, a suite's and a merge's). Every
+//! table checks its runs' provenance first ([`super::provenance`]): one label, one weights.
 use super::cells;
+use super::provenance::{self, RunOrigin};
 use crate::report::table::{ResultTable, SummaryRow};
 use crate::sim::scenario::Scenario;
 use anyhow::{bail, Context, Result};
@@ -60,14 +62,35 @@ pub fn table(rows: Vec<SummaryRow>, planner_order: &[String]) -> Result<ResultTa
     Ok(ResultTable::with_order(planners, scenarios, rows)?)
 }
 
+/// How a table of runs is made.
+#[derive(Clone, Debug, Default)]
+pub struct TableOptions {
+    /// Planner row order; planners not listed follow.
+    pub order: Vec<String>,
+    /// Accept runs of one label whose run.json record different weights (noted in the
+    /// captions) instead of refusing them.
+    pub allow_mixed_weights: bool,
+}
+
 /// [`table`] of the summary files `files`, its caption stating the assumptions of their runs
-/// (the run.json beside each: masks, depth noise, camera, trials, split).
-pub fn table_of_runs(files: &[PathBuf], planner_order: &[String]) -> Result<ResultTable> {
-    let rows = read_summaries(files)?;
+/// (the run.json beside each: masks, depth noise, camera, trials, split), with the runs'
+/// provenance in file order. Refuses runs of one label with different weights unless
+/// `options` allow it (then the captions note it).
+pub fn table_of_runs(files: &[PathBuf], options: &TableOptions) -> Result<(ResultTable, Vec<RunOrigin>)> {
+    let (mut rows, mut origins) = (Vec::new(), Vec::new());
+    for f in files {
+        let dir = f.parent().unwrap_or(Path::new("."));
+        for r in read_summaries(std::slice::from_ref(f))? {
+            origins.push(RunOrigin::read(dir, &r.planner, &r.scenario)?);
+            rows.push(r);
+        }
+    }
+    let notes = provenance::check_weights(&origins, options.allow_mixed_weights)?;
     let trials: Vec<u64> = rows.iter().map(|r| r.trials).collect();
     let dirs: Vec<PathBuf> = files.iter().filter_map(|f| f.parent().map(Path::to_path_buf)).collect();
     let protocol = super::protocol::describe(&dirs, &trials)?;
-    Ok(table(rows, planner_order)?.with_protocol(protocol))
+    let table = notes.into_iter().fold(table(rows, &options.order)?.with_protocol(protocol), ResultTable::with_note);
+    Ok((table, origins))
 }
 
 /// File names of the tables [`write_tables`] writes into one folder.
@@ -89,19 +112,24 @@ impl TableNames {
 
 /// Writes every table of the runs below `runs` into `out` (created if missing): the success
 /// table in CSV, Markdown and LaTeX; beside it the outcome counts, planning time per phase,
-/// disturbance, and g2n2 against every other planner on the same trials. Planners in `order`
-/// come first. Returns the files written.
-pub fn write_tables(runs: &Path, out: &Path, names: &TableNames, order: &[String]) -> Result<Vec<PathBuf>> {
+/// disturbance, g2n2 against every other planner on the same trials, and each run's
+/// provenance. Planners in `options.order` come first. Returns the files written.
+pub fn write_tables(runs: &Path, out: &Path, names: &TableNames, options: &TableOptions) -> Result<Vec<PathBuf>> {
     // Everything is read and computed before the first file is written: a folder that cannot
     // be read leaves no partial tables behind.
-    let table = table_of_runs(&find_summaries(runs)?, order).with_context(|| format!("making the table of the runs under {}", runs.display()))?;
+    let (table, mut origins) = table_of_runs(&find_summaries(runs)?, options).with_context(|| format!("making the table of the runs under {}", runs.display()))?;
+    let order = &options.order;
     let runs_read = cells::read_runs(runs, order)?;
     let all: Vec<cells::Cell> = runs_read.iter().filter_map(|r| cells::Cell::of(r)).collect();
     let comparisons = cells::against(&runs_read, "g2n2").with_context(|| format!("comparing g2n2 with the other planners under {}", runs.display()))?;
     std::fs::create_dir_all(out).with_context(|| format!("creating {}", out.display()))?;
     let ext_path = |ext: &str| if ext == "csv" { out.join(&names.csv) } else { out.join(format!("{}.{ext}", names.stem)) };
     let mut written = crate::report::write_all_named(&table, ext_path)?;
-    for (file, text) in [(format!("{}-cells.csv", names.stem), cells::cells_csv(&all)), (format!("{}-details.md", names.stem), cells::cells_markdown(&all, &comparisons))] {
+    // Provenance in the table's order: scenario by scenario, planners down.
+    let at = |list: &[String], n: &str| list.iter().position(|x| x == n);
+    origins.sort_by_key(|o| (at(table.scenarios(), &o.scenario), at(table.planners(), &o.label)));
+    let details = cells::cells_markdown(&all, &comparisons) + &provenance::markdown(&origins);
+    for (file, text) in [(format!("{}-cells.csv", names.stem), cells::cells_csv(&all)), (format!("{}-details.md", names.stem), details)] {
         crate::report::write_atomic(&out.join(&file), text.as_bytes())?;
         written.push(out.join(file));
     }

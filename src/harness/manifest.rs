@@ -1,7 +1,7 @@
 //! run.json: what made a run (the code's git commit, every configuration, the arguments, the
 //! planner's weights) and the resumes forced past a difference. A rerun into a folder resumes
 //! only when its manifest equals the folder's, or when `--force-resume` says so; a forced
-//! resume is recorded with what differed.
+//! resume is recorded with what differed, and one by other code (an adoption) also as such.
 use anyhow::{Context, Result};
 use serde::{Deserialize, Serialize};
 use serde_json::Value;
@@ -72,13 +72,18 @@ pub struct Manifest {
     /// Resumes forced past a difference, oldest first. Not compared.
     #[serde(default)]
     pub forced_resumes: Vec<ForcedResume>,
+    /// The forced resumes by another commit than the folder's (`scripts/adopt-runs.sh`, or a
+    /// `--force-resume` after a rebuild), oldest first: which code took over the folder
+    /// from which. Absent when there were none. Not compared.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub adopted_by: Vec<Adoption>,
     /// The shard folders `merge` joined into this one, in shard order. Not compared.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub merged_shards: Vec<MergedShard>,
 }
 
 /// Fields of the manifest that are history, not configuration: never compared.
-const HISTORY: [&str; 2] = ["forced_resumes", "merged_shards"];
+const HISTORY: [&str; 3] = ["forced_resumes", "adopted_by", "merged_shards"];
 
 /// Fields that say which trials a folder holds, of what: `--force-resume` may accept other
 /// code or settings, never another of these (the rows would mix two runs).
@@ -108,6 +113,23 @@ pub struct ForcedResume {
     pub kept_trials: usize,
     /// What differed, one "field: folder has A, command asks B" per field.
     pub differences: Vec<String>,
+}
+
+/// A forced resume by another commit than the one in the folder's run.json: from then on
+/// run.json's `commit` is the adopter's, and this says whose the kept rows were.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Adoption {
+    /// Commit of the code that adopted the folder.
+    pub commit: String,
+    /// Its dirty flag.
+    pub dirty: Option<bool>,
+    /// The folder's commit before ("unknown" for a run.json without one): the code that
+    /// made or last adopted it. trials.csv's `commit` names each row's own.
+    pub from_commit: String,
+    /// When, UTC (RFC 3339).
+    pub at_utc: String,
+    /// Rows already in trials.csv, kept.
+    pub kept_trials: usize,
 }
 
 /// Why a folder refuses a resume.
@@ -152,12 +174,17 @@ pub enum Admission {
         earlier: Vec<ForcedResume>,
         /// The shards the folder was merged from (kept: its rows still come from them).
         merged: Vec<MergedShard>,
+        /// The folder's earlier adoptions.
+        adopted: Vec<Adoption>,
+        /// The folder's commit ("unknown" when its run.json has none).
+        folder_commit: String,
     },
 }
 
 /// The field-by-field differences between the folder's manifest and the command's, nested
 /// objects compared key by key ("exec.t_close: folder has 0.5, command asks 0.8").
-/// `forced_resumes` and `merged_shards` are history, not configuration, and are skipped.
+/// `forced_resumes`, `adopted_by` and `merged_shards` are history, not configuration, and are
+/// skipped.
 pub fn differences(folder: &Value, command: &Value) -> Vec<String> {
     differences_between(folder, command, ("folder has", "command asks"))
 }
@@ -220,28 +247,34 @@ pub fn admit(path: &Path, want: &Manifest, force: bool) -> Result<Admission> {
     if !identity.is_empty() {
         return Err(ResumeError::Identity { dir, differences: identity }.into());
     }
-    let (earlier, merged) = match serde_json::from_value::<Manifest>(folder) {
-        Ok(m) => (m.forced_resumes, m.merged_shards),
-        Err(_) if force => (Vec::new(), Vec::new()),
+    let folder_commit = folder.get("commit").and_then(Value::as_str).unwrap_or("unknown").to_string();
+    let (earlier, merged, adopted) = match serde_json::from_value::<Manifest>(folder) {
+        Ok(m) => (m.forced_resumes, m.merged_shards, m.adopted_by),
+        Err(_) if force => (Vec::new(), Vec::new(), Vec::new()),
         Err(_) => return Err(ResumeError::OldFormat { dir }.into()),
     };
     match (diffs.is_empty(), force) {
         (true, _) => Ok(Admission::Same),
-        (false, true) => Ok(Admission::Forced { differences: diffs, earlier, merged }),
+        (false, true) => Ok(Admission::Forced { differences: diffs, earlier, merged, adopted, folder_commit }),
         (false, false) => Err(ResumeError::Differs { dir, differences: diffs }.into()),
     }
 }
 
 /// Writes run.json for a new or forced run (a forced one appends its record to the folder's
-/// history; `want` becomes the folder's manifest, so the same command resumes again without
-/// force); leaves it as it is for `Same`.
+/// history, and to `adopted_by` when its commit is not the folder's; `want` becomes the
+/// folder's manifest, so the same command resumes again without force); leaves it as it is
+/// for `Same`.
 pub fn record(path: &Path, want: &Manifest, admission: Admission, kept_trials: usize) -> Result<()> {
     let manifest = match admission {
         Admission::Same => return Ok(()),
         Admission::New => want.clone(),
-        Admission::Forced { differences, mut earlier, merged } => {
-            earlier.push(ForcedResume { commit: GIT_COMMIT.into(), dirty: git_dirty(), at_utc: utc_now(), kept_trials, differences });
-            Manifest { forced_resumes: earlier, merged_shards: merged, ..want.clone() }
+        Admission::Forced { differences, mut earlier, merged, mut adopted, folder_commit } => {
+            let at_utc = utc_now();
+            if folder_commit != want.commit {
+                adopted.push(Adoption { commit: want.commit.clone(), dirty: want.dirty, from_commit: folder_commit, at_utc: at_utc.clone(), kept_trials });
+            }
+            earlier.push(ForcedResume { commit: GIT_COMMIT.into(), dirty: git_dirty(), at_utc, kept_trials, differences });
+            Manifest { forced_resumes: earlier, adopted_by: adopted, merged_shards: merged, ..want.clone() }
         }
     };
     write(path, &manifest)

@@ -62,7 +62,7 @@ fn check_shards(dirs: &[PathBuf]) -> Result<(Vec<ShardDir>, SuiteRecord)> {
 
 /// A manifest as configuration only: without the shard and the history, for comparing shards.
 fn configuration(m: &Manifest) -> Result<serde_json::Value> {
-    let whole = Manifest { shard: None, forced_resumes: Vec::new(), merged_shards: Vec::new(), ..m.clone() };
+    let whole = Manifest { shard: None, forced_resumes: Vec::new(), adopted_by: Vec::new(), merged_shards: Vec::new(), ..m.clone() };
     Ok(serde_json::from_str(&serde_json::to_string(&whole)?)?)
 }
 
@@ -98,6 +98,7 @@ pub fn merge(shards: &[PathBuf], out: &Path) -> Result<Vec<SummaryRow>> {
             let mut whole: Option<Manifest> = None;
             let mut merged = Vec::new();
             let mut forced = Vec::new();
+            let mut adopted = Vec::new();
             let mut rows: BTreeMap<u64, TrialRecord> = BTreeMap::new();
             let mut errors = Vec::new();
             for s in &shards {
@@ -131,6 +132,7 @@ pub fn merge(shards: &[PathBuf], out: &Path) -> Result<Vec<SummaryRow>> {
                 rows.extend(shard_rows.into_iter().map(|r| (r.trial, r)));
                 errors.extend(read_errors(&dir.join("errors.log"))?);
                 forced.extend(m.forced_resumes.iter().cloned());
+                adopted.extend(m.adopted_by.iter().cloned());
                 whole.get_or_insert(m);
             }
             let missing: Vec<u64> = all.iter().filter(|i| !rows.contains_key(i)).collect();
@@ -149,7 +151,7 @@ pub fn merge(shards: &[PathBuf], out: &Path) -> Result<Vec<SummaryRow>> {
             let summary = summarize(scenario.name(), &p.label, &rows, &all);
             write_summary(&dir.join("summary.csv"), &summary)?;
             let whole = whole.expect("at least one shard");
-            manifest::write(&dir.join("run.json"), &Manifest { shard: None, forced_resumes: forced, merged_shards: merged, ..whole })?;
+            manifest::write(&dir.join("run.json"), &Manifest { shard: None, forced_resumes: forced, adopted_by: adopted, merged_shards: merged, ..whole })?;
             summaries.push(summary);
         }
     }

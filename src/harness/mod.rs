@@ -12,6 +12,7 @@ pub mod merge;
 pub mod object_source;
 pub mod progress;
 pub mod protocol;
+pub mod provenance;
 pub mod recorded;
 pub mod records;
 pub mod replay;

@@ -144,6 +144,10 @@ pub struct TrialRecord {
     pub clean_success: Option<u8>,
     /// 1: another object ended 5 cm or more above its settled height while something was held.
     pub co_lifted: Option<u8>,
+    /// The git commit of the code that computed the trial (the build's, as run.json's
+    /// `commit`; its `dirty` flag is in run.json): an adopted or force-resumed folder keeps
+    /// each row's own.
+    pub commit: Option<String>,
 }
 
 impl TrialRecord {
@@ -209,6 +213,7 @@ impl TrialRecord {
             settle_rebuilds: None,
             clean_success: None,
             co_lifted: None,
+            commit: None,
         }
     }
 
@@ -461,13 +466,14 @@ mod tests {
         std::fs::write(&path, format!("{header}\nblock-dense,random,0,5,cube,35,5,,0,no_grasp,,,,,,,,,,1.0,2.0,3.0,100,0,0,0,5,\n")).unwrap();
         let rows = read_trials(&path).unwrap();
         assert_eq!((rows[0].outcome, rows[0].scene_at_rest, rows[0].arrived), (Outcome::NoGrasp, None, None));
-        // Columns added since (clean success) read as unknown, and stay unknown in the summary.
-        assert_eq!((rows[0].clean_success, rows[0].co_lifted), (None, None));
+        // Columns added since (clean success, the commit) read as unknown, and clean success
+        // stays unknown in the summary.
+        assert_eq!((rows[0].clean_success, rows[0].co_lifted, rows[0].commit.as_deref()), (None, None, None));
         let s = summarize("block-dense", "random", &rows, &TrialSet::all(1));
         assert_eq!((s.trials, s.successes, s.clean_successes, s.co_lifted), (1, 0, None, None));
         let err = TrialWriter::open(&path).err().expect("an old header is refused").to_string();
         assert!(err.contains("older version") && err.contains("--out"), "{err}");
-        assert!(trials_header().ends_with("held_instance,scene_at_rest,still_moving,redrops,off_table,exec_qw,exec_qx,exec_qy,exec_qz,tcp_error_mm,tcp_error_deg,arrived,sampler,plan_sampling_ms,plan_completion_ms,plan_graphs_ms,plan_network_ms,plan_collision_ms,disturb_mean_mm,disturb_max_mm,disturb_moved,peak_torque_ratio,peak_force_n,peak_load_ratio,peak_finger_speed,finger_speed_by_phase,reflex_phase,reflex_axis,reflex_value,settle_rebuilds,clean_success,co_lifted"));
+        assert!(trials_header().ends_with("held_instance,scene_at_rest,still_moving,redrops,off_table,exec_qw,exec_qx,exec_qy,exec_qz,tcp_error_mm,tcp_error_deg,arrived,sampler,plan_sampling_ms,plan_completion_ms,plan_graphs_ms,plan_network_ms,plan_collision_ms,disturb_mean_mm,disturb_max_mm,disturb_moved,peak_torque_ratio,peak_force_n,peak_load_ratio,peak_finger_speed,finger_speed_by_phase,reflex_phase,reflex_axis,reflex_value,settle_rebuilds,clean_success,co_lifted,commit"));
         let log = dir.join("errors.log");
         append_error(&log, 3, 99, "settling\ndiverged").unwrap();
         append_error(&log, 4, 100, "again").unwrap();

@@ -41,11 +41,13 @@ pub struct ReportOptions {
     pub jobs: usize,
     /// The page's heading.
     pub title: String,
+    /// Accept runs of one label with different weights (noted under the table).
+    pub allow_mixed_weights: bool,
 }
 
 impl Default for ReportOptions {
     fn default() -> Self {
-        ReportOptions { per_cell: 12, image_width: 320, order: Vec::new(), jobs: 1, title: "clutterbench report".into() }
+        ReportOptions { per_cell: 12, image_width: 320, order: Vec::new(), jobs: 1, title: "clutterbench report".into(), allow_mixed_weights: false }
     }
 }
 
@@ -133,7 +135,8 @@ pub fn write_report(runs_dir: &Path, out_dir: &Path, options: &ReportOptions) ->
         bail!("--jobs must be at least 1");
     }
     let files = collect::find_summaries(runs_dir)?;
-    let table = collect::table_of_runs(&files, &options.order)?;
+    let table_options = collect::TableOptions { order: options.order.clone(), allow_mixed_weights: options.allow_mixed_weights };
+    let (table, origins) = collect::table_of_runs(&files, &table_options)?;
     let mut cells = Vec::new();
     for f in &files {
         let dir = f.parent().unwrap_or(runs_dir).to_path_buf();
@@ -197,7 +200,8 @@ pub fn write_report(runs_dir: &Path, out_dir: &Path, options: &ReportOptions) ->
     let mut galleries = Vec::new();
     for c in &cells {
         let cell_dir = PathBuf::from("cells").join(file_part(&c.planner)).join(file_part(&c.scenario));
-        let mut g = Gallery { planner: c.planner.clone(), scenario: c.scenario.clone(), run_dir: c.dir.display().to_string(), trials: 0, outcomes: Vec::new(), entries: Vec::new(), clean: None, provenance: None, note: None };
+        let provenance = origins.iter().find(|o| o.dir == c.dir && o.label == c.planner).map(|o| o.summary());
+        let mut g = Gallery { planner: c.planner.clone(), scenario: c.scenario.clone(), run_dir: c.dir.display().to_string(), trials: 0, outcomes: Vec::new(), entries: Vec::new(), clean: None, provenance, note: None };
         match &c.run {
             Err(e) => {
                 g.note = Some(format!("no pictures: {e}"));

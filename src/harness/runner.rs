@@ -90,14 +90,21 @@ impl RunRequest<'_> {
             commit: manifest::GIT_COMMIT.to_string(),
             dirty: manifest::git_dirty(),
             forced_resumes: Vec::new(),
+            adopted_by: Vec::new(),
             merged_shards: Vec::new(),
         })
     }
 }
 
 /// Runs trial `i`; a simulation failure becomes a `sim_error` row and its message, a
-/// planner's failure a `planner_error` row.
+/// planner's failure a `planner_error` row. Every row records the commit that computed it.
 fn trial_row(ctx: &TrialContext<'_>, i: u64) -> Result<(TrialRecord, Option<String>)> {
+    let (mut rec, message) = trial_outcome(ctx, i)?;
+    rec.commit = Some(manifest::GIT_COMMIT.to_string());
+    Ok((rec, message))
+}
+
+fn trial_outcome(ctx: &TrialContext<'_>, i: u64) -> Result<(TrialRecord, Option<String>)> {
     match run_trial(ctx, i) {
         Ok(rec) if rec.outcome == Outcome::SimError => Ok((rec, Some("MuJoCo flagged an instability while executing the grasp".to_string()))),
         Ok(rec) => Ok((rec, None)),
@@ -457,6 +464,7 @@ mod tests {
         assert_eq!(forced[0]["kept_trials"], 2);
         assert_eq!(forced[0]["commit"], manifest::GIT_COMMIT);
         assert!(forced[0]["at_utc"].as_str().unwrap().ends_with('Z'));
+        assert!(m.get("adopted_by").is_none(), "the same commit with other settings adopts nothing");
         // The forced config is now the folder's: the same command resumes without force.
         changed.force_resume = false;
         run(&changed).unwrap();
@@ -465,6 +473,39 @@ mod tests {
         let err = run(&changed).unwrap_err().to_string();
         assert!(err.contains("weights.w.safetensors: folder has"), "{err}");
         let _ = std::fs::remove_dir_all(&dir);
+    }
+
+    #[test]
+    fn a_forced_resume_by_other_code_is_an_adoption_and_every_row_names_its_commit() {
+        let kinds = test_kinds::three();
+        let planner = by_name("random").unwrap();
+        let out = temp("adopt");
+        run(&request(planner.as_ref(), &kinds, &out, 2, 1)).unwrap();
+        // As if another commit had made the folder: a plain resume is refused, a forced one
+        // adopts it and says from which commit, with how many rows.
+        let mut m = run_json(&out);
+        let other = "0".repeat(40);
+        m["commit"] = serde_json::json!(other);
+        std::fs::write(out.join("run.json"), m.to_string()).unwrap();
+        let err = run(&request(planner.as_ref(), &kinds, &out, 3, 1)).unwrap_err().to_string();
+        assert!(err.contains("commit: folder has"), "{err}");
+        let mut forced = request(planner.as_ref(), &kinds, &out, 3, 1);
+        forced.force_resume = true;
+        run(&forced).unwrap();
+        let m = run_json(&out);
+        assert_eq!(m["commit"], manifest::GIT_COMMIT);
+        let adopted = m["adopted_by"].as_array().expect("an adoption is recorded");
+        assert_eq!(adopted.len(), 1);
+        assert_eq!((adopted[0]["from_commit"].as_str(), adopted[0]["commit"].as_str(), adopted[0]["kept_trials"].as_u64()), (Some(other.as_str()), Some(manifest::GIT_COMMIT), Some(2)));
+        assert!(adopted[0]["at_utc"].as_str().unwrap().ends_with('Z'));
+        assert_eq!(m["forced_resumes"].as_array().unwrap().len(), 1, "and it is a forced resume too");
+        // Each row names the commit that computed it: the two kept and the one added.
+        let rows = read_trials(&out.join("trials.csv")).unwrap();
+        assert_eq!(rows.len(), 3);
+        assert!(rows.iter().all(|r| r.commit.as_deref() == Some(manifest::GIT_COMMIT)), "{:?}", rows.iter().map(|r| r.commit.clone()).collect::<Vec<_>>());
+        // The adoption is history: the same command resumes without force.
+        run(&request(planner.as_ref(), &kinds, &out, 3, 1)).unwrap();
+        let _ = std::fs::remove_dir_all(&out);
     }
 
     #[test]

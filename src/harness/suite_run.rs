@@ -8,7 +8,7 @@
 //!
 //! Every planner is built (its weights loaded) and every object set read before the first
 //! trial, so a mistake fails in seconds, not hours. Rerunning resumes, pair by pair.
-use super::collect::{write_tables, TableNames};
+use super::collect::{write_tables, TableNames, TableOptions};
 use super::object_source::ObjectSource;
 use super::runner::{self, RunRequest};
 use super::scene_cache::SceneCache;
@@ -65,7 +65,7 @@ pub fn run_dir(dir: &Path, label: &str, scenario: Scenario) -> PathBuf {
 /// table-cells.csv and table-details.md beside them, planners in the suite's order.
 pub fn write_suite_tables(dir: &Path, suite: &Suite) -> Result<Vec<PathBuf>> {
     let names = TableNames { stem: "table".into(), csv: "summary.csv".into() };
-    write_tables(&dir.join("runs"), dir, &names, &suite.labels())
+    write_tables(&dir.join("runs"), dir, &names, &TableOptions { order: suite.labels(), allow_mixed_weights: false })
 }
 
 /// A whole suite's outputs: its tables ([`write_suite_tables`]) and the page to browse,

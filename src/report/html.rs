@@ -140,7 +140,7 @@ fn success_table(t: &ResultTable, galleries: &[Gallery]) -> String {
     let notes: String = t.notes().iter().map(|n| format!("<br><small class=\"note\">Note: {}</small>", e(n))).collect();
     // Both figures per cell: the page has room for a second line, and a cell's clean success
     // reads best beside its success.
-    let clean_words = if t.has_clean() { "; under it, clean success (no other object lifted 5 cm or more or moved over 10 cm), % [95% Wilson interval] (clean successes / trials), and the trials where another object came up with the lift; `-`: not recorded by the run" } else { "" };
+    let clean_words = if t.has_clean() { "; under it, clean success (no other object lifted 5 cm or more or moved over 10 cm), % [95% Wilson interval] (clean successes / trials), and the trials where another object came up with the lift; clean - where the run did not record it" } else { "" };
     let mut s = format!("<table class=\"success\" id=\"success\">\n<caption>Success, % [95% Wilson interval] (successes / trials){clean_words}; best method per scenario in bold (the oracle, a ground-truth reference, is not marked){protocol}{notes}</caption>\n<tr><th>planner</th>");
     for sc in t.scenarios() {
         let _ = write!(s, "<th>{}</th>", e(sc));
