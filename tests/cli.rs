@@ -8,7 +8,7 @@ const HEADER: &str = "scenario,planner,trial,seed,target_kind,n_objects,n_target
 settle_ms,settle_steps,exec_steps,candidates,ik_tried,visible_targets,held_instance,\
 scene_at_rest,still_moving,redrops,off_table,exec_qw,exec_qx,exec_qy,exec_qz,tcp_error_mm,tcp_error_deg,arrived,sampler,\
 plan_sampling_ms,plan_completion_ms,plan_graphs_ms,plan_network_ms,plan_collision_ms,disturb_mean_mm,disturb_max_mm,disturb_moved,\
-peak_torque_ratio,peak_force_n,peak_load_ratio,peak_finger_speed,finger_speed_by_phase,reflex_phase,reflex_axis,reflex_value,settle_rebuilds,clean_success,co_lifted";
+peak_torque_ratio,peak_force_n,peak_load_ratio,peak_finger_speed,finger_speed_by_phase,reflex_phase,reflex_axis,reflex_value,settle_rebuilds,clean_success,co_lifted,commit";
 const OUTCOMES: [&str; 8] = ["success", "wrong_object", "empty", "ik_failed", "slipped", "sim_error", "no_grasp", "collision"];
 
 /// Trial `t`'s saved candidates file of run `out`: the indices of the columns `names` and the
@@ -84,7 +84,7 @@ fn tiny_runs_write_wellformed_csvs_and_repeat_exactly() {
     assert_eq!(rows, outcome_columns(&b), "--jobs 1 and --jobs 2 differ");
     let summary = std::fs::read_to_string(a.join("summary.csv")).unwrap();
     let mut lines = summary.lines();
-    assert_eq!(lines.next().unwrap(), "scenario,planner,trials,successes,success_pct,ci95_low,ci95_high,mean_plan_ms");
+    assert_eq!(lines.next().unwrap(), "scenario,planner,trials,successes,success_pct,ci95_low,ci95_high,mean_plan_ms,clean_successes,clean_pct,clean_ci95_low,clean_ci95_high,co_lifted");
     assert!(lines.next().unwrap().starts_with("block-dense,random,3,"));
     // A paired comparison of two identical runs: every trial paired, nothing discordant.
     let cmp = ok(bin().arg("compare").arg(&a).arg(&b).output().unwrap());
@@ -351,4 +351,128 @@ fn with_mass_times_ten(urdf: &str) -> String {
     let end = at + urdf[at..].find('"').unwrap();
     let mass: f64 = urdf[at..end].parse().unwrap();
     format!("{}{}{}", &urdf[..at], mass * 10.0, &urdf[end..])
+}
+
+/// The rows of a CSV file as (header, rows).
+fn csv_rows(path: &Path) -> (Vec<String>, Vec<Vec<String>>) {
+    let mut rdr = csv::Reader::from_path(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    let header = rdr.headers().unwrap().iter().map(str::to_string).collect();
+    (header, rdr.records().map(|r| r.unwrap().iter().map(str::to_string).collect()).collect())
+}
+
+/// Rewrites a CSV file keeping only the columns `keep` allows (a file as an older version
+/// wrote it), renaming the planner.
+fn as_older_file(path: &Path, keep: impl Fn(&str) -> bool, planner: &str) {
+    let (header, rows) = csv_rows(path);
+    let cols: Vec<usize> = (0..header.len()).filter(|&i| keep(&header[i])).collect();
+    let mut w = csv::Writer::from_path(path).unwrap();
+    w.write_record(cols.iter().map(|&i| header[i].as_str())).unwrap();
+    for r in rows {
+        w.write_record(cols.iter().map(|&i| if header[i] == "planner" { planner } else { r[i].as_str() })).unwrap();
+    }
+    w.flush().unwrap();
+}
+
+/// Clean success through summary.csv and the tables (issue 28, item 2): two tiny runs carry
+/// it; a run made before the columns existed still reads, and shows `-`, never 0.
+#[test]
+fn tiny_runs_carry_clean_success_into_summary_and_tables() {
+    let dir = temp_dir("clean");
+    let runs = dir.join("runs");
+    for scenario in ["block-normal", "novel-single"] {
+        ok(bin().args(["run", "--planner", "random", "--scenario", scenario, "--trials", "2", "--candidates", "10", "--width", "160", "--height", "120", "--out"]).arg(runs.join("random").join(scenario)).output().unwrap());
+    }
+    let (header, rows) = csv_rows(&runs.join("random/block-normal/summary.csv"));
+    assert_eq!(header.join(","), "scenario,planner,trials,successes,success_pct,ci95_low,ci95_high,mean_plan_ms,clean_successes,clean_pct,clean_ci95_low,clean_ci95_high,co_lifted");
+    let col = |name: &str| header.iter().position(|h| h == name).unwrap();
+    let (successes, clean): (u64, u64) = (rows[0][col("successes")].parse().unwrap(), rows[0][col("clean_successes")].parse().expect("a new run knows its clean successes"));
+    assert!(clean <= successes && rows[0][col("co_lifted")].parse::<u64>().is_ok(), "{rows:?}");
+    let (_, trials) = csv_rows(&runs.join("random/block-normal/trials.csv"));
+    assert_eq!(trials.len(), 2);
+    // The same run as an older version wrote it: no clean columns anywhere.
+    let old = runs.join("old/block-normal");
+    std::fs::create_dir_all(&old).unwrap();
+    for f in ["trials.csv", "summary.csv", "run.json"] {
+        std::fs::copy(runs.join("random/block-normal").join(f), old.join(f)).unwrap();
+    }
+    let new_column = |h: &str| ["clean_success", "co_lifted", "clean_successes", "clean_pct", "clean_ci95_low", "clean_ci95_high"].contains(&h);
+    as_older_file(&old.join("trials.csv"), |h| !new_column(h), "old");
+    as_older_file(&old.join("summary.csv"), |h| !new_column(h), "old");
+    let tables = dir.join("tables");
+    ok(bin().args(["table", "--name", "results", "--order", "random,old", "--runs"]).arg(&runs).arg("--out").arg(&tables).output().unwrap());
+    let (h, table_rows) = csv_rows(&tables.join("results.csv"));
+    assert_eq!(h, header, "the table's CSV has summary.csv's columns");
+    let old_row = table_rows.iter().find(|r| r[1] == "old").unwrap();
+    assert!(old_row[col("clean_successes")].is_empty() && old_row[col("clean_pct")].is_empty() && old_row[col("co_lifted")].is_empty(), "unknown is empty, not 0: {old_row:?}");
+    assert_eq!(old_row[col("successes")], rows[0][col("successes")], "the success figures are unchanged");
+    let md = std::fs::read_to_string(tables.join("results.md")).unwrap();
+    let (success, clean_table) = md.split_once("**Clean success**").unwrap_or_else(|| panic!("no clean table:\n{md}"));
+    let pct = |i: &str| format!("{:.1} [", rows[0][col(i)].parse::<f64>().unwrap());
+    let random_line = |t: &str| t.lines().find(|l| l.starts_with("| random |")).unwrap().to_string();
+    assert!(random_line(success).contains(&pct("success_pct")), "{md}");
+    assert!(random_line(clean_table).contains(&pct("clean_pct")) && clean_table.contains("| old | - | - |"), "{md}");
+    assert!(clean_table.contains("none moved more than 10 cm"), "{md}");
+    let tex = std::fs::read_to_string(tables.join("results.tex")).unwrap();
+    let (_, clean_panel) = tex.split_once(r"\emph{Clean success}").unwrap_or_else(|| panic!("no clean panel:\n{tex}"));
+    assert!(clean_panel.contains(&format!("random & {}", pct("clean_pct"))) && clean_panel.contains(r"old & - & - \\"), "{tex}");
+    let details = std::fs::read_to_string(tables.join("results-details.md")).unwrap();
+    assert!(details.contains("| block-normal | old | 2 |") && details.contains(" | - | - | - |"), "{details}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// Provenance you can read (issue 28, item 5): every row names the commit that computed it,
+/// a forced resume by other code is recorded as an adoption, and `table` refuses one label
+/// with two weights (run.json's sha256) unless `--allow-mixed-weights`, which the table notes.
+#[test]
+fn table_refuses_two_weights_under_one_label_unless_allowed() {
+    let dir = temp_dir("weights");
+    let runs = dir.join("runs");
+    let run = |scenario: &str| {
+        let mut c = bin();
+        c.args(["run", "--planner", "random", "--scenario", scenario, "--trials", "2", "--candidates", "10", "--width", "160", "--height", "120", "--out"]).arg(runs.join("random").join(scenario));
+        c
+    };
+    for scenario in ["block-normal", "novel-single"] {
+        ok(run(scenario).output().unwrap());
+    }
+    let (a, b) = (runs.join("random/block-normal"), runs.join("random/novel-single"));
+    let json = |d: &Path| -> serde_json::Value { serde_json::from_str(&std::fs::read_to_string(d.join("run.json")).unwrap()).unwrap() };
+    let commit = json(&a)["commit"].as_str().unwrap().to_string();
+    let (header, rows) = csv_rows(&a.join("trials.csv"));
+    let at = header.iter().position(|h| h == "commit").expect("trials.csv has a commit column");
+    assert!(rows.iter().all(|r| r[at] == commit), "each row names run.json's commit");
+    // As if other code had made block-normal: --force-resume adopts it, and run.json says so.
+    let mut m = json(&a);
+    m["commit"] = serde_json::json!("0".repeat(40));
+    std::fs::write(a.join("run.json"), m.to_string()).unwrap();
+    ok(run("block-normal").arg("--force-resume").output().unwrap());
+    let m = json(&a);
+    assert_eq!((m["commit"].as_str(), m["adopted_by"][0]["from_commit"].as_str(), m["adopted_by"][0]["kept_trials"].as_u64()), (Some(commit.as_str()), Some(&*"0".repeat(40)), Some(2)), "{m}");
+    assert!(json(&b).get("adopted_by").is_none(), "a run nobody adopted has no adopted_by");
+    // One label, two weights: refused, naming the label, both folders and the flag.
+    for (d, sha) in [(&a, "a"), (&b, "b")] {
+        let mut m = json(d);
+        m["weights"] = serde_json::json!({"w.safetensors": sha.repeat(64)});
+        std::fs::write(d.join("run.json"), m.to_string()).unwrap();
+    }
+    let tables = dir.join("tables");
+    let table = || {
+        let mut c = bin();
+        c.args(["table", "--name", "mixed", "--runs"]).arg(&runs).arg("--out").arg(&tables);
+        c
+    };
+    let e = err(table().output().unwrap());
+    assert!(e.contains("label 'random'") && e.contains(&a.display().to_string()) && e.contains(&b.display().to_string()), "{e}");
+    assert!(e.contains("w.safetensors: aaaaaaaaaaaa vs bbbbbbbbbbbb") && e.contains("--allow-mixed-weights"), "{e}");
+    assert!(!tables.exists(), "a refused table writes nothing");
+    // With the flag: the table is made, and its notes say what was mixed.
+    ok(table().arg("--allow-mixed-weights").output().unwrap());
+    for f in ["mixed.md", "mixed.tex"] {
+        let text = std::fs::read_to_string(tables.join(f)).unwrap();
+        assert!(text.contains("Note: mixed weights accepted (--allow-mixed-weights): label 'random'"), "{f}:\n{text}");
+    }
+    // The details name each run's provenance: commits, adoption, weights.
+    let details = std::fs::read_to_string(tables.join("mixed-details.md")).unwrap();
+    assert!(details.contains("## Provenance") && details.contains(&format!("| 000000000000 | w.safetensors aaaaaaaaaaaa |")) && details.contains("w.safetensors bbbbbbbbbbbb"), "{details}");
+    let _ = std::fs::remove_dir_all(&dir);
 }

@@ -97,7 +97,7 @@ fn check_shards(dirs: &[PathBuf]) -> Result<(Vec<ShardDir>, SuiteRecord)> {
 
 /// A manifest as configuration only: without the shard and the history, for comparing shards.
 fn configuration(m: &Manifest) -> Result<serde_json::Value> {
-    let whole = Manifest { shard: None, forced_resumes: Vec::new(), merged_shards: Vec::new(), ..m.clone() };
+    let whole = Manifest { shard: None, forced_resumes: Vec::new(), adopted_by: Vec::new(), merged_shards: Vec::new(), ..m.clone() };
     Ok(serde_json::from_str(&serde_json::to_string(&whole)?)?)
 }
 
@@ -142,6 +142,7 @@ pub fn merge(shards: &[PathBuf], out: &Path) -> Result<Vec<SummaryRow>> {
             let mut whole: Option<Manifest> = None;
             let mut merged = Vec::new();
             let mut forced = Vec::new();
+            let mut adopted = Vec::new();
             let mut rows: BTreeMap<u64, TrialRecord> = BTreeMap::new();
             let mut errors = Vec::new();
             for s in &shards {
@@ -175,6 +176,7 @@ pub fn merge(shards: &[PathBuf], out: &Path) -> Result<Vec<SummaryRow>> {
                 rows.extend(shard_rows.into_iter().map(|r| (r.trial, r)));
                 errors.extend(read_errors(&dir.join("errors.log"))?);
                 forced.extend(m.forced_resumes.iter().cloned());
+                adopted.extend(m.adopted_by.iter().cloned());
                 whole.get_or_insert(m);
             }
             let missing: Vec<u64> = all.iter().filter(|i| !rows.contains_key(i)).collect();
@@ -186,7 +188,7 @@ pub fn merge(shards: &[PathBuf], out: &Path) -> Result<Vec<SummaryRow>> {
             errors.sort_by_key(|e| e.0);
             let summary = summarize(scenario.name(), &p.label, &rows, &all);
             let whole = whole.expect("at least one shard");
-            let manifest = Manifest { shard: None, forced_resumes: forced, merged_shards: merged, ..whole };
+            let manifest = Manifest { shard: None, forced_resumes: forced, adopted_by: adopted, merged_shards: merged, ..whole };
             pairs.push(MergedPair { dir: run_dir(out, &p.label, scenario), rows, errors, summary, manifest });
         }
     }

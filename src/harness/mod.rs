@@ -3,6 +3,7 @@
 //! back for replays and the browsable report.
 pub mod collect;
 pub mod cells;
+pub mod clean;
 pub mod compare;
 pub mod folder_lock;
 pub mod inspect;
@@ -11,6 +12,7 @@ pub mod merge;
 pub mod object_source;
 pub mod progress;
 pub mod protocol;
+pub mod provenance;
 pub mod recorded;
 pub mod records;
 pub mod replay;
