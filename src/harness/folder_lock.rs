@@ -19,6 +19,16 @@ pub struct FolderLock {
     path: PathBuf,
 }
 
+/// The entries of `dir` other than its lock file, sorted by name (none when `dir` is
+/// missing): what says whether a folder is empty, for the commands that refuse to write into
+/// a folder holding something else.
+pub fn contents_besides_lock(dir: &Path) -> Vec<String> {
+    let Ok(entries) = std::fs::read_dir(dir) else { return Vec::new() };
+    let mut names: Vec<String> = entries.filter_map(|e| e.ok()).map(|e| e.file_name().to_string_lossy().into_owned()).filter(|n| n != LOCK_FILE).collect();
+    names.sort();
+    names
+}
+
 fn host() -> String {
     std::fs::read_to_string("/proc/sys/kernel/hostname")
         .or_else(|_| std::fs::read_to_string("/etc/hostname"))

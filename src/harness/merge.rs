@@ -24,8 +24,7 @@ pub const MERGING: &str = "merge-unfinished";
 /// What a folder holds, for a message (a few names, sorted; a run's lock file left out);
 /// None when it is empty or missing.
 fn holdings(dir: &Path) -> Option<String> {
-    let mut names: Vec<String> = std::fs::read_dir(dir).ok()?.filter_map(|e| e.ok()).map(|e| e.file_name().to_string_lossy().into_owned()).filter(|n| n != super::folder_lock::LOCK_FILE).collect();
-    names.sort();
+    let names = super::folder_lock::contents_besides_lock(dir);
     match names.len() {
         0 => None,
         n if n <= 4 => Some(names.join(", ")),

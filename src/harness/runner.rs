@@ -127,12 +127,10 @@ fn trial_outcome(ctx: &TrialContext<'_>, i: u64) -> Result<(TrialRecord, Option<
 /// A folder without run.json is a new run only when it holds nothing (its lock file aside):
 /// rows without a manifest could be any planner's.
 fn refuse_unless_empty(dir: &std::path::Path) -> Result<()> {
-    let Ok(entries) = std::fs::read_dir(dir) else { return Ok(()) };
-    let mut found: Vec<String> = entries.filter_map(|e| e.ok()).map(|e| e.file_name().to_string_lossy().to_string()).filter(|n| n != super::folder_lock::LOCK_FILE).collect();
+    let found = super::folder_lock::contents_besides_lock(dir);
     if found.is_empty() {
         return Ok(());
     }
-    found.sort();
     bail!("{} holds {} but no run.json, so nothing says which run its files belong to; choose an empty or new --out (or move those files away)", dir.display(), found.join(", "))
 }
 

@@ -75,9 +75,14 @@ fn mesh_key(mesh: &TriMesh) -> String {
     format!("{:x}", h.finalize())
 }
 
+/// The mesh's vertices as parry's (single-precision) points.
+fn parry_points(mesh: &TriMesh) -> Vec<Point<f32>> {
+    mesh.vertices.iter().map(|v| Point::new(v[0] as f32, v[1] as f32, v[2] as f32)).collect()
+}
+
 fn decompose(mesh_file: &Path, mesh: &TriMesh, mesh_key: String) -> Result<(Vec<TriMesh>, DecompositionReport), ObjectError> {
     let invalid = |message: String| ObjectError::Invalid { path: mesh_file.to_path_buf(), message };
-    let points: Vec<Point<f32>> = mesh.vertices.iter().map(|v| Point::new(v[0] as f32, v[1] as f32, v[2] as f32)).collect();
+    let points = parry_points(mesh);
     let params = VHACDParameters { resolution: RESOLUTION, concavity: CONCAVITY, max_convex_hulls: MAX_PARTS, ..VHACDParameters::default() };
     let vhacd = VHACD::decompose(&params, &points, &mesh.faces, false);
     let mut parts = Vec::new();
@@ -108,8 +113,7 @@ fn decompose(mesh_file: &Path, mesh: &TriMesh, mesh_key: String) -> Result<(Vec<
 
 /// Largest distance of a part vertex outside the (closed, outward) mesh, metres.
 fn max_outside(mesh: &TriMesh, parts: &[TriMesh]) -> Result<f64, String> {
-    let vertices: Vec<Point<f32>> = mesh.vertices.iter().map(|v| Point::new(v[0] as f32, v[1] as f32, v[2] as f32)).collect();
-    let solid = ParryMesh::with_flags(vertices, mesh.faces.clone(), TriMeshFlags::ORIENTED).map_err(|e| e.to_string())?;
+    let solid = ParryMesh::with_flags(parry_points(mesh), mesh.faces.clone(), TriMeshFlags::ORIENTED).map_err(|e| e.to_string())?;
     let id = nalgebra::Isometry3::identity();
     let mut worst = 0.0f64;
     for v in parts.iter().flat_map(|p| &p.vertices) {

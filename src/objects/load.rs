@@ -372,17 +372,21 @@ pub fn load_set(dir: &Path) -> Result<Vec<ObjectKind>, ObjectError> {
     load_set_with(dir, &LoadOptions::default())
 }
 
-fn urdfs_in(dir: &Path) -> Result<Vec<PathBuf>, ObjectError> {
+/// The `*.urdf` files directly in `dir` and its subfolders, each list sorted by path.
+fn urdfs_and_subfolders(dir: &Path) -> Result<(Vec<PathBuf>, Vec<PathBuf>), ObjectError> {
     let entries = std::fs::read_dir(dir).map_err(|source| ObjectError::Io { path: dir.to_path_buf(), source })?;
-    let mut files = Vec::new();
+    let (mut files, mut subdirs) = (Vec::new(), Vec::new());
     for e in entries {
         let p = e.map_err(|source| ObjectError::Io { path: dir.to_path_buf(), source })?.path();
         if p.is_file() && p.extension().is_some_and(|x| x == "urdf") {
             files.push(p);
+        } else if p.is_dir() {
+            subdirs.push(p);
         }
     }
     files.sort();
-    Ok(files)
+    subdirs.sort();
+    Ok((files, subdirs))
 }
 
 /// The kinds of the set folder `dir`: every `*.urdf` in it, and the URDF in each subfolder
@@ -390,12 +394,9 @@ fn urdfs_in(dir: &Path) -> Result<Vec<PathBuf>, ObjectError> {
 /// several is an error). Sorted by kind name (not directory order); every kind's `set` is
 /// the folder's name.
 pub fn load_set_with(dir: &Path, options: &LoadOptions) -> Result<Vec<ObjectKind>, ObjectError> {
-    let mut files = urdfs_in(dir)?;
-    let entries = std::fs::read_dir(dir).map_err(|source| ObjectError::Io { path: dir.to_path_buf(), source })?;
-    let mut subdirs: Vec<PathBuf> = entries.filter_map(|e| e.ok().map(|e| e.path())).filter(|p| p.is_dir()).collect();
-    subdirs.sort();
+    let (mut files, subdirs) = urdfs_and_subfolders(dir)?;
     for sub in subdirs {
-        match urdfs_in(&sub)?.as_slice() {
+        match urdfs_and_subfolders(&sub)?.0.as_slice() {
             [] => {}
             [one] => files.push(one.clone()),
             many => {
