@@ -52,7 +52,13 @@ fn embed_git_state() {
     let mut status = vec!["status", "--porcelain", "--"];
     status.extend(CODE_PATHS);
     let dirty = match git(&status) {
-        Some(s) if commit != "unknown" => if s.is_empty() { "false" } else { "true" },
+        Some(s) if commit != "unknown" => {
+            if s.is_empty() {
+                "false"
+            } else {
+                "true"
+            }
+        }
         _ => "unknown",
     };
     println!("cargo:rustc-env=CLUTTERBENCH_GIT_COMMIT={commit}");

@@ -8,8 +8,8 @@
 use candle_core::{DType, Device, Tensor};
 use candle_nn::{AdamW, Optimizer, ParamsAdamW, VarMap};
 use clutterbench::nn::graspnet::{grasp_tensors, GraspEvaluator, GraspNetConfig, GraspVae};
-use clutterbench::nn::pointnet::{points_tensor, PointNetConfig};
 use clutterbench::nn::ops3d::bce_with_logits;
+use clutterbench::nn::pointnet::{points_tensor, PointNetConfig};
 use rand::{Rng, SeedableRng};
 
 #[path = "common.rs"]
@@ -61,8 +61,20 @@ fn main() -> anyhow::Result<()> {
     let per = |s: f64| (batch * steps) as f64 / s;
     println!("# graspnet_speed: batch {batch}, {steps} steps, {n} object points (+{hand_points} hand points for the evaluator), load average {}", load_average());
     println!("reference matmul: {:.1} GFLOP/s", gemm / 1e9);
-    println!("evaluator forward: {:.1} samples/s ({:.2} GFLOP each, {:.1} GFLOP/s = {:.2} of the reference; {:.2} CPU-s per sample)", per(fwd_s), 2.0 * eval_macs / 1e9, per(fwd_s) * 2.0 * eval_macs / 1e9, per(fwd_s) * 2.0 * eval_macs / gemm, fwd_cpu / (batch * steps) as f64);
-    println!("evaluator training step: {:.1} samples/s ({:.1} GFLOP/s counting backward as 2x forward = {:.2} of the reference)", per(step_s), per(step_s) * 6.0 * eval_macs / 1e9, per(step_s) * 6.0 * eval_macs / gemm);
+    println!(
+        "evaluator forward: {:.1} samples/s ({:.2} GFLOP each, {:.1} GFLOP/s = {:.2} of the reference; {:.2} CPU-s per sample)",
+        per(fwd_s),
+        2.0 * eval_macs / 1e9,
+        per(fwd_s) * 2.0 * eval_macs / 1e9,
+        per(fwd_s) * 2.0 * eval_macs / gemm,
+        fwd_cpu / (batch * steps) as f64
+    );
+    println!(
+        "evaluator training step: {:.1} samples/s ({:.1} GFLOP/s counting backward as 2x forward = {:.2} of the reference)",
+        per(step_s),
+        per(step_s) * 6.0 * eval_macs / 1e9,
+        per(step_s) * 6.0 * eval_macs / gemm
+    );
     println!("sampler training step: {:.1} samples/s ({:.1} GFLOP/s = {:.2} of the reference)", per(vae_s), per(vae_s) * 6.0 * vae_macs / 1e9, per(vae_s) * 6.0 * vae_macs / gemm);
     Ok(())
 }

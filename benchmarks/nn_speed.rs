@@ -5,10 +5,7 @@
 use candle_core::{DType, Device, Module, Tensor};
 use candle_nn::{VarBuilder, VarMap};
 use clutterbench::nn::sparse::random_grids;
-use clutterbench::nn::{
-    parity::median_ms, Aggregation, ConvTrunk, Fcn, FcnConfig, G2N2Config, Gcn, GcnConfig, GraphBatch, GraphScorer,
-    NoMsg, NoMsgConfig, SparseEncoder, SparseGrid, G2N2,
-};
+use clutterbench::nn::{parity::median_ms, Aggregation, ConvTrunk, Fcn, FcnConfig, G2N2Config, Gcn, GcnConfig, GraphBatch, GraphScorer, NoMsg, NoMsgConfig, SparseEncoder, SparseGrid, G2N2};
 #[path = "common.rs"]
 mod common;
 use common::{cpu_secs, load_average, secs};
@@ -74,11 +71,7 @@ fn main() -> anyhow::Result<()> {
     let t_dense = t_dense * n as f64 / nd as f64;
     println!("encode dense : {t_dense:.3} s  ({:.0} grids/s; timed on {nd} grids, scaled)", n as f64 / t_dense);
     println!("encode sparse: {t_sparse:.3} s  ({:.0} grids/s), best of 3", n as f64 / t_sparse);
-    println!(
-        "encode sparse CPU time: {cpu_sparse:.3} CPU-s per {n} grids ({:.0} grids per CPU-second; load average {})",
-        n as f64 / cpu_sparse,
-        load_average()
-    );
+    println!("encode sparse CPU time: {cpu_sparse:.3} CPU-s per {n} grids ({:.0} grids per CPU-second; load average {})", n as f64 / cpu_sparse, load_average());
     println!("sparse speed-up: {:.1}x, max |dense - sparse| = {diff:.2e}", t_dense / t_sparse);
 
     // Graph networks on 100 graphs x 6 nodes.
@@ -93,12 +86,7 @@ fn main() -> anyhow::Result<()> {
     let nomsg = NoMsg::new(vb.pp("a"), &NoMsgConfig::default())?;
     let fcn = Fcn::new(vb.pp("b"), &FcnConfig::default())?;
     let gcn = Gcn::new(vb.pp("c"), &GcnConfig::default())?;
-    println!(
-        "ablations forward: nomsg {:.1} ms, fcn {:.1} ms, gcn {:.1} ms",
-        median_ms(&nomsg, &batch, 20)?,
-        median_ms(&fcn, &batch, 20)?,
-        median_ms(&gcn, &batch, 20)?
-    );
+    println!("ablations forward: nomsg {:.1} ms, fcn {:.1} ms, gcn {:.1} ms", median_ms(&nomsg, &batch, 20)?, median_ms(&fcn, &batch, 20)?, median_ms(&gcn, &batch, 20)?);
     // End to end: encode 600 node grids, build the batch, score.
     let node_grids = random_grids(600, fill, 3);
     let centres = batch.centres.clone();

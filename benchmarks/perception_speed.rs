@@ -6,16 +6,13 @@
 //!
 //! Run: `cargo bench --bench perception_speed` (RAYON_NUM_THREADS=1 for one core). Writes
 //! results/bench/perception_speed.csv (timings) and results/bench/perception_quality.csv.
-use clutterbench::grasp::{
-    Grasp, HandGeometry, NormalSampler, NormalSamplerConfig, UniformSampler, UniformSamplerConfig,
-};
+use clutterbench::grasp::{Grasp, HandGeometry, NormalSampler, NormalSamplerConfig, UniformSampler, UniformSamplerConfig};
 use clutterbench::math::Pose;
 use clutterbench::observation::{Intrinsics, Observation};
 use clutterbench::perception::synthetic::{look_at, render_spheres};
 use clutterbench::perception::voxel::{linear_index, voxel_centre, voxel_from_index};
 use clutterbench::perception::{
-    back_project, clutteredness, ClutterConfig, CollisionConfig, ExactScene, GraphBatch, OccupancyGrid, Primitive,
-    SceneClouds, SceneCollider, SceneMesh, Tsdf, TsdfConfig, GRID_VOXELS,
+    back_project, clutteredness, ClutterConfig, CollisionConfig, ExactScene, GraphBatch, OccupancyGrid, Primitive, SceneClouds, SceneCollider, SceneMesh, Tsdf, TsdfConfig, GRID_VOXELS,
 };
 use nalgebra::{Point3, Translation3, UnitQuaternion};
 use rand::Rng;
@@ -70,26 +67,14 @@ fn observe(spheres: &[(Point3<f64>, f64)]) -> Observation {
     let cam = look_at(Point3::new(1.05, 0.0, 0.62), Point3::new(0.5, 0.0, 0.0));
     let (depth, mask) = render_spheres(&intr, &cam, spheres, Some(0.0));
     let clouds = back_project(&intr, &cam, &depth, &mask);
-    Observation {
-        intrinsics: intr,
-        world_from_camera: cam,
-        depth,
-        instance_mask: mask,
-        rgb: vec![0; 3 * 640 * 480],
-        clouds,
-        target_instances: vec![0, 1, 2],
-        table_height: 0.0,
-    }
+    Observation { intrinsics: intr, world_from_camera: cam, depth, instance_mask: mask, rgb: vec![0; 3 * 640 * 480], clouds, target_instances: vec![0, 1, 2], table_height: 0.0 }
 }
 
 /// The exact scene: the spheres as parry balls.
 fn exact_collider(spheres: &[(Point3<f64>, f64)]) -> SceneCollider {
     let mut scene = ExactScene::new();
     for (c, r) in spheres {
-        scene.push(
-            Pose::from_parts(Translation3::from(c.coords), UnitQuaternion::identity()),
-            Primitive::Sphere { radius: *r },
-        );
+        scene.push(Pose::from_parts(Translation3::from(c.coords), UnitQuaternion::identity()), Primitive::Sphere { radius: *r });
     }
     scene.collider(0.0, CollisionConfig::default()).unwrap()
 }
@@ -115,12 +100,7 @@ fn timings(rows: &mut Rows) {
     let intr = obs.intrinsics;
     let (t_bp, _) = median(5, || back_project(&intr, &obs.world_from_camera, &obs.depth, &obs.instance_mask));
     let n_points: usize = obs.clouds.iter().map(|c| c.points.len()).sum();
-    println!(
-        "timing scene: {} visible spheres, {} points, 640x480; rayon threads: {}",
-        obs.clouds.len(),
-        n_points,
-        rayon::current_num_threads()
-    );
+    println!("timing scene: {} visible spheres, {} points, 640x480; rayon threads: {}", obs.clouds.len(), n_points, rayon::current_num_threads());
     println!("{:<56} {:>12}", "step", "median");
     rows.time("back-project depth + mask to clouds", t_bp * 1e3, "ms");
 
@@ -128,12 +108,7 @@ fn timings(rows: &mut Rows) {
     let sc = SceneClouds::from_observation(&obs);
     let targets: Vec<usize> = obs.target_instances.iter().copied().filter(|t| sc.get(*t).is_some()).collect();
     let uniform = UniformSampler::new(UniformSamplerConfig::default(), hand.clone());
-    let (t_us, cands) = median(5, || {
-        targets
-            .iter()
-            .flat_map(|&t| uniform.sample(&obs, t, 1 + t as u64).grasps.into_iter().map(move |g| (g, t)))
-            .collect::<Vec<_>>()
-    });
+    let (t_us, cands) = median(5, || targets.iter().flat_map(|&t| uniform.sample(&obs, t, 1 + t as u64).grasps.into_iter().map(move |g| (g, t))).collect::<Vec<_>>());
     rows.time("uniform sampler, per candidate", t_us / cands.len() as f64 * 1e6, "us");
     let grid = OccupancyGrid::object_centred(sc.get(targets[0]).unwrap().points).unwrap();
     let normal = NormalSampler::new(NormalSamplerConfig::default(), hand.clone());
@@ -143,15 +118,7 @@ fn timings(rows: &mut Rows) {
     let (t_sc, _) = median(9, || SceneClouds::from_observation(&obs).objects.len());
     rows.time("scene cloud bounds (once per scene)", t_sc * 1e3, "ms");
     let (t_g, batch) = median(5, || GraphBatch::build(&sc, &cands));
-    rows.time(
-        &format!(
-            "grasp graph, per candidate ({} cands, {:.1} nodes avg)",
-            cands.len(),
-            batch.num_nodes() as f64 / batch.len() as f64
-        ),
-        t_g / cands.len() as f64 * 1e6,
-        "us",
-    );
+    rows.time(&format!("grasp graph, per candidate ({} cands, {:.1} nodes avg)", cands.len(), batch.num_nodes() as f64 / batch.len() as f64), t_g / cands.len() as f64 * 1e6, "us");
 
     let cfg = TsdfConfig::over_table(0.5, 0.0, 0.0);
     let d = cfg.dims();
@@ -165,11 +132,7 @@ fn timings(rows: &mut Rows) {
 
     let collider = SceneCollider::new(Some(tri), 0.0, CollisionConfig::default());
     let (t_c, hits) = median(5, || cands.iter().filter(|(g, _)| collider.collides(&hand, g)).count());
-    rows.time(
-        &format!("collision test `collides`, per candidate ({hits}/{} hit)", cands.len()),
-        t_c / cands.len() as f64 * 1e6,
-        "us",
-    );
+    rows.time(&format!("collision test `collides`, per candidate ({hits}/{} hit)", cands.len()), t_c / cands.len() as f64 * 1e6, "us");
     let (t_check, _) = median(5, || cands.iter().map(|(g, _)| collider.check(&hand, g)).collect::<Vec<_>>());
     rows.time("collision report `check` (every cause), per candidate", t_check / cands.len() as f64 * 1e6, "us");
     let (t_cl, _) = median(9, || clutteredness(&sc, &targets, 0.0, &ClutterConfig::default()));
@@ -192,8 +155,7 @@ fn complete_grid(partial: &OccupancyGrid, centre: Point3<f64>, r: f64) -> Occupa
 fn quality(n: usize, seeds: std::ops::Range<u64>, csv: &mut Vec<String>) {
     let hand = HandGeometry::default();
     let uniform = UniformSampler::new(UniformSamplerConfig::default(), hand.clone());
-    let normal =
-        NormalSampler::new(NormalSamplerConfig { table_height: Some(0.0), ..Default::default() }, hand.clone());
+    let normal = NormalSampler::new(NormalSamplerConfig { table_height: Some(0.0), ..Default::default() }, hand.clone());
     let (mut agree, mut total, mut missed, mut spurious) = (0, 0, 0, 0);
     let (mut agree_up, mut total_up) = (0, 0);
     let (mut free_u, mut n_u, mut free_p, mut n_p, mut free_c, mut n_c) = (0, 0, 0, 0, 0, 0);
@@ -271,9 +233,8 @@ fn main() -> std::io::Result<()> {
         csv += &format!("{r},{threads}\n");
     }
     std::fs::write(out.join("perception_speed.csv"), csv)?;
-    let mut q = String::from(
-        "spheres,first_seed,last_seed,candidates,agree_pct,agree_above_table_pct,missed,spurious,free_uniform_pct,free_normal_partial_pct,free_normal_complete_pct,occluded_depth_m\n",
-    );
+    let mut q =
+        String::from("spheres,first_seed,last_seed,candidates,agree_pct,agree_above_table_pct,missed,spurious,free_uniform_pct,free_normal_partial_pct,free_normal_complete_pct,occluded_depth_m\n");
     for r in &quality_rows {
         q += &format!("{r},{occluded}\n");
     }

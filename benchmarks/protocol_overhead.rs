@@ -44,7 +44,10 @@ fn main() -> anyhow::Result<()> {
             .map(|k| {
                 let mut times = PlanTimes::default();
                 let t = Instant::now();
-                p.plan(PlanInput { obs: &obs, config: PlanConfig::default(), privileged: None, times: &mut times, trial: TrialInfo { index: k as u64, ..info } }, &mut clutterbench::rng::stream(k as u64))?;
+                p.plan(
+                    PlanInput { obs: &obs, config: PlanConfig::default(), privileged: None, times: &mut times, trial: TrialInfo { index: k as u64, ..info } },
+                    &mut clutterbench::rng::stream(k as u64),
+                )?;
                 Ok(t.elapsed().as_secs_f64() * 1e3)
             })
             .collect()
@@ -58,7 +61,12 @@ fn main() -> anyhow::Result<()> {
          external planner replying at once (Python + numpy): {ext:.2} ms a trial\n\
          in-process random planner on the same observation: {rnd:.2} ms a trial\n\
          protocol overhead: {:.2} ms a trial ({:.2}x the random planner's whole plan)\n",
-        obs.intrinsics.width, obs.intrinsics.height, obs.clouds.len(), bytes.len() as f64 / 1e6, ext, ext / rnd
+        obs.intrinsics.width,
+        obs.intrinsics.height,
+        obs.clouds.len(),
+        bytes.len() as f64 / 1e6,
+        ext,
+        ext / rnd
     );
     print!("{text}");
     std::fs::write(root.join("results/bench/protocol_overhead.txt"), text)?;

@@ -22,11 +22,7 @@ fn main() -> anyhow::Result<()> {
         let mut rehearsal = Rehearsal::new(&scene, exec)?;
         let frame = camera::render(rehearsal.data_mut(), &scene.layout, &CameraConfig::default(), &mut clutterbench::rng::stream(0))?;
         let obs = camera::observation(&frame, &scene.target_instances, TABLE_HEIGHT);
-        let plans: Vec<_> = sample_all(&[SamplerKind::Uniform], &obs, Sources::NONE, 20, 7)?
-            .into_iter()
-            .filter_map(|(_, _, g)| rehearsal.plan(&g.pose).map(|p| (p, g.width)))
-            .take(12)
-            .collect();
+        let plans: Vec<_> = sample_all(&[SamplerKind::Uniform], &obs, Sources::NONE, 20, 7)?.into_iter().filter_map(|(_, _, g)| rehearsal.plan(&g.pose).map(|p| (p, g.width))).take(12).collect();
         let rest: Vec<f64> = scene.rest_poses.iter().map(|p| p.translation.vector.z).collect();
         let (mut reused, mut fresh, mut steps) = (0.0, 0.0, 0usize);
         for (plan, width) in &plans {
@@ -52,17 +48,8 @@ fn main() -> anyhow::Result<()> {
             drop(scene.settled_data());
         }
         let allocate_us = t.elapsed().as_secs_f64() * 1e6 / reps as f64;
-        let line = format!(
-            "{},{seed},{},{:.0},{:.2},{:.2},{:.3},{:.0},{:.0}",
-            scenario.name(),
-            plans.len(),
-            steps as f64 / n,
-            reused * 1e3 / n,
-            fresh * 1e3 / n,
-            fresh / reused,
-            restore_us,
-            allocate_us
-        );
+        let line =
+            format!("{},{seed},{},{:.0},{:.2},{:.2},{:.3},{:.0},{:.0}", scenario.name(), plans.len(), steps as f64 / n, reused * 1e3 / n, fresh * 1e3 / n, fresh / reused, restore_us, allocate_us);
         println!("{line}");
         csv.push_str(&line);
         csv.push('\n');

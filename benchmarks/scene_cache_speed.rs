@@ -27,7 +27,11 @@ fn main() -> anyhow::Result<()> {
             let t = Instant::now();
             let again = cache.scene(scenario, seed, &kinds, &settle)?;
             restore_s += t.elapsed().as_secs_f64();
-            assert_eq!((&first.settled_qpos, &first.settled_ctrl, &first.rest_poses, &first.target_instances), (&again.settled_qpos, &again.settled_ctrl, &again.rest_poses, &again.target_instances), "{scenario} seed {seed}: the restored scene differs");
+            assert_eq!(
+                (&first.settled_qpos, &first.settled_ctrl, &first.rest_poses, &first.target_instances),
+                (&again.settled_qpos, &again.settled_ctrl, &again.rest_poses, &again.target_instances),
+                "{scenario} seed {seed}: the restored scene differs"
+            );
         }
         let n = scenes as f64;
         let row = format!("{},{scenes},{:.1},{:.1},{:.1}", scenario.name(), settle_s / n * 1e3, restore_s / n * 1e3, settle_s / restore_s);

@@ -60,17 +60,7 @@ fn main() -> anyhow::Result<()> {
             let (exec_steps, exec_s) = (e.steps, t.elapsed().as_secs_f64());
             let ratio = exec_s / (exec_steps as f64 / raw_rate);
             let s = &scene.stats;
-            println!(
-                "{:<13} {:>4} {:>8.3} {:>9.3} {:>8} {:>12.0} {:>10.1} {:>10.2}",
-                scenario.name(),
-                scene.instances.len(),
-                s.build_s,
-                s.settle_s,
-                s.steps,
-                raw_rate,
-                render_ms,
-                ratio
-            );
+            println!("{:<13} {:>4} {:>8.3} {:>9.3} {:>8} {:>12.0} {:>10.1} {:>10.2}", scenario.name(), scene.instances.len(), s.build_s, s.settle_s, s.steps, raw_rate, render_ms, ratio);
             csv += &format!(
                 "{},{},{},{:.4},{:.4},{},{:.3},{:.0},{:.2},{},{:.4},{:.3}\n",
                 scenario.name(),

@@ -18,7 +18,6 @@ use clutterbench::train::tasks::weighted_bce;
 mod common;
 use common::{cpu_secs, load_average, secs};
 
-
 /// Wall and CPU throughput of `steps` calls of `step` (after one warm-up call), in samples/s.
 fn rate(steps: usize, batch: usize, mut step: impl FnMut(usize) -> anyhow::Result<()>) -> anyhow::Result<(f64, f64)> {
     if steps == 0 {
@@ -127,9 +126,8 @@ fn graph_steps(batch: usize, steps: usize) -> anyhow::Result<()> {
     let dev = Device::Cpu;
     // The graph networks on precomputed node features (what `train g2n2` runs): 1 to 21
     // nodes per graph, fully connected, the training loop's own Adam.
-    let graphs: Vec<GraphBatch> = (0..steps.min(8) + 1)
-        .map(|i| GraphBatch::random(&(0..batch).map(|k| 1 + (k * 7 + i) % 21).collect::<Vec<_>>(), 128, 200 + i as u64, &dev))
-        .collect::<candle_core::Result<_>>()?;
+    let graphs: Vec<GraphBatch> =
+        (0..steps.min(8) + 1).map(|i| GraphBatch::random(&(0..batch).map(|k| 1 + (k * 7 + i) % 21).collect::<Vec<_>>(), 128, 200 + i as u64, &dev)).collect::<candle_core::Result<_>>()?;
     let glabels: Vec<u8> = (0..batch).map(|i| (i % 2) as u8).collect();
     fn graph_step<N: GraphScorer>(name: &str, net: &N, vm: &VarMap, graphs: &[GraphBatch], labels: &[u8], steps: usize, batch: usize) -> anyhow::Result<()> {
         let mut opt = clutterbench::train::optim::Adam::new(vm, 1e-3)?;

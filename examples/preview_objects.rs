@@ -1,6 +1,6 @@
 //! Renders every library object (visual mesh, and collision parts) to a PNG contact sheet
 //! with a tiny z-buffer rasterizer: `cargo run --release --example preview_objects OUT.png blocks|novel`.
-use clutterbench::objects::{library_dir, load_set, CollisionShape, TriMesh, shapes};
+use clutterbench::objects::{library_dir, load_set, shapes, CollisionShape, TriMesh};
 use nalgebra::{Rotation3, Vector3};
 
 const S: usize = 200;
@@ -12,7 +12,9 @@ fn render(mesh: &TriMesh, rot: &Rotation3<f64>, scale: f64, img: &mut [u8], w: u
     for f in &mesh.faces {
         let (a, b, c) = (pts[f[0] as usize], pts[f[1] as usize], pts[f[2] as usize]);
         let n = (b - a).cross(&(c - a));
-        if n.z <= 0.0 { continue; }
+        if n.z <= 0.0 {
+            continue;
+        }
         let shade = 0.25 + 0.75 * n.normalize().dot(&light).max(0.0);
         let to = |p: Vector3<f64>| (S as f64 / 2.0 + p.x * scale, S as f64 / 2.0 - p.y * scale);
         let (pa, pb, pc) = (to(a), to(b), to(c));
@@ -21,21 +23,29 @@ fn render(mesh: &TriMesh, rot: &Rotation3<f64>, scale: f64, img: &mut [u8], w: u
         let miny = pa.1.min(pb.1).min(pc.1).floor().max(0.0) as usize;
         let maxy = (pa.1.max(pb.1).max(pc.1).ceil() as usize).min(S - 1);
         let area = (pb.0 - pa.0) * (pc.1 - pa.1) - (pb.1 - pa.1) * (pc.0 - pa.0);
-        if area.abs() < 1e-12 { continue; }
-        for y in miny..=maxy { for x in minx..=maxx {
-            let (px, py) = (x as f64 + 0.5, y as f64 + 0.5);
-            let w0 = ((pb.0 - px) * (pc.1 - py) - (pb.1 - py) * (pc.0 - px)) / area;
-            let w1 = ((pc.0 - px) * (pa.1 - py) - (pc.1 - py) * (pa.0 - px)) / area;
-            let w2 = 1.0 - w0 - w1;
-            if w0 < 0.0 || w1 < 0.0 || w2 < 0.0 { continue; }
-            let d = w0 * a.z + w1 * b.z + w2 * c.z;
-            if d > z[y * S + x] {
-                z[y * S + x] = d;
-                let v = (shade * 255.0) as u8;
-                let i = ((oy + y) * w + ox + x) * 3;
-                img[i] = v; img[i + 1] = v; img[i + 2] = v;
+        if area.abs() < 1e-12 {
+            continue;
+        }
+        for y in miny..=maxy {
+            for x in minx..=maxx {
+                let (px, py) = (x as f64 + 0.5, y as f64 + 0.5);
+                let w0 = ((pb.0 - px) * (pc.1 - py) - (pb.1 - py) * (pc.0 - px)) / area;
+                let w1 = ((pc.0 - px) * (pa.1 - py) - (pc.1 - py) * (pa.0 - px)) / area;
+                let w2 = 1.0 - w0 - w1;
+                if w0 < 0.0 || w1 < 0.0 || w2 < 0.0 {
+                    continue;
+                }
+                let d = w0 * a.z + w1 * b.z + w2 * c.z;
+                if d > z[y * S + x] {
+                    z[y * S + x] = d;
+                    let v = (shade * 255.0) as u8;
+                    let i = ((oy + y) * w + ox + x) * 3;
+                    img[i] = v;
+                    img[i + 1] = v;
+                    img[i + 2] = v;
+                }
             }
-        }}
+        }
     }
 }
 
@@ -43,11 +53,7 @@ fn main() {
     let out = std::env::args().nth(1).unwrap_or("previews.png".into());
     let set = std::env::args().nth(2).unwrap_or("blocks".into());
     let kinds = load_set(&library_dir().join(&set)).unwrap();
-    let views = [
-        Rotation3::from_euler_angles(-1.0, 0.0, 0.6),
-        Rotation3::from_euler_angles(-std::f64::consts::FRAC_PI_2, 0.0, 0.0),
-        Rotation3::identity(),
-    ];
+    let views = [Rotation3::from_euler_angles(-1.0, 0.0, 0.6), Rotation3::from_euler_angles(-std::f64::consts::FRAC_PI_2, 0.0, 0.0), Rotation3::identity()];
     let cols = 2 * views.len();
     let (w, h) = (cols * S, kinds.len() * S);
     let mut img = vec![40u8; w * h * 3];

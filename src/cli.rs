@@ -90,11 +90,7 @@ impl ReflexArgs {
         positive(&self.reflex_joint_nm, "reflex-joint-nm")?;
         positive(&self.reflex_wrench, "reflex-wrench")?;
         let w = &self.reflex_wrench;
-        let thresholds = ReflexThresholds {
-            joint_torque_nm: std::array::from_fn(|i| self.reflex_joint_nm[i]),
-            force_n: [w[0], w[1], w[2]],
-            torque_nm: [w[3], w[4], w[5]],
-        };
+        let thresholds = ReflexThresholds { joint_torque_nm: std::array::from_fn(|i| self.reflex_joint_nm[i]), force_n: [w[0], w[1], w[2]], torque_nm: [w[3], w[4], w[5]] };
         Ok(ReflexConfig { enabled: !self.no_reflex, thresholds })
     }
 }
@@ -638,7 +634,16 @@ pub fn run(cli: Cli) -> Result<()> {
             // need not rebuild and settle it again.
             let (cache_dir, cache_world) = (out.clone(), world.clone());
             let cache = move |scene: &_, obs: &_, record: &_, cands: &[_]| clutterbench::train::examples::cache_collected(&cache_dir, &cache_world, scene, obs, record, cands);
-            let req = collect::CollectRequest { config, shard: Shard::parse_one_based(&shard)?, out: out.clone(), jobs, blocks: &blocks, world, on_collected: Some(&cache), completion: completion.as_ref().map(|c| &c.1) };
+            let req = collect::CollectRequest {
+                config,
+                shard: Shard::parse_one_based(&shard)?,
+                out: out.clone(),
+                jobs,
+                blocks: &blocks,
+                world,
+                on_collected: Some(&cache),
+                completion: completion.as_ref().map(|c| &c.1),
+            };
             let s = collect::run(&req)?;
             println!(
                 "{} arrangements, {} attempts, {} positive ({:.1}%) in {}; this run: {} attempts in {:.0} s ({:.2} grasps/s)",
@@ -664,7 +669,16 @@ pub fn run(cli: Cli) -> Result<()> {
             use clutterbench::harness::replay;
             let r = replay::replay(&replay::ReplayRequest { run_dir: run.clone(), trial, out: out.clone(), every: every as usize, width: width.map(|w| w as usize) })?;
             let videos = if r.videos.is_empty() { String::new() } else { format!(", {}", r.videos.join(", ")) };
-            println!("{} on {} trial {}: recorded {}, replayed {}; {} frames per view{videos}; wrote {}", r.planner, r.scenario, r.trial, r.recorded.outcome, r.replayed.outcome, r.frames, out.join("replay.json").display());
+            println!(
+                "{} on {} trial {}: recorded {}, replayed {}; {} frames per view{videos}; wrote {}",
+                r.planner,
+                r.scenario,
+                r.trial,
+                r.recorded.outcome,
+                r.replayed.outcome,
+                r.frames,
+                out.join("replay.json").display()
+            );
             if !r.reproduced {
                 bail!("the replay of trial {trial} of {} differs from its record (see {}): was the run made by other code?", run.display(), out.join("replay.json").display());
             }
@@ -698,11 +712,25 @@ pub fn run(cli: Cli) -> Result<()> {
             };
             let s = train::run(&req)?;
             let r = &s.report;
-            println!("{}: {} parameters, {} epochs (best {}), {} training / {} validation examples ({} / {} arrangements), {:.0} s ({:.0} s regenerating)", req.net, s.parameters, r.curve.len(), r.best_epoch, r.examples.0, r.examples.1, r.arrangements.0, r.arrangements.1, s.seconds, s.regenerate_seconds);
+            println!(
+                "{}: {} parameters, {} epochs (best {}), {} training / {} validation examples ({} / {} arrangements), {:.0} s ({:.0} s regenerating)",
+                req.net,
+                s.parameters,
+                r.curve.len(),
+                r.best_epoch,
+                r.examples.0,
+                r.examples.1,
+                r.arrangements.0,
+                r.arrangements.1,
+                s.seconds,
+                s.regenerate_seconds
+            );
             if let Some(row) = r.curve.last() {
                 println!("training speed: {:.0} samples/s (last epoch)", row.train_samples_per_s);
             }
-            let show = |m: &clutterbench::train::metrics::Metrics| format!("AUC {} accuracy {:.3} precision {}", m.auc.map(|a| format!("{a:.3}")).unwrap_or("-".into()), m.accuracy, m.precision.map(|p| format!("{p:.3}")).unwrap_or("-".into()));
+            let show = |m: &clutterbench::train::metrics::Metrics| {
+                format!("AUC {} accuracy {:.3} precision {}", m.auc.map(|a| format!("{a:.3}")).unwrap_or("-".into()), m.accuracy, m.precision.map(|p| format!("{p:.3}")).unwrap_or("-".into()))
+            };
             if let (Some(b), Some(u)) = (&r.best_metrics, &r.untrained_metrics) {
                 let before = if req.init.is_some() { "the --init weights" } else { "untrained" };
                 println!("validation (threshold 0.5): trained {}; {before} {}", show(b), show(u));
@@ -840,7 +868,15 @@ pub fn run(cli: Cli) -> Result<()> {
             let s = clutterbench::harness::runner::run(&req)?;
             println!(
                 "{} on {}: {}/{} successes = {:.1}% (95% Wilson CI {:.1}-{:.1}), mean plan {:.0} ms; results in {}",
-                s.planner, s.scenario, s.successes, s.trials, s.success_pct, s.ci95_low, s.ci95_high, s.mean_plan_ms, out.display()
+                s.planner,
+                s.scenario,
+                s.successes,
+                s.trials,
+                s.success_pct,
+                s.ci95_low,
+                s.ci95_high,
+                s.mean_plan_ms,
+                out.display()
             );
             Ok(())
         }

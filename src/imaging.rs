@@ -53,4 +53,3 @@ pub fn mask_colours(mask: &[i32]) -> Vec<u8> {
         })
         .collect()
 }
-

@@ -19,8 +19,8 @@
 #![warn(missing_docs)]
 
 pub mod alloc;
-pub mod grasp;
 pub mod dataset;
+pub mod grasp;
 pub mod harness;
 pub mod imaging;
 pub mod math;

@@ -1,7 +1,6 @@
 //! The `clutterbench` command: parse, run, print the error chain and set the exit code.
 use clap::Parser;
 
-
 fn main() {
     clutterbench::alloc::keep_freed_memory();
     let cli = clutterbench_cli::Cli::parse();

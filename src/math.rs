@@ -7,9 +7,7 @@ pub type Pose = Isometry3<f64>;
 
 /// Builds a pose from a position and a MuJoCo-order quaternion (w, x, y, z).
 pub fn pose_from_pos_quat(pos: [f64; 3], quat_wxyz: [f64; 4]) -> Pose {
-    let q = UnitQuaternion::from_quaternion(nalgebra::Quaternion::new(
-        quat_wxyz[0], quat_wxyz[1], quat_wxyz[2], quat_wxyz[3],
-    ));
+    let q = UnitQuaternion::from_quaternion(nalgebra::Quaternion::new(quat_wxyz[0], quat_wxyz[1], quat_wxyz[2], quat_wxyz[3]));
     Isometry3::from_parts(Translation3::new(pos[0], pos[1], pos[2]), q)
 }
 

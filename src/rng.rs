@@ -1,8 +1,8 @@
 //! Seed derivation. Every random stream in the project is a ChaCha8 stream whose seed is
 //! derived from integers and labels only, so results never depend on thread scheduling,
 //! directory order or global state. Seed 0 is a seed like any other.
-use rand_chacha::ChaCha8Rng;
 use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
 
 /// SplitMix64 finaliser: a well-mixed 64-bit hash of one word.
 pub fn mix64(mut z: u64) -> u64 {

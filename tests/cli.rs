@@ -98,7 +98,11 @@ fn tiny_runs_write_wellformed_csvs_and_repeat_exactly() {
     assert!(commit == "unknown" || commit.len() == 40, "commit {commit}");
     assert_eq!(manifest["exec"]["t_lift"], 1.0);
     // Fewer trials than the folder holds: the summary counts only those asked for.
-    ok(bin().args(["run", "--planner", "random", "--scenario", "block-dense", "--trials", "2", "--seed", "1", "--candidates", "20", "--width", "160", "--height", "120", "--out"]).arg(&a).output().unwrap());
+    ok(bin()
+        .args(["run", "--planner", "random", "--scenario", "block-dense", "--trials", "2", "--seed", "1", "--candidates", "20", "--width", "160", "--height", "120", "--out"])
+        .arg(&a)
+        .output()
+        .unwrap());
     assert!(std::fs::read_to_string(a.join("summary.csv")).unwrap().lines().nth(1).unwrap().starts_with("block-dense,random,2,"));
     // Different settings into the same folder are refused, naming what differs; --force-resume
     // goes on and says so in run.json (another seed is another run: refused even then).
@@ -189,7 +193,11 @@ fn sixdof_graspnet_runs_on_block_normal() {
     std::fs::create_dir_all(&root).unwrap();
     let cfg = GraspNetConfig {
         latent: 2,
-        backbone: PointNetConfig { in_features: 0, levels: vec![SaConfig { npoint: Some(8), radius: 0.03, nsample: 8, mlp: vec![16] }, SaConfig { npoint: None, radius: 0.0, nsample: 0, mlp: vec![32] }], fc: vec![32] },
+        backbone: PointNetConfig {
+            in_features: 0,
+            levels: vec![SaConfig { npoint: Some(8), radius: 0.03, nsample: 8, mlp: vec![16] }, SaConfig { npoint: None, radius: 0.0, nsample: 0, mlp: vec![32] }],
+            fc: vec![32],
+        },
         ..Default::default()
     };
     let dev = candle_core::Device::Cpu;
@@ -212,7 +220,16 @@ fn sixdof_graspnet_runs_on_block_normal() {
         let key = |r: &csv::StringRecord| {
             let s: f64 = r[score].parse().unwrap();
             let free = &r[collides] == "0";
-            (if free && s >= 0.8 { 0 } else if free { 1 } else { 2 }, -s)
+            (
+                if free && s >= 0.8 {
+                    0
+                } else if free {
+                    1
+                } else {
+                    2
+                },
+                -s,
+            )
         };
         assert!(cands.windows(2).all(|w| key(&w[0]) <= key(&w[1])), "trial {t}: not in 6gn's order");
         assert!(cands.iter().all(|r| &r[sampler] == "6gn_vae" && !r[collides].is_empty()));
@@ -327,7 +344,13 @@ fn an_edited_object_file_refuses_a_resume() {
     }
     let out = dir.join("run");
     let run = || {
-        bin().args(["run", "--planner", "random", "--scenario", "block-normal", "--trials", "1", "--width", "160", "--height", "120", "--candidates", "10", "--objects"]).arg(&lib).arg("--out").arg(&out).output().unwrap()
+        bin()
+            .args(["run", "--planner", "random", "--scenario", "block-normal", "--trials", "1", "--width", "160", "--height", "120", "--candidates", "10", "--objects"])
+            .arg(&lib)
+            .arg("--out")
+            .arg(&out)
+            .output()
+            .unwrap()
     };
     ok(run());
     let m: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(out.join("run.json")).unwrap()).unwrap();
@@ -380,7 +403,11 @@ fn tiny_runs_carry_clean_success_into_summary_and_tables() {
     let dir = temp_dir("clean");
     let runs = dir.join("runs");
     for scenario in ["block-normal", "novel-single"] {
-        ok(bin().args(["run", "--planner", "random", "--scenario", scenario, "--trials", "2", "--candidates", "10", "--width", "160", "--height", "120", "--out"]).arg(runs.join("random").join(scenario)).output().unwrap());
+        ok(bin()
+            .args(["run", "--planner", "random", "--scenario", scenario, "--trials", "2", "--candidates", "10", "--width", "160", "--height", "120", "--out"])
+            .arg(runs.join("random").join(scenario))
+            .output()
+            .unwrap());
     }
     let (header, rows) = csv_rows(&runs.join("random/block-normal/summary.csv"));
     assert_eq!(header.join(","), "scenario,planner,trials,successes,success_pct,ci95_low,ci95_high,mean_plan_ms,clean_successes,clean_pct,clean_ci95_low,clean_ci95_high,co_lifted");

@@ -12,8 +12,8 @@ use clutterbench::sim::hand_probe::HandProbe;
 use clutterbench::sim::scenario::Scenario;
 use clutterbench::sim::scene::{Scene, SettleConfig, TABLE_HEIGHT};
 use nalgebra::{Isometry3, Point3, Translation3, Vector3};
-use rand::Rng;
 use parry3d::shape::{TriMesh, TriMeshFlags};
+use rand::Rng;
 
 /// The ground truth as one parry mesh: every object's visual surface at its rest pose.
 fn ground_truth_mesh(scene: &Scene) -> TriMesh {

@@ -84,7 +84,9 @@ fn the_python_heuristic_runs_trials_and_a_suite() {
 
 #[test]
 fn faults_are_planner_error_rows_and_the_run_goes_on() {
-    for (mode, extra, want_errors) in [("crash-second", "", vec![1]), ("garbage", "", vec![0, 1, 2]), ("hang", ",timeout=2", vec![0, 1, 2]), ("nan", "", vec![0, 1, 2]), ("unknown-instance", "", vec![0, 1, 2])] {
+    for (mode, extra, want_errors) in
+        [("crash-second", "", vec![1]), ("garbage", "", vec![0, 1, 2]), ("hang", ",timeout=2", vec![0, 1, 2]), ("nan", "", vec![0, 1, 2]), ("unknown-instance", "", vec![0, 1, 2])]
+    {
         let dir = temp_dir(&format!("ext-fault-{mode}"));
         ok(run(&spec(&example("faulty_planner.py"), mode, extra), 3, &dir, &[]));
         let rows = outcomes(&dir);
@@ -135,7 +137,30 @@ fn the_protocol_executes_exactly_what_the_built_in_planner_does() {
     ok(run("gsp", 3, &dir.join("gsp"), &["--save-candidates"]));
     let saved = dir.join("gsp/candidates");
     ok(run(&spec(&example("saved_candidates.py"), &saved.display().to_string(), ",name=gsp"), 3, &dir.join("ext"), &[]));
-    let cols = ["trial", "seed", "outcome", "chosen_instance", "held_instance", "x", "y", "z", "qw", "qx", "qy", "qz", "width", "exec_qw", "exec_qx", "exec_qy", "exec_qz", "exec_steps", "ik_tried", "tcp_error_mm", "disturb_max_mm", "peak_finger_speed"];
+    let cols = [
+        "trial",
+        "seed",
+        "outcome",
+        "chosen_instance",
+        "held_instance",
+        "x",
+        "y",
+        "z",
+        "qw",
+        "qx",
+        "qy",
+        "qz",
+        "width",
+        "exec_qw",
+        "exec_qx",
+        "exec_qy",
+        "exec_qz",
+        "exec_steps",
+        "ik_tried",
+        "tcp_error_mm",
+        "disturb_max_mm",
+        "peak_finger_speed",
+    ];
     let read = |d: &Path| -> Vec<Vec<String>> {
         let mut rdr = csv::Reader::from_path(d.join("trials.csv")).unwrap();
         let h = rdr.headers().unwrap().clone();

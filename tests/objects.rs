@@ -226,10 +226,10 @@ fn user_folder_with_own_primitive_object_loads_sorted() {
     // Unknown material first (the default friction, a warning)...
     assert!(load_set(&d).unwrap()[0].warnings.iter().any(|w| w.contains("rubber_duck_yellow")));
     // ...then a known one, defined at robot level.
-    let text = std::fs::read_to_string(d.join("a_ball.urdf")).unwrap().replace(
-        "<material name=\"rubber_duck_yellow\"><color rgba=\"1 1 0 1\"/></material>",
-        "<material name=\"plastic\"/>",
-    ).replace("<robot name=\"ball\">", "<robot name=\"ball\"><material name=\"plastic\"><color rgba=\"1 1 0 1\"/></material>");
+    let text = std::fs::read_to_string(d.join("a_ball.urdf"))
+        .unwrap()
+        .replace("<material name=\"rubber_duck_yellow\"><color rgba=\"1 1 0 1\"/></material>", "<material name=\"plastic\"/>")
+        .replace("<robot name=\"ball\">", "<robot name=\"ball\"><material name=\"plastic\"><color rgba=\"1 1 0 1\"/></material>");
     std::fs::write(d.join("a_ball.urdf"), text).unwrap();
     let set = load_set(&d).unwrap();
     assert_eq!(set.iter().map(|k| k.name.as_str()).collect::<Vec<_>>(), ["a_ball", "cube"]);

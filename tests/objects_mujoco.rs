@@ -71,12 +71,7 @@ fn every_kind_settles_on_a_plane() {
             // Lowest visual vertex in the world: on the plane (contact margin / penetration
             // of a millimetre at most).
             let pose = pose_from_pos_quat([qpos[0], qpos[1], qpos[2]], [qpos[3], qpos[4], qpos[5], qpos[6]]);
-            let lowest = k
-                .visual
-                .vertices
-                .iter()
-                .map(|&v| (pose * nalgebra::Point3::from(v)).z)
-                .fold(f64::INFINITY, f64::min);
+            let lowest = k.visual.vertices.iter().map(|&v| (pose * nalgebra::Point3::from(v)).z).fold(f64::INFINITY, f64::min);
             assert!(lowest.abs() < 2e-3, "{} from {q:?}: lowest visual point at {lowest} m", k.name);
             let speed = qvel.iter().map(|x| x * x).sum::<f64>().sqrt();
             assert!(speed < 0.05, "{} from {q:?}: still moving ({speed})", k.name);

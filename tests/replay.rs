@@ -42,7 +42,11 @@ fn same(json: &serde_json::Value, csv: &str) -> bool {
 fn replays_reproduce_the_recorded_outcomes_and_disturbance() {
     let root = temp_dir("two");
     let run = root.join("run");
-    ok(bin().args(["run", "--planner", "random", "--scenario", "block-normal", "--trials", "2", "--seed", "1", "--candidates", "20", "--width", "160", "--height", "120", "--out"]).arg(&run).output().unwrap());
+    ok(bin()
+        .args(["run", "--planner", "random", "--scenario", "block-normal", "--trials", "2", "--seed", "1", "--candidates", "20", "--width", "160", "--height", "120", "--out"])
+        .arg(&run)
+        .output()
+        .unwrap());
     let recorded = rows(&run);
     assert_eq!(recorded.len(), 2);
     let has_ffmpeg = Command::new("ffmpeg").arg("-version").output().is_ok_and(|o| o.status.success());

@@ -52,7 +52,11 @@ fn headless(chromium: &str, profile: &Path, args: &[String], page: &Path) -> Out
 fn the_report_renders_its_table_and_images_in_headless_chromium() {
     let root = temp_dir("tiny");
     let run = root.join("runs/random/block-normal");
-    ok(bin().args(["run", "--planner", "random", "--scenario", "block-normal", "--trials", "2", "--seed", "1", "--candidates", "20", "--width", "160", "--height", "120", "--out"]).arg(&run).output().unwrap());
+    ok(bin()
+        .args(["run", "--planner", "random", "--scenario", "block-normal", "--trials", "2", "--seed", "1", "--candidates", "20", "--width", "160", "--height", "120", "--out"])
+        .arg(&run)
+        .output()
+        .unwrap());
     let report = root.join("report");
     let said = ok(bin().args(["report", "--runs"]).arg(root.join("runs")).args(["--image-width", "160", "--out"]).arg(&report).output().unwrap());
     assert!(said.contains("2 trial pictures"), "{said}");
@@ -74,7 +78,11 @@ fn the_report_renders_its_table_and_images_in_headless_chromium() {
     let out = headless(chromium, &profile, &["--dump-dom".into()], &page);
     let dom = String::from_utf8_lossy(&out.stdout).to_string();
     assert!(out.status.success() && dom.contains("</html>"), "chromium --dump-dom failed:\n{}", String::from_utf8_lossy(&out.stderr));
-    assert!(dom.contains(&format!("data-images-ok=\"{images}\"")) && dom.contains(&format!("data-images-total=\"{images}\"")), "not every image decoded:\n{}", dom.lines().find(|l| l.contains("<body")).unwrap_or(""));
+    assert!(
+        dom.contains(&format!("data-images-ok=\"{images}\"")) && dom.contains(&format!("data-images-total=\"{images}\"")),
+        "not every image decoded:\n{}",
+        dom.lines().find(|l| l.contains("<body")).unwrap_or("")
+    );
     assert!(dom.contains("<table class=\"success\" id=\"success\">") && dom.contains("<th>random</th>") && dom.contains(&format!("{pct:.1} [")), "the success table is missing from the DOM");
     assert!(dom.contains("id=\"cell-random-block-normal\"") && dom.contains("trial 0") && dom.contains("trial 1"), "the gallery is missing");
 

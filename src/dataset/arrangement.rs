@@ -1,16 +1,16 @@
 //! Arrangements: random clutter of the training blocks (never the novel objects) with an
 //! object count spread over normal to dense, and the grasp candidates attempted on each.
 //! Everything is a function of (collection seed, arrangement index).
+use super::store::{decode_f64s, ArrangementRecord};
 use crate::grasp::Grasp;
+use crate::nn::ShapeCompletion;
 use crate::objects::ObjectKind;
 use crate::observation::Observation;
-use crate::nn::ShapeCompletion;
 use crate::planner::sampling::{round_robin, sample_all, SamplerKind, Sources};
 use crate::rng;
 use crate::sim::camera::CameraConfig;
 use crate::sim::execute::ExecConfig;
 use crate::sim::scene::{Population, Scene, SettleConfig};
-use super::store::{decode_f64s, ArrangementRecord};
 use anyhow::{bail, Context, Result};
 use rand::Rng;
 use serde::{Deserialize, Serialize};
@@ -210,9 +210,7 @@ impl CollectConfig {
 
 /// A sampler by its result-file name.
 pub fn sampler_by_name(name: &str) -> Result<SamplerKind> {
-    SamplerKind::ALL.into_iter().find(|s| s.name() == name).ok_or_else(|| {
-        anyhow::anyhow!("unknown sampler '{name}' (--samplers); known: {}", SamplerKind::ALL.map(|s| s.name()).join(", "))
-    })
+    SamplerKind::ALL.into_iter().find(|s| s.name() == name).ok_or_else(|| anyhow::anyhow!("unknown sampler '{name}' (--samplers); known: {}", SamplerKind::ALL.map(|s| s.name()).join(", ")))
 }
 
 #[cfg(test)]

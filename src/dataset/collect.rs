@@ -9,13 +9,13 @@ use super::store::{encode_f64s, ArrangementRecord, CandidateRecord, Dataset};
 use crate::math::{pos, quat_wxyz};
 use crate::nn::ShapeCompletion;
 use crate::objects::ObjectKind;
-use crate::rng;
 use crate::observation::Observation;
+use crate::rng;
 use crate::sim::camera::Frame;
 use crate::sim::error::SimError;
-use crate::sim::scene::Scene;
 use crate::sim::execute::{ExecConfig, Outcome};
 use crate::sim::rehearsal::Rehearsal;
+use crate::sim::scene::Scene;
 use crate::sim::timers::{self, MjTimes, STAGES};
 use anyhow::{anyhow, bail, Context, Result};
 use indicatif::{ProgressBar, ProgressStyle};
@@ -109,7 +109,15 @@ impl PhaseTimes {
     pub fn csv(&self) -> String {
         let total = self.total().max(1e-12);
         let mut out = String::from("phase,seconds,share\n");
-        for (name, s) in [("build_and_settle", self.build), ("render", self.render), ("sample", self.sample), ("plan_ik", self.plan), ("execute", self.execute), ("verify_full", self.verify), ("cache_examples", self.hook)] {
+        for (name, s) in [
+            ("build_and_settle", self.build),
+            ("render", self.render),
+            ("sample", self.sample),
+            ("plan_ik", self.plan),
+            ("execute", self.execute),
+            ("verify_full", self.verify),
+            ("cache_examples", self.hook),
+        ] {
             out.push_str(&format!("{name},{s:.3},{:.4}\n", s / total));
         }
         for (k, (name, _)) in STAGES.iter().enumerate() {
@@ -135,7 +143,14 @@ pub fn observation_hash(frame: &Frame) -> String {
 
 /// Collects arrangement `a`: the scene, its observation and every attempt; `hook` (if any)
 /// sees them before they are returned.
-pub fn collect_arrangement(cfg: &CollectConfig, world: &World, blocks: &[ObjectKind], a: usize, completion: Option<&ShapeCompletion>, hook: Option<&OnCollected<'_>>) -> Result<(ArrangementRecord, Vec<CandidateRecord>, PhaseTimes)> {
+pub fn collect_arrangement(
+    cfg: &CollectConfig,
+    world: &World,
+    blocks: &[ObjectKind],
+    a: usize,
+    completion: Option<&ShapeCompletion>,
+    hook: Option<&OnCollected<'_>>,
+) -> Result<(ArrangementRecord, Vec<CandidateRecord>, PhaseTimes)> {
     let mut times = PhaseTimes::default();
     let mut clock = Instant::now();
     let mut lap = |slot: &mut f64| {

@@ -225,8 +225,7 @@ impl Dataset {
         };
         let mpath = dir.join("manifest.json");
         if mpath.exists() {
-            let have: Manifest = serde_json::from_str(&std::fs::read_to_string(&mpath)?)
-                .with_context(|| format!("{} is not a clutterbench dataset manifest", mpath.display()))?;
+            let have: Manifest = serde_json::from_str(&std::fs::read_to_string(&mpath)?).with_context(|| format!("{} is not a clutterbench dataset manifest", mpath.display()))?;
             // The arrangement count may grow: it only says how many to collect.
             let mut same = have.clone();
             same.collect.arrangements = want.collect.arrangements;

@@ -38,11 +38,7 @@ impl Default for WidthFit {
 /// (|x| <= pad half-width + x_margin, z within the pads' z range, TCP frame):
 /// 2 max|y| + margin. `None` when no point lies between the pads (nothing to grasp) or the
 /// object is wider than `max_width` (it does not fit).
-pub fn opening_for<'a>(
-    points_tcp: impl IntoIterator<Item = &'a Point3<f64>>,
-    hand: &HandGeometry,
-    fit: &WidthFit,
-) -> Option<f64> {
+pub fn opening_for<'a>(points_tcp: impl IntoIterator<Item = &'a Point3<f64>>, hand: &HandGeometry, fit: &WidthFit) -> Option<f64> {
     let (z0, z1) = hand.pad_z_range_tcp();
     let hx = hand.pad_half_x() + fit.x_margin;
     let mut max_y: Option<f64> = None;
@@ -69,11 +65,7 @@ mod tests {
 
     #[test]
     fn grasp_rotation_is_right_handed_with_the_given_approach() {
-        for (a, roll) in [
-            (Vector3::new(0.0, 0.0, -1.0), 0.3),
-            (Vector3::new(1.0, 0.0, 0.0), 2.0),
-            (Vector3::new(0.3, -0.2, -0.9), -1.0),
-        ] {
+        for (a, roll) in [(Vector3::new(0.0, 0.0, -1.0), 0.3), (Vector3::new(1.0, 0.0, 0.0), 2.0), (Vector3::new(0.3, -0.2, -0.9), -1.0)] {
             let r = grasp_rotation(&a, roll);
             let m = r.to_rotation_matrix();
             assert!((m.matrix().column(2) - a.normalize()).norm() < 1e-12);

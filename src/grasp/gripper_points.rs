@@ -59,7 +59,14 @@ mod tests {
         let pts = surface_points(&hand);
         assert_eq!(pts.len(), 3 * 26);
         // Every point is on the surface of a part's box (some coordinate at its extreme).
-        let boxes: Vec<_> = hand.parts_tcp(MAX_WIDTH).into_iter().filter_map(|(c, s)| match s { PartShape::Box { half } => Some((c, half)), _ => None }).collect();
+        let boxes: Vec<_> = hand
+            .parts_tcp(MAX_WIDTH)
+            .into_iter()
+            .filter_map(|(c, s)| match s {
+                PartShape::Box { half } => Some((c, half)),
+                _ => None,
+            })
+            .collect();
         for p in &pts {
             let on = boxes.iter().any(|(c, h)| {
                 let d = Vector3::new(p[0] as f64, p[1] as f64, p[2] as f64) - c;

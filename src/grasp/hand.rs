@@ -78,30 +78,12 @@ impl Default for HandGeometry {
         HandGeometry {
             tcp_offset: 0.1034,
             parts: vec![
-                HandPart {
-                    name: "hand_mount".into(),
-                    centre: Vector3::new(0.0, 0.0, 0.006),
-                    shape: PartShape::Cylinder { radius: 0.035, half_height: 0.006 },
-                },
-                HandPart {
-                    name: "hand_palm".into(),
-                    centre: Vector3::new(0.0, 0.0, 0.0332),
-                    shape: PartShape::Box { half: Vector3::new(0.025, 0.1, 0.0252) },
-                },
+                HandPart { name: "hand_mount".into(), centre: Vector3::new(0.0, 0.0, 0.006), shape: PartShape::Cylinder { radius: 0.035, half_height: 0.006 } },
+                HandPart { name: "hand_palm".into(), centre: Vector3::new(0.0, 0.0, 0.0332), shape: PartShape::Box { half: Vector3::new(0.025, 0.1, 0.0252) } },
             ],
             fingers: [
-                HandBox {
-                    name: "left_finger_pad".into(),
-                    base: Vector3::new(0.0, 0.006, 0.0584 + 0.027),
-                    axis: Vector3::y(),
-                    half: finger_half,
-                },
-                HandBox {
-                    name: "right_finger_pad".into(),
-                    base: Vector3::new(0.0, -0.006, 0.0584 + 0.027),
-                    axis: -Vector3::y(),
-                    half: finger_half,
-                },
+                HandBox { name: "left_finger_pad".into(), base: Vector3::new(0.0, 0.006, 0.0584 + 0.027), axis: Vector3::y(), half: finger_half },
+                HandBox { name: "right_finger_pad".into(), base: Vector3::new(0.0, -0.006, 0.0584 + 0.027), axis: -Vector3::y(), half: finger_half },
             ],
         }
     }
@@ -157,16 +139,9 @@ impl HandGeometry {
     /// Reads the hand from the text of `mjcf/panda.xml`.
     pub fn from_mjcf(xml: &str) -> Result<Self, HandError> {
         let doc = roxmltree::Document::parse(xml)?;
-        let body = |name: &str| {
-            doc.descendants()
-                .find(|n| n.has_tag_name("body") && n.attribute("name") == Some(name))
-                .ok_or_else(|| HandError::Missing(format!("no body named {name}")))
-        };
+        let body = |name: &str| doc.descendants().find(|n| n.has_tag_name("body") && n.attribute("name") == Some(name)).ok_or_else(|| HandError::Missing(format!("no body named {name}")));
         let hand = body("panda_hand")?;
-        let tcp = hand
-            .children()
-            .find(|n| n.has_tag_name("site") && n.attribute("name") == Some("tcp"))
-            .ok_or_else(|| HandError::Missing("no site named tcp in panda_hand".into()))?;
+        let tcp = hand.children().find(|n| n.has_tag_name("site") && n.attribute("name") == Some("tcp")).ok_or_else(|| HandError::Missing("no site named tcp in panda_hand".into()))?;
         let tcp_pos = vec3(tcp, "pos")?;
         if tcp_pos.x.abs() > 1e-12 || tcp_pos.y.abs() > 1e-12 {
             return Err(HandError::Missing("site tcp must lie on the hand's z axis".into()));
@@ -186,26 +161,15 @@ impl HandGeometry {
         let finger = |body_name: &str| -> Result<HandBox, HandError> {
             let b = body(body_name)?;
             no_rotation(b)?;
-            let joint = b
-                .children()
-                .find(|n| n.has_tag_name("joint"))
-                .ok_or_else(|| HandError::Missing(format!("{body_name} has no joint")))?;
+            let joint = b.children().find(|n| n.has_tag_name("joint")).ok_or_else(|| HandError::Missing(format!("{body_name} has no joint")))?;
             let axis = vec3(joint, "axis")?.normalize();
-            let g = b
-                .children()
-                .find(|n| n.has_tag_name("geom"))
-                .ok_or_else(|| HandError::Missing(format!("{body_name} has no geom")))?;
+            let g = b.children().find(|n| n.has_tag_name("geom")).ok_or_else(|| HandError::Missing(format!("{body_name} has no geom")))?;
             no_rotation(g)?;
             let size = floats(g, "size")?;
             if geom_type(&doc, g) != "box" || size.len() != 3 {
                 return Err(HandError::Missing(format!("{body_name}: the finger geom must be a box")));
             }
-            Ok(HandBox {
-                name: g.attribute("name").unwrap_or("").to_string(),
-                base: vec3_or_zero(b, "pos")? + vec3_or_zero(g, "pos")?,
-                axis,
-                half: Vector3::new(size[0], size[1], size[2]),
-            })
+            Ok(HandBox { name: g.attribute("name").unwrap_or("").to_string(), base: vec3_or_zero(b, "pos")? + vec3_or_zero(g, "pos")?, axis, half: Vector3::new(size[0], size[1], size[2]) })
         };
         Ok(HandGeometry { tcp_offset: tcp_pos.z, parts, fingers: [finger("left_finger")?, finger("right_finger")?] })
     }
@@ -220,9 +184,7 @@ impl HandGeometry {
 
 fn floats(n: roxmltree::Node, attr: &str) -> Result<Vec<f64>, HandError> {
     let s = n.attribute(attr).ok_or_else(|| HandError::Missing(format!("<{}> lacks {attr}", n.tag_name().name())))?;
-    s.split_whitespace()
-        .map(|t| t.parse::<f64>().map_err(|_| HandError::Missing(format!("bad number {t:?} in {attr}"))))
-        .collect()
+    s.split_whitespace().map(|t| t.parse::<f64>().map_err(|_| HandError::Missing(format!("bad number {t:?} in {attr}")))).collect()
 }
 
 fn vec3(n: roxmltree::Node, attr: &str) -> Result<Vector3<f64>, HandError> {
@@ -265,8 +227,7 @@ fn geom_type(doc: &roxmltree::Document, g: roxmltree::Node) -> String {
         return t.to_string();
     }
     let class = g.attribute("class").or_else(|| g.ancestors().find_map(|a| a.attribute("childclass")));
-    let mut cls =
-        class.and_then(|c| doc.descendants().find(|n| n.has_tag_name("default") && n.attribute("class") == Some(c)));
+    let mut cls = class.and_then(|c| doc.descendants().find(|n| n.has_tag_name("default") && n.attribute("class") == Some(c)));
     // Walk up the default tree until a geom default names a type.
     while let Some(d) = cls {
         if let Some(t) = d.children().find(|n| n.has_tag_name("geom")).and_then(|n| n.attribute("type")) {

@@ -49,15 +49,7 @@ pub struct NormalSamplerConfig {
 
 impl Default for NormalSamplerConfig {
     fn default() -> Self {
-        NormalSamplerConfig {
-            k: 100,
-            max_angle: std::f64::consts::FRAC_PI_4,
-            max_upward: 0.0,
-            depth: (0.0, 0.03),
-            fit: WidthFit::default(),
-            max_attempts: 10_000,
-            table_height: None,
-        }
+        NormalSamplerConfig { k: 100, max_angle: std::f64::consts::FRAC_PI_4, max_upward: 0.0, depth: (0.0, 0.03), fit: WidthFit::default(), max_attempts: 10_000, table_height: None }
     }
 }
 
@@ -223,11 +215,7 @@ mod tests {
             assert!(s.grasp.width <= 0.08 && s.grasp.width > 0.0);
             // The TCP is within the box grown by the depth range.
             let d = s.grasp.position() - centre;
-            assert!(
-                d.x.abs() <= 0.025 + 0.03 + 1e-9
-                    && d.y.abs() <= 0.01875 + 0.03 + 1e-9
-                    && d.z.abs() <= 0.025 + 0.03 + 1e-9
-            );
+            assert!(d.x.abs() <= 0.025 + 0.03 + 1e-9 && d.y.abs() <= 0.01875 + 0.03 + 1e-9 && d.z.abs() <= 0.025 + 0.03 + 1e-9);
             // Closing axis orthogonal to the approach.
             assert!(s.grasp.closing_axis().dot(&s.grasp.approach()).abs() < 1e-12);
         }
@@ -245,10 +233,7 @@ mod tests {
             assert!(clears_table(&hand, &s.grasp, 0.07, APPROACH_DISTANCE));
         }
         let all = NormalSampler::new(NormalSamplerConfig::default(), hand.clone()).sample_with_normals(&g, 2);
-        assert!(
-            all.iter().any(|s| !clears_table(&hand, &s.grasp, 0.07, APPROACH_DISTANCE)),
-            "the filter removes something"
-        );
+        assert!(all.iter().any(|s| !clears_table(&hand, &s.grasp, 0.07, APPROACH_DISTANCE)), "the filter removes something");
     }
 
     #[test]

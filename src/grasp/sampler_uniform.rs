@@ -47,13 +47,7 @@ pub struct UniformSamplerConfig {
 
 impl Default for UniformSamplerConfig {
     fn default() -> Self {
-        UniformSamplerConfig {
-            k: 100,
-            hemisphere: Hemisphere::TableNormal,
-            depth: (0.0, 0.03),
-            fit: WidthFit::default(),
-            table_height: None,
-        }
+        UniformSamplerConfig { k: 100, hemisphere: Hemisphere::TableNormal, depth: (0.0, 0.03), fit: WidthFit::default(), table_height: None }
     }
 }
 

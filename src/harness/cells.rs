@@ -184,7 +184,19 @@ pub fn cells_markdown(cells: &[Cell], comparisons: &[(String, Comparison)]) -> S
             comparisons.len()
         );
         for ((scen, c), holm) in comparisons.iter().zip(adjusted) {
-            let _ = writeln!(s, "| {scen} | {} | {} | {} | {} | {} | {} | {} | {:.2e} | {:.2e} |", c.planner_a, c.planner_b, c.paired, c.both + c.only_a, c.both + c.only_b, c.only_a, c.only_b, c.p_value, holm);
+            let _ = writeln!(
+                s,
+                "| {scen} | {} | {} | {} | {} | {} | {} | {} | {:.2e} | {:.2e} |",
+                c.planner_a,
+                c.planner_b,
+                c.paired,
+                c.both + c.only_a,
+                c.both + c.only_b,
+                c.only_a,
+                c.only_b,
+                c.p_value,
+                holm
+            );
         }
     }
     s
@@ -223,6 +235,12 @@ mod tests {
         assert_eq!(cmp.len(), 1);
         assert_eq!((cmp[0].1.only_a, cmp[0].1.only_b, cmp[0].1.both), (1, 0, 1));
         let md = cells_markdown(&[c], &cmp);
-        assert!(md.contains("| block-dense | g2n2 | 3 | 2 | 0 | 0 | 0 | 1 | 0 | 0 |") && md.contains("| block-dense | g2n2 | gsp | 3 | 2 | 1 | 1 | 0 | 1.00e0 | 1.00e0 |") && md.contains("Holm's step-down correction over the 1 comparisons") && md.contains("| block-dense | g2n2 | 3 | 2 | 1 | 33.3 | 0 |"), "{md}");
+        assert!(
+            md.contains("| block-dense | g2n2 | 3 | 2 | 0 | 0 | 0 | 1 | 0 | 0 |")
+                && md.contains("| block-dense | g2n2 | gsp | 3 | 2 | 1 | 1 | 0 | 1.00e0 | 1.00e0 |")
+                && md.contains("Holm's step-down correction over the 1 comparisons")
+                && md.contains("| block-dense | g2n2 | 3 | 2 | 1 | 33.3 | 0 |"),
+            "{md}"
+        );
     }
 }

@@ -28,10 +28,7 @@ impl CleanCounts {
             let complete = rows.iter().filter(|r| needed(r)).all(|r| field(r).is_some());
             (recorded && complete).then(|| rows.iter().filter(|r| field(r) == Some(1)).count() as u64)
         };
-        CleanCounts {
-            clean_successes: known(|r| r.clean_success, |r| r.outcome == Outcome::Success),
-            co_lifted: known(|r| r.co_lifted, |r| r.chosen_instance.is_some()),
-        }
+        CleanCounts { clean_successes: known(|r| r.clean_success, |r| r.outcome == Outcome::Success), co_lifted: known(|r| r.co_lifted, |r| r.chosen_instance.is_some()) }
     }
 }
 

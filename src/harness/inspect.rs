@@ -2,11 +2,11 @@
 //! flags, as a CSV and as pictures a person can check (candidates over the RGB image, one
 //! candidate's hand outline, its grasp-frame voxel grids as slices).
 use crate::grasp::{Grasp, HandGeometry};
-use crate::planner::sampling::{sample_all, SamplerKind, Sources};
 use crate::imaging;
 use crate::math::{pos, quat_wxyz};
 use crate::perception::overlay;
 use crate::perception::{GraphBatch, SceneClouds};
+use crate::planner::sampling::{sample_all, SamplerKind, Sources};
 use crate::rng;
 use crate::sim::camera::CameraConfig;
 use crate::sim::hand_probe::HandProbe;
@@ -56,7 +56,18 @@ pub fn inspect(scene: &Scene, cam: &CameraConfig, k: usize, dir: &Path) -> Resul
             csv,
             "{},{inst},{index},{:.5},{:.5},{:.5},{:.5},{:.5},{:.5},{:.5},{:.4},{},{},{},{}",
             sampler.name(),
-            p[0], p[1], p[2], q[0], q[1], q[2], q[3], g.width, r.at_grasp as u8, r.on_approach as u8, r.below_table as u8, mj.objects as u8
+            p[0],
+            p[1],
+            p[2],
+            q[0],
+            q[1],
+            q[2],
+            q[3],
+            g.width,
+            r.at_grasp as u8,
+            r.on_approach as u8,
+            r.below_table as u8,
+            mj.objects as u8
         );
         // The uniform and partial-grid candidates as approach lines (5 cm back from the TCP) and
         // closing axes; green = free for the reconstructed-mesh check, red = collides.

@@ -1,9 +1,9 @@
 //! The experiment harness: one trial, the parallel resumable runner, its result files and
 //! its manifest; suites of runs, their shards and the merge of shards; finished runs read
 //! back for replays and the browsable report.
-pub mod collect;
 pub mod cells;
 pub mod clean;
+pub mod collect;
 pub mod compare;
 pub mod folder_lock;
 pub mod inspect;

@@ -41,14 +41,7 @@ impl Progress {
             None => {
                 if self.last_line.elapsed().as_secs_f64() >= 10.0 || self.done == self.total {
                     self.last_line = Instant::now();
-                    eprintln!(
-                        "{}: {}/{} trials, success {:.1}%, {:.1} s elapsed",
-                        self.label,
-                        self.done,
-                        self.total,
-                        rate,
-                        self.start.elapsed().as_secs_f64()
-                    );
+                    eprintln!("{}: {}/{} trials, success {:.1}%, {:.1} s elapsed", self.label, self.done, self.total, rate, self.start.elapsed().as_secs_f64());
                 }
             }
         }

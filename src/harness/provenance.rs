@@ -162,7 +162,11 @@ mod tests {
     fn a_label_with_two_weights_is_refused_unless_allowed_and_then_noted() {
         let (a_sha, b_sha) = ("a".repeat(64), "b".repeat(64));
         let a = run_dir("a", json!({"commit": "1".repeat(40), "dirty": false, "weights": {"g2n2.safetensors": a_sha}}), &[Some(&"1".repeat(40)), None]);
-        let b = run_dir("b", json!({"commit": "2".repeat(40), "weights": {"g2n2.safetensors": b_sha}, "adopted_by": [{"commit": "2".repeat(40), "from_commit": "1".repeat(40)}]}), &[Some(&"1".repeat(40))]);
+        let b = run_dir(
+            "b",
+            json!({"commit": "2".repeat(40), "weights": {"g2n2.safetensors": b_sha}, "adopted_by": [{"commit": "2".repeat(40), "from_commit": "1".repeat(40)}]}),
+            &[Some(&"1".repeat(40))],
+        );
         let c = run_dir("c", json!({"commit": "3".repeat(40)}), &[]);
         let runs = [RunOrigin::read(&a, "g2n2", "block-dense").unwrap(), RunOrigin::read(&b, "g2n2", "block-normal").unwrap(), RunOrigin::read(&c, "g2n2", "novel-dense").unwrap()];
         assert_eq!(runs[0].trial_commits, BTreeSet::from(["1".repeat(40), "unknown".to_string()]), "rows without the column are unknown");

@@ -73,7 +73,14 @@ impl RecordedRun {
     pub fn scene(&self, row: &TrialRecord, kinds: &[ObjectKind]) -> Result<Scene> {
         let expected = TrialSeeds { split: self.manifest.split, seed: self.manifest.seed }.trial(self.scenario, row.trial);
         if row.seed != expected {
-            bail!("{}: trial {} has seed {}, but run.json's seed {} ({} split) gives {expected}; the folder mixes runs", self.dir.display(), row.trial, row.seed, self.manifest.seed, self.manifest.split);
+            bail!(
+                "{}: trial {} has seed {}, but run.json's seed {} ({} split) gives {expected}; the folder mixes runs",
+                self.dir.display(),
+                row.trial,
+                row.seed,
+                self.manifest.seed,
+                self.manifest.split
+            );
         }
         Scene::build(self.scenario, row.seed, kinds.to_vec(), &self.settle).with_context(|| format!("rebuilding the scene of trial {} (seed {})", row.trial, row.seed))
     }

@@ -454,7 +454,11 @@ mod tests {
         let dir = temp("summary");
         write_summary(&dir.join("summary.csv"), &old).unwrap();
         let text = std::fs::read_to_string(dir.join("summary.csv")).unwrap();
-        assert!(text.starts_with("scenario,planner,trials,successes,success_pct,ci95_low,ci95_high,mean_plan_ms,clean_successes,clean_pct,clean_ci95_low,clean_ci95_high,co_lifted\n") && text.ends_with(",,,,,\n"), "{text}");
+        assert!(
+            text.starts_with("scenario,planner,trials,successes,success_pct,ci95_low,ci95_high,mean_plan_ms,clean_successes,clean_pct,clean_ci95_low,clean_ci95_high,co_lifted\n")
+                && text.ends_with(",,,,,\n"),
+            "{text}"
+        );
         let _ = std::fs::remove_dir_all(&dir);
     }
 

@@ -119,7 +119,14 @@ fn render_scene(run: &RecordedRun, row: &TrialRecord, kinds: &[ObjectKind], size
     let mut data = scene.settled_data();
     let cfg = CameraConfig { width: size.0, height: size.1, noise: None, ..run.camera };
     let f = render(&mut data, &scene.layout, &cfg, &mut crate::rng::stream(0))?;
-    let full = View { intrinsics: f.intrinsics, world_from_camera: f.world_from_camera, rgb: f.rgb, instance_mask: f.instance_mask, targets: scene.target_instances.clone(), target_kind: scene.target_kind_name().to_string() };
+    let full = View {
+        intrinsics: f.intrinsics,
+        world_from_camera: f.world_from_camera,
+        rgb: f.rgb,
+        instance_mask: f.instance_mask,
+        targets: scene.target_instances.clone(),
+        target_kind: scene.target_kind_name().to_string(),
+    };
     Ok(full.workspace())
 }
 
@@ -201,7 +208,17 @@ pub fn write_report(runs_dir: &Path, out_dir: &Path, options: &ReportOptions) ->
     for c in &cells {
         let cell_dir = PathBuf::from("cells").join(file_part(&c.planner)).join(file_part(&c.scenario));
         let provenance = origins.iter().find(|o| o.dir == c.dir && o.label == c.planner).map(|o| o.summary());
-        let mut g = Gallery { planner: c.planner.clone(), scenario: c.scenario.clone(), run_dir: c.dir.display().to_string(), trials: 0, outcomes: Vec::new(), entries: Vec::new(), clean: None, provenance, note: None };
+        let mut g = Gallery {
+            planner: c.planner.clone(),
+            scenario: c.scenario.clone(),
+            run_dir: c.dir.display().to_string(),
+            trials: 0,
+            outcomes: Vec::new(),
+            entries: Vec::new(),
+            clean: None,
+            provenance,
+            note: None,
+        };
         match &c.run {
             Err(e) => {
                 g.note = Some(format!("no pictures: {e}"));
@@ -214,7 +231,17 @@ pub fn write_report(runs_dir: &Path, out_dir: &Path, options: &ReportOptions) ->
                 g.clean = clean.clean_successes.zip(clean.co_lifted).map(|(a, b)| (a as usize, b as usize));
                 std::fs::create_dir_all(out_dir.join(&cell_dir)).with_context(|| format!("creating {}", out_dir.join(&cell_dir).display()))?;
                 for row in c.shown(options.per_cell) {
-                    let mut entry = Entry { trial: row.trial, seed: row.seed, outcome: row.outcome, score: row.score, disturb_mean_mm: row.disturb_mean_mm, disturb_max_mm: row.disturb_max_mm, disturb_moved: row.disturb_moved, image: None, note: None };
+                    let mut entry = Entry {
+                        trial: row.trial,
+                        seed: row.seed,
+                        outcome: row.outcome,
+                        score: row.score,
+                        disturb_mean_mm: row.disturb_mean_mm,
+                        disturb_max_mm: row.disturb_max_mm,
+                        disturb_moved: row.disturb_moved,
+                        image: None,
+                        note: None,
+                    };
                     match &views[&c.key(row, width).expect("a readable run")] {
                         Err(e) => {
                             entry.note = Some(format!("no picture: {e}"));
@@ -243,7 +270,8 @@ pub fn write_report(runs_dir: &Path, out_dir: &Path, options: &ReportOptions) ->
     std::fs::create_dir_all(&plots).with_context(|| format!("creating {}", plots.display()))?;
     success_bars(&table, "success per scenario").write(&plots, "success")?;
     let tiles: Vec<(String, &View)> = strip_keys.iter().filter_map(|(sc, key)| Some((sc.clone(), views[key].as_ref().ok()?))).collect();
-    let same_size: Vec<(String, &View)> = tiles.iter().filter(|t| tiles.first().is_some_and(|f| (f.1.intrinsics.width, f.1.intrinsics.height) == (t.1.intrinsics.width, t.1.intrinsics.height))).cloned().collect();
+    let same_size: Vec<(String, &View)> =
+        tiles.iter().filter(|t| tiles.first().is_some_and(|f| (f.1.intrinsics.width, f.1.intrinsics.height) == (t.1.intrinsics.width, t.1.intrinsics.height))).cloned().collect();
     let strip_file = if same_size.is_empty() {
         None
     } else {

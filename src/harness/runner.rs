@@ -8,8 +8,8 @@
 //! other error (planner, I/O) ends the run: it is a bug or the user's to fix.
 use super::manifest::{self, Manifest};
 use super::progress::Progress;
-use super::scene_cache::SceneCache;
 use super::records::{append_error, drop_torn_tail, read_trials, summarize, write_summary, TrialRecord, TrialWriter};
+use super::scene_cache::SceneCache;
 use super::split::TrialSeeds;
 use super::trial::{run_trial, TrialContext};
 use super::trial_set::TrialSet;
@@ -270,11 +270,7 @@ mod tests {
     }
 
     fn outcome_columns(dir: &Path) -> Vec<(u64, u64, String, Outcome, Option<usize>, Option<u8>)> {
-        let mut rows: Vec<_> = read_trials(&dir.join("trials.csv"))
-            .unwrap()
-            .into_iter()
-            .map(|r| (r.trial, r.seed, r.target_kind, r.outcome, r.chosen_instance, r.scene_at_rest))
-            .collect();
+        let mut rows: Vec<_> = read_trials(&dir.join("trials.csv")).unwrap().into_iter().map(|r| (r.trial, r.seed, r.target_kind, r.outcome, r.chosen_instance, r.scene_at_rest)).collect();
         rows.sort_by_key(|r| r.0);
         rows
     }
@@ -337,7 +333,10 @@ mod tests {
     fn seeded_weights(dir: &Path) {
         use crate::nn::checkpoint::{save, Network, Provenance};
         use crate::nn::{Gsp, ShapeCompletion, VoxelAutoencoder, G2N2};
-        fn one<N: Network>(dir: &Path, file: &str) where N::Config: Default {
+        fn one<N: Network>(dir: &Path, file: &str)
+        where
+            N::Config: Default,
+        {
             let vm = candle_nn::VarMap::new();
             let cfg = N::Config::default();
             N::build(crate::train::optim::SeededInit::var_builder(&vm, 3, &candle_core::Device::Cpu), &cfg).unwrap();

@@ -184,10 +184,7 @@ impl Suite {
     /// Builds every planner, in order, loading its weights; an error names the planner's line
     /// (the planner's own message names the planner and, for missing weights, the file).
     pub fn build_planners(&self) -> Result<Vec<Box<dyn Planner>>, SuiteError> {
-        self.planners
-            .iter()
-            .map(|p| planner::by_name(&p.spec).map_err(|e| SuiteError { file: self.path.clone(), line: p.line, message: format!("{e:#}") }))
-            .collect()
+        self.planners.iter().map(|p| planner::by_name(&p.spec).map_err(|e| SuiteError { file: self.path.clone(), line: p.line, message: format!("{e:#}") })).collect()
     }
 
     /// Planner labels in table order.

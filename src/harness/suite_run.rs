@@ -106,12 +106,7 @@ pub fn run(req: &SuiteRequest<'_>) -> Result<Vec<SummaryRow>> {
         kinds.push(req.objects.load(s)?);
     }
     std::fs::create_dir_all(&req.out).with_context(|| format!("creating {}", req.out.display()))?;
-    let want = SuiteRecord {
-        suite_sha256: suite.sha256.clone(),
-        source: suite.path.display().to_string(),
-        shard: (req.shard.count > 1).then(|| req.shard.one_based()),
-        merged_from: Vec::new(),
-    };
+    let want = SuiteRecord { suite_sha256: suite.sha256.clone(), source: suite.path.display().to_string(), shard: (req.shard.count > 1).then(|| req.shard.one_based()), merged_from: Vec::new() };
     admit(&req.out, &want, suite, req.force_resume)?;
 
     let trials = TrialSet { count: suite.trials, shard: req.shard };
@@ -206,7 +201,14 @@ fn admit(dir: &Path, want: &SuiteRecord, suite: &Suite, force: bool) -> Result<(
         let have = SuiteRecord::read(dir)?;
         let mut differs = Vec::new();
         if have.suite_sha256 != want.suite_sha256 {
-            differs.push(format!("suite file: folder has sha256 {} (from {}; see {}), command has {} ({})", have.suite_sha256, have.source, dir.join("suite.toml").display(), want.suite_sha256, want.source));
+            differs.push(format!(
+                "suite file: folder has sha256 {} (from {}; see {}), command has {} ({})",
+                have.suite_sha256,
+                have.source,
+                dir.join("suite.toml").display(),
+                want.suite_sha256,
+                want.source
+            ));
         }
         if have.shard != want.shard {
             let shown = |s: &Option<String>| s.clone().unwrap_or_else(|| "the whole suite".into());

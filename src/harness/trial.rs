@@ -8,13 +8,13 @@
 //! the error chain); the runner turns it into a `sim_error` row.
 use super::records::TrialRecord;
 use super::scene_cache::SceneCache;
+use super::split::TrialSeeds;
 use crate::math::{pos, quat_wxyz, Pose};
 use crate::objects::ObjectKind;
 use crate::planner::{PlanConfig, PlanInput, PlanTimes, Planner, PlannerFailure, Privileged, TrialInfo};
-use crate::sim::disturbance::{disturbance, lift_cleanliness};
-use super::split::TrialSeeds;
 use crate::rng;
 use crate::sim::camera::CameraConfig;
+use crate::sim::disturbance::{disturbance, lift_cleanliness};
 use crate::sim::execute::{ExecConfig, Outcome, StepObserver};
 use crate::sim::rehearsal::Rehearsal;
 use crate::sim::scenario::Scenario;
@@ -106,7 +106,8 @@ pub fn run_trial(ctx: &TrialContext<'_>, index: u64) -> Result<TrialRecord> {
     }
     rec.plan_ms = plan_ms;
     let ms = |s: f64| Some(s * 1e3);
-    (rec.plan_sampling_ms, rec.plan_completion_ms, rec.plan_graphs_ms, rec.plan_network_ms, rec.plan_collision_ms) = (ms(times.sampling), ms(times.completion), ms(times.graphs), ms(times.network), ms(times.collision));
+    (rec.plan_sampling_ms, rec.plan_completion_ms, rec.plan_graphs_ms, rec.plan_network_ms, rec.plan_collision_ms) =
+        (ms(times.sampling), ms(times.completion), ms(times.graphs), ms(times.network), ms(times.collision));
     rec.sim_ms = t2.elapsed().as_secs_f64() * 1e3;
     rec.settle_ms = settle_ms;
     if let Some(dir) = &ctx.save_candidates {
@@ -165,7 +166,13 @@ fn write_candidates(path: &std::path::Path, candidates: &[crate::planner::Candid
     let mut s = String::from("rank,instance,sampler,score,collides,ik_unreachable,executed,x,y,z,qw,qx,qy,qz,width\n");
     for (rank, c) in candidates.iter().enumerate() {
         let (p, q) = (pos(&c.pose), quat_wxyz(&c.pose));
-        let unreachable = if rank < tried && Some(rank) != executed { "1" } else if rank < tried { "0" } else { "" };
+        let unreachable = if rank < tried && Some(rank) != executed {
+            "1"
+        } else if rank < tried {
+            "0"
+        } else {
+            ""
+        };
         let collides = c.collides.map(|b| (b as u8).to_string()).unwrap_or_default();
         let _ = writeln!(
             s,

@@ -144,11 +144,7 @@ pub fn sidecar_path(weights: &Path) -> PathBuf {
 /// Writes `varmap` to `path` and its sidecar next to it.
 pub fn save<N: Network>(varmap: &VarMap, cfg: &N::Config, prov: &Provenance, path: &Path) -> Result<(), WeightsError> {
     varmap.save(path).map_err(|source| WeightsError::Candle { path: path.into(), source })?;
-    let side = Sidecar {
-        network: N::NAME.into(),
-        config: serde_json::to_value(cfg).map_err(|e| WeightsError::Sidecar { path: sidecar_path(path), reason: e.to_string() })?,
-        provenance: prov.clone(),
-    };
+    let side = Sidecar { network: N::NAME.into(), config: serde_json::to_value(cfg).map_err(|e| WeightsError::Sidecar { path: sidecar_path(path), reason: e.to_string() })?, provenance: prov.clone() };
     let sp = sidecar_path(path);
     let text = serde_json::to_string_pretty(&side).expect("sidecar serialises");
     std::fs::write(&sp, text).map_err(|source| WeightsError::Io { path: sp, source })
@@ -172,8 +168,7 @@ pub fn read_sidecar<N: Network>(weights: &Path) -> Result<(Sidecar, N::Config), 
 pub fn load<N: Network>(path: &Path, dev: &Device) -> Result<(N, VarMap, Sidecar), WeightsError> {
     let (side, cfg) = read_sidecar::<N>(path)?;
     let varmap = VarMap::new();
-    let net = N::build(VarBuilder::from_varmap(&varmap, DType::F32, dev), &cfg)
-        .map_err(|source| WeightsError::Candle { path: path.into(), source })?;
+    let net = N::build(VarBuilder::from_varmap(&varmap, DType::F32, dev), &cfg).map_err(|source| WeightsError::Candle { path: path.into(), source })?;
     load_into(&varmap, path, dev)?;
     Ok((net, varmap, side))
 }
@@ -182,8 +177,7 @@ pub fn load<N: Network>(path: &Path, dev: &Device) -> Result<(N, VarMap, Sidecar
 /// and shapes. Extra tensors in the file are ignored.
 pub fn load_into(varmap: &VarMap, path: &Path, dev: &Device) -> Result<(), WeightsError> {
     let bytes = std::fs::read(path).map_err(|source| WeightsError::Io { path: path.into(), source })?;
-    let tensors = candle_core::safetensors::load_buffer(&bytes, dev)
-        .map_err(|e| WeightsError::Corrupt { path: path.into(), reason: e.to_string() })?;
+    let tensors = candle_core::safetensors::load_buffer(&bytes, dev).map_err(|e| WeightsError::Corrupt { path: path.into(), reason: e.to_string() })?;
     let data = varmap.data().lock().expect("varmap lock");
     let mut names: Vec<&String> = data.keys().collect();
     names.sort();
@@ -191,12 +185,7 @@ pub fn load_into(varmap: &VarMap, path: &Path, dev: &Device) -> Result<(), Weigh
         let var = &data[name];
         let t = tensors.get(name).ok_or_else(|| WeightsError::Missing { path: path.into(), name: name.clone() })?;
         if t.dims() != var.dims() {
-            return Err(WeightsError::Shape {
-                path: path.into(),
-                name: name.clone(),
-                expected: var.dims().to_vec(),
-                found: t.dims().to_vec(),
-            });
+            return Err(WeightsError::Shape { path: path.into(), name: name.clone(), expected: var.dims().to_vec(), found: t.dims().to_vec() });
         }
         let t = t.to_dtype(var.dtype()).map_err(|source| WeightsError::Candle { path: path.into(), source })?;
         var.set(&t).map_err(|source| WeightsError::Candle { path: path.into(), source })?;

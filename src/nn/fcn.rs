@@ -43,11 +43,7 @@ impl Fcn {
     pub fn new(vb: VarBuilder, cfg: &FcnConfig) -> Result<Self> {
         let mut widths = vec![cfg.slots * (cfg.node_dim + 4)];
         widths.extend(std::iter::repeat(cfg.hidden).take(cfg.layers));
-        Ok(Self {
-            body: Mlp::new(vb.pp("body"), &widths)?,
-            head: Mlp::new(vb.pp("head"), &[cfg.hidden, cfg.head_hidden, 1])?,
-            cfg: cfg.clone(),
-        })
+        Ok(Self { body: Mlp::new(vb.pp("body"), &widths)?, head: Mlp::new(vb.pp("head"), &[cfg.hidden, cfg.head_hidden, 1])?, cfg: cfg.clone() })
     }
 }
 
@@ -67,9 +63,7 @@ impl GraphScorer for Fcn {
         }
         let keep = Tensor::new(keep.as_slice(), dev)?;
         let slot = Tensor::new(slot.as_slice(), dev)?;
-        let flat = Tensor::zeros((b.num_graphs * k, w), b.x.dtype(), dev)?
-            .index_add(&slot, &rows.index_select(&keep, 0)?, 0)?
-            .reshape((b.num_graphs, k * w))?;
+        let flat = Tensor::zeros((b.num_graphs * k, w), b.x.dtype(), dev)?.index_add(&slot, &rows.index_select(&keep, 0)?, 0)?.reshape((b.num_graphs, k * w))?;
         self.head.forward(&self.body.forward(&flat)?.relu()?)?.squeeze(1)
     }
 }

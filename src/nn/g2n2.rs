@@ -281,12 +281,7 @@ impl G2N2 {
                 GenConv::new(vb.pp(format!("convs.{l}")), i, cfg.hidden, cfg.edge_dim, cfg.eps)
             })
             .collect::<Result<_>>()?;
-        Ok(Self {
-            edge_mlp: Mlp::new(vb.pp("edge_mlp"), &[4, cfg.edge_dim, cfg.edge_dim])?,
-            convs,
-            head: Mlp::new(vb.pp("head"), &[cfg.hidden, cfg.head_hidden, 1])?,
-            cfg: cfg.clone(),
-        })
+        Ok(Self { edge_mlp: Mlp::new(vb.pp("edge_mlp"), &[4, cfg.edge_dim, cfg.edge_dim])?, convs, head: Mlp::new(vb.pp("head"), &[cfg.hidden, cfg.head_hidden, 1])?, cfg: cfg.clone() })
     }
 
     /// The same network with another aggregation implementation (weights shared).

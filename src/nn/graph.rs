@@ -59,23 +59,12 @@ impl GraphBatch {
     }
 
     /// Fully connected graphs straight from node occupancy grids, encoded by the sparse phi_v.
-    pub fn from_grids(
-        encoder: &super::sparse::SparseEncoder,
-        grids: &[super::sparse::SparseGrid],
-        centres: Vec<[f32; 3]>,
-        nodes_per_graph: &[usize],
-    ) -> Result<Self> {
+    pub fn from_grids(encoder: &super::sparse::SparseEncoder, grids: &[super::sparse::SparseGrid], centres: Vec<[f32; 3]>, nodes_per_graph: &[usize]) -> Result<Self> {
         Self::fully_connected(encoder.encode(grids)?, centres, nodes_per_graph)
     }
 
     /// Arbitrary edges. Fails when the pieces disagree in size or an index is out of range.
-    pub fn new(
-        x: Tensor,
-        centres: Vec<[f32; 3]>,
-        graph_of_node: Vec<u32>,
-        num_graphs: usize,
-        edges: Vec<(u32, u32)>,
-    ) -> Result<Self> {
+    pub fn new(x: Tensor, centres: Vec<[f32; 3]>, graph_of_node: Vec<u32>, num_graphs: usize, edges: Vec<(u32, u32)>) -> Result<Self> {
         let dev = x.device().clone();
         let n = x.dim(0)?;
         if centres.len() != n || graph_of_node.len() != n {
@@ -106,10 +95,7 @@ impl GraphBatch {
         let e = edges.len();
         let u32t = |v: Vec<u32>| Tensor::from_vec(v.clone(), v.len(), &dev);
         let node_slot: Vec<u32> = (0..n).map(|k| graph_of_node[k] * max_nodes as u32 + local[k]).collect();
-        let pair_slot: Vec<u32> = edges
-            .iter()
-            .map(|&(s, d)| node_slot[d as usize] * max_nodes as u32 + local[s as usize])
-            .collect();
+        let pair_slot: Vec<u32> = edges.iter().map(|&(s, d)| node_slot[d as usize] * max_nodes as u32 + local[s as usize]).collect();
         let mut mask = vec![0f32; num_graphs * max_nodes * max_nodes];
         for &p in &pair_slot {
             mask[p as usize] = 1.0;
@@ -134,8 +120,7 @@ impl GraphBatch {
             src: u32t(edges.iter().map(|p| p.0).collect())?,
             dst: u32t(edges.iter().map(|p| p.1).collect())?,
             graph: u32t(graph_of_node.clone())?,
-            node_counts: Tensor::from_vec(counts.iter().map(|&c| c as f32).collect::<Vec<_>>(), (num_graphs, 1), &dev)?
-                .to_dtype(x.dtype())?,
+            node_counts: Tensor::from_vec(counts.iter().map(|&c| c as f32).collect::<Vec<_>>(), (num_graphs, 1), &dev)?.to_dtype(x.dtype())?,
             node_slot: u32t(node_slot)?,
             pair_slot: u32t(pair_slot)?,
             pair_mask: Tensor::from_vec(mask, shape4, &dev)?.to_dtype(x.dtype())?,

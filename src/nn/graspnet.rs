@@ -552,10 +552,12 @@ mod tests {
         let net = GraspVae::new(crate::train::optim::SeededInit::var_builder(&vm, 1, &dev), &GraspNetConfig::default()).unwrap();
         let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(5);
         let pts: Vec<[f32; 3]> = (0..1024).map(|_| [rng.gen_range(-0.03..0.03), rng.gen_range(-0.02..0.02), rng.gen_range(-0.025..0.025)]).collect();
-        let grasps: Vec<_> = (0..8).map(|i| {
-            let (c, s) = ((i as f32 * 0.7).cos(), (i as f32 * 0.7).sin());
-            ([[c, s, 0.], [s, -c, 0.], [0., 0., -1.]], [0.01 * (i % 3) as f32, -0.01 * (i % 2) as f32, 0.03])
-        }).collect();
+        let grasps: Vec<_> = (0..8)
+            .map(|i| {
+                let (c, s) = ((i as f32 * 0.7).cos(), (i as f32 * 0.7).sin());
+                ([[c, s, 0.], [s, -c, 0.], [0., 0., -1.]], [0.01 * (i % 3) as f32, -0.01 * (i % 2) as f32, 0.03])
+            })
+            .collect();
         let (r, t) = grasp_tensors(&grasps, &dev).unwrap();
         let (mu, _) = net.encode(&points_tensor(&vec![pts; 8], &dev).unwrap(), &r, &t).unwrap();
         let spread = mu.var_keepdim(0).unwrap().sqrt().unwrap().max_keepdim(1).unwrap().flatten_all().unwrap().to_vec1::<f32>().unwrap()[0];

@@ -30,10 +30,7 @@ pub struct Gsp {
 impl Gsp {
     /// Builds (or loads, depending on `vb`) all weights.
     pub fn new(vb: VarBuilder, cfg: &GspConfig) -> Result<Self> {
-        Ok(Self {
-            trunk: ConvTrunk::new(vb.pp("trunk"))?,
-            head: Mlp::new(vb.pp("head"), &[FEATURES, cfg.head_hidden, 1])?,
-        })
+        Ok(Self { trunk: ConvTrunk::new(vb.pp("trunk"))?, head: Mlp::new(vb.pp("head"), &[FEATURES, cfg.head_hidden, 1])? })
     }
 
     /// `[B,1,32,32,32]` grasp-frame grids -> `[B]` success logits.

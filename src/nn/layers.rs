@@ -120,11 +120,7 @@ pub struct Mlp {
 impl Mlp {
     /// `widths = [in, hidden.., out]`.
     pub fn new(vb: VarBuilder, widths: &[usize]) -> Result<Self> {
-        let lins = widths
-            .windows(2)
-            .enumerate()
-            .map(|(k, w)| linear(vb.pp(format!("lins.{k}")), w[0], w[1]))
-            .collect::<Result<_>>()?;
+        let lins = widths.windows(2).enumerate().map(|(k, w)| linear(vb.pp(format!("lins.{k}")), w[0], w[1])).collect::<Result<_>>()?;
         Ok(Self { lins })
     }
 }

@@ -122,12 +122,7 @@ fn conv3d_rows(x: &Tensor, w: &Tensor, b: Option<&Tensor>) -> Result<Tensor> {
 /// `x`: `[B, Ci, D, H, W]`, `w`: `[Ci, Co, kd, kh, kw]` (PyTorch's layout), `b`: `[Co]`.
 /// Output `[B, Co, D + kd - 1 - 2p, ...]`. One matmul gives every input voxel's kernel-shaped
 /// contribution, `index_add` (col2im) sums them into place.
-pub fn conv_transpose3d(
-    x: &Tensor,
-    w: &Tensor,
-    b: Option<&Tensor>,
-    padding: usize,
-) -> Result<Tensor> {
+pub fn conv_transpose3d(x: &Tensor, w: &Tensor, b: Option<&Tensor>, padding: usize) -> Result<Tensor> {
     let (bsz, ci, d, h, wd) = x.dims5()?;
     let (ci_w, co, kd, kh, kw) = w.dims5()?;
     if ci != ci_w {
@@ -144,17 +139,8 @@ pub fn conv_transpose3d(
     // W[ci, co, tap] -> [ci, tap * co]
     let wm = w.reshape((ci, co, taps))?.transpose(1, 2)?.reshape((ci, taps * co))?;
     let contrib = xl.matmul(&wm)?.reshape((bsz, s * taps, co))?;
-    let full = Tensor::zeros((bsz, fd * fh * fw, co), x.dtype(), x.device())?
-        .index_add(&idx, &contrib, 1)?
-        .transpose(1, 2)?
-        .reshape((bsz, co, fd, fh, fw))?;
-    let y = if padding > 0 {
-        full.narrow(2, padding, fd - 2 * padding)?
-            .narrow(3, padding, fh - 2 * padding)?
-            .narrow(4, padding, fw - 2 * padding)?
-    } else {
-        full
-    };
+    let full = Tensor::zeros((bsz, fd * fh * fw, co), x.dtype(), x.device())?.index_add(&idx, &contrib, 1)?.transpose(1, 2)?.reshape((bsz, co, fd, fh, fw))?;
+    let y = if padding > 0 { full.narrow(2, padding, fd - 2 * padding)?.narrow(3, padding, fh - 2 * padding)?.narrow(4, padding, fw - 2 * padding)? } else { full };
     match b {
         Some(b) => y.broadcast_add(&b.reshape((1, co, 1, 1, 1))?),
         None => Ok(y),
@@ -195,11 +181,7 @@ pub fn upsample_conv_transpose3d(x: &Tensor, w: &Tensor, b: Option<&Tensor>) -> 
     let wf = wf.contiguous()?.reshape((ci, 8 * co, j, j, j))?;
     let (md, mh, mw) = (d + j - 1, h + j - 1, wd + j - 1);
     // [B, (rz, ry, rx), co, md, mh, mw] -> [B, co, md, rz, mh, ry, mw, rx]
-    let y = conv_transpose3d(x, &wf, None, 0)?
-        .reshape(vec![bsz, 2, 2, 2, co, md, mh, mw])?
-        .permute(vec![0, 4, 5, 1, 6, 2, 7, 3])?
-        .contiguous()?
-        .reshape((bsz, co, 2 * md, 2 * mh, 2 * mw))?;
+    let y = conv_transpose3d(x, &wf, None, 0)?.reshape(vec![bsz, 2, 2, 2, co, md, mh, mw])?.permute(vec![0, 4, 5, 1, 6, 2, 7, 3])?.contiguous()?.reshape((bsz, co, 2 * md, 2 * mh, 2 * mw))?;
     match b {
         Some(b) => y.broadcast_add(&b.reshape((1, co, 1, 1, 1))?),
         None => Ok(y),
@@ -239,10 +221,7 @@ pub fn max_pool3d_2(x: &Tensor) -> Result<Pooled> {
     let global: Vec<u32> = idx.iter().enumerate().map(|(k, &i)| ((k / per) * d * h * w) as u32 + i).collect();
     let indices = Tensor::from_vec(idx, (b, c, per), x.device())?;
     let global = Tensor::from_vec(global, b * c * per, x.device())?;
-    let values = x
-        .reshape((b, c, d * h * w))?
-        .gather(&indices, 2)?
-        .reshape((b, c, od, oh, ow))?;
+    let values = x.reshape((b, c, d * h * w))?.gather(&indices, 2)?.reshape((b, c, od, oh, ow))?;
     Ok(Pooled { values, indices, input_size: (d, h, w), global })
 }
 
@@ -252,25 +231,17 @@ pub fn max_unpool3d_2(y: &Tensor, pooled: &Pooled) -> Result<Tensor> {
     let (b, c, od, oh, ow) = y.dims5()?;
     let (d, h, w) = pooled.input_size;
     if pooled.indices.dims() != [b, c, od * oh * ow] {
-        candle_core::bail!(
-            "max_unpool3d_2: values {:?} do not match indices {:?}",
-            y.dims(),
-            pooled.indices.dims()
-        );
+        candle_core::bail!("max_unpool3d_2: values {:?} do not match indices {:?}", y.dims(), pooled.indices.dims());
     }
     let zeros = Tensor::zeros(b * c * d * h * w, y.dtype(), y.device())?;
-    zeros
-        .index_add(&pooled.global, &y.flatten_all()?, 0)?
-        .reshape((b, c, d, h, w))
+    zeros.index_add(&pooled.global, &y.flatten_all()?, 0)?.reshape((b, c, d, h, w))
 }
 
 /// Nearest-neighbour upsampling by 2 in every spatial dimension (a broadcast, so the backward
 /// sums each 2x2x2 block).
 pub fn upsample3d_2(x: &Tensor) -> Result<Tensor> {
     let (b, c, d, h, w) = x.dims5()?;
-    x.reshape(vec![b, c, d, 1, h, 1, w, 1])?
-        .broadcast_as(vec![b, c, d, 2, h, 2, w, 2])?
-        .reshape((b, c, 2 * d, 2 * h, 2 * w))
+    x.reshape(vec![b, c, d, 1, h, 1, w, 1])?.broadcast_as(vec![b, c, d, 2, h, 2, w, 2])?.reshape((b, c, 2 * d, 2 * h, 2 * w))
 }
 
 /// Zero padding of the three spatial dimensions.

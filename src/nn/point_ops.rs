@@ -83,9 +83,7 @@ mod tests {
     fn naive_fps(p: &[[f32; 3]], n: usize, start: usize) -> Vec<usize> {
         let mut out = vec![start];
         while out.len() < n {
-            let far = (0..p.len())
-                .map(|i| (i, out.iter().map(|&j| d2(&p[i], &p[j])).fold(f32::INFINITY, f32::min)))
-                .fold((0, -1.0f32), |best, (i, d)| if d > best.1 { (i, d) } else { best });
+            let far = (0..p.len()).map(|i| (i, out.iter().map(|&j| d2(&p[i], &p[j])).fold(f32::INFINITY, f32::min))).fold((0, -1.0f32), |best, (i, d)| if d > best.1 { (i, d) } else { best });
             out.push(far.0);
         }
         out

@@ -224,10 +224,7 @@ mod tests {
     fn small() -> PointNetConfig {
         PointNetConfig {
             in_features: 1,
-            levels: vec![
-                SaConfig { npoint: Some(16), radius: 0.03, nsample: 8, mlp: vec![16, 32] },
-                SaConfig { npoint: None, radius: 0.0, nsample: 0, mlp: vec![32, 64] },
-            ],
+            levels: vec![SaConfig { npoint: Some(16), radius: 0.03, nsample: 8, mlp: vec![16, 32] }, SaConfig { npoint: None, radius: 0.0, nsample: 0, mlp: vec![32, 64] }],
             fc: vec![32],
         }
     }

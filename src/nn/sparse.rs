@@ -65,9 +65,7 @@ impl SparseEncoder {
         let mut out = Vec::new();
         for chunk in grids.chunks(self.chunk.max(1)) {
             let mut flat = vec![0f32; chunk.len() * TRUNK_FLAT];
-            flat.par_chunks_mut(TRUNK_FLAT)
-                .zip(chunk.par_iter())
-                .for_each_init(|| (Scratch::new(), Tape::default()), |(s, tape), (feat, g)| self.kernels.forward(&g.occupied, tape, s, feat));
+            flat.par_chunks_mut(TRUNK_FLAT).zip(chunk.par_iter()).for_each_init(|| (Scratch::new(), Tape::default()), |(s, tape), (feat, g)| self.kernels.forward(&g.occupied, tape, s, feat));
             out.push(self.fc.forward(&Tensor::from_vec(flat, (chunk.len(), TRUNK_FLAT), &dev)?)?);
         }
         if out.is_empty() {

@@ -65,10 +65,7 @@ impl CustomOp1 for SparseTrunk {
         let b = self.grids.len();
         let mut out = vec![0f32; b * TRUNK_FLAT];
         let mut tapes = vec![Tape::default(); b];
-        out.par_chunks_mut(TRUNK_FLAT)
-            .zip(tapes.par_iter_mut())
-            .zip(self.grids.par_iter())
-            .for_each_init(Scratch::new, |s, ((feat, tape), g)| kernels.forward(&g.occupied, tape, s, feat));
+        out.par_chunks_mut(TRUNK_FLAT).zip(tapes.par_iter_mut()).zip(self.grids.par_iter()).for_each_init(Scratch::new, |s, ((feat, tape), g)| kernels.forward(&g.occupied, tape, s, feat));
         *self.saved.lock().expect("sparse trunk tapes") = Some((kernels, tapes));
         Ok((CpuStorage::F32(out), Shape::from((b, TRUNK_FLAT))))
     }

@@ -127,13 +127,7 @@ pub(crate) struct Scratch {
 
 impl Scratch {
     pub(crate) fn new() -> Self {
-        Self {
-            slab: vec![[0.0; C]; 2 * O1 * O1],
-            flag: vec![false; 2 * O1 * O1],
-            out2: vec![[0.0; C]; O2 * O2 * O2],
-            gcell: Vec::new(),
-            pairs: Vec::new(),
-        }
+        Self { slab: vec![[0.0; C]; 2 * O1 * O1], flag: vec![false; 2 * O1 * O1], out2: vec![[0.0; C]; O2 * O2 * O2], gcell: Vec::new(), pairs: Vec::new() }
     }
 }
 

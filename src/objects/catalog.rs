@@ -73,20 +73,11 @@ fn mesh_part(m: &TriMesh) -> CollisionPart {
 }
 
 fn box_kind(size: [f64; 3]) -> Geometry {
-    Geometry {
-        visual: shapes::cuboid(size),
-        collision: vec![CollisionPart {
-            origin: Pose::identity(),
-            shape: CollisionShape::Box { half_extents: [size[0] / 2.0, size[1] / 2.0, size[2] / 2.0] },
-        }],
-    }
+    Geometry { visual: shapes::cuboid(size), collision: vec![CollisionPart { origin: Pose::identity(), shape: CollisionShape::Box { half_extents: [size[0] / 2.0, size[1] / 2.0, size[2] / 2.0] } }] }
 }
 
 fn cylinder_kind(r: f64, h: f64, n: usize) -> Geometry {
-    Geometry {
-        visual: shapes::cylinder(r, h, n),
-        collision: vec![CollisionPart { origin: Pose::identity(), shape: CollisionShape::Cylinder { radius: r, length: h } }],
-    }
+    Geometry { visual: shapes::cylinder(r, h, n), collision: vec![CollisionPart { origin: Pose::identity(), shape: CollisionShape::Cylinder { radius: r, length: h } }] }
 }
 
 fn convex_kind(visual: TriMesh) -> Geometry {
@@ -153,10 +144,12 @@ fn arch() -> Geometry {
 fn half_cylinder() -> Geometry {
     // Radius 25 mm, 30 mm deep, flat face down.
     let r = 0.025;
-    let poly: Vec<[f64; 2]> = (0..=16).map(|k| {
-        let a = PI * k as f64 / 16.0;
-        [r * a.cos(), r * a.sin()]
-    }).collect();
+    let poly: Vec<[f64; 2]> = (0..=16)
+        .map(|k| {
+            let a = PI * k as f64 / 16.0;
+            [r * a.cos(), r * a.sin()]
+        })
+        .collect();
     convex_kind(shapes::profile_to_xz(&shapes::prism(&poly, 0.03)))
 }
 
@@ -260,12 +253,7 @@ fn mug() -> Geometry {
     let arc_ring = |phi: f64| -> Vec<[f64; 3]> {
         let (cx, cz) = (xc + rh * phi.cos(), zm + rh * phi.sin());
         let (ox, oz) = (phi.cos() * th / 2.0, phi.sin() * th / 2.0);
-        vec![
-            [cx + ox, -w / 2.0, cz + oz],
-            [cx + ox, w / 2.0, cz + oz],
-            [cx - ox, w / 2.0, cz - oz],
-            [cx - ox, -w / 2.0, cz - oz],
-        ]
+        vec![[cx + ox, -w / 2.0, cz + oz], [cx + ox, w / 2.0, cz + oz], [cx - ox, w / 2.0, cz - oz], [cx - ox, -w / 2.0, cz - oz]]
     };
     let mut rings: Vec<[u32; 4]> = vec![[grid[2][0], grid[2][1], grid[3][1], grid[3][0]]];
     let mut arc_rings = Vec::new();
@@ -352,21 +340,171 @@ fn foam_brick() -> Geometry {
 
 /// The catalogue, blocks first, in file-name order within each set.
 pub const KINDS: [KindSpec; 15] = [
-    KindSpec { name: "arch", set: "blocks", material: "wood", rgba: [1.0, 0.5, 0.0, 1.0], mass: MassSpec::Density(WOOD_DENSITY), grasp_width: 0.03, grasp_note: "depth (y)", description: "60 x 30 x 35 mm block with a 15 mm radius semicircular cut-out (concave)", build: arch },
-    KindSpec { name: "cube", set: "blocks", material: "wood", rgba: [0.9, 0.1, 0.1, 1.0], mass: MassSpec::Density(WOOD_DENSITY), grasp_width: 0.04, grasp_note: "any face pair", description: "40 mm cube", build: cube },
-    KindSpec { name: "cuboid", set: "blocks", material: "wood", rgba: [0.1, 0.3, 0.95, 1.0], mass: MassSpec::Density(WOOD_DENSITY), grasp_width: 0.025, grasp_note: "height (z)", description: "60 x 30 x 25 mm bar", build: cuboid },
-    KindSpec { name: "cylinder", set: "blocks", material: "wood", rgba: [1.0, 0.9, 0.0, 1.0], mass: MassSpec::Density(WOOD_DENSITY), grasp_width: 0.04, grasp_note: "diameter", description: "40 mm diameter, 50 mm tall cylinder", build: cylinder },
-    KindSpec { name: "half_cylinder", set: "blocks", material: "wood", rgba: [0.6, 0.1, 0.85, 1.0], mass: MassSpec::Density(WOOD_DENSITY), grasp_width: 0.025, grasp_note: "height (z)", description: "half of a 50 mm diameter cylinder, 30 mm deep", build: half_cylinder },
-    KindSpec { name: "hexagonal_prism", set: "blocks", material: "wood", rgba: [0.0, 0.85, 0.9, 1.0], mass: MassSpec::Density(WOOD_DENSITY), grasp_width: 0.04, grasp_note: "height (z); 43.3 mm across flats", description: "hexagon 50 mm across corners, 40 mm tall", build: hexagonal_prism },
-    KindSpec { name: "triangular_prism", set: "blocks", material: "wood", rgba: [0.1, 0.8, 0.2, 1.0], mass: MassSpec::Density(WOOD_DENSITY), grasp_width: 0.03, grasp_note: "depth (y)", description: "isosceles triangle 50 mm base x 40 mm high, 30 mm deep", build: triangular_prism },
-    KindSpec { name: "apple", set: "novel", material: "plastic", rgba: [0.72, 0.08, 0.16, 1.0], mass: MassSpec::Mass(0.068), grasp_width: 0.068, grasp_note: "height (z)", description: "YCB 013 apple: 75 mm sphere squashed to 68 mm", build: apple },
-    KindSpec { name: "banana", set: "novel", material: "plastic", rgba: [0.93, 0.83, 0.42, 1.0], mass: MassSpec::Mass(0.066), grasp_width: 0.034, grasp_note: "thickness (z)", description: "YCB 011 banana: 190 mm tip to tip, 36 mm thick, curved (concave)", build: banana },
-    KindSpec { name: "foam_brick", set: "novel", material: "plastic", rgba: [0.78, 0.3, 0.25, 1.0], mass: MassSpec::Mass(0.028), grasp_width: 0.05, grasp_note: "y or z", description: "YCB 061 foam brick: 75 x 50 x 50 mm", build: foam_brick },
-    KindSpec { name: "gelatin_box", set: "novel", material: "cardboard", rgba: [0.9, 0.55, 0.7, 1.0], mass: MassSpec::Mass(0.097), grasp_width: 0.028, grasp_note: "thickness (z)", description: "YCB 009 gelatin box: 85 x 73 x 28 mm", build: gelatin_box },
-    KindSpec { name: "mug", set: "novel", material: "plastic", rgba: [0.93, 0.93, 0.88, 1.0], mass: MassSpec::Mass(0.118), grasp_width: 0.014, grasp_note: "handle width (y); the rim wall is 5 mm; the 80 mm body does not fit the hand", description: "YCB 025 mug: 80 mm diameter x 82 mm, 5 mm wall, handle (concave)", build: mug },
-    KindSpec { name: "pear", set: "novel", material: "plastic", rgba: [0.68, 0.75, 0.28, 1.0], mass: MassSpec::Mass(0.049), grasp_width: 0.066, grasp_note: "diameter", description: "YCB 016 pear: 66 mm diameter x 100 mm, hull of two spheres", build: pear },
-    KindSpec { name: "potted_meat_can", set: "novel", material: "metal", rgba: [0.2, 0.3, 0.55, 1.0], mass: MassSpec::Mass(0.37), grasp_width: 0.05, grasp_note: "width (y)", description: "YCB 010 potted meat can: 97 x 50 x 82 mm, rounded corners", build: potted_meat_can },
-    KindSpec { name: "tomato_soup_can", set: "novel", material: "metal", rgba: [0.6, 0.15, 0.1, 1.0], mass: MassSpec::Mass(0.349), grasp_width: 0.066, grasp_note: "diameter", description: "YCB 005 tomato soup can: 66 mm diameter x 101 mm", build: tomato_soup_can },
+    KindSpec {
+        name: "arch",
+        set: "blocks",
+        material: "wood",
+        rgba: [1.0, 0.5, 0.0, 1.0],
+        mass: MassSpec::Density(WOOD_DENSITY),
+        grasp_width: 0.03,
+        grasp_note: "depth (y)",
+        description: "60 x 30 x 35 mm block with a 15 mm radius semicircular cut-out (concave)",
+        build: arch,
+    },
+    KindSpec {
+        name: "cube",
+        set: "blocks",
+        material: "wood",
+        rgba: [0.9, 0.1, 0.1, 1.0],
+        mass: MassSpec::Density(WOOD_DENSITY),
+        grasp_width: 0.04,
+        grasp_note: "any face pair",
+        description: "40 mm cube",
+        build: cube,
+    },
+    KindSpec {
+        name: "cuboid",
+        set: "blocks",
+        material: "wood",
+        rgba: [0.1, 0.3, 0.95, 1.0],
+        mass: MassSpec::Density(WOOD_DENSITY),
+        grasp_width: 0.025,
+        grasp_note: "height (z)",
+        description: "60 x 30 x 25 mm bar",
+        build: cuboid,
+    },
+    KindSpec {
+        name: "cylinder",
+        set: "blocks",
+        material: "wood",
+        rgba: [1.0, 0.9, 0.0, 1.0],
+        mass: MassSpec::Density(WOOD_DENSITY),
+        grasp_width: 0.04,
+        grasp_note: "diameter",
+        description: "40 mm diameter, 50 mm tall cylinder",
+        build: cylinder,
+    },
+    KindSpec {
+        name: "half_cylinder",
+        set: "blocks",
+        material: "wood",
+        rgba: [0.6, 0.1, 0.85, 1.0],
+        mass: MassSpec::Density(WOOD_DENSITY),
+        grasp_width: 0.025,
+        grasp_note: "height (z)",
+        description: "half of a 50 mm diameter cylinder, 30 mm deep",
+        build: half_cylinder,
+    },
+    KindSpec {
+        name: "hexagonal_prism",
+        set: "blocks",
+        material: "wood",
+        rgba: [0.0, 0.85, 0.9, 1.0],
+        mass: MassSpec::Density(WOOD_DENSITY),
+        grasp_width: 0.04,
+        grasp_note: "height (z); 43.3 mm across flats",
+        description: "hexagon 50 mm across corners, 40 mm tall",
+        build: hexagonal_prism,
+    },
+    KindSpec {
+        name: "triangular_prism",
+        set: "blocks",
+        material: "wood",
+        rgba: [0.1, 0.8, 0.2, 1.0],
+        mass: MassSpec::Density(WOOD_DENSITY),
+        grasp_width: 0.03,
+        grasp_note: "depth (y)",
+        description: "isosceles triangle 50 mm base x 40 mm high, 30 mm deep",
+        build: triangular_prism,
+    },
+    KindSpec {
+        name: "apple",
+        set: "novel",
+        material: "plastic",
+        rgba: [0.72, 0.08, 0.16, 1.0],
+        mass: MassSpec::Mass(0.068),
+        grasp_width: 0.068,
+        grasp_note: "height (z)",
+        description: "YCB 013 apple: 75 mm sphere squashed to 68 mm",
+        build: apple,
+    },
+    KindSpec {
+        name: "banana",
+        set: "novel",
+        material: "plastic",
+        rgba: [0.93, 0.83, 0.42, 1.0],
+        mass: MassSpec::Mass(0.066),
+        grasp_width: 0.034,
+        grasp_note: "thickness (z)",
+        description: "YCB 011 banana: 190 mm tip to tip, 36 mm thick, curved (concave)",
+        build: banana,
+    },
+    KindSpec {
+        name: "foam_brick",
+        set: "novel",
+        material: "plastic",
+        rgba: [0.78, 0.3, 0.25, 1.0],
+        mass: MassSpec::Mass(0.028),
+        grasp_width: 0.05,
+        grasp_note: "y or z",
+        description: "YCB 061 foam brick: 75 x 50 x 50 mm",
+        build: foam_brick,
+    },
+    KindSpec {
+        name: "gelatin_box",
+        set: "novel",
+        material: "cardboard",
+        rgba: [0.9, 0.55, 0.7, 1.0],
+        mass: MassSpec::Mass(0.097),
+        grasp_width: 0.028,
+        grasp_note: "thickness (z)",
+        description: "YCB 009 gelatin box: 85 x 73 x 28 mm",
+        build: gelatin_box,
+    },
+    KindSpec {
+        name: "mug",
+        set: "novel",
+        material: "plastic",
+        rgba: [0.93, 0.93, 0.88, 1.0],
+        mass: MassSpec::Mass(0.118),
+        grasp_width: 0.014,
+        grasp_note: "handle width (y); the rim wall is 5 mm; the 80 mm body does not fit the hand",
+        description: "YCB 025 mug: 80 mm diameter x 82 mm, 5 mm wall, handle (concave)",
+        build: mug,
+    },
+    KindSpec {
+        name: "pear",
+        set: "novel",
+        material: "plastic",
+        rgba: [0.68, 0.75, 0.28, 1.0],
+        mass: MassSpec::Mass(0.049),
+        grasp_width: 0.066,
+        grasp_note: "diameter",
+        description: "YCB 016 pear: 66 mm diameter x 100 mm, hull of two spheres",
+        build: pear,
+    },
+    KindSpec {
+        name: "potted_meat_can",
+        set: "novel",
+        material: "metal",
+        rgba: [0.2, 0.3, 0.55, 1.0],
+        mass: MassSpec::Mass(0.37),
+        grasp_width: 0.05,
+        grasp_note: "width (y)",
+        description: "YCB 010 potted meat can: 97 x 50 x 82 mm, rounded corners",
+        build: potted_meat_can,
+    },
+    KindSpec {
+        name: "tomato_soup_can",
+        set: "novel",
+        material: "metal",
+        rgba: [0.6, 0.15, 0.1, 1.0],
+        mass: MassSpec::Mass(0.349),
+        grasp_width: 0.066,
+        grasp_note: "diameter",
+        description: "YCB 005 tomato soup can: 66 mm diameter x 101 mm",
+        build: tomato_soup_can,
+    },
 ];
 
 #[cfg(test)]
@@ -397,12 +535,16 @@ mod tests {
             let k = KINDS.iter().find(|k| k.name == name).unwrap();
             let g = (k.build)();
             let v = g.visual.volume();
-            let c: f64 = g.collision.iter().map(|p| match &p.shape {
-                CollisionShape::ConvexMesh(m) => m.volume(),
-                CollisionShape::Box { half_extents: h } => 8.0 * h[0] * h[1] * h[2],
-                CollisionShape::Cylinder { radius, length } => PI * radius * radius * length,
-                CollisionShape::Sphere { radius } => 4.0 / 3.0 * PI * radius.powi(3),
-            }).sum();
+            let c: f64 = g
+                .collision
+                .iter()
+                .map(|p| match &p.shape {
+                    CollisionShape::ConvexMesh(m) => m.volume(),
+                    CollisionShape::Box { half_extents: h } => 8.0 * h[0] * h[1] * h[2],
+                    CollisionShape::Cylinder { radius, length } => PI * radius * radius * length,
+                    CollisionShape::Sphere { radius } => 4.0 / 3.0 * PI * radius.powi(3),
+                })
+                .sum();
             eprintln!("{name}: collision / visual volume = {:.4}", c / v);
             assert!(g.collision.len() > 1);
             assert!((c - v).abs() / v < 0.03, "{name}: visual {v} collision {c}");

@@ -9,7 +9,7 @@ use super::mesh::TriMesh;
 use super::obj::{read_obj, write_obj};
 use parry3d::math::Point;
 use parry3d::query::PointQuery;
-use parry3d::shape::{TriMeshFlags, TriMesh as ParryMesh};
+use parry3d::shape::{TriMesh as ParryMesh, TriMeshFlags};
 use parry3d::transformation::vhacd::{VHACDParameters, VHACD};
 use serde::{Deserialize, Serialize};
 use sha2::{Digest, Sha256};
@@ -143,7 +143,8 @@ fn write_cache(dir: &Path, parts: &[TriMesh], report: &DecompositionReport) -> R
     }
     // The report last: a cache is only read once it is whole.
     let json = serde_json::to_string_pretty(report).expect("a report serialises");
-    crate::report::write_atomic(&dir.join("decomposition.json"), (json + "\n").as_bytes()).map_err(|e| ObjectError::Io { path: dir.join("decomposition.json"), source: std::io::Error::other(e.to_string()) })?;
+    crate::report::write_atomic(&dir.join("decomposition.json"), (json + "\n").as_bytes())
+        .map_err(|e| ObjectError::Io { path: dir.join("decomposition.json"), source: std::io::Error::other(e.to_string()) })?;
     Ok(())
 }
 

@@ -2,9 +2,9 @@
 //! deterministic: fixed float formatting, fixed order, no timestamps.
 use super::catalog::{Geometry, KindSpec, MassSpec, KINDS};
 use super::error::ObjectError;
-use super::material::MATERIALS;
 use super::hull::convex_hull;
 use super::kind::{CollisionPart, CollisionShape};
+use super::material::MATERIALS;
 use super::obj::{to_obj_string, OBJ_DECIMALS};
 use crate::math::Pose;
 use nalgebra::Translation3;
@@ -144,7 +144,12 @@ fn write_kind(set_dir: &Path, spec: &KindSpec) -> Result<GeneratedKind, ObjectEr
     let _ = writeln!(
         x,
         "      <inertia ixx=\"{}\" ixy=\"{}\" ixz=\"{}\" iyy=\"{}\" iyz=\"{}\" izz=\"{}\"/>",
-        fe(inertia[0]), fe(inertia[3]), fe(inertia[4]), fe(inertia[1]), fe(inertia[5]), fe(inertia[2])
+        fe(inertia[0]),
+        fe(inertia[3]),
+        fe(inertia[4]),
+        fe(inertia[1]),
+        fe(inertia[5]),
+        fe(inertia[2])
     );
     let _ = writeln!(x, "    </inertial>");
     let _ = writeln!(x, "    <visual>");
@@ -178,15 +183,7 @@ fn write_kind(set_dir: &Path, spec: &KindSpec) -> Result<GeneratedKind, ObjectEr
     let urdf_path = set_dir.join(format!("{}.urdf", spec.name));
     write_file(&urdf_path, &x)?;
     let (lo, hi) = g.visual.aabb();
-    Ok(GeneratedKind {
-        urdf_path,
-        spec: *spec,
-        extents: [hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]],
-        volume: mp.volume,
-        density,
-        mass,
-        parts: g.collision.len(),
-    })
+    Ok(GeneratedKind { urdf_path, spec: *spec, extents: [hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]], volume: mp.volume, density, mass, parts: g.collision.len() })
 }
 
 fn write_file(path: &Path, text: &str) -> Result<(), ObjectError> {
@@ -225,8 +222,18 @@ fn readme(kinds: &[GeneratedKind]) -> String {
         let _ = writeln!(
             s,
             "| {} | {} | {} | {:.1} x {:.1} x {:.1} | {:.1} | {:.0} | {} | {:.1} ({}) | {} |",
-            k.spec.set, k.spec.name, k.spec.material, e[0] * 1e3, e[1] * 1e3, e[2] * 1e3, k.mass * 1e3, k.density, k.parts,
-            k.spec.grasp_width * 1e3, k.spec.grasp_note, k.spec.description
+            k.spec.set,
+            k.spec.name,
+            k.spec.material,
+            e[0] * 1e3,
+            e[1] * 1e3,
+            e[2] * 1e3,
+            k.mass * 1e3,
+            k.density,
+            k.parts,
+            k.spec.grasp_width * 1e3,
+            k.spec.grasp_note,
+            k.spec.description
         );
     }
     let _ = writeln!(s, "\nFriction per material (MuJoCo sliding, torsional, rolling; `src/objects/material.rs`):\n");

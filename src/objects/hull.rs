@@ -63,12 +63,7 @@ pub fn convex_hull(points: &[[f64; 3]]) -> Option<TriMesh> {
         if !visible.iter().any(|&x| x) {
             continue;
         }
-        let vis_edges: HashSet<(usize, usize)> = faces
-            .iter()
-            .zip(&visible)
-            .filter(|(_, &vis)| vis)
-            .flat_map(|(f, _)| [(f[0], f[1]), (f[1], f[2]), (f[2], f[0])])
-            .collect();
+        let vis_edges: HashSet<(usize, usize)> = faces.iter().zip(&visible).filter(|(_, &vis)| vis).flat_map(|(f, _)| [(f[0], f[1]), (f[1], f[2]), (f[2], f[0])]).collect();
         let mut next: Vec<[usize; 3]> = faces.iter().zip(&visible).filter(|(_, &vis)| !vis).map(|(f, _)| *f).collect();
         let mut horizon: Vec<(usize, usize)> = vis_edges.iter().filter(|(a, b)| !vis_edges.contains(&(*b, *a))).copied().collect();
         horizon.sort_unstable();

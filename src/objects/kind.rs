@@ -80,11 +80,7 @@ impl CollisionPart {
                 .fold(0.0, f64::max),
             CollisionShape::Cylinder { radius, length } => c + (radius * radius + length * length / 4.0).sqrt(),
             CollisionShape::Sphere { radius } => c + radius,
-            CollisionShape::ConvexMesh(m) => m
-                .vertices
-                .iter()
-                .map(|&p| Vector3::from(apply(&self.origin, p)).norm())
-                .fold(0.0, f64::max),
+            CollisionShape::ConvexMesh(m) => m.vertices.iter().map(|&p| Vector3::from(apply(&self.origin, p)).norm()).fold(0.0, f64::max),
         }
     }
 }
@@ -158,10 +154,7 @@ mod tests {
     #[test]
     fn tilted_cylinder_aabb() {
         let part = CollisionPart {
-            origin: Pose::from_parts(
-                Translation3::new(0.1, 0.0, 0.0),
-                UnitQuaternion::from_axis_angle(&Vector3::x_axis(), std::f64::consts::FRAC_PI_2),
-            ),
+            origin: Pose::from_parts(Translation3::new(0.1, 0.0, 0.0), UnitQuaternion::from_axis_angle(&Vector3::x_axis(), std::f64::consts::FRAC_PI_2)),
             shape: CollisionShape::Cylinder { radius: 0.01, length: 0.1 },
         };
         let (lo, hi) = part.aabb();

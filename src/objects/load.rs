@@ -10,9 +10,9 @@
 //! `steel = [0.4, 0.005, 0.0005]` as MuJoCo's sliding, torsional, rolling); the built-in
 //! table ([`MATERIALS`](super::MATERIALS)); else [`DEFAULT_FRICTION`], with a warning
 //! naming the material.
+use super::decompose::convex_parts;
 use super::error::ObjectError;
 use super::kind::{CollisionPart, CollisionShape, ObjectKind};
-use super::decompose::convex_parts;
 use super::material::{known_materials, material, Material};
 use super::mesh::TriMesh;
 use super::obj::read_obj;
@@ -44,10 +44,7 @@ pub fn library_dir() -> PathBuf {
 }
 
 fn pose_of(o: &urdf_rs::Pose) -> Pose {
-    Pose::from_parts(
-        Translation3::new(o.xyz[0], o.xyz[1], o.xyz[2]),
-        UnitQuaternion::from_euler_angles(o.rpy[0], o.rpy[1], o.rpy[2]),
-    )
+    Pose::from_parts(Translation3::new(o.xyz[0], o.xyz[1], o.xyz[2]), UnitQuaternion::from_euler_angles(o.rpy[0], o.rpy[1], o.rpy[2]))
 }
 
 fn invalid(path: &Path, message: impl Into<String>) -> ObjectError {
@@ -294,9 +291,7 @@ pub fn load_kind_with(urdf_path: &Path, options: &LoadOptions) -> Result<ObjectK
         visual.append(&geometry_mesh(path, &v.geometry)?.transformed(&pose_of(&v.origin)));
         if let Some(m) = &v.material {
             match &mat_name {
-                Some(n) if *n != m.name => {
-                    return Err(invalid(path, format!("visuals use two materials ('{n}' and '{}'); one object has one material", m.name)))
-                }
+                Some(n) if *n != m.name => return Err(invalid(path, format!("visuals use two materials ('{n}' and '{}'); one object has one material", m.name))),
                 _ => mat_name = Some(m.name.clone()),
             }
             let color = m.color.clone().or_else(|| robot.materials.iter().find(|g| g.name == m.name).and_then(|g| g.color.clone()));
@@ -325,26 +320,8 @@ pub fn load_kind_with(urdf_path: &Path, options: &LoadOptions) -> Result<ObjectK
 
     let stem = |p: &Path| p.file_stem().and_then(|s| s.to_str()).map(str::to_string);
     let name = stem(path).ok_or_else(|| invalid(path, "file name is not valid UTF-8"))?;
-    let set = path
-        .parent()
-        .and_then(|d| d.file_name())
-        .and_then(|s| s.to_str())
-        .unwrap_or("")
-        .to_string();
-    Ok(ObjectKind {
-        name,
-        set,
-        urdf_path: path.to_path_buf(),
-        mass,
-        com: io.xyz.0,
-        inertia,
-        material,
-        rgba,
-        visual,
-        collision,
-        targetable: true,
-        warnings: notes,
-    })
+    let set = path.parent().and_then(|d| d.file_name()).and_then(|s| s.to_str()).unwrap_or("").to_string();
+    Ok(ObjectKind { name, set, urdf_path: path.to_path_buf(), mass, com: io.xyz.0, inertia, material, rgba, visual, collision, targetable: true, warnings: notes })
 }
 
 /// The files a kind is made from: its URDF and every mesh the URDF names (visual and

@@ -24,19 +24,11 @@ pub struct Material {
 }
 
 /// The friction table: (name, [sliding, torsional, rolling]).
-pub const MATERIALS: [(&str, [f64; 3]); 4] = [
-    ("wood", [0.5, 0.005, 0.0005]),
-    ("cardboard", [0.5, 0.005, 0.0005]),
-    ("metal", [0.35, 0.003, 0.0005]),
-    ("plastic", [0.6, 0.005, 0.0005]),
-];
+pub const MATERIALS: [(&str, [f64; 3]); 4] = [("wood", [0.5, 0.005, 0.0005]), ("cardboard", [0.5, 0.005, 0.0005]), ("metal", [0.35, 0.003, 0.0005]), ("plastic", [0.6, 0.005, 0.0005])];
 
 /// The material of that name from [`MATERIALS`], or `None`.
 pub fn material(name: &str) -> Option<Material> {
-    MATERIALS
-        .iter()
-        .find(|(n, _)| *n == name)
-        .map(|(n, f)| Material { name: n.to_string(), friction: *f })
+    MATERIALS.iter().find(|(n, _)| *n == name).map(|(n, f)| Material { name: n.to_string(), friction: *f })
 }
 
 /// The known material names, comma separated (for error messages).

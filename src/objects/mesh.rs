@@ -141,18 +141,7 @@ impl TriMesh {
         // Second moment about the centroid (parallel axis), then inertia = tr(C) I - C.
         let cov_c = cov - vol * centroid * centroid.transpose();
         let inertia = Matrix3::identity() * cov_c.trace() - cov_c;
-        MassProperties {
-            volume: vol,
-            centroid: [centroid.x, centroid.y, centroid.z],
-            inertia: [
-                inertia[(0, 0)],
-                inertia[(1, 1)],
-                inertia[(2, 2)],
-                inertia[(0, 1)],
-                inertia[(0, 2)],
-                inertia[(1, 2)],
-            ],
-        }
+        MassProperties { volume: vol, centroid: [centroid.x, centroid.y, centroid.z], inertia: [inertia[(0, 0)], inertia[(1, 1)], inertia[(2, 2)], inertia[(0, 1)], inertia[(0, 2)], inertia[(1, 2)]] }
     }
 
     /// Signed enclosed volume (positive when the faces point outwards).
@@ -248,10 +237,7 @@ impl TriMesh {
                     }
                 }
             }
-            let part = TriMesh {
-                vertices: self.vertices.clone(),
-                faces: component.iter().map(|&i| self.faces[i]).collect(),
-            };
+            let part = TriMesh { vertices: self.vertices.clone(), faces: component.iter().map(|&i| self.faces[i]).collect() };
             if part.volume() < 0.0 {
                 for &i in &component {
                     self.faces[i].swap(1, 2);
@@ -331,10 +317,7 @@ mod tests {
     fn rotated_box_has_products_of_inertia_with_tensor_sign() {
         // A thin rod along (1,1,0): ixy = -∫xy dV must be negative.
         let rod = shapes::cuboid([0.1, 0.01, 0.01]);
-        let pose = Pose::from_parts(
-            nalgebra::Translation3::identity(),
-            nalgebra::UnitQuaternion::from_axis_angle(&Vector3::z_axis(), std::f64::consts::FRAC_PI_4),
-        );
+        let pose = Pose::from_parts(nalgebra::Translation3::identity(), nalgebra::UnitQuaternion::from_axis_angle(&Vector3::z_axis(), std::f64::consts::FRAC_PI_4));
         let mp = rod.transformed(&pose).mass_properties();
         assert!(mp.inertia[3] < 0.0);
     }

@@ -16,10 +16,10 @@ pub use material::{Material, MATERIALS};
 pub use mesh::{MassProperties, TriMesh};
 
 pub mod catalog;
+pub mod decompose;
 mod error;
 pub mod generate;
 pub mod hull;
-pub mod decompose;
 mod kind;
 mod load;
 pub mod material;

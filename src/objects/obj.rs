@@ -40,8 +40,7 @@ pub fn to_obj_string(mesh: &TriMesh, comment: &str) -> String {
 
 /// Writes a mesh as OBJ.
 pub fn write_obj(path: &Path, mesh: &TriMesh, comment: &str) -> Result<(), ObjectError> {
-    std::fs::write(path, to_obj_string(mesh, comment))
-        .map_err(|source| ObjectError::Io { path: path.to_path_buf(), source })
+    std::fs::write(path, to_obj_string(mesh, comment)).map_err(|source| ObjectError::Io { path: path.to_path_buf(), source })
 }
 
 /// Parses OBJ text; `path` only names the file in errors.
@@ -60,11 +59,7 @@ pub fn parse_obj(text: &str, path: &Path) -> Result<TriMesh, ObjectError> {
                 }
                 let mut p = [0.0; 3];
                 for (slot, s) in p.iter_mut().zip(&vals) {
-                    *slot = s
-                        .parse::<f64>()
-                        .ok()
-                        .filter(|x| x.is_finite())
-                        .ok_or_else(|| err(line_no, format!("bad vertex coordinate '{s}'")))?;
+                    *slot = s.parse::<f64>().ok().filter(|x| x.is_finite()).ok_or_else(|| err(line_no, format!("bad vertex coordinate '{s}'")))?;
                 }
                 mesh.vertices.push(p);
             }

@@ -76,9 +76,7 @@ pub fn triangulate_polygon(poly: &[[f64; 2]]) -> Vec<[usize; 3]> {
             let inside = idx.iter().any(|&p| {
                 p != a && p != b && p != c && {
                     let q = poly[p];
-                    cross2(poly[a], poly[b], q) >= 0.0
-                        && cross2(poly[b], poly[c], q) >= 0.0
-                        && cross2(poly[c], poly[a], q) >= 0.0
+                    cross2(poly[a], poly[b], q) >= 0.0 && cross2(poly[b], poly[c], q) >= 0.0 && cross2(poly[c], poly[a], q) >= 0.0
                 }
             });
             if !inside {
@@ -130,10 +128,7 @@ pub fn prism(poly: &[[f64; 2]], h: f64) -> TriMesh {
 /// Maps a mesh built with its profile in the xy plane (extruded along z) so that the
 /// profile lies in the xz plane (profile y becomes height z, extrusion along y).
 pub fn profile_to_xz(m: &TriMesh) -> TriMesh {
-    let mut out = TriMesh {
-        vertices: m.vertices.iter().map(|v| [v[0], -v[2], v[1]]).collect(),
-        faces: m.faces.clone(),
-    };
+    let mut out = TriMesh { vertices: m.vertices.iter().map(|v| [v[0], -v[2], v[1]]).collect(), faces: m.faces.clone() };
     out.orient_outward();
     out
 }

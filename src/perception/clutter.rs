@@ -42,12 +42,7 @@ pub struct Clutteredness {
 
 /// Clutteredness of each visible instance in `targets` (invisible ones are left out), in the
 /// order given.
-pub fn clutteredness(
-    clouds: &SceneClouds,
-    targets: &[usize],
-    table_height: f64,
-    cfg: &ClutterConfig,
-) -> Vec<Clutteredness> {
+pub fn clutteredness(clouds: &SceneClouds, targets: &[usize], table_height: f64, cfg: &ClutterConfig) -> Vec<Clutteredness> {
     let key = |c: f64| (c / cfg.voxel).floor() as i64;
     targets
         .iter()
@@ -60,13 +55,7 @@ pub fn clutteredness(
             let mut voxels = HashSet::new();
             for other in clouds.objects.iter().filter(|o| o.instance != t) {
                 // Skip objects whose box misses the neighbourhood.
-                if other.hi.x < x0
-                    || other.lo.x > x1
-                    || other.hi.y < y0
-                    || other.lo.y > y1
-                    || other.hi.z < z0
-                    || other.lo.z > z1
-                {
+                if other.hi.x < x0 || other.lo.x > x1 || other.hi.y < y0 || other.lo.y > y1 || other.hi.z < z0 || other.lo.z > z1 {
                     continue;
                 }
                 for p in other.points {

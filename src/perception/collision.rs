@@ -92,9 +92,7 @@ impl HandModel {
                 let c = c - Vector3::new(0.0, 0.0, d);
                 let shape = match *shape {
                     PartShape::Box { half } => PartShape::Box { half: half + Vector3::new(0.0, 0.0, d) },
-                    PartShape::Cylinder { radius, half_height } => {
-                        PartShape::Cylinder { radius, half_height: half_height + d }
-                    }
+                    PartShape::Cylinder { radius, half_height } => PartShape::Cylinder { radius, half_height: half_height + d },
                 };
                 (c, shape)
             })
@@ -108,18 +106,11 @@ impl HandModel {
         for &(c, shape) in parts_tcp {
             let t = Translation3::new(c.x as f32, c.y as f32, c.z as f32);
             let (iso, s) = match shape {
-                PartShape::Box { half } => (
-                    Isometry3::from_parts(t, UnitQuaternion::identity()),
-                    SharedShape::new(Cuboid::new(half.cast::<f32>())),
-                ),
+                PartShape::Box { half } => (Isometry3::from_parts(t, UnitQuaternion::identity()), SharedShape::new(Cuboid::new(half.cast::<f32>()))),
                 // parry's cylinder axis is y; the hand's is z.
-                PartShape::Cylinder { radius, half_height } => (
-                    Isometry3::from_parts(
-                        t,
-                        UnitQuaternion::from_axis_angle(&Vector3::x_axis(), std::f32::consts::FRAC_PI_2),
-                    ),
-                    SharedShape::new(Cylinder::new(half_height as f32, radius as f32)),
-                ),
+                PartShape::Cylinder { radius, half_height } => {
+                    (Isometry3::from_parts(t, UnitQuaternion::from_axis_angle(&Vector3::x_axis(), std::f32::consts::FRAC_PI_2)), SharedShape::new(Cylinder::new(half_height as f32, radius as f32)))
+                }
             };
             parts.push((iso, s));
         }
@@ -168,11 +159,7 @@ impl SceneCollider {
     /// Checks one candidate (pose, approach and table), every cause.
     pub fn check(&self, hand: &HandGeometry, grasp: &Grasp) -> CollisionReport {
         let model = HandModel::new(hand, grasp.width, self.config.approach_distance);
-        CollisionReport {
-            at_grasp: self.parts_collide(&model.parts, &grasp.pose),
-            on_approach: self.parts_collide(&model.swept, &grasp.pose),
-            below_table: self.below_table(&model, grasp),
-        }
+        CollisionReport { at_grasp: self.parts_collide(&model.parts, &grasp.pose), on_approach: self.parts_collide(&model.swept, &grasp.pose), below_table: self.below_table(&model, grasp) }
     }
 
     /// Whether a candidate collides (any cause); stops at the first that holds. The swept
@@ -203,8 +190,7 @@ impl SceneCollider {
         parts.iter().rev().any(|(tcp_from_part, shape)| {
             let world_from_part = w * tcp_from_part;
             // Unsupported pairs count as collisions: better a lost candidate than a crash.
-            query::intersection_test(&world_from_part, shape.as_ref(), &id, scene).unwrap_or(true)
-                || scene.contains_point(&id, &Point3::from(world_from_part.translation.vector))
+            query::intersection_test(&world_from_part, shape.as_ref(), &id, scene).unwrap_or(true) || scene.contains_point(&id, &Point3::from(world_from_part.translation.vector))
         })
     }
 }
@@ -225,10 +211,7 @@ mod tests {
     }
 
     fn top_grasp(tcp: [f64; 3], width: f64) -> Grasp {
-        Grasp {
-            pose: Pose::from_parts(Translation3::new(tcp[0], tcp[1], tcp[2]), grasp_rotation(&-Vector3::z(), 0.0)),
-            width,
-        }
+        Grasp { pose: Pose::from_parts(Translation3::new(tcp[0], tcp[1], tcp[2]), grasp_rotation(&-Vector3::z(), 0.0)), width }
     }
 
     #[test]
@@ -289,10 +272,7 @@ mod tests {
         assert!(!c.hand_collides_at(&model, &g.pregrasp(0.1)));
         let r = c.check(&hand, &g);
         assert_eq!(r, CollisionReport { at_grasp: false, on_approach: true, below_table: false });
-        assert!(
-            (0..=50).any(|k| c.hand_collides_at(&model, &g.pregrasp(0.1 * (1.0 - k as f64 / 50.0)))),
-            "a pose on the way hits"
-        );
+        assert!((0..=50).any(|k| c.hand_collides_at(&model, &g.pregrasp(0.1 * (1.0 - k as f64 / 50.0)))), "a pose on the way hits");
         assert!(c.collides(&hand, &g));
         // Moved aside, out of the swept volume: clear.
         let c2 = SceneCollider::new(Some(box_mesh([0.5, 0.2, 0.145], [0.005; 3])), 0.0, CollisionConfig::default());
@@ -307,13 +287,7 @@ mod tests {
         // Fingertips reach 9 mm beyond the TCP.
         assert!(c.check(&hand, &top_grasp([0.5, 0.0, 0.005], 0.05)).below_table);
         // Side grasp low over the table: the palm (0.1 m half-length along y) dips below.
-        let side = Grasp {
-            pose: Pose::from_parts(
-                Translation3::new(0.5, 0.0, 0.03),
-                grasp_rotation(&Vector3::x(), std::f64::consts::FRAC_PI_2),
-            ),
-            width: 0.05,
-        };
+        let side = Grasp { pose: Pose::from_parts(Translation3::new(0.5, 0.0, 0.03), grasp_rotation(&Vector3::x(), std::f64::consts::FRAC_PI_2)), width: 0.05 };
         let r = c.check(&hand, &side);
         assert!(r.below_table, "{r:?}");
     }
@@ -331,10 +305,7 @@ mod tests {
         let (depth, _) = render_spheres(&intr, &cam, &spheres, Some(0.0));
         let tsdf = Tsdf::fuse(&intr, &cam, &depth, TsdfConfig::over_table(0.5, 0.0, 0.0));
         let c = SceneCollider::from_scene_mesh(&SceneMesh::from_tsdf(&tsdf), 0.0, CollisionConfig::default()).unwrap();
-        let top = |x: f64, y: f64, z: f64, roll: f64, width: f64| Grasp {
-            pose: Pose::from_parts(Translation3::new(x, y, z), grasp_rotation(&-Vector3::z(), roll)),
-            width,
-        };
+        let top = |x: f64, y: f64, z: f64, roll: f64, width: f64| Grasp { pose: Pose::from_parts(Translation3::new(x, y, z), grasp_rotation(&-Vector3::z(), roll)), width };
         let half_pi = std::f64::consts::FRAC_PI_2;
         // Open around the first sphere, closing along world y (fingers beside it, not behind).
         assert!(!c.collides(&hand, &top(0.5, 0.0, 0.03, half_pi, 0.075)));
@@ -356,11 +327,7 @@ mod tests {
         let hand = HandGeometry::default();
         let intr = Intrinsics { width: 320, height: 240, fx: 308.0, fy: 308.0, cx: 160.0, cy: 120.0 };
         let cam = look_at(Point3::new(1.05, 0.0, 0.62), Point3::new(0.5, 0.0, 0.0));
-        let spheres = [
-            (Point3::new(0.5, 0.0, 0.03), 0.03),
-            (Point3::new(0.5, 0.08, 0.025), 0.025),
-            (Point3::new(0.44, -0.05, 0.03), 0.03),
-        ];
+        let spheres = [(Point3::new(0.5, 0.0, 0.03), 0.03), (Point3::new(0.5, 0.08, 0.025), 0.025), (Point3::new(0.44, -0.05, 0.03), 0.03)];
         let (depth, mask) = render_spheres(&intr, &cam, &spheres, Some(0.0));
         let clouds = crate::perception::cloud::back_project(&intr, &cam, &depth, &mask);
         let tsdf = Tsdf::fuse(&intr, &cam, &depth, TsdfConfig::over_table(0.5, 0.0, 0.0));

@@ -80,16 +80,10 @@ impl ExactScene {
         for (i, (pose, prim)) in self.parts.iter().enumerate() {
             let p = to_parry(pose);
             let (iso, shape) = match prim {
-                Primitive::Box { half } => {
-                    (p, SharedShape::new(Cuboid::new(Vector3::new(half[0] as f32, half[1] as f32, half[2] as f32))))
-                }
+                Primitive::Box { half } => (p, SharedShape::new(Cuboid::new(Vector3::new(half[0] as f32, half[1] as f32, half[2] as f32)))),
                 Primitive::Sphere { radius } => (p, SharedShape::new(Ball::new(*radius as f32))),
-                Primitive::Cylinder { radius, half_height } => {
-                    (p * y_to_z, SharedShape::new(Cylinder::new(*half_height as f32, *radius as f32)))
-                }
-                Primitive::Capsule { radius, half_height } => {
-                    (p, SharedShape::new(Capsule::new_z(*half_height as f32, *radius as f32)))
-                }
+                Primitive::Cylinder { radius, half_height } => (p * y_to_z, SharedShape::new(Cylinder::new(*half_height as f32, *radius as f32))),
+                Primitive::Capsule { radius, half_height } => (p, SharedShape::new(Capsule::new_z(*half_height as f32, *radius as f32))),
                 Primitive::ConvexHull { points } => {
                     let pts: Vec<_> = points.iter().map(|q| q.cast::<f32>()).collect();
                     let hull = ConvexPolyhedron::from_convex_hull(&pts).ok_or(ExactError::DegenerateHull(i))?;
@@ -150,10 +144,7 @@ mod tests {
             assert_eq!(ch.check(&hand, &top(x, 0.0, 0.02, w)), cb.check(&hand, &top(x, 0.0, 0.02, w)));
         }
         let mut flat = ExactScene::new();
-        flat.push(
-            at(0.0, 0.0, 0.0),
-            Primitive::ConvexHull { points: vec![Point3::origin(), Point3::new(1.0, 0.0, 0.0)] },
-        );
+        flat.push(at(0.0, 0.0, 0.0), Primitive::ConvexHull { points: vec![Point3::origin(), Point3::new(1.0, 0.0, 0.0)] });
         assert!(flat.to_shape().is_err());
         assert!(ExactScene::new().to_shape().unwrap().is_none());
     }

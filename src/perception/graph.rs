@@ -58,11 +58,7 @@ impl GraphBatch {
             .iter()
             .map(|(g, t)| {
                 let f = GridFromWorld::new(&g.pose);
-                1 + clouds
-                    .objects
-                    .iter()
-                    .filter(|o| o.instance != *t && sphere_meets_cube(&f.apply(&o.centre), o.radius))
-                    .count()
+                1 + clouds.objects.iter().filter(|o| o.instance != *t && sphere_meets_cube(&f.apply(&o.centre), o.radius)).count()
             })
             .sum();
         b.grids.reserve_exact(bound * GRID_VOXELS);
@@ -248,8 +244,7 @@ mod tests {
     }
 
     fn grasp_at(p: [f64; 3], roll: f64) -> Grasp {
-        let pose =
-            Pose::from_parts(Translation3::new(p[0], p[1], p[2]), grasp_rotation(&Vector3::new(0.1, 0.2, -1.0), roll));
+        let pose = Pose::from_parts(Translation3::new(p[0], p[1], p[2]), grasp_rotation(&Vector3::new(0.1, 0.2, -1.0), roll));
         Grasp { pose, width: 0.06 }
     }
 
@@ -296,13 +291,7 @@ mod tests {
             let cloud = clouds.iter().find(|c| c.instance == gr.instance(i)).unwrap();
             let g = crate::perception::voxel::OccupancyGrid::from_world_points(grasp.pose, &cloud.points);
             let diff = gr.grid(i).iter().zip(&g.cells).filter(|(a, b)| a != b).count();
-            assert_eq!(
-                diff,
-                0,
-                "node {i}: {diff} voxels differ ({} vs {} occupied)",
-                gr.grid(i).iter().filter(|&&c| c != 0).count(),
-                g.count()
-            );
+            assert_eq!(diff, 0, "node {i}: {diff} voxels differ ({} vs {} occupied)", gr.grid(i).iter().filter(|&&c| c != 0).count(), g.count());
         }
     }
 

@@ -59,16 +59,7 @@ pub fn draw_segments(rgb: &mut [u8], width: usize, height: usize, segments: &[Se
 }
 
 /// Node colours for slice pictures: the target red, the others from a fixed palette.
-pub const NODE_COLOURS: [[u8; 3]; 8] = [
-    [230, 40, 40],
-    [60, 140, 230],
-    [60, 200, 90],
-    [240, 200, 40],
-    [180, 90, 220],
-    [40, 210, 210],
-    [250, 140, 40],
-    [200, 200, 200],
-];
+pub const NODE_COLOURS: [[u8; 3]; 8] = [[230, 40, 40], [60, 140, 230], [60, 200, 90], [240, 200, 40], [180, 90, 220], [40, 210, 210], [250, 140, 40], [200, 200, 200]];
 
 /// The 32 slices of a grasp graph's grids along the grasp frame's x axis (the tensor's D),
 /// tiled 8 across and 4 down, each slice `scale` pixels per voxel with y to the right and z
@@ -117,10 +108,7 @@ mod tests {
     fn outline_surrounds_the_grasp_point_in_the_image() {
         let intr = Intrinsics { width: 640, height: 480, fx: 616.0, fy: 616.0, cx: 320.0, cy: 240.0 };
         let cam = look_at(Point3::new(1.05, 0.0, 0.62), Point3::new(0.5, 0.0, 0.0));
-        let g = Grasp {
-            pose: Pose::from_parts(Translation3::new(0.5, 0.0, 0.0), grasp_rotation(&-Vector3::z(), 0.0)),
-            width: 0.08,
-        };
+        let g = Grasp { pose: Pose::from_parts(Translation3::new(0.5, 0.0, 0.0), grasp_rotation(&-Vector3::z(), 0.0)), width: 0.08 };
         let segs = hand_outline(&intr, &cam, &HandGeometry::default(), &g);
         assert_eq!(segs.len(), 4 * 12);
         let xs: Vec<f64> = segs.iter().flat_map(|s| [s.0 .0, s.1 .0]).collect();
@@ -140,10 +128,7 @@ mod tests {
         let pts: Vec<_> = (0..5).map(|i| Point3::new(0.5 + i as f64 * 0.001, 0.0, 0.05)).collect();
         let clouds = vec![InstanceCloud { instance: 4, points: pts }];
         let sc = SceneClouds::from_clouds(&clouds);
-        let g = Grasp {
-            pose: Pose::from_parts(Translation3::new(0.5, 0.0, 0.05), grasp_rotation(&-Vector3::z(), 0.0)),
-            width: 0.05,
-        };
+        let g = Grasp { pose: Pose::from_parts(Translation3::new(0.5, 0.0, 0.05), grasp_rotation(&-Vector3::z(), 0.0)), width: 0.05 };
         let b = GraphBatch::build(&sc, &[(g, 4)]);
         let (w, h, rgb) = graph_slices(&b.graph(0), 2);
         assert_eq!((w, h), (8 * 65 + 1, 4 * 65 + 1));

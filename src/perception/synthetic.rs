@@ -9,12 +9,7 @@ use nalgebra::{Point3, Vector3};
 /// An analytic z-depth image of spheres (and an optional horizontal plane)
 /// seen by a pinhole camera, with the instance mask (sphere index; the plane is
 /// [`NO_INSTANCE`]). Used by unit tests and the perception benchmark.
-pub fn render_spheres(
-    intr: &Intrinsics,
-    world_from_camera: &Pose,
-    spheres: &[(Point3<f64>, f64)],
-    plane_z: Option<f64>,
-) -> (Vec<f32>, Vec<i32>) {
+pub fn render_spheres(intr: &Intrinsics, world_from_camera: &Pose, spheres: &[(Point3<f64>, f64)], plane_z: Option<f64>) -> (Vec<f32>, Vec<i32>) {
     let mut depth = vec![0.0f32; intr.width * intr.height];
     let mut mask = vec![NO_INSTANCE; intr.width * intr.height];
     let o = Point3::from(world_from_camera.translation.vector);
@@ -55,4 +50,3 @@ pub fn render_spheres(
     }
     (depth, mask)
 }
-

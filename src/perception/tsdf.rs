@@ -46,13 +46,7 @@ impl TsdfConfig {
     /// 3 mm voxels, truncation 3 voxels, occluded space solid for 5 cm.
     pub fn over_table(centre_x: f64, centre_y: f64, table_height: f64) -> Self {
         let voxel = 0.003;
-        TsdfConfig {
-            lo: [centre_x - 0.2, centre_y - 0.2, table_height + 0.5 * voxel],
-            size: [0.4, 0.4, 0.25],
-            voxel,
-            truncation: 3.0 * voxel,
-            occluded_depth: 0.05,
-        }
+        TsdfConfig { lo: [centre_x - 0.2, centre_y - 0.2, table_height + 0.5 * voxel], size: [0.4, 0.4, 0.25], voxel, truncation: 3.0 * voxel, occluded_depth: 0.05 }
     }
 
     /// Voxels per axis.

@@ -77,10 +77,7 @@ pub struct GridFromWorld {
 impl GridFromWorld {
     /// The inverse of `world_from_grid`.
     pub fn new(world_from_grid: &Pose) -> Self {
-        GridFromWorld {
-            rt: world_from_grid.rotation.to_rotation_matrix().into_inner().transpose(),
-            t: world_from_grid.translation.vector,
-        }
+        GridFromWorld { rt: world_from_grid.rotation.to_rotation_matrix().into_inner().transpose(), t: world_from_grid.translation.vector }
     }
 
     /// A world point in the grid frame.
@@ -209,10 +206,7 @@ mod tests {
             }
         }
         // Seen through a rotated, shifted grasp frame: world points = world_from_grid * box.
-        let frame = Pose::from_parts(
-            Translation3::new(0.4, -0.1, 0.05),
-            rotation_from_z_x(Vector3::new(0.2, 0.3, -1.0), Vector3::x()),
-        );
+        let frame = Pose::from_parts(Translation3::new(0.4, -0.1, 0.05), rotation_from_z_x(Vector3::new(0.2, 0.3, -1.0), Vector3::x()));
         let world: Vec<_> = pts.iter().map(|p| frame * p).collect();
         let g = OccupancyGrid::from_world_points(frame, &world);
         let mut expected = vec![0u8; GRID_VOXELS];
@@ -264,10 +258,7 @@ mod tests {
 
     #[test]
     fn world_grid_world_round_trip() {
-        let frame = Pose::from_parts(
-            Translation3::new(0.5, 0.02, 0.1),
-            rotation_from_z_x(Vector3::new(-0.5, 0.1, -0.8), Vector3::y()),
-        );
+        let frame = Pose::from_parts(Translation3::new(0.5, 0.02, 0.1), rotation_from_z_x(Vector3::new(-0.5, 0.1, -0.8), Vector3::y()));
         let p = Point3::new(0.47, 0.05, 0.08);
         let q = frame * (frame.inverse() * p);
         assert!((p - q).norm() < 1e-12);

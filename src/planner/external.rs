@@ -17,8 +17,8 @@ use rand_chacha::ChaCha8Rng;
 use std::io::{BufRead, BufReader, Write};
 use std::path::{Path, PathBuf};
 use std::process::{Child, ChildStdin, Command, Stdio};
-use std::sync::mpsc::{self, Receiver, RecvTimeoutError};
 use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::mpsc::{self, Receiver, RecvTimeoutError};
 use std::sync::Mutex;
 use std::time::Duration;
 
@@ -87,9 +87,12 @@ impl ExternalPlanner {
     /// command once and shakes hands, so a command that cannot start fails here.
     pub fn from_spec(spec: &PlannerSpec) -> Result<Self> {
         spec.only(&["cmd", "timeout", "name"])?;
-        let cmd = spec.options.get("cmd").filter(|c| !c.trim().is_empty()).cloned().ok_or_else(|| {
-            anyhow!("--planner external: needs cmd=COMMAND, e.g. 'external:cmd=\"python3 my_planner.py\",timeout=60' (docs/planner-protocol.md)")
-        })?;
+        let cmd = spec
+            .options
+            .get("cmd")
+            .filter(|c| !c.trim().is_empty())
+            .cloned()
+            .ok_or_else(|| anyhow!("--planner external: needs cmd=COMMAND, e.g. 'external:cmd=\"python3 my_planner.py\",timeout=60' (docs/planner-protocol.md)"))?;
         let timeout = match spec.options.get("timeout") {
             None => DEFAULT_TIMEOUT_S,
             Some(t) => match t.parse::<f64>() {
@@ -131,14 +134,7 @@ impl ExternalPlanner {
         std::fs::create_dir_all(&dir).with_context(|| format!("creating {}", dir.display()))?;
         let stderr_path = dir.join(format!("worker-{worker}.stderr"));
         let stderr = std::fs::OpenOptions::new().create(true).append(true).open(&stderr_path).with_context(|| format!("opening {}", stderr_path.display()))?;
-        let mut child = Command::new("sh")
-            .arg("-c")
-            .arg(&self.cmd)
-            .stdin(Stdio::piped())
-            .stdout(Stdio::piped())
-            .stderr(stderr)
-            .spawn()
-            .with_context(|| format!("starting `sh -c {}`", self.cmd))?;
+        let mut child = Command::new("sh").arg("-c").arg(&self.cmd).stdin(Stdio::piped()).stdout(Stdio::piped()).stderr(stderr).spawn().with_context(|| format!("starting `sh -c {}`", self.cmd))?;
         let stdin = child.stdin.take().ok_or_else(|| anyhow!("no stdin pipe"))?;
         let stdout = child.stdout.take().ok_or_else(|| anyhow!("no stdout pipe"))?;
         let (tx, lines) = mpsc::channel();

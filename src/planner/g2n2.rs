@@ -134,8 +134,7 @@ impl Planner for G2N2Planner {
             scores.extend(self.scorer.as_dyn().score_graphs(&bridge::encode_graphs(&self.encoder, &graphs)?)?);
             lap.lap(&mut times.network);
         }
-        let mut out: Vec<Candidate> =
-            pairs.iter().zip(scores).map(|((g, inst), s)| Candidate { pose: g.pose, width: g.width, score: s as f64, instance: *inst, sampler, collides: None }).collect();
+        let mut out: Vec<Candidate> = pairs.iter().zip(scores).map(|((g, inst), s)| Candidate { pose: g.pose, width: g.width, score: s as f64, instance: *inst, sampler, collides: None }).collect();
         // Stable: equal scores keep the sampling order.
         out.sort_by(|a, b| b.score.total_cmp(&a.score));
         Ok(out)

@@ -31,9 +31,9 @@ pub mod spec;
 
 pub use external::ExternalPlanner;
 pub use g2n2::G2N2Planner;
-pub use protocol::TrialInfo;
 pub use gsp::{collision_free_first, scene_collider, GspPlanner};
 pub use oracle::OraclePlanner;
+pub use protocol::TrialInfo;
 pub use random::RandomPlanner;
 pub use sixdof::SixDofPlanner;
 pub use spec::PlannerSpec;
@@ -200,9 +200,6 @@ pub fn by_name(spec: &str) -> Result<Box<dyn Planner>> {
         n if G2N2Planner::NAMES.contains(&n) => Box::new(G2N2Planner::from_spec(&spec)?),
         "6gn" => Box::new(SixDofPlanner::from_spec(&spec)?),
         "external" => Box::new(ExternalPlanner::from_spec(&spec)?),
-        name => bail!(
-            "unknown planner '{name}' (--planner); known: {}",
-            PLANNERS.iter().map(|p| p.0).collect::<Vec<_>>().join(", ")
-        ),
+        name => bail!("unknown planner '{name}' (--planner); known: {}", PLANNERS.iter().map(|p| p.0).collect::<Vec<_>>().join(", ")),
     })
 }

@@ -5,10 +5,10 @@
 //! succeeds. Its success rate bounds what any scorer could reach with those samplers and
 //! this execution, so it measures the hand and the physics, not a planner.
 use super::sampling::{round_robin, sample_all, SamplerKind, Sources};
+use super::spec::PlannerSpec;
 use super::{Candidate, Lap, PlanInput, Planner};
 use crate::sim::execute::{ExecConfig, Outcome};
 use crate::sim::rehearsal::Rehearsal;
-use super::spec::PlannerSpec;
 use anyhow::{anyhow, bail, Result};
 use rand::Rng;
 use rand_chacha::ChaCha8Rng;

@@ -69,9 +69,7 @@ fn le_bytes<T: Copy, const N: usize>(values: &[T], to: impl Fn(T) -> [u8; N]) ->
 /// A message: its header line and the arrays after it.
 pub fn message(mut header: Value, arrays: &[NpyArray<'_>]) -> Vec<u8> {
     let files: Vec<Vec<u8>> = arrays.iter().map(NpyArray::to_npy).collect();
-    header["arrays"] = Value::Array(
-        arrays.iter().zip(&files).map(|(a, f)| json!({"name": a.name, "dtype": a.dtype, "shape": a.shape, "nbytes": f.len()})).collect(),
-    );
+    header["arrays"] = Value::Array(arrays.iter().zip(&files).map(|(a, f)| json!({"name": a.name, "dtype": a.dtype, "shape": a.shape, "nbytes": f.len()})).collect());
     let mut out = serde_json::to_vec(&header).expect("a JSON value serialises");
     out.push(b'\n');
     for f in files {
@@ -82,10 +80,7 @@ pub fn message(mut header: Value, arrays: &[NpyArray<'_>]) -> Vec<u8> {
 
 /// The harness's hello.
 pub fn hello(worker: usize) -> Vec<u8> {
-    message(
-        json!({"type": "hello", "protocol": PROTOCOL, "harness": "clutterbench", "version": env!("CARGO_PKG_VERSION"), "commit": crate::harness::manifest::GIT_COMMIT, "worker": worker}),
-        &[],
-    )
+    message(json!({"type": "hello", "protocol": PROTOCOL, "harness": "clutterbench", "version": env!("CARGO_PKG_VERSION"), "commit": crate::harness::manifest::GIT_COMMIT, "worker": worker}), &[])
 }
 
 /// The harness's goodbye.

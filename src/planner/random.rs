@@ -2,7 +2,7 @@
 //! (the GSP sampler: random point, approach from the upper hemisphere, random roll, fitted
 //! opening); their random scores make the executed one a uniformly random pick among the
 //! reachable ones.
-use super::sampling::{uniform_candidates, sort_best_first};
+use super::sampling::{sort_best_first, uniform_candidates};
 use super::{Candidate, Lap, PlanInput, Planner};
 use anyhow::Result;
 use rand_chacha::ChaCha8Rng;

@@ -103,9 +103,7 @@ pub fn sample_normal(grid: &OccupancyGrid, obs: &Observation, instance: usize, k
 pub fn sample_instance(sampler: SamplerKind, obs: &Observation, sources: Sources<'_>, instance: usize, k: usize, seed: u64) -> Result<Vec<Grasp>> {
     let Some(cloud) = obs.cloud(instance) else { return Ok(Vec::new()) };
     Ok(match sampler {
-        SamplerKind::Uniform => {
-            UniformSampler::new(UniformSamplerConfig { k, ..Default::default() }, HandGeometry::default()).sample(obs, instance, seed).grasps
-        }
+        SamplerKind::Uniform => UniformSampler::new(UniformSamplerConfig { k, ..Default::default() }, HandGeometry::default()).sample(obs, instance, seed).grasps,
         SamplerKind::NormalPartial => match OccupancyGrid::object_centred(&cloud.points) {
             Some(partial) => sample_normal(&partial, obs, instance, k, seed),
             None => Vec::new(),

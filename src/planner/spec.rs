@@ -101,10 +101,7 @@ pub fn committed_weights(net: &str) -> PathBuf {
 /// and the command that makes it.
 pub fn load_weights<N: Network>(planner: &str, path: &Path, train_name: &str, key: &str) -> Result<N> {
     if !path.exists() {
-        bail!(
-            "planner {planner}: {} does not exist; train it with `clutterbench train {train_name}` (or `make weights`), or name other weights with --planner {planner}:{key}=PATH",
-            path.display()
-        );
+        bail!("planner {planner}: {} does not exist; train it with `clutterbench train {train_name}` (or `make weights`), or name other weights with --planner {planner}:{key}=PATH", path.display());
     }
     match checkpoint::load::<N>(path, &candle_core::Device::Cpu) {
         Ok((net, _, _)) => Ok(net),

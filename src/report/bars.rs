@@ -6,18 +6,7 @@ use super::raster::text_width;
 use super::table::ResultTable;
 
 /// Planner colours, in table row order (Tableau 10; repeats past ten planners).
-pub const PALETTE: [[u8; 3]; 10] = [
-    [31, 119, 180],
-    [255, 127, 14],
-    [44, 160, 44],
-    [214, 39, 40],
-    [148, 103, 189],
-    [140, 86, 75],
-    [227, 119, 194],
-    [127, 127, 127],
-    [188, 189, 34],
-    [23, 190, 207],
-];
+pub const PALETTE: [[u8; 3]; 10] = [[31, 119, 180], [255, 127, 14], [44, 160, 44], [214, 39, 40], [148, 103, 189], [140, 86, 75], [227, 119, 194], [127, 127, 127], [188, 189, 34], [23, 190, 207]];
 
 const BAR: f64 = 14.0;
 const GROUP_GAP: f64 = 24.0;
@@ -89,7 +78,14 @@ mod tests {
         ])
         .unwrap();
         let f = success_bars(&t, "success");
-        let bars: Vec<(f64, f64, [u8; 3])> = f.marks.iter().filter_map(|m| match m { Mark::Rect { y, h, fill, .. } if (y + h - (TOP + PLOT_H)).abs() < 1e-9 => Some((*y, *h, *fill)), _ => None }).collect();
+        let bars: Vec<(f64, f64, [u8; 3])> = f
+            .marks
+            .iter()
+            .filter_map(|m| match m {
+                Mark::Rect { y, h, fill, .. } if (y + h - (TOP + PLOT_H)).abs() < 1e-9 => Some((*y, *h, *fill)),
+                _ => None,
+            })
+            .collect();
         // Three bars standing on the axis (the planners' legend colours), heights as the rates.
         assert_eq!(bars.len(), 3, "{bars:?}");
         assert_eq!((bars[0].2, bars[1].2, bars[2].2), (PALETTE[0], PALETTE[1], PALETTE[1]));

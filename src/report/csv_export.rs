@@ -16,9 +16,7 @@ impl Exporter for CsvExporter {
     }
 
     fn render(&self, table: &ResultTable) -> Result<String, ReportError> {
-        let mut writer = csv::WriterBuilder::new()
-            .has_headers(false)
-            .from_writer(Vec::new());
+        let mut writer = csv::WriterBuilder::new().has_headers(false).from_writer(Vec::new());
         // Written by hand so an empty table still gets its header.
         writer.write_record([
             "scenario",
@@ -38,9 +36,7 @@ impl Exporter for CsvExporter {
         for row in table.rows() {
             writer.serialize(row)?;
         }
-        let bytes = writer
-            .into_inner()
-            .map_err(|e| ReportError::Csv(e.into_error().into()))?;
+        let bytes = writer.into_inner().map_err(|e| ReportError::Csv(e.into_error().into()))?;
         // Every field came from a `String` or a number, so the bytes are UTF-8.
         Ok(String::from_utf8(bytes).expect("CSV of UTF-8 fields is UTF-8"))
     }
@@ -70,10 +66,7 @@ Novel-Single,6GN & 10% refine,100,50,50.0,40.4,59.6,300.0,,,,,
         let table = ResultTable::from_rows([row.clone()]).unwrap();
         let text = CsvExporter.render(&table).unwrap();
         assert!(text.contains("\"Block, \"\"dense\"\"\",G2N2,101,90,"));
-        let back: Vec<SummaryRow> = csv::Reader::from_reader(text.as_bytes())
-            .deserialize()
-            .collect::<Result<_, _>>()
-            .unwrap();
+        let back: Vec<SummaryRow> = csv::Reader::from_reader(text.as_bytes()).deserialize().collect::<Result<_, _>>().unwrap();
         assert_eq!(back, [row]);
         // Clean columns: counts and rate where known, empty (unknown, not 0) where not.
         let table = crate::report::table::tests::sample_table_with_clean();

@@ -37,23 +37,13 @@ static TEMP_COUNTER: AtomicU64 = AtomicU64::new(0);
 /// [`ReportError::Io`] naming the file when creating, writing, syncing or renaming fails
 /// (e.g. the directory does not exist).
 pub fn write_atomic(path: &Path, contents: &[u8]) -> Result<(), ReportError> {
-    let io_err = |source| ReportError::Io {
-        path: path.to_path_buf(),
-        source,
-    };
+    let io_err = |source| ReportError::Io { path: path.to_path_buf(), source };
     let dir = match path.parent() {
         Some(d) if !d.as_os_str().is_empty() => d,
         _ => Path::new("."),
     };
-    let name = path
-        .file_name()
-        .ok_or_else(|| io_err(std::io::Error::other("path has no file name")))?;
-    let tmp = dir.join(format!(
-        ".{}.tmp-{}-{}",
-        name.to_string_lossy(),
-        std::process::id(),
-        TEMP_COUNTER.fetch_add(1, Ordering::Relaxed)
-    ));
+    let name = path.file_name().ok_or_else(|| io_err(std::io::Error::other("path has no file name")))?;
+    let tmp = dir.join(format!(".{}.tmp-{}-{}", name.to_string_lossy(), std::process::id(), TEMP_COUNTER.fetch_add(1, Ordering::Relaxed)));
     let attempt = || -> std::io::Result<()> {
         let mut file = OpenOptions::new().write(true).create_new(true).open(&tmp)?;
         file.write_all(contents)?;
@@ -112,10 +102,7 @@ pub fn write_all(table: &ResultTable, dir: &Path, stem: &str) -> Result<Vec<Path
 /// As [`write_all`].
 pub fn write_all_named(table: &ResultTable, path_of: impl Fn(&str) -> PathBuf) -> Result<Vec<PathBuf>, ReportError> {
     let exporters: [&dyn Exporter; 3] = [&CsvExporter, &MarkdownExporter, &LatexExporter];
-    let rendered = exporters
-        .iter()
-        .map(|e| Ok((path_of(e.extension()), e.render(table)?)))
-        .collect::<Result<Vec<_>, ReportError>>()?;
+    let rendered = exporters.iter().map(|e| Ok((path_of(e.extension()), e.render(table)?))).collect::<Result<Vec<_>, ReportError>>()?;
     for (path, text) in &rendered {
         write_atomic(path, text.as_bytes())?;
     }
@@ -132,11 +119,7 @@ mod tests {
 
     impl TempDir {
         fn new(label: &str) -> Self {
-            let dir = std::env::temp_dir().join(format!(
-                "clutterbench-report-{label}-{}-{}",
-                std::process::id(),
-                TEMP_COUNTER.fetch_add(1, Ordering::Relaxed)
-            ));
+            let dir = std::env::temp_dir().join(format!("clutterbench-report-{label}-{}-{}", std::process::id(), TEMP_COUNTER.fetch_add(1, Ordering::Relaxed)));
             let _ = fs::remove_dir_all(&dir);
             fs::create_dir_all(&dir).unwrap();
             TempDir(dir)
@@ -150,10 +133,7 @@ mod tests {
     }
 
     fn entries(dir: &Path) -> Vec<String> {
-        let mut names: Vec<String> = fs::read_dir(dir)
-            .unwrap()
-            .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
-            .collect();
+        let mut names: Vec<String> = fs::read_dir(dir).unwrap().map(|e| e.unwrap().file_name().to_string_lossy().into_owned()).collect();
         names.sort();
         names
     }
@@ -199,10 +179,7 @@ mod tests {
         assert_eq!(entries(&target), ["keep"]);
         // A missing directory is reported with the file's name.
         let missing = dir.0.join("no-such-dir").join("t.tex");
-        assert!(matches!(
-            write_atomic(&missing, b"x"),
-            Err(ReportError::Io { .. })
-        ));
+        assert!(matches!(write_atomic(&missing, b"x"), Err(ReportError::Io { .. })));
     }
 
     #[test]

@@ -85,7 +85,9 @@ impl Figure {
         for m in &self.marks {
             let _ = match m {
                 Mark::Rect { x, y, w, h, fill } => writeln!(s, "<rect x=\"{x:.1}\" y=\"{y:.1}\" width=\"{w:.1}\" height=\"{h:.1}\" fill=\"{}\"/>", hex(*fill)),
-                Mark::Line { from, to, colour } => writeln!(s, "<line x1=\"{:.1}\" y1=\"{:.1}\" x2=\"{:.1}\" y2=\"{:.1}\" stroke=\"{}\" stroke-width=\"1.5\"/>", from.0, from.1, to.0, to.1, hex(*colour)),
+                Mark::Line { from, to, colour } => {
+                    writeln!(s, "<line x1=\"{:.1}\" y1=\"{:.1}\" x2=\"{:.1}\" y2=\"{:.1}\" stroke=\"{}\" stroke-width=\"1.5\"/>", from.0, from.1, to.0, to.1, hex(*colour))
+                }
                 Mark::Text { x, y, text, colour, anchor } => {
                     let a = match anchor {
                         Anchor::Start => "start",

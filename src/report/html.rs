@@ -112,7 +112,13 @@ fn mm(x: Option<f64>) -> String {
 pub fn page(p: &Page<'_>) -> String {
     let e = xml_escape;
     let mut s = String::new();
-    let _ = write!(s, "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>{}</title>\n<style>{STYLE}</style>\n</head>\n<body>\n<h1>{}</h1>\n<p>{}</p>\n", e(p.title), e(p.title), e(p.subtitle));
+    let _ = write!(
+        s,
+        "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>{}</title>\n<style>{STYLE}</style>\n</head>\n<body>\n<h1>{}</h1>\n<p>{}</p>\n",
+        e(p.title),
+        e(p.title),
+        e(p.subtitle)
+    );
     s.push_str(&success_table(p.table, p.galleries));
     if let Some(stem) = p.chart {
         let _ = write!(s, "<h2>Success per scenario</h2>\n<p><img class=\"chart\" src=\"{0}.svg\" alt=\"success per scenario and planner, 95% Wilson intervals\"></p>\n<p><a href=\"{0}.png\">PNG</a> · <a href=\"{0}.svg\">SVG</a></p>\n", e(stem));
@@ -125,7 +131,11 @@ pub fn page(p: &Page<'_>) -> String {
         for o in Outcome::ALL {
             let _ = write!(s, "{}{}", swatch(outcome_colour(o)), o.name());
         }
-        let _ = write!(s, "; targets are outlined in white{}. Failures first. Disturbance: mean / largest displacement of the other objects, mm, and how many moved over 1 cm.</p>\n", swatch(TARGET_OUTLINE));
+        let _ = write!(
+            s,
+            "; targets are outlined in white{}. Failures first. Disturbance: mean / largest displacement of the other objects, mm, and how many moved over 1 cm.</p>\n",
+            swatch(TARGET_OUTLINE)
+        );
     }
     for g in p.galleries {
         s.push_str(&gallery(g));
@@ -140,7 +150,11 @@ fn success_table(t: &ResultTable, galleries: &[Gallery]) -> String {
     let notes: String = t.notes().iter().map(|n| format!("<br><small class=\"note\">Note: {}</small>", e(n))).collect();
     // Both figures per cell: the page has room for a second line, and a cell's clean success
     // reads best beside its success.
-    let clean_words = if t.has_clean() { "; under it, clean success (no other object lifted 5 cm or more or moved over 10 cm), % [95% Wilson interval] (clean successes / trials), and the trials where another object came up with the lift; clean - where the run did not record it" } else { "" };
+    let clean_words = if t.has_clean() {
+        "; under it, clean success (no other object lifted 5 cm or more or moved over 10 cm), % [95% Wilson interval] (clean successes / trials), and the trials where another object came up with the lift; clean - where the run did not record it"
+    } else {
+        ""
+    };
     let mut s = format!("<table class=\"success\" id=\"success\">\n<caption>Success, % [95% Wilson interval] (successes / trials){clean_words}; best method per scenario in bold (the oracle, a ground-truth reference, is not marked){protocol}{notes}</caption>\n<tr><th>planner</th>");
     for sc in t.scenarios() {
         let _ = write!(s, "<th>{}</th>", e(sc));
@@ -230,8 +244,28 @@ mod tests {
     #[test]
     fn the_page_links_cells_to_galleries_and_escapes_names() {
         let t = ResultTable::from_rows([SummaryRow::from_counts("block-normal", "random", 1, 2, 1.0), SummaryRow::from_counts("block-normal", "a<b", 2, 2, 1.0)]).unwrap();
-        let entry = Entry { trial: 1, seed: 9, outcome: Outcome::Empty, score: Some(0.5), disturb_mean_mm: Some(1.5), disturb_max_mm: Some(3.0), disturb_moved: Some(0), image: Some("cells/random/block-normal/trial_0001.png".into()), note: None };
-        let g = Gallery { planner: "random".into(), scenario: "block-normal".into(), run_dir: "runs/random/block-normal".into(), trials: 2, outcomes: vec![(Outcome::Success, 1), (Outcome::Empty, 1)], entries: vec![entry], clean: None, provenance: None, note: None };
+        let entry = Entry {
+            trial: 1,
+            seed: 9,
+            outcome: Outcome::Empty,
+            score: Some(0.5),
+            disturb_mean_mm: Some(1.5),
+            disturb_max_mm: Some(3.0),
+            disturb_moved: Some(0),
+            image: Some("cells/random/block-normal/trial_0001.png".into()),
+            note: None,
+        };
+        let g = Gallery {
+            planner: "random".into(),
+            scenario: "block-normal".into(),
+            run_dir: "runs/random/block-normal".into(),
+            trials: 2,
+            outcomes: vec![(Outcome::Success, 1), (Outcome::Empty, 1)],
+            entries: vec![entry],
+            clean: None,
+            provenance: None,
+            note: None,
+        };
         let html = page(&Page { title: "Report", subtitle: "two runs", table: &t, chart: Some("plots/success"), strip: Some("scenes/strip.png"), galleries: &[g.clone()] });
         assert!(html.contains("<td><a href=\"#cell-random-block-normal\">50.0 [9.5, 90.5]</a> <small>(1/2)</small></td>"), "{html}");
         assert!(html.contains("<tr><th>a&lt;b</th><td class=\"best\">100.0"), "{html}");
@@ -243,7 +277,9 @@ mod tests {
         assert!(!html.contains("http://") && !html.contains("https://"), "no network");
         assert!(!html.contains("class=\"clean\"") && !html.contains("clean success"), "runs without clean success add nothing about it");
         // With clean success: a second line per cell, `-` where the run did not record it.
-        let t = ResultTable::from_rows([SummaryRow::from_counts("block-normal", "random", 1, 2, 1.0).with_clean(Some(1), Some(0)), SummaryRow::from_counts("block-normal", "a<b", 2, 2, 1.0)]).unwrap().with_note("mixed <weights>".into());
+        let t = ResultTable::from_rows([SummaryRow::from_counts("block-normal", "random", 1, 2, 1.0).with_clean(Some(1), Some(0)), SummaryRow::from_counts("block-normal", "a<b", 2, 2, 1.0)])
+            .unwrap()
+            .with_note("mixed <weights>".into());
         let g = Gallery { clean: Some((1, 0)), provenance: Some("made by commit abc".into()), ..g };
         let html = page(&Page { title: "Report", subtitle: "two runs", table: &t, chart: None, strip: None, galleries: &[g] });
         assert!(html.contains("<small>(1/2)</small><br><small class=\"clean\">clean 50.0 [9.5, 90.5] (1/2), co-lifted 0</small></td>"), "{html}");

@@ -58,9 +58,7 @@ impl Exporter for LatexExporter {
     /// under the success panel (one `\input`, one float, the same columns).
     fn render(&self, table: &ResultTable) -> Result<String, ReportError> {
         let clean = table.has_clean();
-        let mut out = String::from(
-            "% Success rate in % with its 95% Wilson score interval; best method per scenario in bold (the oracle, a ground-truth reference, is not marked).\n",
-        );
+        let mut out = String::from("% Success rate in % with its 95% Wilson score interval; best method per scenario in bold (the oracle, a ground-truth reference, is not marked).\n");
         if clean {
             out += &format!("% Second panel: {}; `-`: not run, or run before clean success was recorded.\n", super::markdown::CLEAN_CAPTION);
         }
@@ -71,10 +69,7 @@ impl Exporter for LatexExporter {
             out += &format!("% Note: {n}\n");
         }
         let columns = table.scenarios().len() + 1;
-        out += &format!(
-            "\\begin{{tabular}}{{l{}}}\n\\toprule\nMethod",
-            "c".repeat(table.scenarios().len())
-        );
+        out += &format!("\\begin{{tabular}}{{l{}}}\n\\toprule\nMethod", "c".repeat(table.scenarios().len()));
         for s in table.scenarios() {
             out += &format!(" & {}", latex_escape(s));
         }
@@ -128,10 +123,7 @@ GSP+AS & 60.0 [50.2, 69.1] & - \\
         assert_eq!(latex_escape("Block_Dense"), r"Block\_Dense");
         assert_eq!(latex_escape("10% & more"), r"10\% \& more");
         assert_eq!(latex_escape("$#{}"), r"\$\#\{\}");
-        assert_eq!(
-            latex_escape(r"a\b~c^d"),
-            r"a\textbackslash{}b\textasciitilde{}c\textasciicircum{}d"
-        );
+        assert_eq!(latex_escape(r"a\b~c^d"), r"a\textbackslash{}b\textasciitilde{}c\textasciicircum{}d");
         assert_eq!(latex_escape("[noSC]"), "{[}noSC{]}");
         assert_eq!(latex_escape("GSP+AS"), "GSP+AS");
     }

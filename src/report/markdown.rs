@@ -120,9 +120,6 @@ Success rate in % with its 95% Wilson score interval; best method per scenario i
     #[test]
     fn empty_table_has_header_only() {
         let t = ResultTable::from_rows([]).unwrap();
-        assert!(MarkdownExporter
-            .render(&t)
-            .unwrap()
-            .starts_with("| Method |\n| :--- |\n\n"));
+        assert!(MarkdownExporter.render(&t).unwrap().starts_with("| Method |\n| :--- |\n\n"));
     }
 }

@@ -54,7 +54,11 @@ impl View {
         if !(bw > 0.0 && bh > 0.0) {
             return self.clone();
         }
-        if bw / bh < aspect { bw = bh * aspect } else { bh = bw / aspect }
+        if bw / bh < aspect {
+            bw = bh * aspect
+        } else {
+            bh = bw / aspect
+        }
         let (bw, bh) = (bw.min(k.width as f64), bh.min(k.height as f64));
         let u0 = (cu - bw / 2.0).clamp(0.0, k.width as f64 - bw).round() as usize;
         let v0 = (cv - bh / 2.0).clamp(0.0, k.height as f64 - bh).round() as usize;

@@ -26,11 +26,7 @@ pub fn normal_quantile(p: f64) -> f64 {
     let x = acklam(p);
     // Halley step on Phi(x) - p. In the upper tail the residual is formed from the
     // complement so it keeps its relative precision.
-    let e = if x <= 0.0 {
-        normal_cdf(x) - p
-    } else {
-        (1.0 - p) - normal_cdf(-x)
-    };
+    let e = if x <= 0.0 { normal_cdf(x) - p } else { (1.0 - p) - normal_cdf(-x) };
     let u = e * (2.0 * std::f64::consts::PI).sqrt() * (0.5 * x * x).exp();
     x - u / (1.0 + 0.5 * x * u)
 }
@@ -39,48 +35,21 @@ pub fn normal_quantile(p: f64) -> f64 {
 /// computing the inverse normal cumulative distribution function", 2003). The coefficients
 /// are the published ones.
 fn acklam(p: f64) -> f64 {
-    const A: [f64; 6] = [
-        -3.969_683_028_665_376e1,
-        2.209_460_984_245_205e2,
-        -2.759_285_104_469_687e2,
-        1.383_577_518_672_69e2,
-        -3.066_479_806_614_716e1,
-        2.506_628_277_459_239,
-    ];
-    const B: [f64; 5] = [
-        -5.447_609_879_822_406e1,
-        1.615_858_368_580_409e2,
-        -1.556_989_798_598_866e2,
-        6.680_131_188_771_972e1,
-        -1.328_068_155_288_572e1,
-    ];
-    const C: [f64; 6] = [
-        -7.784_894_002_430_293e-3,
-        -3.223_964_580_411_365e-1,
-        -2.400_758_277_161_838,
-        -2.549_732_539_343_734,
-        4.374_664_141_464_968,
-        2.938_163_982_698_783,
-    ];
-    const D: [f64; 4] = [
-        7.784_695_709_041_462e-3,
-        3.224_671_290_700_398e-1,
-        2.445_134_137_142_996,
-        3.754_408_661_907_416,
-    ];
+    const A: [f64; 6] = [-3.969_683_028_665_376e1, 2.209_460_984_245_205e2, -2.759_285_104_469_687e2, 1.383_577_518_672_69e2, -3.066_479_806_614_716e1, 2.506_628_277_459_239];
+    const B: [f64; 5] = [-5.447_609_879_822_406e1, 1.615_858_368_580_409e2, -1.556_989_798_598_866e2, 6.680_131_188_771_972e1, -1.328_068_155_288_572e1];
+    const C: [f64; 6] = [-7.784_894_002_430_293e-3, -3.223_964_580_411_365e-1, -2.400_758_277_161_838, -2.549_732_539_343_734, 4.374_664_141_464_968, 2.938_163_982_698_783];
+    const D: [f64; 4] = [7.784_695_709_041_462e-3, 3.224_671_290_700_398e-1, 2.445_134_137_142_996, 3.754_408_661_907_416];
     const P_LOW: f64 = 0.024_25;
     let tail = |q: f64| {
         let q = (-2.0 * q.ln()).sqrt();
-        (((((C[0] * q + C[1]) * q + C[2]) * q + C[3]) * q + C[4]) * q + C[5])
-            / ((((D[0] * q + D[1]) * q + D[2]) * q + D[3]) * q + 1.0)
+        (((((C[0] * q + C[1]) * q + C[2]) * q + C[3]) * q + C[4]) * q + C[5]) / ((((D[0] * q + D[1]) * q + D[2]) * q + D[3]) * q + 1.0)
     };
     if p < P_LOW {
         tail(p)
     } else if p <= 1.0 - P_LOW {
         let q = p - 0.5;
         let r = q * q;
-        (((((A[0] * r + A[1]) * r + A[2]) * r + A[3]) * r + A[4]) * r + A[5]) * q
-            / (((((B[0] * r + B[1]) * r + B[2]) * r + B[3]) * r + B[4]) * r + 1.0)
+        (((((A[0] * r + A[1]) * r + A[2]) * r + A[3]) * r + A[4]) * r + A[5]) * q / (((((B[0] * r + B[1]) * r + B[2]) * r + B[3]) * r + B[4]) * r + 1.0)
     } else {
         -tail(1.0 - p)
     }
@@ -149,11 +118,7 @@ pub fn wilson_interval(successes: u64, trials: u64, confidence: f64) -> (f64, f6
     let half = z * (p * (1.0 - p) / n + z2 / (4.0 * n * n)).sqrt();
     let denom = 1.0 + z2 / n;
     // At x = 0 or x = n one bound is exactly 0 or 1 in exact arithmetic; say so exactly.
-    let low = if x == 0.0 {
-        0.0
-    } else {
-        (centre - half) / denom
-    };
+    let low = if x == 0.0 { 0.0 } else { (centre - half) / denom };
     let high = if x == n { 1.0 } else { (centre + half) / denom };
     (low.max(0.0), high.min(1.0))
 }
@@ -217,9 +182,7 @@ fn ln_factorial(n: u64) -> f64 {
         let x = n as f64;
         let inv = 1.0 / x;
         let inv2 = inv * inv;
-        x * x.ln() - x
-            + 0.5 * (2.0 * std::f64::consts::PI * x).ln()
-            + inv * (1.0 / 12.0 - inv2 * (1.0 / 360.0 - inv2 * (1.0 / 1260.0 - inv2 / 1680.0)))
+        x * x.ln() - x + 0.5 * (2.0 * std::f64::consts::PI * x).ln() + inv * (1.0 / 12.0 - inv2 * (1.0 / 360.0 - inv2 * (1.0 / 1260.0 - inv2 / 1680.0)))
     }
 }
 
@@ -287,9 +250,7 @@ pub fn mcnemar_exact(b: u64, c: u64) -> f64 {
     if 2 * k >= n {
         return 1.0;
     }
-    (std::f64::consts::LN_2 + ln_binomial_cdf(k, n, 0.5))
-        .exp()
-        .min(1.0)
+    (std::f64::consts::LN_2 + ln_binomial_cdf(k, n, 0.5)).exp().min(1.0)
 }
 
 /// Holm's step-down adjustment of a family of p-values (Holm 1979), in the input's order:
@@ -320,10 +281,7 @@ pub fn holm(p: &[f64]) -> Vec<f64> {
 /// [`ReportError::UnequalLengths`] when the lists differ in length: they cannot be paired.
 pub fn paired_counts(a: &[bool], b: &[bool]) -> Result<(u64, u64, u64, u64), ReportError> {
     if a.len() != b.len() {
-        return Err(ReportError::UnequalLengths {
-            a: a.len(),
-            b: b.len(),
-        });
+        return Err(ReportError::UnequalLengths { a: a.len(), b: b.len() });
     }
     let mut counts = (0, 0, 0, 0);
     for (&x, &y) in a.iter().zip(b) {
@@ -346,29 +304,16 @@ mod tests {
     }
 
     fn assert_interval(actual: (f64, f64), expected: (f64, f64), tol: f64) {
-        assert!(
-            close(actual.0, expected.0, tol) && close(actual.1, expected.1, tol),
-            "got {actual:?}, expected {expected:?} within {tol}"
-        );
+        assert!(close(actual.0, expected.0, tol) && close(actual.1, expected.1, tol), "got {actual:?}, expected {expected:?} within {tol}");
     }
 
     #[test]
     fn normal_quantile_matches_scipy() {
         // Values printed by scipy 1.17.1, scipy.stats.norm.ppf(p).
-        let cases = [
-            (0.975, 1.959963984540054),
-            (0.995, 2.5758293035489004),
-            (0.95, 1.6448536269514722),
-            (1e-10, -6.361340902404056),
-            (0.8413447460685429, 1.0),
-            (1.0 - 1e-12, 7.0344869100478356),
-        ];
+        let cases = [(0.975, 1.959963984540054), (0.995, 2.5758293035489004), (0.95, 1.6448536269514722), (1e-10, -6.361340902404056), (0.8413447460685429, 1.0), (1.0 - 1e-12, 7.0344869100478356)];
         for (p, x) in cases {
             let got = normal_quantile(p);
-            assert!(
-                close(got, x, 1e-12 * x.abs().max(1.0)),
-                "ppf({p}) = {got}, want {x}"
-            );
+            assert!(close(got, x, 1e-12 * x.abs().max(1.0)), "ppf({p}) = {got}, want {x}");
         }
         assert_eq!(normal_quantile(0.5), 0.0);
         assert_eq!(normal_quantile(0.0), f64::NEG_INFINITY);
@@ -438,22 +383,10 @@ mod tests {
     #[test]
     fn clopper_pearson_matches_newcombe_1998() {
         // Newcombe (1998), Table II, method 5 (exact, Clopper-Pearson), 95%.
-        assert_interval(
-            clopper_pearson_interval(81, 263, 0.95),
-            (0.2527, 0.3676),
-            5e-5,
-        );
-        assert_interval(
-            clopper_pearson_interval(15, 148, 0.95),
-            (0.0578, 0.1617),
-            5e-5,
-        );
+        assert_interval(clopper_pearson_interval(81, 263, 0.95), (0.2527, 0.3676), 5e-5);
+        assert_interval(clopper_pearson_interval(15, 148, 0.95), (0.0578, 0.1617), 5e-5);
         assert_interval(clopper_pearson_interval(0, 20, 0.95), (0.0, 0.1684), 5e-5);
-        assert_interval(
-            clopper_pearson_interval(1, 29, 0.95),
-            (0.0009, 0.1776),
-            5e-5,
-        );
+        assert_interval(clopper_pearson_interval(1, 29, 0.95), (0.0009, 0.1776), 5e-5);
     }
 
     #[test]
@@ -499,18 +432,10 @@ mod tests {
         assert!(close(mcnemar_exact(0, 5), 0.0625, 1e-15));
         assert!(close(mcnemar_exact(3, 10), 0.09228515625, 1e-15));
         // Printed by scipy 1.17.1, binomtest(min(b, c), b + c, 0.5).pvalue.
-        let cases = [
-            (7, 13, 0.26317596435546875),
-            (10, 40, 2.3861331676755526e-05),
-            (59, 121, 4.4344492637551645e-06),
-            (1000, 1100, 0.03072070786424249),
-        ];
+        let cases = [(7, 13, 0.26317596435546875), (10, 40, 2.3861331676755526e-05), (59, 121, 4.4344492637551645e-06), (1000, 1100, 0.03072070786424249)];
         for (b, c, p) in cases {
             let got = mcnemar_exact(b, c);
-            assert!(
-                close(got, p, 1e-10 * p),
-                "mcnemar({b}, {c}) = {got}, want {p}"
-            );
+            assert!(close(got, p, 1e-10 * p), "mcnemar({b}, {c}) = {got}, want {p}");
         }
     }
 
@@ -521,17 +446,10 @@ mod tests {
         assert_eq!(mcnemar_exact(500, 501), 1.0);
         // Counts that would overflow a factorial or underflow 0.5^n: computed in log space.
         // Printed by scipy 1.17.1, binomtest(b, b + c, 0.5).pvalue.
-        let cases = [
-            (4_990_000, 5_010_000, 2.5448004911550766e-10),
-            (49_000, 51_000, 2.5887160383468943e-10),
-            (49_990, 50_010, 0.952089349813629),
-        ];
+        let cases = [(4_990_000, 5_010_000, 2.5448004911550766e-10), (49_000, 51_000, 2.5887160383468943e-10), (49_990, 50_010, 0.952089349813629)];
         for (b, c, p) in cases {
             let got = mcnemar_exact(b, c);
-            assert!(
-                close(got, p, 1e-7 * p),
-                "mcnemar({b}, {c}) = {got}, want {p}"
-            );
+            assert!(close(got, p, 1e-7 * p), "mcnemar({b}, {c}) = {got}, want {p}");
         }
         // 2 * 0.5^1000 = 2^-999, near the bottom of the f64 range but representable.
         assert!(close(mcnemar_exact(0, 1000).log2(), -999.0, 1e-9));

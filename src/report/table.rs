@@ -47,13 +47,7 @@ pub struct SummaryRow {
 
 impl SummaryRow {
     /// Builds a row from counts, filling in the success rate and its 95% Wilson interval.
-    pub fn from_counts(
-        scenario: impl Into<String>,
-        planner: impl Into<String>,
-        successes: u64,
-        trials: u64,
-        mean_plan_ms: f64,
-    ) -> Self {
+    pub fn from_counts(scenario: impl Into<String>, planner: impl Into<String>, successes: u64, trials: u64, mean_plan_ms: f64) -> Self {
         let successes = successes.min(trials);
         let (success_pct, ci95_low, ci95_high) = rate_and_interval(successes, trials);
         SummaryRow {
@@ -141,11 +135,7 @@ impl ResultTable {
     /// `scenarios`; [`ReportError::UnknownPlanner`] / [`ReportError::UnknownScenario`] when a
     /// row names one outside the order; [`ReportError::DuplicateCell`] when two rows share a
     /// cell.
-    pub fn with_order(
-        planners: Vec<String>,
-        scenarios: Vec<String>,
-        rows: impl IntoIterator<Item = SummaryRow>,
-    ) -> Result<Self, ReportError> {
+    pub fn with_order(planners: Vec<String>, scenarios: Vec<String>, rows: impl IntoIterator<Item = SummaryRow>) -> Result<Self, ReportError> {
         for names in [&planners, &scenarios] {
             for (i, name) in names.iter().enumerate() {
                 if names[..i].contains(name) {
@@ -155,30 +145,15 @@ impl ResultTable {
         }
         let mut cells = vec![None; planners.len() * scenarios.len()];
         for row in rows {
-            let p = planners
-                .iter()
-                .position(|n| *n == row.planner)
-                .ok_or_else(|| ReportError::UnknownPlanner(row.planner.clone()))?;
-            let s = scenarios
-                .iter()
-                .position(|n| *n == row.scenario)
-                .ok_or_else(|| ReportError::UnknownScenario(row.scenario.clone()))?;
+            let p = planners.iter().position(|n| *n == row.planner).ok_or_else(|| ReportError::UnknownPlanner(row.planner.clone()))?;
+            let s = scenarios.iter().position(|n| *n == row.scenario).ok_or_else(|| ReportError::UnknownScenario(row.scenario.clone()))?;
             let cell: &mut Option<SummaryRow> = &mut cells[p * scenarios.len() + s];
             if cell.is_some() {
-                return Err(ReportError::DuplicateCell {
-                    planner: row.planner,
-                    scenario: row.scenario,
-                });
+                return Err(ReportError::DuplicateCell { planner: row.planner, scenario: row.scenario });
             }
             *cell = Some(row);
         }
-        Ok(ResultTable {
-            planners,
-            scenarios,
-            cells,
-            protocol: None,
-            notes: Vec::new(),
-        })
+        Ok(ResultTable { planners, scenarios, cells, protocol: None, notes: Vec::new() })
     }
 
     /// The table with the assumptions behind its numbers, for the captions.
@@ -324,16 +299,7 @@ pub(crate) mod tests {
             row("Block_Dense", "G2N2", 80, 100, 80.0, 71.1, 86.7, 120.5),
             row("Novel-Single", "G2N2", 50, 100, 50.0, 40.4, 59.6, 98.0),
             row("Block_Dense", "GSP+AS", 60, 100, 60.0, 50.2, 69.1, 40.25),
-            row(
-                "Novel-Single",
-                "6GN & 10% refine",
-                50,
-                100,
-                50.0,
-                40.4,
-                59.6,
-                300.0,
-            ),
+            row("Novel-Single", "6GN & 10% refine", 50, 100, 50.0, 40.4, 59.6, 300.0),
         ])
         .unwrap()
     }
@@ -346,10 +312,7 @@ pub(crate) mod tests {
         // Newcombe (1998) Table II, Wilson: 0.2553 - 0.3662.
         assert!((row.ci95_low - 25.53).abs() < 5e-3 && (row.ci95_high - 36.62).abs() < 5e-3);
         let empty = SummaryRow::from_counts("s", "p", 0, 0, 0.0);
-        assert_eq!(
-            (empty.success_pct, empty.ci95_low, empty.ci95_high),
-            (0.0, 0.0, 100.0)
-        );
+        assert_eq!((empty.success_pct, empty.ci95_low, empty.ci95_high), (0.0, 0.0, 100.0));
     }
 
     /// [`sample_table`] with clean successes in three of its four cells (G2N2 on
@@ -400,19 +363,8 @@ pub(crate) mod tests {
         assert!(t.cell(1, 1).is_none());
         assert_eq!(t.cell_text(1, 1), "-");
         assert_eq!(t.cell_text(2, 0), "-");
-        let order: Vec<_> = t
-            .rows()
-            .map(|r| (r.planner.as_str(), r.scenario.as_str()))
-            .collect();
-        assert_eq!(
-            order,
-            [
-                ("G2N2", "Block_Dense"),
-                ("G2N2", "Novel-Single"),
-                ("GSP+AS", "Block_Dense"),
-                ("6GN & 10% refine", "Novel-Single"),
-            ]
-        );
+        let order: Vec<_> = t.rows().map(|r| (r.planner.as_str(), r.scenario.as_str())).collect();
+        assert_eq!(order, [("G2N2", "Block_Dense"), ("G2N2", "Novel-Single"), ("GSP+AS", "Block_Dense"), ("6GN & 10% refine", "Novel-Single"),]);
     }
 
     #[test]
@@ -436,20 +388,11 @@ pub(crate) mod tests {
     #[test]
     fn best_compares_exact_rates_not_rounded_ones() {
         // 667/1000 and 2/3 both print as 66.7; 667/1000 is higher.
-        let t = ResultTable::from_rows([
-            SummaryRow::from_counts("s", "a", 667, 1000, 1.0),
-            SummaryRow::from_counts("s", "b", 2, 3, 1.0),
-            SummaryRow::from_counts("s", "c", 0, 0, 1.0),
-        ])
-        .unwrap();
-        assert_eq!(
-            t.cell_text(0, 0).split(' ').next(),
-            t.cell_text(1, 0).split(' ').next()
-        );
+        let t = ResultTable::from_rows([SummaryRow::from_counts("s", "a", 667, 1000, 1.0), SummaryRow::from_counts("s", "b", 2, 3, 1.0), SummaryRow::from_counts("s", "c", 0, 0, 1.0)]).unwrap();
+        assert_eq!(t.cell_text(0, 0).split(' ').next(), t.cell_text(1, 0).split(' ').next());
         assert!(t.is_best(0, 0) && !t.is_best(1, 0) && !t.is_best(2, 0));
         // No best cell in a column of zeros.
-        let zeros =
-            ResultTable::from_rows([SummaryRow::from_counts("s", "a", 0, 101, 1.0)]).unwrap();
+        let zeros = ResultTable::from_rows([SummaryRow::from_counts("s", "a", 0, 101, 1.0)]).unwrap();
         assert!(!zeros.is_best(0, 0));
     }
 
@@ -474,9 +417,6 @@ pub(crate) mod tests {
         ));
         let mut twice = rows();
         twice.extend(rows());
-        assert!(matches!(
-            ResultTable::from_rows(twice),
-            Err(ReportError::DuplicateCell { .. })
-        ));
+        assert!(matches!(ResultTable::from_rows(twice), Err(ReportError::DuplicateCell { .. })));
     }
 }

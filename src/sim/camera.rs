@@ -62,9 +62,7 @@ pub fn camera_pose<M: ModelType>(data: &MjData<M>, layout: &Layout, cfg: &Camera
     let fovy = model.cam_fovy()[cam];
     // MuJoCo's camera frame has +y up and looks along -z; OpenCV's has +y down, looks along +z.
     let mj = pose_from_pos_mat(data.cam_xpos()[cam], data.cam_xmat()[cam]);
-    let flip = nalgebra::UnitQuaternion::from_rotation_matrix(&nalgebra::Rotation3::from_matrix_unchecked(Matrix3::from_diagonal(
-        &Vector3::new(1.0, -1.0, -1.0),
-    )));
+    let flip = nalgebra::UnitQuaternion::from_rotation_matrix(&nalgebra::Rotation3::from_matrix_unchecked(Matrix3::from_diagonal(&Vector3::new(1.0, -1.0, -1.0))));
     let world_from_camera = Pose::from_parts(mj.translation, mj.rotation * flip);
     Ok((world_from_camera, intrinsics_from_fovy(fovy, cfg.width, cfg.height)))
 }

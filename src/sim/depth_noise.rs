@@ -139,7 +139,12 @@ impl GigaNoise {
         let step = self.grid_step.max(1);
         // Nodes at pixel multiples of `step`, one past the last pixel so every cell has four.
         let (nu, nv) = ((width.max(1) - 1) / step + 2, (height.max(1) - 1) / step + 2);
-        let nodes: Vec<f64> = (0..nu * nv).map(|_| { let z: f64 = StandardNormal.sample(rng); self.sigma * z }).collect();
+        let nodes: Vec<f64> = (0..nu * nv)
+            .map(|_| {
+                let z: f64 = StandardNormal.sample(rng);
+                self.sigma * z
+            })
+            .collect();
         let mut field = Vec::with_capacity(width * height);
         for v in 0..height {
             let (cv, tv) = (v / step, (v % step) as f64 / step as f64);

@@ -59,18 +59,8 @@ pub struct Disturbance {
 /// The disturbance between `before` and `after` (object poses by instance), leaving out the
 /// instances in `exclude`.
 pub fn disturbance(before: &[Pose], after: &[Pose], exclude: &[usize]) -> Disturbance {
-    let d: Vec<f64> = before
-        .iter()
-        .zip(after)
-        .enumerate()
-        .filter(|(i, _)| !exclude.contains(i))
-        .map(|(_, (a, b))| (b.translation.vector - a.translation.vector).norm())
-        .collect();
-    Disturbance {
-        mean: if d.is_empty() { 0.0 } else { d.iter().sum::<f64>() / d.len() as f64 },
-        max: d.iter().copied().fold(0.0, f64::max),
-        moved: d.iter().filter(|&&x| x > MOVED_THRESHOLD).count(),
-    }
+    let d: Vec<f64> = before.iter().zip(after).enumerate().filter(|(i, _)| !exclude.contains(i)).map(|(_, (a, b))| (b.translation.vector - a.translation.vector).norm()).collect();
+    Disturbance { mean: if d.is_empty() { 0.0 } else { d.iter().sum::<f64>() / d.len() as f64 }, max: d.iter().copied().fold(0.0, f64::max), moved: d.iter().filter(|&&x| x > MOVED_THRESHOLD).count() }
 }
 
 #[cfg(test)]

@@ -43,7 +43,8 @@ pub enum Outcome {
 
 impl Outcome {
     /// Every outcome, in report order.
-    pub const ALL: [Outcome; 9] = [Outcome::Success, Outcome::WrongObject, Outcome::Empty, Outcome::IkFailed, Outcome::Slipped, Outcome::SimError, Outcome::NoGrasp, Outcome::Collision, Outcome::PlannerError];
+    pub const ALL: [Outcome; 9] =
+        [Outcome::Success, Outcome::WrongObject, Outcome::Empty, Outcome::IkFailed, Outcome::Slipped, Outcome::SimError, Outcome::NoGrasp, Outcome::Collision, Outcome::PlannerError];
 
     /// The CSV name.
     pub fn name(self) -> &'static str {
@@ -652,15 +653,7 @@ impl<M: ModelType> Stepper<'_, '_, M> {
 /// Phases: open to the planned width while moving to the pre-grasp; wait there until the
 /// TCP arrives; approach in a straight line; wait until the TCP arrives at the grasp; close
 /// with the squeeze force; lift; hold; judge.
-pub fn execute<M: ModelType>(
-    data: &mut MjData<M>,
-    layout: &Layout,
-    plan: &ArmPlan,
-    width: f64,
-    rest_heights: &[f64],
-    targets: &[usize],
-    cfg: &ExecConfig,
-) -> Execution {
+pub fn execute<M: ModelType>(data: &mut MjData<M>, layout: &Layout, plan: &ArmPlan, width: f64, rest_heights: &[f64], targets: &[usize], cfg: &ExecConfig) -> Execution {
     execute_observed(data, layout, plan, width, rest_heights, targets, cfg, &mut |_, _| {})
 }
 
@@ -705,10 +698,7 @@ pub fn execute_observed<M: ModelType>(
         let top = *plan.lift.last().unwrap_or(&grasp_q);
         run.enter(Phase::Hold);
         run.follow(cfg.t_hold, |_| top)?;
-        let held: Vec<usize> = pinched(run.data, layout)
-            .into_iter()
-            .filter(|&i| layout.object_pose(run.data, i).translation.vector.z - rest_heights[i] >= cfg.success_height)
-            .collect();
+        let held: Vec<usize> = pinched(run.data, layout).into_iter().filter(|&i| layout.object_pose(run.data, i).translation.vector.z - rest_heights[i] >= cfg.success_height).collect();
         Ok(if let Some(&t) = held.iter().find(|i| targets.contains(i)) {
             (Outcome::Success, Some(t))
         } else if let Some(&o) = held.first() {
@@ -735,8 +725,8 @@ pub fn execute_observed<M: ModelType>(
 mod tests {
     use super::*;
     use crate::math::rotation_from_z_x;
-    use crate::sim::scene::{test_kinds, Scene, SettleConfig};
     use crate::sim::scenario::Scenario;
+    use crate::sim::scene::{test_kinds, Scene, SettleConfig};
 
     fn top_down(p: Vector3<f64>, closing: Vector3<f64>) -> Pose {
         // Approach straight down; fingers close along `closing` (the TCP's y axis).

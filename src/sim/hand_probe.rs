@@ -33,10 +33,7 @@ fn hand_inner_xml() -> Result<String> {
     let path = mjcf::mjcf_dir().join("panda.xml");
     let text = std::fs::read_to_string(&path).with_context(|| format!("reading {}", path.display()))?;
     let doc = roxmltree::Document::parse(&text)?;
-    let hand = doc
-        .descendants()
-        .find(|n| n.has_tag_name("body") && n.attribute("name") == Some("panda_hand"))
-        .ok_or_else(|| anyhow!("{} has no body named panda_hand", path.display()))?;
+    let hand = doc.descendants().find(|n| n.has_tag_name("body") && n.attribute("name") == Some("panda_hand")).ok_or_else(|| anyhow!("{} has no body named panda_hand", path.display()))?;
     Ok(hand.children().filter(|n| n.is_element() && !n.has_tag_name("inertial")).map(|n| &text[n.range()]).collect::<Vec<_>>().join("\n"))
 }
 
@@ -49,10 +46,7 @@ impl HandProbe {
         let table = Fragment::load(&dir.join("table.xml"))?;
         let frags = [Fragment { sections: defaults }, table];
         // The TCP frame is the hand frame moved 0.1034 m along its z.
-        let hand = format!(
-            "\n    <body name=\"probe\" mocap=\"true\">\n      <body name=\"probe_hand\" childclass=\"panda\" pos=\"0 0 -0.1034\">\n{}\n      </body>\n    </body>",
-            hand_inner_xml()?
-        );
+        let hand = format!("\n    <body name=\"probe\" mocap=\"true\">\n      <body name=\"probe_hand\" childclass=\"panda\" pos=\"0 0 -0.1034\">\n{}\n      </body>\n    </body>", hand_inner_xml()?);
         let mut bodies = hand;
         for inst in &scene.instances {
             // The objects keep their free joints (MuJoCo skips contacts between two bodies that

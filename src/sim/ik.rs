@@ -128,11 +128,7 @@ impl ArmIk {
         }
         let mut best: Option<IkSolution> = None;
         for attempt in 0..cfg.restarts {
-            let start: [f64; 7] = if attempt == 0 {
-                READY_Q
-            } else {
-                std::array::from_fn(|i| rng.gen_range(limits[i].0..limits[i].1))
-            };
+            let start: [f64; 7] = if attempt == 0 { READY_Q } else { std::array::from_fn(|i| rng.gen_range(limits[i].0..limits[i].1)) };
             let s = self.descend(target, start);
             if ok(&s) {
                 let dist = |s: &IkSolution| s.q.iter().zip(seed).map(|(a, b)| (a - b).powi(2)).sum::<f64>();

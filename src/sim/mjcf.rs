@@ -43,12 +43,7 @@ impl Fragment {
             if !SECTIONS.contains(&name) {
                 continue;
             }
-            let inner: String = child
-                .children()
-                .filter(|n| n.is_element())
-                .map(|n| &text[n.range()])
-                .collect::<Vec<_>>()
-                .join("\n    ");
+            let inner: String = child.children().filter(|n| n.is_element()).map(|n| &text[n.range()]).collect::<Vec<_>>().join("\n    ");
             sections.push((name.to_string(), inner));
         }
         Ok(Fragment { sections })

@@ -135,12 +135,7 @@ mod tests {
         let make = || if sleep { Rehearsal::sleeping(&scene, exec).unwrap() } else { Rehearsal::new(&scene, exec).unwrap() };
         let mut reused = make();
         // Top-down grasps over every object: some lift, some miss, some push neighbours.
-        let poses: Vec<_> = scene
-            .rest_poses
-            .iter()
-            .take(6)
-            .map(|p| Isometry3::from_parts(Translation3::from(p.translation.vector), rotation_from_z_x(-Vector3::z(), Vector3::x())))
-            .collect();
+        let poses: Vec<_> = scene.rest_poses.iter().take(6).map(|p| Isometry3::from_parts(Translation3::from(p.translation.vector), rotation_from_z_x(-Vector3::z(), Vector3::x()))).collect();
         let mut ran = 0;
         for pose in &poses {
             let a = reused.attempt(pose, 0.06);

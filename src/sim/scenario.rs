@@ -30,14 +30,7 @@ pub enum Scenario {
 
 impl Scenario {
     /// All six, in the paper's table order.
-    pub const ALL: [Scenario; 6] = [
-        Scenario::BlockNormal,
-        Scenario::BlockMedium,
-        Scenario::BlockDense,
-        Scenario::NovelSingle,
-        Scenario::NovelMedium,
-        Scenario::NovelDense,
-    ];
+    pub const ALL: [Scenario; 6] = [Scenario::BlockNormal, Scenario::BlockMedium, Scenario::BlockDense, Scenario::NovelSingle, Scenario::NovelMedium, Scenario::NovelDense];
 
     /// The paper's six, then the three custom ones: every scenario a run may name.
     pub const EVERY: [Scenario; 9] = [
@@ -105,7 +98,9 @@ impl fmt::Display for Scenario {
 
 /// Error for an unknown scenario name.
 #[derive(Debug, thiserror::Error)]
-#[error("unknown scenario '{0}'; expected one of: block-normal, block-medium, block-dense, novel-single, novel-medium, novel-dense, or custom-normal, custom-medium, custom-dense (with --objects DIR)")]
+#[error(
+    "unknown scenario '{0}'; expected one of: block-normal, block-medium, block-dense, novel-single, novel-medium, novel-dense, or custom-normal, custom-medium, custom-dense (with --objects DIR)"
+)]
 pub struct UnknownScenario(pub String);
 
 impl FromStr for Scenario {

@@ -145,12 +145,7 @@ fn random_rotation<R: Rng>(rng: &mut R) -> UnitQuaternion<f64> {
     let (u1, u2, u3): (f64, f64, f64) = (rng.gen(), rng.gen(), rng.gen());
     let tau = std::f64::consts::TAU;
     let (a, b) = ((1.0 - u1).sqrt(), u1.sqrt());
-    UnitQuaternion::from_quaternion(nalgebra::Quaternion::new(
-        b * (tau * u3).cos(),
-        a * (tau * u2).sin(),
-        a * (tau * u2).cos(),
-        b * (tau * u3).sin(),
-    ))
+    UnitQuaternion::from_quaternion(nalgebra::Quaternion::new(b * (tau * u3).cos(), a * (tau * u2).sin(), a * (tau * u2).cos(), b * (tau * u3).sin()))
 }
 
 /// A uniform (x, y) over the footprint shrunk by `margin` on every side.
@@ -191,10 +186,7 @@ impl Dropped {
         let scene_seed = rng::derive(rng::derive(seed, &population.label), "scene");
         let mut rng = rng::stream(scene_seed);
         let copies = population.count.div_ceil(kinds.len());
-        let mut instances: Vec<Instance> = (0..copies)
-            .flat_map(|_| kinds.iter().enumerate())
-            .map(|(k, kind)| Instance { id: 0, kind: k, kind_name: kind.name.clone() })
-            .collect();
+        let mut instances: Vec<Instance> = (0..copies).flat_map(|_| kinds.iter().enumerate()).map(|(k, kind)| Instance { id: 0, kind: k, kind_name: kind.name.clone() }).collect();
         instances.shuffle(&mut rng);
         instances.truncate(population.count);
         for (i, inst) in instances.iter_mut().enumerate() {
@@ -287,21 +279,7 @@ impl Scene {
         let rest_poses = (0..instances.len()).map(|i| layout.object_pose(data, i)).collect();
         let settled_qpos = data.qpos().to_vec();
         let settled_ctrl = data.ctrl().to_vec();
-        Scene {
-            population,
-            seed,
-            kinds,
-            instances,
-            target_kind,
-            target_instances,
-            layout,
-            settled_qpos,
-            settled_ctrl,
-            rest_poses,
-            stats,
-            model,
-            fragments,
-        }
+        Scene { population, seed, kinds, instances, target_kind, target_instances, layout, settled_qpos, settled_ctrl, rest_poses, stats, model, fragments }
     }
 
     /// The observation of this scene: rendered from `data` (which must hold the settled
@@ -406,14 +384,7 @@ fn redrop_pile<R: Rng>(data: &mut MjData<Arc<MjModel>>, layout: &Layout, kinds: 
 
 /// Simulates until at rest, re-dropping objects that fall off the table and the whole pile
 /// when it does not come to rest.
-fn settle_objects<R: Rng>(
-    data: &mut MjData<Arc<MjModel>>,
-    layout: &Layout,
-    kinds: &[ObjectKind],
-    instances: &[Instance],
-    cfg: &SettleConfig,
-    rng: &mut R,
-) -> Result<SettleStats> {
+fn settle_objects<R: Rng>(data: &mut MjData<Arc<MjModel>>, layout: &Layout, kinds: &[ObjectKind], instances: &[Instance], cfg: &SettleConfig, rng: &mut R) -> Result<SettleStats> {
     let dt = data.model().opt().timestep;
     let window = 0.1;
     let chunk = ((window / dt).round() as usize).max(1);
@@ -445,11 +416,7 @@ fn settle_objects<R: Rng>(
             }
         }
         let now: Vec<Pose> = (0..instances.len()).map(|i| layout.object_pose(data, i)).collect();
-        let speeds: Vec<(f64, f64)> = now
-            .iter()
-            .zip(&last)
-            .map(|(a, b)| ((a.translation.vector - b.translation.vector).norm() / window, a.rotation.angle_to(&b.rotation) / window))
-            .collect();
+        let speeds: Vec<(f64, f64)> = now.iter().zip(&last).map(|(a, b)| ((a.translation.vector - b.translation.vector).norm() / window, a.rotation.angle_to(&b.rotation) / window)).collect();
         last = now;
         let max_speed = speeds.iter().fold((0.0f64, 0.0f64), |a, s| (a.0.max(s.0), a.1.max(s.1)));
         stats.final_max_speed = max_speed.0;
@@ -470,9 +437,7 @@ fn settle_objects<R: Rng>(
             }
         }
         if stats.sim_time - drop_time >= cfg.max_time {
-            stats.still_moving = (0..instances.len())
-                .filter(|&i| speeds[i].0 >= cfg.max_linear || speeds[i].1 >= cfg.max_angular)
-                .collect();
+            stats.still_moving = (0..instances.len()).filter(|&i| speeds[i].0 >= cfg.max_linear || speeds[i].1 >= cfg.max_angular).collect();
             if stats.rebuilds >= cfg.max_rebuilds {
                 let moving: Vec<String> = stats.still_moving.iter().map(|&i| instances[i].kind_name.clone()).collect();
                 return Err(SimError::NeverSettled { drops: stats.rebuilds + 1, seconds: cfg.max_time, moving: moving.join(", ") }.into());
@@ -496,8 +461,8 @@ fn settle_objects<R: Rng>(
 /// Simple object kinds for tests that must not depend on the generated library.
 #[cfg(test)]
 pub(crate) mod test_kinds {
-    use crate::objects::{CollisionPart, CollisionShape, Material, ObjectKind, TriMesh};
     use crate::math::Pose;
+    use crate::objects::{CollisionPart, CollisionShape, Material, ObjectKind, TriMesh};
 
     /// A box kind with the given half extents (wood-like density).
     pub fn boxed(name: &str, h: [f64; 3], rgba: [f64; 4]) -> ObjectKind {
@@ -513,14 +478,7 @@ pub(crate) mod test_kinds {
             urdf_path: Default::default(),
             mass,
             com: [0.0; 3],
-            inertia: [
-                mass / 3.0 * (h[1] * h[1] + h[2] * h[2]),
-                mass / 3.0 * (h[0] * h[0] + h[2] * h[2]),
-                mass / 3.0 * (h[0] * h[0] + h[1] * h[1]),
-                0.0,
-                0.0,
-                0.0,
-            ],
+            inertia: [mass / 3.0 * (h[1] * h[1] + h[2] * h[2]), mass / 3.0 * (h[0] * h[0] + h[2] * h[2]), mass / 3.0 * (h[0] * h[0] + h[1] * h[1]), 0.0, 0.0, 0.0],
             material: Material { name: "wood".into(), friction: [0.6, 0.005, 0.0001] },
             rgba,
             visual: TriMesh { vertices, faces },
@@ -532,11 +490,7 @@ pub(crate) mod test_kinds {
 
     /// Three block-like kinds.
     pub fn three() -> Vec<ObjectKind> {
-        vec![
-            boxed("cube", [0.02, 0.02, 0.02], [0.9, 0.2, 0.2, 1.0]),
-            boxed("bar", [0.04, 0.015, 0.015], [0.2, 0.7, 0.2, 1.0]),
-            boxed("plate", [0.03, 0.025, 0.01], [0.2, 0.3, 0.9, 1.0]),
-        ]
+        vec![boxed("cube", [0.02, 0.02, 0.02], [0.9, 0.2, 0.2, 1.0]), boxed("bar", [0.04, 0.015, 0.015], [0.2, 0.7, 0.2, 1.0]), boxed("plate", [0.03, 0.025, 0.01], [0.2, 0.3, 0.9, 1.0])]
     }
 }
 
@@ -690,4 +644,3 @@ mod tests {
         assert!(checked > 10, "table pixels back-projected onto z = 0: {checked}");
     }
 }
-

@@ -76,8 +76,15 @@ impl StepProfile {
             let n = p.steps.max(1) as f64;
             s.push_str(&format!(
                 "{},{},{:.3},{:.1},{:.2},{:.2},{:.2},{:.1},{:.1}\n",
-                phase.name(), p.steps, p.seconds, 1e6 * p.seconds / n, p.trees_awake as f64 / n, p.dofs_awake as f64 / n,
-                p.islands as f64 / n, p.constraints as f64 / n, p.contacts as f64 / n
+                phase.name(),
+                p.steps,
+                p.seconds,
+                1e6 * p.seconds / n,
+                p.trees_awake as f64 / n,
+                p.dofs_awake as f64 / n,
+                p.islands as f64 / n,
+                p.constraints as f64 / n,
+                p.contacts as f64 / n
             ));
         }
         s

@@ -9,15 +9,7 @@ use mujoco_rs::wrappers::mj_model::traits::ModelType;
 pub const ARM_JOINTS: [&str; 7] = ["joint1", "joint2", "joint3", "joint4", "joint5", "joint6", "joint7"];
 /// The Panda's ready pose (libfranka's examples and franka_ros: q = (0, -pi/4, 0, -3pi/4, 0,
 /// pi/2, pi/4)).
-pub const READY_Q: [f64; 7] = [
-    0.0,
-    -std::f64::consts::FRAC_PI_4,
-    0.0,
-    -3.0 * std::f64::consts::FRAC_PI_4,
-    0.0,
-    std::f64::consts::FRAC_PI_2,
-    std::f64::consts::FRAC_PI_4,
-];
+pub const READY_Q: [f64; 7] = [0.0, -std::f64::consts::FRAC_PI_4, 0.0, -3.0 * std::f64::consts::FRAC_PI_4, 0.0, std::f64::consts::FRAC_PI_2, std::f64::consts::FRAC_PI_4];
 /// Largest finger opening per finger, metres (the hand opens 2 x this).
 pub const FINGER_MAX: f64 = 0.04;
 /// The Franka Hand's finger speed limit, m/s per finger (Franka Emika, Franka Hand product
@@ -123,10 +115,7 @@ impl Layout {
             (kv + model.dof_damping()[arm_dof[i]]) / kp
         });
         let tcp_site = id(model, MjtObjBase::mjOBJ_SITE, "tcp")?;
-        let finger_geoms = [
-            id(model, MjtObjBase::mjOBJ_GEOM, "left_finger_pad")?,
-            id(model, MjtObjBase::mjOBJ_GEOM, "right_finger_pad")?,
-        ];
+        let finger_geoms = [id(model, MjtObjBase::mjOBJ_GEOM, "left_finger_pad")?, id(model, MjtObjBase::mjOBJ_GEOM, "right_finger_pad")?];
         let robot_root = id(model, MjtObjBase::mjOBJ_BODY, "panda_link0")?;
         let nbody = model.ffi().nbody as usize;
         let parent = model.body_parentid();
@@ -137,8 +126,7 @@ impl Layout {
         let mut object_dof = Vec::with_capacity(n_objects);
         let mut body_instance = vec![-1i32; nbody];
         for i in 0..n_objects {
-            let b = id(model, MjtObjBase::mjOBJ_BODY, &super::mjcf::object_body_name(i))
-                .context("the scene's object bodies do not match its object list")?;
+            let b = id(model, MjtObjBase::mjOBJ_BODY, &super::mjcf::object_body_name(i)).context("the scene's object bodies do not match its object list")?;
             let j = model.body_jntadr()[b];
             if j < 0 {
                 return Err(anyhow!("object body obj{i} has no free joint"));

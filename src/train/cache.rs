@@ -270,7 +270,14 @@ mod tests {
         std::fs::create_dir_all(&dir).unwrap();
         let encoder = dir.join("encoder.safetensors");
         std::fs::write(&encoder, b"weights one").unwrap();
-        let graph = |nodes: usize, v: u32| GraphExample { arrangement: 0, n_objects: 3, sampler: "uniform".into(), label: 0, nodes: vec![SparseGrid { occupied: vec![v] }; nodes], centres: vec![[0.0; 3]; nodes] };
+        let graph = |nodes: usize, v: u32| GraphExample {
+            arrangement: 0,
+            n_objects: 3,
+            sampler: "uniform".into(),
+            label: 0,
+            nodes: vec![SparseGrid { occupied: vec![v] }; nodes],
+            centres: vec![[0.0; 3]; nodes],
+        };
         let graphs = vec![graph(2, 1), graph(1, 2)];
         let w = crate::nn::layers::FEATURES;
         let calls = std::cell::Cell::new(0);

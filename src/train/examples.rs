@@ -4,6 +4,7 @@
 //! state checked bit for bit against the record), the observation (its hash checked against
 //! the one labelled), then per candidate the grasp graph, and per visible object its partial
 //! and complete object-centred grids.
+use super::cache;
 use crate::dataset::arrangement::World;
 use crate::dataset::collect::rebuild;
 use crate::dataset::store::{self, ArrangementRecord, CandidateRecord, Manifest};
@@ -11,13 +12,12 @@ use crate::grasp::Grasp;
 use crate::nn::bridge::sparse_grid as sparse;
 use crate::nn::SparseGrid;
 use crate::objects::ObjectKind;
+use crate::observation::Observation;
 use crate::perception::cloud::{subsample_centred, SceneClouds};
 use crate::perception::graph::GraphBatch as PerceptionGraphs;
 use crate::perception::OccupancyGrid;
 use crate::sim::ground_truth::complete_grid;
 use crate::sim::scene::Scene;
-use crate::observation::Observation;
-use super::cache;
 use anyhow::{anyhow, bail, Context, Result};
 use nalgebra::{Isometry3, Quaternion, Translation3, UnitQuaternion};
 use rayon::prelude::*;

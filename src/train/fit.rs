@@ -335,14 +335,7 @@ pub fn fit(task: &dyn Task, varmap: &VarMap, cfg: &FitConfig, ckpt: &Checkpoint,
         Objective::Classify => validate(task, &val, cfg.batch_size)?.1,
         Objective::Reconstruct => None,
     };
-    Ok(FitReport {
-        curve: state.curve,
-        best_epoch: state.best_epoch,
-        best_metrics,
-        untrained_metrics: state.untrained.map(Into::into),
-        examples: (train.len(), val.len()),
-        arrangements,
-    })
+    Ok(FitReport { curve: state.curve, best_epoch: state.best_epoch, best_metrics, untrained_metrics: state.untrained.map(Into::into), examples: (train.len(), val.len()), arrangements })
 }
 
 fn load_snapshot(path: &Path) -> Result<HashMap<String, Tensor>> {
@@ -354,17 +347,7 @@ pub fn curve_csv(curve: &[CurveRow]) -> String {
     let f = |x: Option<f64>| x.map(|v| format!("{v:.5}")).unwrap_or_default();
     let mut s = String::from("epoch,train_loss,val_loss,val_auc,val_accuracy,val_precision,train_samples_per_s,seconds\n");
     for r in curve {
-        s.push_str(&format!(
-            "{},{:.6},{:.6},{},{},{},{:.1},{:.1}\n",
-            r.epoch,
-            r.train_loss,
-            r.val_loss,
-            f(r.val_auc),
-            f(r.val_accuracy),
-            f(r.val_precision),
-            r.train_samples_per_s,
-            r.seconds
-        ));
+        s.push_str(&format!("{},{:.6},{:.6},{},{},{},{:.1},{:.1}\n", r.epoch, r.train_loss, r.val_loss, f(r.val_auc), f(r.val_accuracy), f(r.val_precision), r.train_samples_per_s, r.seconds));
     }
     s
 }

@@ -186,15 +186,13 @@ pub fn run(req: &TrainRequest<'_>) -> Result<TrainSummary> {
             save::<GraspVae>(&varmap, req, &r)?;
             r
         }
-        graph => {
-            match graph {
-                "g2n2" => graph_net::<G2N2>(vb, &varmap, req, &ex, &features, &fit_with)?,
-                "g2n2-nomsg" => graph_net::<NoMsg>(vb, &varmap, req, &ex, &features, &fit_with)?,
-                "g2n2-fcn" => graph_net::<Fcn>(vb, &varmap, req, &ex, &features, &fit_with)?,
-                "g2n2-gcn" => graph_net::<Gcn>(vb, &varmap, req, &ex, &features, &fit_with)?,
-                other => unreachable!("checked against NETS: {other}"),
-            }
-        }
+        graph => match graph {
+            "g2n2" => graph_net::<G2N2>(vb, &varmap, req, &ex, &features, &fit_with)?,
+            "g2n2-nomsg" => graph_net::<NoMsg>(vb, &varmap, req, &ex, &features, &fit_with)?,
+            "g2n2-fcn" => graph_net::<Fcn>(vb, &varmap, req, &ex, &features, &fit_with)?,
+            "g2n2-gcn" => graph_net::<Gcn>(vb, &varmap, req, &ex, &features, &fit_with)?,
+            other => unreachable!("checked against NETS: {other}"),
+        },
     };
     ckpt.remove()?;
     std::fs::create_dir_all(&req.report_dir).with_context(|| format!("creating {}", req.report_dir.display()))?;
@@ -212,19 +210,13 @@ fn write_curve_png(path: &Path, net: &str, curve: &[fit::CurveRow]) -> Result<()
     let mut panels = vec![Panel {
         title: &title,
         y_range: None,
-        series: vec![
-            Series { label: "train", colour: [30, 90, 200], points: xy(&|r| Some(r.train_loss)) },
-            Series { label: "validation", colour: [220, 80, 30], points: xy(&|r| Some(r.val_loss)) },
-        ],
+        series: vec![Series { label: "train", colour: [30, 90, 200], points: xy(&|r| Some(r.train_loss)) }, Series { label: "validation", colour: [220, 80, 30], points: xy(&|r| Some(r.val_loss)) }],
     }];
     if curve.iter().any(|r| r.val_auc.is_some()) {
         panels.push(Panel {
             title: "validation",
             y_range: Some((0.0, 1.0)),
-            series: vec![
-                Series { label: "auc", colour: [20, 150, 60], points: xy(&|r| r.val_auc) },
-                Series { label: "accuracy", colour: [140, 60, 160], points: xy(&|r| r.val_accuracy) },
-            ],
+            series: vec![Series { label: "auc", colour: [20, 150, 60], points: xy(&|r| r.val_auc) }, Series { label: "accuracy", colour: [140, 60, 160], points: xy(&|r| r.val_accuracy) }],
         });
     }
     write_panels(path, "epoch", &panels)
@@ -410,7 +402,14 @@ mod tests {
             assert_eq!(side.provenance.validation.contains_key("val_auc"), classifier, "{net}: {:?}", side.provenance.validation);
         }
         // The bootstrap round: two folders as one set, starting from the first round's weights.
-        let round2 = |init: &Path| TrainRequest { data: vec![data.clone(), data.clone()], init: Some(init.to_path_buf()), out: tmp.join("w2/gsp.safetensors"), report_dir: tmp.join("r2/gsp"), max_examples: None, ..req("gsp") };
+        let round2 = |init: &Path| TrainRequest {
+            data: vec![data.clone(), data.clone()],
+            init: Some(init.to_path_buf()),
+            out: tmp.join("w2/gsp.safetensors"),
+            report_dir: tmp.join("r2/gsp"),
+            max_examples: None,
+            ..req("gsp")
+        };
         let s = run(&round2(&req("gsp").out)).unwrap();
         let one = examples::regenerate(&DatasetFiles::read(&data, &world).unwrap(), &world, &blocks, Needs::GRAPHS, None, 1).unwrap();
         assert_eq!(s.report.examples.0 + s.report.examples.1, 2 * one.graphs.len(), "both folders are used");

@@ -138,8 +138,7 @@ mod tests {
         let build = |seed| {
             let vm = VarMap::new();
             Gsp::new(SeededInit::var_builder(&vm, seed, &dev), &GspConfig::default()).unwrap();
-            let mut d: Vec<(String, Vec<f32>)> =
-                vm.data().lock().unwrap().iter().map(|(k, v)| (k.clone(), v.flatten_all().unwrap().to_vec1().unwrap())).collect();
+            let mut d: Vec<(String, Vec<f32>)> = vm.data().lock().unwrap().iter().map(|(k, v)| (k.clone(), v.flatten_all().unwrap().to_vec1().unwrap())).collect();
             d.sort_by(|a, b| a.0.cmp(&b.0));
             d
         };

@@ -9,8 +9,8 @@
 use super::examples::{self, DatasetFiles, Needs};
 use super::metrics::{evaluate as metrics_of, Metrics};
 use super::sixdof::{grasp_items, EvaluatorTask, GraspItem};
-use super::tasks::Classifier;
 use super::split::is_validation;
+use super::tasks::Classifier;
 use crate::dataset::arrangement::World;
 use crate::nn::checkpoint;
 use crate::nn::graspnet::{standard_normal, GraspArrays, GraspEvaluator, GraspVae, RefineConfig};
@@ -151,7 +151,11 @@ fn median(v: &mut [f64]) -> f64 {
     }
     v.sort_by(f64::total_cmp);
     let n = v.len();
-    if n % 2 == 1 { v[n / 2] } else { (v[n / 2 - 1] + v[n / 2]) / 2.0 }
+    if n % 2 == 1 {
+        v[n / 2]
+    } else {
+        (v[n / 2 - 1] + v[n / 2]) / 2.0
+    }
 }
 
 /// Runs the evaluation; writes nothing.
@@ -179,7 +183,25 @@ pub fn run(req: &SixDofEvalRequest<'_>) -> Result<SixDofEval> {
         scores.extend(candle_nn::ops::sigmoid(&task.logits(&idx)?)?.to_vec1::<f32>()?);
     }
     let labels: Vec<u8> = items.iter().map(|g| g.label).collect();
-    let mut out = SixDofEval { evaluator: metrics_of(&scores, &labels, 0.5), clouds: 0, positives: 0, covered: 0, median_nearest_m: f64::NAN, median_nearest_deg: f64::NAN, mean_spread_m: f64::NAN, success_spread_m: f64::NAN, rotation_spread_deg: f64::NAN, success_rotation_spread_deg: f64::NAN, posterior_kl: vec![0.0; sampler.latent()], refined_clouds: 0, refined: 0, mean_before: 0.0, mean_after: 0.0, improved: 0.0, largest_step: 0.0 };
+    let mut out = SixDofEval {
+        evaluator: metrics_of(&scores, &labels, 0.5),
+        clouds: 0,
+        positives: 0,
+        covered: 0,
+        median_nearest_m: f64::NAN,
+        median_nearest_deg: f64::NAN,
+        mean_spread_m: f64::NAN,
+        success_spread_m: f64::NAN,
+        rotation_spread_deg: f64::NAN,
+        success_rotation_spread_deg: f64::NAN,
+        posterior_kl: vec![0.0; sampler.latent()],
+        refined_clouds: 0,
+        refined: 0,
+        mean_before: 0.0,
+        mean_after: 0.0,
+        improved: 0.0,
+        largest_step: 0.0,
+    };
     // Coverage and refinement per cloud with a successful attempt.
     let (mut before, mut after, mut up) = (0.0, 0.0, 0usize);
     let (mut nearest_m, mut nearest_deg, mut spread_m) = (Vec::new(), Vec::new(), Vec::new());
@@ -239,15 +261,32 @@ pub fn csv(e: &SixDofEval) -> String {
     let m = &e.evaluator;
     let f = |x: Option<f64>| x.map(|v| format!("{v:.4}")).unwrap_or_default();
     let mut s = String::from("metric,value\n");
-    let _ = writeln!(s, "evaluator_attempts,{}\nevaluator_positives,{}\nevaluator_auc,{}\nevaluator_accuracy,{:.4}\nevaluator_precision,{}\nevaluator_recall,{}", m.n, m.positives, f(m.auc), m.accuracy, f(m.precision), f(m.recall));
+    let _ = writeln!(
+        s,
+        "evaluator_attempts,{}\nevaluator_positives,{}\nevaluator_auc,{}\nevaluator_accuracy,{:.4}\nevaluator_precision,{}\nevaluator_recall,{}",
+        m.n,
+        m.positives,
+        f(m.auc),
+        m.accuracy,
+        f(m.precision),
+        f(m.recall)
+    );
     let share = if e.positives > 0 { e.covered as f64 / e.positives as f64 } else { f64::NAN };
     let _ = writeln!(s, "coverage_clouds,{}\ncoverage_positives,{}\ncoverage_covered,{}\ncoverage,{share:.4}", e.clouds, e.positives, e.covered);
-    let _ = writeln!(s, "nearest_sample_median_m,{:.4}\nnearest_sample_median_deg,{:.2}\nsample_spread_mean_m,{:.4}\nsuccess_spread_mean_m,{:.4}", e.median_nearest_m, e.median_nearest_deg, e.mean_spread_m, e.success_spread_m);
+    let _ = writeln!(
+        s,
+        "nearest_sample_median_m,{:.4}\nnearest_sample_median_deg,{:.2}\nsample_spread_mean_m,{:.4}\nsuccess_spread_mean_m,{:.4}",
+        e.median_nearest_m, e.median_nearest_deg, e.mean_spread_m, e.success_spread_m
+    );
     let _ = writeln!(s, "sample_rotation_spread_deg,{:.2}\nsuccess_rotation_spread_deg,{:.2}", e.rotation_spread_deg, e.success_rotation_spread_deg);
     for (d, k) in e.posterior_kl.iter().enumerate() {
         let _ = writeln!(s, "posterior_kl_dim{d}_nats,{k:.4}");
     }
-    let _ = writeln!(s, "refine_clouds,{}\nrefine_grasps,{}\nrefine_mean_before,{:.6}\nrefine_mean_after,{:.6}\nrefine_improved_share,{:.4}\nrefine_largest_step_m,{:.5}", e.refined_clouds, e.refined, e.mean_before, e.mean_after, e.improved, e.largest_step);
+    let _ = writeln!(
+        s,
+        "refine_clouds,{}\nrefine_grasps,{}\nrefine_mean_before,{:.6}\nrefine_mean_after,{:.6}\nrefine_improved_share,{:.4}\nrefine_largest_step_m,{:.5}",
+        e.refined_clouds, e.refined, e.mean_before, e.mean_after, e.improved, e.largest_step
+    );
     s
 }
 

@@ -32,12 +32,35 @@ pub fn err(out: Output) -> String {
 pub fn outcome_columns(dir: &Path) -> Vec<Vec<String>> {
     let mut rdr = csv::Reader::from_path(dir.join("trials.csv")).unwrap();
     let headers = rdr.headers().unwrap().clone();
-    let idx: Vec<usize> = ["trial", "seed", "target_kind", "n_objects", "chosen_instance", "success", "outcome", "x", "qw", "width", "scene_at_rest", "still_moving", "redrops", "off_table", "disturb_mean_mm", "disturb_max_mm", "disturb_moved"]
-        .iter()
-        .map(|c| headers.iter().position(|h| h == *c).unwrap())
+    let idx: Vec<usize> = [
+        "trial",
+        "seed",
+        "target_kind",
+        "n_objects",
+        "chosen_instance",
+        "success",
+        "outcome",
+        "x",
+        "qw",
+        "width",
+        "scene_at_rest",
+        "still_moving",
+        "redrops",
+        "off_table",
+        "disturb_mean_mm",
+        "disturb_max_mm",
+        "disturb_moved",
+    ]
+    .iter()
+    .map(|c| headers.iter().position(|h| h == *c).unwrap())
+    .collect();
+    let mut rows: Vec<Vec<String>> = rdr
+        .records()
+        .map(|r| {
+            let r = r.unwrap();
+            idx.iter().map(|&i| r[i].to_string()).collect()
+        })
         .collect();
-    let mut rows: Vec<Vec<String>> = rdr.records().map(|r| { let r = r.unwrap(); idx.iter().map(|&i| r[i].to_string()).collect() }).collect();
     rows.sort_by_key(|r| r[0].parse::<u64>().unwrap());
     rows
 }
-
