@@ -592,7 +592,7 @@ fn load_completion(path: &std::path::Path) -> Result<(clutterbench::dataset::Wei
     if !path.exists() {
         bail!("--completion {}: no such file; train it with `clutterbench train shape-completion` (or `make weights`)", path.display());
     }
-    let (net, _, _) = clutterbench::nn::checkpoint::load::<clutterbench::nn::ShapeCompletion>(path, &candle_core::Device::Cpu)
+    let (net, _) = clutterbench::nn::checkpoint::load_frozen::<clutterbench::nn::ShapeCompletion>(path, &candle_core::Device::Cpu)
         .map_err(|e| anyhow::anyhow!("--completion {}: {e} (are these the weights of `clutterbench train shape-completion`?)", path.display()))?;
     let sha256 = clutterbench::harness::manifest::weights_sha256(&[path.to_path_buf()])?.into_values().next().unwrap_or_default();
     Ok((clutterbench::dataset::WeightsRef { path: path.display().to_string(), sha256 }, net))

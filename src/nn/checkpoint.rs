@@ -11,10 +11,10 @@ use super::gcn::{Gcn, GcnConfig};
 use super::gsp::{Gsp, GspConfig};
 use super::nomsg::{NoMsg, NoMsgConfig};
 use super::shape_completion::{ShapeCompletion, ShapeCompletionConfig};
-use candle_core::{DType, Device};
+use candle_core::{DType, Device, Tensor};
 use candle_nn::{VarBuilder, VarMap};
 use serde::{de::DeserializeOwned, Deserialize, Serialize};
-use std::collections::BTreeMap;
+use std::collections::{BTreeMap, HashMap};
 use std::path::{Path, PathBuf};
 
 /// Why weights could not be saved or loaded.
@@ -171,6 +171,19 @@ pub fn load<N: Network>(path: &Path, dev: &Device) -> Result<(N, VarMap, Sidecar
     let net = N::build(VarBuilder::from_varmap(&varmap, DType::F32, dev), &cfg).map_err(|source| WeightsError::Candle { path: path.into(), source })?;
     load_into(&varmap, path, dev)?;
     Ok((net, varmap, side))
+}
+
+/// Loads network `N` from `path` for inference: the same checks as [`load`], but the weights
+/// are plain tensors, not trainable variables. (A candle op on a variable records its inputs
+/// for the backward pass, so a forward pass over trainable weights keeps every intermediate
+/// tensor alive until its output is dropped: 600 MB of G2N2's activations on a block-dense
+/// trial.) The outputs are the same to the bit.
+pub fn load_frozen<N: Network>(path: &Path, dev: &Device) -> Result<(N, Sidecar), WeightsError> {
+    let (_, varmap, side) = load::<N>(path, dev)?;
+    let (_, cfg) = read_sidecar::<N>(path)?;
+    let tensors: HashMap<String, Tensor> = varmap.data().lock().expect("varmap lock").iter().map(|(k, v)| (k.clone(), v.as_tensor().detach())).collect();
+    let net = N::build(VarBuilder::from_tensors(tensors, DType::F32, dev), &cfg).map_err(|source| WeightsError::Candle { path: path.into(), source })?;
+    Ok((net, side))
 }
 
 /// Copies every variable of `varmap` from the safetensors file at `path`, after checking names

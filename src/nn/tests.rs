@@ -255,6 +255,10 @@ fn save_then_load_gives_identical_outputs() {
         let a: Vec<f32> = net.logits(b).unwrap().to_vec1().unwrap();
         let c: Vec<f32> = loaded.logits(b).unwrap().to_vec1().unwrap();
         assert_eq!(a, c, "{}", N::NAME);
+        // For inference: the same checks and the same outputs, over plain tensors.
+        let (frozen, _) = checkpoint::load_frozen::<N>(&path, &Device::Cpu).unwrap();
+        let f: Vec<f32> = frozen.logits(b).unwrap().to_vec1().unwrap();
+        assert_eq!(a, f, "{} frozen", N::NAME);
     }
     check::<G2N2>(&dir, G2N2Config::default(), &b, &prov);
     check::<NoMsg>(&dir, NoMsgConfig::default(), &b, &prov);
@@ -266,8 +270,10 @@ fn save_then_load_gives_identical_outputs() {
     let path = dir.join("gsp.safetensors");
     checkpoint::save::<Gsp>(&vm, &GspConfig::default(), &prov, &path).unwrap();
     let (gsp2, _, _) = checkpoint::load::<Gsp>(&path, &dev()).unwrap();
+    let (gsp3, _) = checkpoint::load_frozen::<Gsp>(&path, &dev()).unwrap();
     let g = SparseGrid::batch_tensor(&random_grids(2, 0.03, 1), &dev()).unwrap();
     assert_eq!(gsp.score(&g).unwrap(), gsp2.score(&g).unwrap());
+    assert_eq!(gsp.score(&g).unwrap(), gsp3.score(&g).unwrap());
     std::fs::remove_dir_all(&dir).ok();
 }
 
@@ -288,6 +294,7 @@ fn bad_weight_files_are_clear_errors() {
     // Another network's weights.
     let err = checkpoint::load::<Gcn>(&path, &dev()).err().unwrap();
     assert!(matches!(err, WeightsError::Sidecar { .. }) && err.to_string().contains("g2n2"), "{err}");
+    assert!(matches!(checkpoint::load_frozen::<Gcn>(&path, &dev()).err().unwrap(), WeightsError::Sidecar { .. }));
     // Corrupt: truncated file.
     let bytes = std::fs::read(&path).unwrap();
     std::fs::write(&path, &bytes[..bytes.len() / 2]).unwrap();

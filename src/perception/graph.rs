@@ -53,6 +53,14 @@ impl GraphBatch {
     /// reaches the cube), so voxels are written once and never moved by a reallocation.
     /// Memory: 32 KiB per node; split very large candidate sets into several batches.
     pub fn build(clouds: &SceneClouds, candidates: &[(Grasp, usize)]) -> Self {
+        Self::build_until(clouds, candidates, usize::MAX)
+    }
+
+    /// Like [`Self::build`], but stops taking candidates once the batch holds `edge_budget`
+    /// edges or more (it always takes the first): the graphs of `candidates[..len()]`. A
+    /// network's activations grow with the edges (quadratic in the nodes of a graph), so a
+    /// budget bounds a forward pass's memory whatever the scene's density.
+    pub fn build_until(clouds: &SceneClouds, candidates: &[(Grasp, usize)], edge_budget: usize) -> Self {
         let mut b = Self::new();
         let bound: usize = candidates
             .iter()
@@ -61,8 +69,12 @@ impl GraphBatch {
                 1 + clouds.objects.iter().filter(|o| o.instance != *t && sphere_meets_cube(&f.apply(&o.centre), o.radius)).count()
             })
             .sum();
+        // Reserved but untouched capacity costs address space, not resident memory.
         b.grids.reserve_exact(bound * GRID_VOXELS);
         for (g, t) in candidates {
+            if !b.is_empty() && b.num_edges() >= edge_budget {
+                break;
+            }
             b.push(clouds, g, *t);
         }
         b
@@ -293,6 +305,30 @@ mod tests {
             let diff = gr.grid(i).iter().zip(&g.cells).filter(|(a, b)| a != b).count();
             assert_eq!(diff, 0, "node {i}: {diff} voxels differ ({} vs {} occupied)", gr.grid(i).iter().filter(|&&c| c != 0).count(), g.count());
         }
+    }
+
+    /// An edge budget cuts a candidate list into consecutive batches: each stops at the graph
+    /// that reaches the budget (one graph of 6 edges here: budget 10 takes two graphs), and the
+    /// batches hold the same graphs as one batch of everything.
+    #[test]
+    fn an_edge_budget_cuts_batches_at_the_graph_that_reaches_it() {
+        let clouds = scene();
+        let sc = SceneClouds::from_clouds(&clouds);
+        let cands: Vec<(Grasp, usize)> = (0..5).map(|i| (grasp_at([0.5 + 0.002 * i as f64, 0.0, 0.03], 0.4 * i as f64), 3)).collect();
+        let all = GraphBatch::build(&sc, &cands);
+        assert_eq!(all.num_edges(), 5 * 6);
+        let (mut start, mut sizes, mut grids) = (0, Vec::new(), Vec::new());
+        while start < cands.len() {
+            let b = GraphBatch::build_until(&sc, &cands[start..], 10);
+            assert!(b.num_edges() < 10 + 6, "{} edges", b.num_edges());
+            sizes.push(b.len());
+            grids.extend_from_slice(&b.grids);
+            start += b.len();
+        }
+        assert_eq!(sizes, vec![2, 2, 1]);
+        assert_eq!(grids, all.grids);
+        // A first graph over the budget is still taken: nothing is ever left unscored.
+        assert_eq!(GraphBatch::build_until(&sc, &cands, 1).len(), 1);
     }
 
     #[test]

@@ -103,11 +103,17 @@ impl G2N2Planner {
     }
 }
 
-/// Candidates scored per forward pass. One pass over all of a trial's candidates (500 in
-/// dense clutter, 66k edges) makes tensors of hundreds of MB that the allocator maps and the
-/// kernel zeroes anew for every op; chunks this size stay in the heap and in cache. Every
+/// Candidates scored per forward pass at most. One pass over all of a trial's candidates
+/// (500 in dense clutter) makes tensors of GBs; chunks stay in the heap and in cache. Every
 /// graph is scored on its own, so the chunking does not change a score.
 const SCORE_CHUNK: usize = 32;
+
+/// Edges per forward pass at most (a chunk stops at the graph that reaches it). The graph
+/// network's activations are `[edges, 512]` (about 10 KB an edge alive at once), and 32 grasp
+/// graphs of block-dense hold 4k-17k edges (up to ~30 nodes a graph), more in denser user
+/// scenes: the budget bounds a pass at about 200 MB whatever the scene, so a run's memory does
+/// not grow with its densest trial (results/bench/memory.md).
+const EDGE_BUDGET: usize = 16_384;
 
 impl Planner for G2N2Planner {
     fn name(&self) -> &str {
@@ -128,8 +134,10 @@ impl Planner for G2N2Planner {
         let clouds = SceneClouds::from_observation(obs);
         lap.lap(&mut times.graphs);
         let mut scores = Vec::with_capacity(pairs.len());
-        for chunk in pairs.chunks(SCORE_CHUNK) {
-            let graphs = GraphBatch::build(&clouds, chunk);
+        let mut start = 0;
+        while start < pairs.len() {
+            let graphs = GraphBatch::build_until(&clouds, &pairs[start..(start + SCORE_CHUNK).min(pairs.len())], EDGE_BUDGET);
+            start += graphs.len();
             lap.lap(&mut times.graphs);
             scores.extend(self.scorer.as_dyn().score_graphs(&bridge::encode_graphs(&self.encoder, &graphs)?)?);
             lap.lap(&mut times.network);
@@ -158,7 +166,8 @@ mod tests {
     use crate::sim::scene::{test_kinds, Scene, SettleConfig};
 
     /// The planner's ranking is the network's scores on its candidates: scored here again in
-    /// one batch (the planner scores chunks of 32), every score agrees and the order follows.
+    /// one batch (the planner scores chunks of at most 32 graphs and [`EDGE_BUDGET`] edges),
+    /// every score is the same to the bit and the order follows.
     #[test]
     fn the_ranking_is_the_networks_scores_on_the_same_candidates() {
         let planner = G2N2Planner::from_spec(&PlannerSpec::parse("g2n2").unwrap()).unwrap();
@@ -173,7 +182,7 @@ mod tests {
         let graphs = GraphBatch::build(&SceneClouds::from_observation(&obs), &pairs);
         let again = planner.scorer.as_dyn().score_graphs(&bridge::encode_graphs(&planner.encoder, &graphs).unwrap()).unwrap();
         for (c, s) in ranked.iter().zip(&again) {
-            assert!((c.score - *s as f64).abs() < 1e-5, "planner {} vs network {s}", c.score);
+            assert_eq!(c.score, *s as f64, "planner vs network");
         }
         assert!(ranked.windows(2).all(|w| w[0].score >= w[1].score));
     }

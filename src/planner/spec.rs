@@ -103,8 +103,8 @@ pub fn load_weights<N: Network>(planner: &str, path: &Path, train_name: &str, ke
     if !path.exists() {
         bail!("planner {planner}: {} does not exist; train it with `clutterbench train {train_name}` (or `make weights`), or name other weights with --planner {planner}:{key}=PATH", path.display());
     }
-    match checkpoint::load::<N>(path, &candle_core::Device::Cpu) {
-        Ok((net, _, _)) => Ok(net),
+    match checkpoint::load_frozen::<N>(path, &candle_core::Device::Cpu) {
+        Ok((net, _)) => Ok(net),
         Err(e @ WeightsError::Sidecar { .. }) => bail!("planner {planner}: {e} (are these the weights of `{train_name}`? make them with `clutterbench train {train_name}`)"),
         Err(e) => bail!("planner {planner}: {e}"),
     }

@@ -48,7 +48,7 @@ pub struct EvalRow {
 }
 
 fn load<N: Network>(path: &Path) -> Result<N> {
-    Ok(checkpoint::load::<N>(path, &Device::Cpu).with_context(|| format!("loading {}", path.display()))?.0)
+    Ok(checkpoint::load_frozen::<N>(path, &Device::Cpu).with_context(|| format!("loading {}", path.display()))?.0)
 }
 
 fn sigmoid(v: Vec<f32>) -> Vec<f32> {

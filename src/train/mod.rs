@@ -233,7 +233,7 @@ fn encoded(req: &TrainRequest<'_>, dir: &Path, ex: &Examples) -> Result<Vec<Vec<
         );
     }
     cache::node_features(&cache::dir_of(dir), &req.encoder, &ex.graphs, || {
-        let (ae, _, _) = checkpoint::load::<VoxelAutoencoder>(&req.encoder, &Device::Cpu)?;
+        let (ae, _) = checkpoint::load_frozen::<VoxelAutoencoder>(&req.encoder, &Device::Cpu)?;
         let encoder = SparseEncoder::new(&ae.encoder)?;
         Ok(tasks::encode_nodes(&encoder, &ex.graphs)?)
     })

@@ -162,8 +162,8 @@ fn median(v: &mut [f64]) -> f64 {
 pub fn run(req: &SixDofEvalRequest<'_>) -> Result<SixDofEval> {
     let dev = Device::Cpu;
     let load_err = |p: &PathBuf, net: &str| format!("loading {} (make it with `clutterbench train {net}`)", p.display());
-    let sampler = checkpoint::load::<GraspVae>(&req.sampler, &dev).with_context(|| load_err(&req.sampler, "6gn-sampler"))?.0;
-    let evaluator = checkpoint::load::<GraspEvaluator>(&req.evaluator, &dev).with_context(|| load_err(&req.evaluator, "6gn-evaluator"))?.0;
+    let sampler = checkpoint::load_frozen::<GraspVae>(&req.sampler, &dev).with_context(|| load_err(&req.sampler, "6gn-sampler"))?.0;
+    let evaluator = checkpoint::load_frozen::<GraspEvaluator>(&req.evaluator, &dev).with_context(|| load_err(&req.evaluator, "6gn-evaluator"))?.0;
     let (mut clouds, mut items): (Vec<examples::CloudExample>, Vec<GraspItem>) = (Vec::new(), Vec::new());
     for dir in &req.data {
         let mut files = DatasetFiles::read(dir, &req.world)?;
