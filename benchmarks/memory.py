@@ -34,13 +34,17 @@ def status_kib(pid, field):
     return None
 
 
-def rows_in(folder):
-    """Trial rows written so far under folder (every trials.csv below it, headers left out)."""
-    n = 0
-    for p in Path(folder).rglob("trials.csv"):
+def rows_by_folder(folder):
+    """Trial rows written so far in each trials.csv below folder (headers left out)."""
+    out = {}
+    for p in sorted(Path(folder).rglob("trials.csv")):
         with open(p) as f:
-            n += max(sum(1 for _ in f) - 1, 0)
-    return n
+            out[str(p.parent.relative_to(folder))] = max(sum(1 for _ in f) - 1, 0)
+    return out
+
+
+def rows_in(folder):
+    return sum(rows_by_folder(folder).values())
 
 
 def watch(name, cmd, out_dir, total):
@@ -49,21 +53,34 @@ def watch(name, cmd, out_dir, total):
     log = open(out_dir / f"{name}.log", "w")
     proc = subprocess.Popen(cmd, cwd=ROOT, stdout=log, stderr=subprocess.STDOUT)
     seen = 0
+    last_counts = {}
     t0 = time.time()
     while True:
-        done = proc.poll() is not None
-        n = rows_in(out_dir / name)
+        # wait4 reaps the child and gives its peak resident set, so the last trial (whose row
+        # lands just before the process exits) is measured too.
+        pid, status, usage = os.wait4(proc.pid, os.WNOHANG)
+        done = pid != 0
+        by_folder = rows_by_folder(out_dir / name)
+        n = sum(by_folder.values())
         if n > seen:
-            hwm, rss = status_kib(proc.pid, "VmHWM"), status_kib(proc.pid, "VmRSS")
+            if done:
+                hwm, rss = usage.ru_maxrss, None
+            else:
+                hwm, rss = status_kib(proc.pid, "VmHWM"), status_kib(proc.pid, "VmRSS")
             if hwm is not None:
-                samples.append((name, n, round(time.time() - t0, 1), hwm / 1024, rss / 1024))
-                print(f"{name}: trial {n}/{total}: peak {hwm / 1024:.0f} MiB, now {rss / 1024:.0f} MiB", flush=True)
+                grown = [k for k in by_folder if by_folder[k] > last_counts.get(k, 0)]
+                cell = grown[0] if grown else ""
+                samples.append((name, n, round(time.time() - t0, 1), hwm / 1024, None if rss is None else rss / 1024, cell, by_folder.get(cell, 0)))
+                now = "exited" if rss is None else f"now {rss / 1024:.0f} MiB"
+                print(f"{name}: trial {n}/{total}: peak {hwm / 1024:.0f} MiB, {now}", flush=True)
             seen = n
+            last_counts = dict(by_folder)
         if done:
+            code = os.waitstatus_to_exitcode(status)
             break
         time.sleep(0.2)
-    if proc.returncode != 0:
-        sys.exit(f"{name}: {' '.join(cmd)} failed (exit {proc.returncode}); see {out_dir / (name + '.log')}")
+    if code != 0:
+        sys.exit(f"{name}: {' '.join(cmd)} failed (exit {code}); see {out_dir / (name + '.log')}")
     return samples
 
 
@@ -88,24 +105,39 @@ def main():
     out.mkdir(parents=True, exist_ok=True)
     with open(out / "memory.csv", "w", newline="") as f:
         w = csv.writer(f)
-        w.writerow(["what", "trials_done", "seconds", "peak_rss_mib", "rss_mib"])
+        w.writerow(["what", "cell", "cell_trials_done", "trials_done", "seconds", "peak_rss_mib", "rss_mib"])
         for s in samples:
-            w.writerow([s[0], s[1], s[2], f"{s[3]:.1f}", f"{s[4]:.1f}"])
+            w.writerow([s[0], s[5], s[6], s[1], s[2], f"{s[3]:.1f}", "" if s[4] is None else f"{s[4]:.1f}"])
     lines = [
         "# Memory over a run and a suite (benchmarks/memory.py)",
         "",
-        "Peak resident set (VmHWM) and resident set (VmRSS) of the process when the first and the last",
-        "trial row landed, one worker. The bar: the last within 10% of the first.",
+        "Peak resident set of the process (VmHWM; for the last trial the exited process's",
+        "ru_maxrss) when a trial row landed, one worker. The bar: after the last trial within 10%",
+        "of after the first, for the run and for every cell of the suite; and the suite's peak at",
+        "the end within 10% of its largest cell's peak after that cell's first trial (cells do",
+        "not add up).",
         "",
-        "| what | trials | peak after first (MiB) | peak after last (MiB) | ratio | RSS after first | RSS after last | ratio |",
-        "|---|---:|---:|---:|---:|---:|---:|---:|",
+        "| what | trials | peak after trial 1 (MiB) | after trial 10 | after the last | last / first |",
+        "|---|---:|---:|---:|---:|---:|",
     ]
-    for name in ["run", "suite"]:
-        s = [x for x in samples if x[0] == name]
-        if not s:
-            continue
+
+    def row(label, s):
         f, l = s[0], s[-1]
-        lines.append(f"| {name} | {l[1]} | {f[3]:.0f} | {l[3]:.0f} | {l[3] / f[3]:.3f} | {f[4]:.0f} | {l[4]:.0f} | {l[4] / f[4]:.3f} |")
+        tenth = f"{s[9][3]:.0f}" if len(s) >= 10 else "–"
+        return f"| {label} | {len(s)} | {f[3]:.0f} | {tenth} | {l[3]:.0f} | {l[3] / f[3]:.3f} |"
+
+    run = [x for x in samples if x[0] == "run"]
+    if run:
+        lines.append(row("run", run))
+    suite = [x for x in samples if x[0] == "suite"]
+    if suite:
+        cells = list(dict.fromkeys(x[5] for x in suite))
+        firsts = []
+        for c in cells:
+            cs = [x for x in suite if x[5] == c]
+            firsts.append(cs[0][3])
+            lines.append(row(f"suite cell {c}", cs))
+        lines.append(f"| suite, whole | {len(suite)} | largest cell after its first trial: {max(firsts):.0f} | | {suite[-1][3]:.0f} | {suite[-1][3] / max(firsts):.3f} |")
     lines += ["", f"run: `run --planner g2n2 --scenario block-dense --trials {a.trials} --seed 2 --jobs 1` (dev split); suite: benchmarks/suites/memory.toml, `--jobs 1`."]
     (out / "memory.md").write_text("\n".join(lines) + "\n")
     print("\n".join(lines))
