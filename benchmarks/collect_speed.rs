@@ -6,8 +6,9 @@
 //! contacts). Writes results/bench/collect_speed.csv and collect_profile.csv. Run: `cargo bench --bench collect_speed [-- ARRANGEMENTS JOBS]`.
 use clutterbench::dataset::arrangement::World;
 use clutterbench::dataset::collect::{self, CollectRequest};
-use clutterbench::dataset::{CollectConfig, Shard};
+use clutterbench::dataset::CollectConfig;
 use clutterbench::objects::{library_dir, load_set};
+use clutterbench::shard::Shard;
 use clutterbench::sim::scenario::Scenario;
 use clutterbench::sim::step_profile;
 

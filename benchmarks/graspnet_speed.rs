@@ -22,7 +22,7 @@ fn main() -> anyhow::Result<()> {
     let (batch, steps) = (args.first().copied().unwrap_or(8), args.get(1).copied().unwrap_or(3));
     let dev = Device::Cpu;
     let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(1);
-    let n = clutterbench::train::examples::CLOUD_POINTS;
+    let n = clutterbench::nn::graspnet::CLOUD_POINTS;
     let clouds: Vec<Vec<[f32; 3]>> = (0..batch).map(|_| (0..n).map(|_| [rng.gen_range(-0.03..0.03), rng.gen_range(-0.03..0.03), rng.gen_range(-0.03..0.03)]).collect()).collect();
     let xyz = points_tensor(&clouds, &dev)?;
     let grasps: Vec<_> = (0..batch).map(|i| ([[1f32, 0., 0.], [0., -1., 0.], [0., 0., -1.]], [0.001 * i as f32, 0.0, 0.02])).collect();
@@ -41,7 +41,7 @@ fn main() -> anyhow::Result<()> {
     let gemm = 2.0 * (batch * 128 * 64 * 64 * 128 * steps) as f64 / s;
 
     let vm = VarMap::new();
-    let ev = GraspEvaluator::new(clutterbench::train::optim::SeededInit::var_builder(&vm, 1, &dev), &cfg)?;
+    let ev = GraspEvaluator::new(clutterbench::nn::init::SeededInit::var_builder(&vm, 1, &dev), &cfg)?;
     let mut opt = AdamW::new(vm.all_vars(), ParamsAdamW { lr: 2e-4, weight_decay: 0.0, ..Default::default() })?;
     ev.logits(&xyz, &r, &t)?;
     let c0 = cpu_secs();
@@ -52,7 +52,7 @@ fn main() -> anyhow::Result<()> {
     res?;
 
     let vm2 = VarMap::new();
-    let vae = GraspVae::new(clutterbench::train::optim::SeededInit::var_builder(&vm2, 2, &dev), &cfg)?;
+    let vae = GraspVae::new(clutterbench::nn::init::SeededInit::var_builder(&vm2, 2, &dev), &cfg)?;
     let mut opt2 = AdamW::new(vm2.all_vars(), ParamsAdamW { lr: 2e-4, weight_decay: 0.0, ..Default::default() })?;
     let eps = Tensor::zeros((batch, cfg.latent), DType::F32, &dev)?;
     let (res, vae_s) = secs(|| (0..steps).try_for_each(|_| opt2.backward_step(&vae.loss(&xyz, &r, &t, &eps, clutterbench::nn::graspnet::KL_WEIGHT)?)));

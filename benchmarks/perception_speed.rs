@@ -10,10 +10,10 @@ use clutterbench::grasp::{Grasp, HandGeometry, NormalSampler, NormalSamplerConfi
 use clutterbench::math::Pose;
 use clutterbench::observation::{Intrinsics, Observation};
 use clutterbench::perception::synthetic::{look_at, render_spheres};
-use clutterbench::perception::voxel::{linear_index, voxel_centre, voxel_from_index};
-use clutterbench::perception::{
-    back_project, clutteredness, ClutterConfig, CollisionConfig, ExactScene, GraphBatch, OccupancyGrid, Primitive, SceneClouds, SceneCollider, SceneMesh, Tsdf, TsdfConfig, GRID_VOXELS,
-};
+use clutterbench::perception::{back_project, clutteredness, ClutterConfig, CollisionConfig, ExactScene, GraphBatch, Primitive, SceneClouds, SceneCollider, SceneMesh, Tsdf, TsdfConfig};
+use clutterbench::voxel::OccupancyGrid;
+use clutterbench::voxel::GRID_VOXELS;
+use clutterbench::voxel::{linear_index, voxel_centre, voxel_from_index};
 use nalgebra::{Point3, Translation3, UnitQuaternion};
 use rand::Rng;
 use std::time::Instant;

@@ -8,7 +8,8 @@ use clutterbench::sim::camera::{self, CameraConfig};
 use clutterbench::sim::execute::{self, ExecConfig};
 use clutterbench::sim::rehearsal::Rehearsal;
 use clutterbench::sim::scenario::Scenario;
-use clutterbench::sim::scene::{Scene, SettleConfig, TABLE_HEIGHT};
+use clutterbench::sim::scene::{Scene, SettleConfig};
+use clutterbench::workspace::TABLE_HEIGHT;
 use std::time::Instant;
 
 fn main() -> anyhow::Result<()> {

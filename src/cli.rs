@@ -594,7 +594,7 @@ fn load_completion(path: &std::path::Path) -> Result<(clutterbench::dataset::Wei
     }
     let (net, _) = clutterbench::nn::checkpoint::load_frozen::<clutterbench::nn::ShapeCompletion>(path, &candle_core::Device::Cpu)
         .map_err(|e| anyhow::anyhow!("--completion {}: {e} (are these the weights of `clutterbench train shape-completion`?)", path.display()))?;
-    let sha256 = clutterbench::harness::manifest::weights_sha256(&[path.to_path_buf()])?.into_values().next().unwrap_or_default();
+    let sha256 = clutterbench::provenance::weights_sha256(&[path.to_path_buf()])?.into_values().next().unwrap_or_default();
     Ok((clutterbench::dataset::WeightsRef { path: path.display().to_string(), sha256 }, net))
 }
 
@@ -608,7 +608,8 @@ fn print_summaries(rows: &[clutterbench::report::SummaryRow]) {
 pub fn run(cli: Cli) -> Result<()> {
     match cli.command {
         Command::Collect { out, arrangements, attempts, seed, objects_per_scene, samplers, completion, no_shortcut, no_sleep, verify_shortcut, shard, jobs, world } => {
-            use clutterbench::dataset::{collect, CollectConfig, Shard};
+            use clutterbench::dataset::{collect, CollectConfig};
+            use clutterbench::shard::Shard;
             let (min_objects, max_objects) = parse_range(&objects_per_scene, "--objects-per-scene")?;
             let samplers = parse_shares(&samplers, "--samplers")?;
             // The bootstrap sampler runs the trained shape completion; others need no network.
@@ -827,7 +828,7 @@ pub fn run(cli: Cli) -> Result<()> {
         Command::Suite { file, out, jobs, shard, force_resume, objects } => {
             use clutterbench::harness::suite_run;
             let suite = clutterbench::harness::suite::Suite::load(&file)?;
-            let shard = shard.as_deref().map(clutterbench::dataset::Shard::parse_one_based).transpose()?.unwrap_or(clutterbench::dataset::Shard::ALL);
+            let shard = shard.as_deref().map(clutterbench::shard::Shard::parse_one_based).transpose()?.unwrap_or(clutterbench::shard::Shard::ALL);
             let rows = suite_run::run(&suite_run::SuiteRequest { suite: &suite, out: out.clone(), jobs, shard, force_resume, objects: objects.source() })?;
             print_summaries(&rows);
             if shard.count > 1 {

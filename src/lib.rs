@@ -20,6 +20,8 @@
 
 pub mod alloc;
 pub mod dataset;
+pub mod files;
+pub mod folder_lock;
 pub mod grasp;
 pub mod harness;
 pub mod imaging;
@@ -27,9 +29,14 @@ pub mod math;
 pub mod nn;
 pub mod objects;
 pub mod observation;
+pub mod outcome;
 pub mod perception;
 pub mod planner;
+pub mod provenance;
 pub mod report;
 pub mod rng;
+pub mod shard;
 pub mod sim;
 pub mod train;
+pub mod voxel;
+pub mod workspace;

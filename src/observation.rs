@@ -78,3 +78,9 @@ impl Observation {
         self.clouds.iter().find(|c| c.instance == instance)
     }
 }
+
+/// Intrinsics from a vertical field of view and a resolution (square pixels, centred).
+pub fn intrinsics_from_fovy(fovy_deg: f64, width: usize, height: usize) -> Intrinsics {
+    let f = 0.5 * height as f64 / (0.5 * fovy_deg.to_radians()).tan();
+    Intrinsics { width, height, fx: f, fy: f, cx: 0.5 * width as f64, cy: 0.5 * height as f64 }
+}

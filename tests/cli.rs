@@ -202,8 +202,8 @@ fn sixdof_graspnet_runs_on_block_normal() {
     };
     let dev = candle_core::Device::Cpu;
     let (vm1, vm2) = (candle_nn::VarMap::new(), candle_nn::VarMap::new());
-    GraspVae::new(clutterbench::train::optim::SeededInit::var_builder(&vm1, 1, &dev), &cfg).unwrap();
-    GraspEvaluator::new(clutterbench::train::optim::SeededInit::var_builder(&vm2, 2, &dev), &cfg).unwrap();
+    GraspVae::new(clutterbench::nn::init::SeededInit::var_builder(&vm1, 1, &dev), &cfg).unwrap();
+    GraspEvaluator::new(clutterbench::nn::init::SeededInit::var_builder(&vm2, 2, &dev), &cfg).unwrap();
     save::<GraspVae>(&vm1, &cfg, &Provenance::default(), &root.join("s.safetensors")).unwrap();
     save::<GraspEvaluator>(&vm2, &cfg, &Provenance::default(), &root.join("e.safetensors")).unwrap();
     let spec = format!("6gn:sampler={},evaluator={},refine=3", root.join("s.safetensors").display(), root.join("e.safetensors").display());
@@ -262,7 +262,7 @@ fn sixdof_graspnet_runs_on_block_normal() {
 #[test]
 fn a_second_writer_into_a_run_folder_is_refused_at_once() {
     let dir = temp_dir("second-writer");
-    let held = clutterbench::harness::folder_lock::FolderLock::acquire(&dir, "run").unwrap();
+    let held = clutterbench::folder_lock::FolderLock::acquire(&dir, "run").unwrap();
     let e = err(bin().args(["run", "--planner", "random", "--scenario", "block-normal", "--trials", "1", "--width", "160", "--height", "120", "--out"]).arg(&dir).output().unwrap());
     assert!(e.contains("in use by another clutterbench process") && e.contains(&format!("PID {}", std::process::id())), "{e}");
     assert!(!dir.join("trials.csv").exists(), "the refused writer wrote nothing");

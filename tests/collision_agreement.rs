@@ -10,7 +10,8 @@ use clutterbench::perception::{CollisionConfig, SceneCollider, SceneMesh, Tsdf, 
 use clutterbench::sim::camera::{self, CameraConfig};
 use clutterbench::sim::hand_probe::HandProbe;
 use clutterbench::sim::scenario::Scenario;
-use clutterbench::sim::scene::{Scene, SettleConfig, TABLE_HEIGHT};
+use clutterbench::sim::scene::{Scene, SettleConfig};
+use clutterbench::workspace::TABLE_HEIGHT;
 use nalgebra::{Isometry3, Point3, Translation3, Vector3};
 use parry3d::shape::{TriMesh, TriMeshFlags};
 use rand::Rng;

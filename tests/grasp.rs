@@ -6,7 +6,8 @@
 //! stops a grasp into the table and no other, and the fingers never outrun the hand.
 use clutterbench::math::rotation_from_z_x;
 use clutterbench::objects::{library_dir, load_set};
-use clutterbench::sim::execute::{ExecConfig, Execution, Outcome, Phase};
+use clutterbench::outcome::Outcome;
+use clutterbench::sim::execute::{ExecConfig, Execution, Phase};
 use clutterbench::sim::reflex::{external_load, ReflexConfig};
 use clutterbench::sim::rehearsal::Rehearsal;
 use clutterbench::sim::scenario::Scenario;

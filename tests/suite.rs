@@ -78,7 +78,7 @@ fn a_tiny_suite_runs_every_pair_and_its_summary_is_its_trials() {
     let page = std::fs::read_to_string(out.join("index.html")).unwrap();
     assert!(page.contains("run folders under runs/;"), "the page names its runs relative to itself, so a copied report stays true");
     let record = json(&out.join("suite.json"));
-    let sha = clutterbench::harness::manifest::sha256_hex(TINY.as_bytes());
+    let sha = clutterbench::provenance::sha256_hex(TINY.as_bytes());
     assert_eq!(record["suite_sha256"], sha.as_str());
     assert!(record.get("shard").is_none());
     let table = std::fs::read_to_string(out.join("table.md")).unwrap();

@@ -4,16 +4,18 @@
 //! [`Rehearsal`] restores it; nothing is rebuilt) with the arm, the execution every trial uses.
 //! Arrangements run in parallel (rayon, one scene per worker) and are appended as they finish;
 //! `--shard K/N` takes every N-th arrangement, so shards run as a cluster job array.
-use super::arrangement::{CollectConfig, Shard, World};
+use super::arrangement::{CollectConfig, World};
 use super::store::{encode_f64s, ArrangementRecord, CandidateRecord, Dataset};
 use crate::math::{pos, quat_wxyz};
 use crate::nn::ShapeCompletion;
 use crate::objects::ObjectKind;
 use crate::observation::Observation;
+use crate::outcome::Outcome;
 use crate::rng;
+use crate::shard::Shard;
 use crate::sim::camera::Frame;
 use crate::sim::error::SimError;
-use crate::sim::execute::{ExecConfig, Outcome};
+use crate::sim::execute::ExecConfig;
 use crate::sim::rehearsal::Rehearsal;
 use crate::sim::scene::Scene;
 use crate::sim::timers::{self, MjTimes, STAGES};
@@ -247,7 +249,7 @@ pub fn run(req: &CollectRequest<'_>) -> Result<CollectSummary> {
     }
     let t0 = Instant::now();
     timers::enable();
-    let _lock = crate::harness::folder_lock::FolderLock::acquire(&req.out, "collect")?;
+    let _lock = crate::folder_lock::FolderLock::acquire(&req.out, "collect")?;
     let mut dataset = Dataset::open(&req.out, &req.config, &req.world, req.blocks)?;
     let done = dataset.finished();
     let todo: Vec<usize> = (0..req.config.arrangements).filter(|&a| req.shard.contains(a) && !done.contains(&a)).collect();
@@ -451,7 +453,7 @@ mod tests {
         let blocks = test_kinds::three();
         let world = World { camera: CameraConfig { width: 160, height: 120, ..Default::default() }, settle: SettleConfig::default(), exec: ExecConfig::default() };
         let varmap = candle_nn::VarMap::new();
-        let net = ShapeCompletion::new(crate::train::optim::SeededInit::var_builder(&varmap, 3, &candle_core::Device::Cpu), &Default::default()).unwrap();
+        let net = ShapeCompletion::new(crate::nn::init::SeededInit::var_builder(&varmap, 3, &candle_core::Device::Cpu), &Default::default()).unwrap();
         let weights = WeightsRef { path: "sc.safetensors".into(), sha256: "ab".into() };
         let config = CollectConfig { arrangements: 1, attempts: 4, min_objects: 4, max_objects: 6, samplers: vec![("normal_completed".into(), 1.0)], completion: Some(weights), ..Default::default() };
         let tmp = std::env::temp_dir().join(format!("cb_collect_sc_{}", std::process::id()));

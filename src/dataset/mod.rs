@@ -11,5 +11,5 @@ pub mod collect;
 pub mod stats;
 pub mod store;
 
-pub use arrangement::{CollectConfig, Shard, WeightsRef};
+pub use arrangement::{CollectConfig, WeightsRef};
 pub use store::{ArrangementRecord, CandidateRecord, Dataset};

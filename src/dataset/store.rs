@@ -13,7 +13,7 @@
 //! which marks it finished; on reopening, candidate rows of unfinished arrangements are
 //! dropped, so a killed run loses at most the arrangements in flight.
 use super::arrangement::{CollectConfig, World};
-use crate::sim::execute::Outcome;
+use crate::outcome::Outcome;
 use anyhow::{bail, Context, Result};
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeSet;
@@ -214,14 +214,15 @@ impl Dataset {
     /// made with other settings is refused, naming the differing field.
     pub fn open(dir: &Path, collect: &CollectConfig, world: &World, blocks: &[crate::objects::ObjectKind]) -> Result<Dataset> {
         std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
-        use crate::harness::manifest::{git_dirty, GIT_COMMIT};
+        use crate::provenance::git_dirty;
+        use crate::provenance::GIT_COMMIT;
         let this_code = format!("{GIT_COMMIT}{}", if git_dirty() == Some(false) { "" } else { "+dirty" });
         let mut want = Manifest {
             collect: collect.clone(),
             world: serde_json::to_value(world)?,
             version: env!("CARGO_PKG_VERSION").to_string(),
             commits: vec![this_code.clone()],
-            object_files: crate::harness::manifest::object_files_sha256(blocks)?,
+            object_files: crate::provenance::object_files_sha256(blocks)?,
         };
         let mpath = dir.join("manifest.json");
         if mpath.exists() {
@@ -231,7 +232,7 @@ impl Dataset {
             same.collect.arrangements = want.collect.arrangements;
             same.commits = want.commits.clone();
             if same != want {
-                let diffs = crate::harness::manifest::differences(&serde_json::to_value(&have)?, &serde_json::to_value(&want)?);
+                let diffs = crate::provenance::differences(&serde_json::to_value(&have)?, &serde_json::to_value(&want)?);
                 bail!("{} holds a dataset collected with other settings ({}); use the same flags to resume, or another --out", dir.display(), diffs.join("; "));
             }
             want.commits = have.commits;

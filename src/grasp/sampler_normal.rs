@@ -22,8 +22,8 @@ use super::hand::HandGeometry;
 use super::sampler_uniform::orthonormal_pair;
 use super::{Candidates, Grasp, APPROACH_DISTANCE};
 use crate::math::Pose;
-use crate::perception::voxel::{voxel_centre, voxel_from_index, OccupancyGrid, VOXEL_SIZE};
 use crate::rng;
+use crate::voxel::{voxel_centre, voxel_from_index, OccupancyGrid, VOXEL_SIZE};
 use nalgebra::{Point3, Translation3, Vector3};
 use rand::Rng;
 use serde::{Deserialize, Serialize};
@@ -168,7 +168,7 @@ impl NormalSampler {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::perception::voxel::{linear_index, GRID_N};
+    use crate::voxel::{linear_index, GRID_N};
     use nalgebra::UnitQuaternion;
 
     /// A 5 x 3.75 x 5 cm box (8 x 6 x 8 voxels), world-aligned grid centred at (0.5, 0, 0.1).

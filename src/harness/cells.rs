@@ -5,7 +5,7 @@
 use super::clean::CleanCounts;
 use super::compare::{compare_rows, Comparison};
 use super::records::{read_trials, TrialRecord};
-use crate::sim::execute::Outcome;
+use crate::outcome::Outcome;
 use crate::sim::scenario::Scenario;
 use anyhow::{Context, Result};
 use std::fmt::Write as _;

@@ -3,7 +3,7 @@
 //! as empty, and a count that took them for 0 would be wrong, not small. summary.csv, the
 //! tables, the details and the report all count through here.
 use super::records::TrialRecord;
-use crate::sim::execute::Outcome;
+use crate::outcome::Outcome;
 
 /// Clean successes and co-lifts of a set of rows; None where unknown.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]

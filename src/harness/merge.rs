@@ -11,8 +11,8 @@ use super::records::{read_errors, read_trials, summarize, write_errors, write_su
 use super::suite::Suite;
 use super::suite_run::{run_dir, write_suite_outputs, SuiteRecord};
 use super::trial_set::TrialSet;
-use crate::dataset::Shard;
 use crate::report::table::SummaryRow;
+use crate::shard::Shard;
 use anyhow::{bail, Context, Result};
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -24,7 +24,7 @@ pub const MERGING: &str = "merge-unfinished";
 /// What a folder holds, for a message (a few names, sorted; a run's lock file left out);
 /// None when it is empty or missing.
 fn holdings(dir: &Path) -> Option<String> {
-    let names = super::folder_lock::contents_besides_lock(dir);
+    let names = crate::folder_lock::contents_besides_lock(dir);
     match names.len() {
         0 => None,
         n if n <= 4 => Some(names.join(", ")),
@@ -157,7 +157,7 @@ pub fn merge(shards: &[PathBuf], out: &Path) -> Result<Vec<SummaryRow>> {
                 }
                 if let Some(w) = &whole {
                     let first = format!("shard 1/{n} ({}) has", shards[0].dir.display());
-                    let diffs = manifest::differences_between(&configuration(w)?, &configuration(&m)?, (&first, &format!("{at} has")));
+                    let diffs = crate::provenance::differences_between(&configuration(w)?, &configuration(&m)?, (&first, &format!("{at} has")));
                     if !diffs.is_empty() {
                         bail!("{pair}: the shards were run with different code, weights or settings: {}", diffs.join("; "));
                     }

@@ -5,7 +5,6 @@ pub mod cells;
 pub mod clean;
 pub mod collect;
 pub mod compare;
-pub mod folder_lock;
 pub mod inspect;
 pub mod manifest;
 pub mod merge;

@@ -14,11 +14,12 @@ use super::split::TrialSeeds;
 use super::trial::{run_trial, TrialContext};
 use super::trial_set::TrialSet;
 use crate::objects::ObjectKind;
+use crate::outcome::Outcome;
 use crate::planner::{PlanConfig, Planner, PlannerFailure};
 use crate::report::table::SummaryRow;
 use crate::sim::camera::CameraConfig;
 use crate::sim::error::SimError;
-use crate::sim::execute::{ExecConfig, Outcome};
+use crate::sim::execute::ExecConfig;
 use crate::sim::scenario::Scenario;
 use crate::sim::scene::SettleConfig;
 use anyhow::{anyhow, bail, Context, Result};
@@ -75,7 +76,7 @@ impl RunRequest<'_> {
             planner: self.planner.name().to_string(),
             planner_config: self.planner.config(),
             label: Some(self.row_name()).filter(|l| *l != self.planner.name()).map(str::to_string),
-            weights: manifest::weights_sha256(&self.planner.weights())?,
+            weights: crate::provenance::weights_sha256(&self.planner.weights())?,
             scenario: self.scenario.name().to_string(),
             seed: self.seeds.seed,
             split: self.seeds.split,
@@ -84,13 +85,13 @@ impl RunRequest<'_> {
             objects: self.objects_dir.display().to_string(),
             // --target-kind leaves one kind targetable (ObjectSource::load).
             target_kind: (!self.kinds.iter().all(|k| k.targetable)).then(|| self.kinds.iter().filter(|k| k.targetable).map(|k| k.name.clone()).collect::<Vec<_>>().join(",")),
-            object_files: manifest::object_files_sha256(self.kinds)?,
+            object_files: crate::provenance::object_files_sha256(self.kinds)?,
             camera: serde_json::to_value(self.camera)?,
             settle: serde_json::to_value(self.settle)?,
             exec: serde_json::to_value(self.exec)?,
             version: env!("CARGO_PKG_VERSION").to_string(),
-            commit: manifest::GIT_COMMIT.to_string(),
-            dirty: manifest::git_dirty(),
+            commit: crate::provenance::GIT_COMMIT.to_string(),
+            dirty: crate::provenance::git_dirty(),
             forced_resumes: Vec::new(),
             adopted_by: Vec::new(),
             merged_shards: Vec::new(),
@@ -102,7 +103,7 @@ impl RunRequest<'_> {
 /// planner's failure a `planner_error` row. Every row records the commit that computed it.
 fn trial_row(ctx: &TrialContext<'_>, i: u64) -> Result<(TrialRecord, Option<String>)> {
     let (mut rec, message) = trial_outcome(ctx, i)?;
-    rec.commit = Some(manifest::GIT_COMMIT.to_string());
+    rec.commit = Some(crate::provenance::GIT_COMMIT.to_string());
     Ok((rec, message))
 }
 
@@ -127,7 +128,7 @@ fn trial_outcome(ctx: &TrialContext<'_>, i: u64) -> Result<(TrialRecord, Option<
 /// A folder without run.json is a new run only when it holds nothing (its lock file aside):
 /// rows without a manifest could be any planner's.
 fn refuse_unless_empty(dir: &std::path::Path) -> Result<()> {
-    let found = super::folder_lock::contents_besides_lock(dir);
+    let found = crate::folder_lock::contents_besides_lock(dir);
     if found.is_empty() {
         return Ok(());
     }
@@ -165,7 +166,7 @@ pub fn run(req: &RunRequest<'_>) -> Result<SummaryRow> {
     if !manifest_path.exists() {
         refuse_unless_empty(&req.out)?;
     }
-    let _lock = super::folder_lock::FolderLock::acquire(&req.out, "run")?;
+    let _lock = crate::folder_lock::FolderLock::acquire(&req.out, "run")?;
     if !manifest_path.exists() {
         refuse_unless_empty(&req.out)?;
     }
@@ -339,7 +340,7 @@ mod tests {
         {
             let vm = candle_nn::VarMap::new();
             let cfg = N::Config::default();
-            N::build(crate::train::optim::SeededInit::var_builder(&vm, 3, &candle_core::Device::Cpu), &cfg).unwrap();
+            N::build(crate::nn::init::SeededInit::var_builder(&vm, 3, &candle_core::Device::Cpu), &cfg).unwrap();
             save::<N>(&vm, &cfg, &Provenance::default(), &dir.join(file)).unwrap();
         }
         std::fs::create_dir_all(dir).unwrap();
@@ -450,7 +451,7 @@ mod tests {
         assert_eq!(m["exec"]["t_lift"], 1.0);
         assert_eq!(m["settle"]["max_redrops"], 5);
         assert_eq!(m["weights"]["w.safetensors"].as_str().unwrap().len(), 64);
-        assert_eq!(m["commit"], manifest::GIT_COMMIT);
+        assert_eq!(m["commit"], crate::provenance::GIT_COMMIT);
         // Another execution config: refused, naming the field.
         let mut changed = request(&planner, &kinds, &out, 2, 1);
         changed.exec.t_lift = 0.8;
@@ -466,7 +467,7 @@ mod tests {
         assert_eq!(forced.len(), 1);
         assert_eq!(forced[0]["differences"], serde_json::json!(["exec.t_lift: folder has 1.0, command asks 0.8"]));
         assert_eq!(forced[0]["kept_trials"], 2);
-        assert_eq!(forced[0]["commit"], manifest::GIT_COMMIT);
+        assert_eq!(forced[0]["commit"], crate::provenance::GIT_COMMIT);
         assert!(forced[0]["at_utc"].as_str().unwrap().ends_with('Z'));
         assert!(m.get("adopted_by").is_none(), "the same commit with other settings adopts nothing");
         // The forced config is now the folder's: the same command resumes without force.
@@ -497,16 +498,16 @@ mod tests {
         forced.force_resume = true;
         run(&forced).unwrap();
         let m = run_json(&out);
-        assert_eq!(m["commit"], manifest::GIT_COMMIT);
+        assert_eq!(m["commit"], crate::provenance::GIT_COMMIT);
         let adopted = m["adopted_by"].as_array().expect("an adoption is recorded");
         assert_eq!(adopted.len(), 1);
-        assert_eq!((adopted[0]["from_commit"].as_str(), adopted[0]["commit"].as_str(), adopted[0]["kept_trials"].as_u64()), (Some(other.as_str()), Some(manifest::GIT_COMMIT), Some(2)));
+        assert_eq!((adopted[0]["from_commit"].as_str(), adopted[0]["commit"].as_str(), adopted[0]["kept_trials"].as_u64()), (Some(other.as_str()), Some(crate::provenance::GIT_COMMIT), Some(2)));
         assert!(adopted[0]["at_utc"].as_str().unwrap().ends_with('Z'));
         assert_eq!(m["forced_resumes"].as_array().unwrap().len(), 1, "and it is a forced resume too");
         // Each row names the commit that computed it: the two kept and the one added.
         let rows = read_trials(&out.join("trials.csv")).unwrap();
         assert_eq!(rows.len(), 3);
-        assert!(rows.iter().all(|r| r.commit.as_deref() == Some(manifest::GIT_COMMIT)), "{:?}", rows.iter().map(|r| r.commit.clone()).collect::<Vec<_>>());
+        assert!(rows.iter().all(|r| r.commit.as_deref() == Some(crate::provenance::GIT_COMMIT)), "{:?}", rows.iter().map(|r| r.commit.clone()).collect::<Vec<_>>());
         // The adoption is history: the same command resumes without force.
         run(&request(planner.as_ref(), &kinds, &out, 3, 1)).unwrap();
         let _ = std::fs::remove_dir_all(&out);

@@ -3,14 +3,16 @@
 //! the figure the paper's normal-constrained, shape-completion-assisted sampler is meant to
 //! raise. Writes candidates.csv (one row per candidate) and summary.csv (per sampler).
 use crate::objects::ObjectKind;
+use crate::outcome::Outcome;
 use crate::planner::sampling::{sample_all, SamplerKind, Sources};
 use crate::report::table::SummaryRow;
 use crate::rng;
 use crate::sim::camera::{self, CameraConfig};
-use crate::sim::execute::{ExecConfig, Outcome};
+use crate::sim::execute::ExecConfig;
 use crate::sim::rehearsal::Rehearsal;
 use crate::sim::scenario::Scenario;
-use crate::sim::scene::{Scene, SettleConfig, TABLE_HEIGHT};
+use crate::sim::scene::{Scene, SettleConfig};
+use crate::workspace::TABLE_HEIGHT;
 use anyhow::{anyhow, Context, Result};
 use rayon::prelude::*;
 use std::fmt::Write as _;

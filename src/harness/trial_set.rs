@@ -1,7 +1,7 @@
 //! Which trials a run covers: 0..n, or one shard's slice of them. Trial i belongs to shard
 //! (i mod N) + 1, so every shard gets an equal share of every (planner, scenario) pair and
 //! the slices of one suite are disjoint and cover it.
-use crate::dataset::Shard;
+use crate::shard::Shard;
 
 /// Trials `0..count` that belong to `shard`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

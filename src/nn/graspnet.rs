@@ -30,6 +30,9 @@ use candle_core::{DType, Device, Module, Result, Tensor};
 use candle_nn::{Linear, VarBuilder};
 use serde::{Deserialize, Serialize};
 
+/// Points of an object cloud for the 6gn networks (the public 6-DoF GraspNet size).
+pub const CLOUD_POINTS: usize = 1024;
+
 /// Weight of the KL term in the sampler's loss (the public default).
 pub const KL_WEIGHT: f64 = 0.01;
 /// Nats of KL per latent dimension (batch mean) the sampler's loss does not charge (free
@@ -504,7 +507,7 @@ mod tests {
     fn the_evaluator_overfits_a_tiny_batch() {
         let dev = Device::Cpu;
         let vm = VarMap::new();
-        let net = GraspEvaluator::new(crate::train::optim::SeededInit::var_builder(&vm, 1, &dev), &small()).unwrap();
+        let net = GraspEvaluator::new(crate::nn::init::SeededInit::var_builder(&vm, 1, &dev), &small()).unwrap();
         // Good grasps sit on the object, bad ones 8 cm beside it.
         let grasps: Vec<_> = (0..6).map(|i| down([if i % 2 == 0 { 0.0 } else { 0.08 }, 0.0, 0.0])).collect();
         let labels = Tensor::new(&[1f32, 0., 1., 0., 1., 0.], &dev).unwrap();
@@ -524,7 +527,7 @@ mod tests {
     fn the_sampler_overfits_a_tiny_batch_and_its_loss_ignores_the_finger_order() {
         let dev = Device::Cpu;
         let vm = VarMap::new();
-        let net = GraspVae::new(crate::train::optim::SeededInit::var_builder(&vm, 2, &dev), &small()).unwrap();
+        let net = GraspVae::new(crate::nn::init::SeededInit::var_builder(&vm, 2, &dev), &small()).unwrap();
         let grasps: Vec<_> = (0..4).map(|i| down([0.01 * i as f32, 0.0, 0.02])).collect();
         let xyz = points_tensor(&(0..4).map(|i| cloud(10 + i as u64)).collect::<Vec<_>>(), &dev).unwrap();
         let (r, t) = grasp_tensors(&grasps, &dev).unwrap();
@@ -549,7 +552,7 @@ mod tests {
         // sigma (0.14), so z was noise and the decoder learnt to ignore it.
         let dev = Device::Cpu;
         let vm = VarMap::new();
-        let net = GraspVae::new(crate::train::optim::SeededInit::var_builder(&vm, 1, &dev), &GraspNetConfig::default()).unwrap();
+        let net = GraspVae::new(crate::nn::init::SeededInit::var_builder(&vm, 1, &dev), &GraspNetConfig::default()).unwrap();
         let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(5);
         let pts: Vec<[f32; 3]> = (0..1024).map(|_| [rng.gen_range(-0.03..0.03), rng.gen_range(-0.02..0.02), rng.gen_range(-0.025..0.025)]).collect();
         let grasps: Vec<_> = (0..8)
@@ -599,7 +602,7 @@ mod tests {
         // the two apart (their posterior means differed by 3e-4).
         let dev = Device::Cpu;
         let vm = VarMap::new();
-        let net = GraspVae::new(crate::train::optim::SeededInit::var_builder(&vm, 3, &dev), &small()).unwrap();
+        let net = GraspVae::new(crate::nn::init::SeededInit::var_builder(&vm, 3, &dev), &small()).unwrap();
         let pts = cloud(40);
         let modes = [down([-0.015, 0.0, 0.03]), down([0.015, 0.0, 0.03])];
         let grasps: Vec<_> = (0..8).map(|i| modes[i % 2]).collect();
@@ -619,7 +622,7 @@ mod tests {
     fn refinement_keeps_the_best_of_each_trajectory_and_caps_the_steps() {
         let dev = Device::Cpu;
         let vm = VarMap::new();
-        let net = GraspEvaluator::new(crate::train::optim::SeededInit::var_builder(&vm, 5, &dev), &small()).unwrap();
+        let net = GraspEvaluator::new(crate::nn::init::SeededInit::var_builder(&vm, 5, &dev), &small()).unwrap();
         let xyz = points_tensor(&(0..3).map(|i| cloud(20 + i as u64)).collect::<Vec<_>>(), &dev).unwrap();
         let grasps: Vec<_> = (0..3).map(|i| down([0.02 * i as f32, -0.01, 0.01])).collect();
         let cfg = RefineConfig { steps: 5, max_translation_step: 0.01 };
@@ -642,8 +645,8 @@ mod tests {
     fn one_cloud_in_chunks_gives_what_one_batch_gives() {
         let dev = Device::Cpu;
         let (vm1, vm2) = (VarMap::new(), VarMap::new());
-        let vae = GraspVae::new(crate::train::optim::SeededInit::var_builder(&vm1, 6, &dev), &small()).unwrap();
-        let ev = GraspEvaluator::new(crate::train::optim::SeededInit::var_builder(&vm2, 7, &dev), &small()).unwrap();
+        let vae = GraspVae::new(crate::nn::init::SeededInit::var_builder(&vm1, 6, &dev), &small()).unwrap();
+        let ev = GraspEvaluator::new(crate::nn::init::SeededInit::var_builder(&vm2, 7, &dev), &small()).unwrap();
         let pts = cloud(30);
         let z = standard_normal(3, 7, 2).unwrap();
         let xyz = points_tensor(&vec![pts.clone(); 7], &dev).unwrap();

@@ -62,6 +62,7 @@ pub mod gcn;
 pub mod graph;
 pub mod graspnet;
 pub mod gsp;
+pub mod init;
 pub mod layers;
 pub mod nomsg;
 pub mod ops3d;

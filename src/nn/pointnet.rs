@@ -240,7 +240,7 @@ mod tests {
     fn one_level_equals_a_naive_loop() {
         let dev = Device::Cpu;
         let vm = VarMap::new();
-        let net = PointNet::new(crate::train::optim::SeededInit::var_builder(&vm, 2, &dev), &small()).unwrap();
+        let net = PointNet::new(crate::nn::init::SeededInit::var_builder(&vm, 2, &dev), &small()).unwrap();
         let clouds = vec![shape(0, 1), shape(1, 2)];
         let xyz = points_tensor(&clouds, &dev).unwrap();
         let feats = Tensor::ones((2, 64, 1), DType::F32, &dev).unwrap();
@@ -266,7 +266,7 @@ mod tests {
     fn overfits_a_tiny_batch_and_passes_gradients_to_the_points() {
         let dev = Device::Cpu;
         let vm = VarMap::new();
-        let vb = crate::train::optim::SeededInit::var_builder(&vm, 4, &dev);
+        let vb = crate::nn::init::SeededInit::var_builder(&vm, 4, &dev);
         let net = PointNet::new(vb.pp("pn"), &small()).unwrap();
         let head = crate::nn::layers::linear(vb.pp("head"), 32, 1).unwrap();
         let clouds: Vec<Vec<[f32; 3]>> = (0..8).map(|i| shape(i % 2, 10 + i as u64)).collect();

@@ -724,7 +724,7 @@ mod tests {
     fn autoencoder_loss_and_every_weight_gradient_equal_dense_autograd() {
         let dev = Device::Cpu;
         let vm = VarMap::new();
-        let ae = VoxelAutoencoder::new(crate::train::optim::SeededInit::var_builder(&vm, 11, &dev), &AutoencoderConfig::default()).unwrap();
+        let ae = VoxelAutoencoder::new(crate::nn::init::SeededInit::var_builder(&vm, 11, &dev), &AutoencoderConfig::default()).unwrap();
         // The dense reference in f64: the bias gradients are sums over every voxel.
         let vm64 = f64_copy(&vm);
         let ae64 = VoxelAutoencoder::new(VarBuilder::from_varmap(&vm64, DType::F64, &dev), &AutoencoderConfig::default()).unwrap();
@@ -739,7 +739,7 @@ mod tests {
     fn shape_completion_loss_gradients_and_logits_equal_dense_autograd() {
         let dev = Device::Cpu;
         let vm = VarMap::new();
-        let sc = ShapeCompletion::new(crate::train::optim::SeededInit::var_builder(&vm, 11, &dev), &ShapeCompletionConfig::default()).unwrap();
+        let sc = ShapeCompletion::new(crate::nn::init::SeededInit::var_builder(&vm, 11, &dev), &ShapeCompletionConfig::default()).unwrap();
         let partial = grids(41);
         // Complete grids: different shapes, one empty, one where the partial one is empty.
         let mut complete = grids(51);
@@ -767,7 +767,7 @@ mod tests {
         // The FC-output gradient is what reaches the encoder; check it directly (autoencoder).
         let dev = Device::Cpu;
         let vm = VarMap::new();
-        let ae = VoxelAutoencoder::new(crate::train::optim::SeededInit::var_builder(&vm, 11, &dev), &AutoencoderConfig::default()).unwrap();
+        let ae = VoxelAutoencoder::new(crate::nn::init::SeededInit::var_builder(&vm, 11, &dev), &AutoencoderConfig::default()).unwrap();
         let g = grids(61);
         let z = candle_core::Var::from_tensor(&Tensor::randn(0f32, 1.0, (g.len(), 128), &dev).unwrap()).unwrap();
         let dense = ops3d_bce(&ae.decode(z.as_tensor()).unwrap(), &g);

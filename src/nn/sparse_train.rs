@@ -104,7 +104,7 @@ mod tests {
     fn values_and_every_weight_gradient_equal_dense_autograd() {
         let dev = Device::Cpu;
         let vm = VarMap::new();
-        let trunk = ConvTrunk::new(crate::train::optim::SeededInit::var_builder(&vm, 11, &dev)).unwrap();
+        let trunk = ConvTrunk::new(crate::nn::init::SeededInit::var_builder(&vm, 11, &dev)).unwrap();
         let mut grids = random_grids(4, 0.04, 21);
         grids.push(SparseGrid::default()); // empty
         grids.push(SparseGrid { occupied: vec![0, 31, 32 * 32 * 32 - 1, (16 * 32 + 16) * 32 + 16] }); // corners, centre

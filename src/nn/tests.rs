@@ -224,7 +224,7 @@ fn gsp_and_autoencoder_sparse_paths_equal_dense_with_gradients() {
     let x = SparseGrid::batch_tensor(&grids, &dev()).unwrap();
     let y = labels(&[1., 0., 1.]);
     let vm = VarMap::new();
-    let gsp = Gsp::new(crate::train::optim::SeededInit::var_builder(&vm, 11, &dev()), &GspConfig::default()).unwrap();
+    let gsp = Gsp::new(crate::nn::init::SeededInit::var_builder(&vm, 11, &dev()), &GspConfig::default()).unwrap();
     let (dense, sparse) = (gsp.forward(&x).unwrap(), gsp.forward_sparse(&grids).unwrap());
     let diff = (&dense - &sparse).unwrap().abs().unwrap().max_all().unwrap().to_scalar::<f32>().unwrap();
     assert!(diff < 1e-4, "gsp logits differ by {diff}");
@@ -232,7 +232,7 @@ fn gsp_and_autoencoder_sparse_paths_equal_dense_with_gradients() {
     let gs = ops3d::bce_with_logits(&sparse, &y).unwrap().backward().unwrap();
     assert_grads_match(&vm, &gd, &gs, 1e-4);
     let vm = VarMap::new();
-    let ae = VoxelAutoencoder::new(crate::train::optim::SeededInit::var_builder(&vm, 11, &dev()), &AutoencoderConfig::default()).unwrap();
+    let ae = VoxelAutoencoder::new(crate::nn::init::SeededInit::var_builder(&vm, 11, &dev()), &AutoencoderConfig::default()).unwrap();
     let (dense, sparse) = (ae.loss(&x).unwrap(), ae.loss_sparse(&grids).unwrap());
     let (a, b) = (dense.to_scalar::<f32>().unwrap(), sparse.to_scalar::<f32>().unwrap());
     assert!((a - b).abs() < 1e-5, "autoencoder loss {a} vs {b}");

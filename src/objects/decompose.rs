@@ -143,8 +143,7 @@ fn write_cache(dir: &Path, parts: &[TriMesh], report: &DecompositionReport) -> R
     }
     // The report last: a cache is only read once it is whole.
     let json = serde_json::to_string_pretty(report).expect("a report serialises");
-    crate::report::write_atomic(&dir.join("decomposition.json"), (json + "\n").as_bytes())
-        .map_err(|e| ObjectError::Io { path: dir.join("decomposition.json"), source: std::io::Error::other(e.to_string()) })?;
+    crate::files::write_atomic(&dir.join("decomposition.json"), (json + "\n").as_bytes()).map_err(|source| ObjectError::Io { path: dir.join("decomposition.json"), source })?;
     Ok(())
 }
 

@@ -10,7 +10,7 @@
 //! pads' length, the height that a top grasp's fingers sweep above the object.
 //! Clutteredness = the number of scene voxels in the neighbourhood.
 use super::cloud::SceneClouds;
-use super::voxel::VOXEL_SIZE;
+use crate::voxel::VOXEL_SIZE;
 use serde::{Deserialize, Serialize};
 use std::collections::HashSet;
 

@@ -12,8 +12,8 @@
 //! [`GraphBatch`] holds many graphs in flat arrays (PyG-style): voxels are written once,
 //! straight into the batch's grid buffer.
 use super::cloud::SceneClouds;
-use super::voxel::{linear_index, voxel_of, GridFromWorld, CUBE_SIZE, GRID_VOXELS};
 use crate::grasp::Grasp;
+use crate::voxel::{linear_index, voxel_of, GridFromWorld, CUBE_SIZE, GRID_VOXELS};
 use nalgebra::Vector3;
 
 /// Many grasp graphs in flat arrays. Node and edge indices are global across the batch.
@@ -301,7 +301,7 @@ mod tests {
         let gr = b.graph(0);
         for i in 0..gr.num_nodes() {
             let cloud = clouds.iter().find(|c| c.instance == gr.instance(i)).unwrap();
-            let g = crate::perception::voxel::OccupancyGrid::from_world_points(grasp.pose, &cloud.points);
+            let g = crate::voxel::OccupancyGrid::from_world_points(grasp.pose, &cloud.points);
             let diff = gr.grid(i).iter().zip(&g.cells).filter(|(a, b)| a != b).count();
             assert_eq!(diff, 0, "node {i}: {diff} voxels differ ({} vs {} occupied)", gr.grid(i).iter().filter(|&&c| c != 0).count(), g.count());
         }

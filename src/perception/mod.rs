@@ -2,7 +2,6 @@
 //! simulator.
 //!
 //! - [`cloud`]: back-projection of masked depth, and instance clouds with bounds (once per scene).
-//! - [`voxel`]: 32^3 occupancy grids over a 0.2 m cube (index layout, frames, inverse).
 //! - [`graph`]: grasp graphs per candidate and a flat batch of them for the network.
 //! - [`tsdf`]: depth fusion into a truncated signed distance field over the workspace.
 //! - [`mesh`]: the TSDF's isosurface as a closed, outward-wound triangle mesh.
@@ -22,7 +21,6 @@ pub mod mesh;
 pub mod overlay;
 pub mod synthetic;
 pub mod tsdf;
-pub mod voxel;
 
 pub use cloud::{back_project, ObjectCloud, SceneClouds};
 pub use clutter::{clutteredness, least_cluttered, ClutterConfig, Clutteredness};
@@ -31,4 +29,3 @@ pub use exact::{ExactScene, Primitive};
 pub use graph::{GraphBatch, GraspGraph};
 pub use mesh::{MeshError, SceneMesh};
 pub use tsdf::{Tsdf, TsdfConfig};
-pub use voxel::{OccupancyGrid, CUBE_SIZE, GRID_N, GRID_VOXELS, VOXEL_SIZE};

@@ -2,11 +2,11 @@
 //! the camera image, and grasp-frame voxel grids as tiled slices. Only pixel buffers here
 //! (RGB8, row-major); writing files is `crate::imaging`'s job.
 use super::graph::GraspGraph;
-use super::voxel::{linear_index, GRID_N};
 use crate::grasp::hand::PartShape;
 use crate::grasp::{Grasp, HandGeometry};
 use crate::math::Pose;
 use crate::observation::Intrinsics;
+use crate::voxel::{linear_index, GRID_N};
 use nalgebra::{Point3, Vector3};
 
 /// A line segment in continuous pixel coordinates (x right, y down).

@@ -12,7 +12,7 @@ use crate::grasp::{Grasp, HandGeometry};
 use crate::nn::{bridge, Gsp, SparseEncoder};
 use crate::observation::Observation;
 use crate::perception::{clutteredness, least_cluttered, ClutterConfig, CollisionConfig, GraphBatch, SceneClouds, SceneCollider, SceneMesh, Tsdf, TsdfConfig};
-use crate::sim::scene::FOOTPRINT_CENTRE;
+use crate::workspace::FOOTPRINT_CENTRE;
 use anyhow::Result;
 use rand::Rng;
 use rand_chacha::ChaCha8Rng;

@@ -7,7 +7,8 @@
 use super::sampling::{round_robin, sample_all, SamplerKind, Sources};
 use super::spec::PlannerSpec;
 use super::{Candidate, Lap, PlanInput, Planner};
-use crate::sim::execute::{ExecConfig, Outcome};
+use crate::outcome::Outcome;
+use crate::sim::execute::ExecConfig;
 use crate::sim::rehearsal::Rehearsal;
 use anyhow::{anyhow, bail, Result};
 use rand::Rng;

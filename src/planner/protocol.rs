@@ -80,7 +80,7 @@ pub fn message(mut header: Value, arrays: &[NpyArray<'_>]) -> Vec<u8> {
 
 /// The harness's hello.
 pub fn hello(worker: usize) -> Vec<u8> {
-    message(json!({"type": "hello", "protocol": PROTOCOL, "harness": "clutterbench", "version": env!("CARGO_PKG_VERSION"), "commit": crate::harness::manifest::GIT_COMMIT, "worker": worker}), &[])
+    message(json!({"type": "hello", "protocol": PROTOCOL, "harness": "clutterbench", "version": env!("CARGO_PKG_VERSION"), "commit": crate::provenance::GIT_COMMIT, "worker": worker}), &[])
 }
 
 /// The harness's goodbye.

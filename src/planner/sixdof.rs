@@ -19,9 +19,9 @@
 use super::spec::{load_weights, PlannerSpec};
 use super::{scene_collider, Candidate, Lap, PlanInput, Planner};
 use crate::grasp::{opening_for, Grasp, HandGeometry, WidthFit, MAX_WIDTH};
+use crate::nn::graspnet::CLOUD_POINTS;
 use crate::nn::graspnet::{standard_normal, GraspArrays, GraspEvaluator, GraspVae, RefineConfig};
 use crate::perception::cloud::subsample_centred;
-use crate::train::examples::CLOUD_POINTS;
 use anyhow::{bail, Result};
 use nalgebra::{Isometry3, Matrix3, Point3, Rotation3, Translation3, UnitQuaternion};
 use rand::Rng;

@@ -3,10 +3,7 @@
 //! The runner can call [`write_all`] after every finished cell: each file is replaced by a
 //! rename, so a crash at any moment leaves either the previous complete table or the new
 //! complete table on disk, never a half-written one.
-use std::fs::{self, File, OpenOptions};
-use std::io::Write;
 use std::path::{Path, PathBuf};
-use std::sync::atomic::{AtomicU64, Ordering};
 
 use super::csv_export::CsvExporter;
 use super::latex::LatexExporter;
@@ -25,62 +22,13 @@ pub trait Exporter {
     fn render(&self, table: &ResultTable) -> Result<String, ReportError>;
 }
 
-/// Makes temporary names unique between threads of one process (the pid separates
-/// processes).
-static TEMP_COUNTER: AtomicU64 = AtomicU64::new(0);
-
-/// Writes `contents` to `path` atomically: into a temporary file in the same directory
-/// (a rename is only atomic within one file system), flushed to disk, then renamed over
-/// `path`. On error the temporary file is removed and `path` is untouched.
+/// [`crate::files::write_atomic`] with the file named in the error.
 ///
 /// # Errors
 /// [`ReportError::Io`] naming the file when creating, writing, syncing or renaming fails
 /// (e.g. the directory does not exist).
 pub fn write_atomic(path: &Path, contents: &[u8]) -> Result<(), ReportError> {
-    let io_err = |source| ReportError::Io { path: path.to_path_buf(), source };
-    let dir = match path.parent() {
-        Some(d) if !d.as_os_str().is_empty() => d,
-        _ => Path::new("."),
-    };
-    let name = path.file_name().ok_or_else(|| io_err(std::io::Error::other("path has no file name")))?;
-    let tmp = dir.join(format!(".{}.tmp-{}-{}", name.to_string_lossy(), std::process::id(), TEMP_COUNTER.fetch_add(1, Ordering::Relaxed)));
-    let attempt = || -> std::io::Result<()> {
-        let mut file = OpenOptions::new().write(true).create_new(true).open(&tmp)?;
-        file.write_all(contents)?;
-        file.sync_all()?;
-        drop(file);
-        fs::rename(&tmp, path)
-    };
-    if let Err(e) = attempt() {
-        let _ = fs::remove_file(&tmp);
-        return Err(io_err(e));
-    }
-    // Make the rename itself durable; a failure here does not undo the write, so it is
-    // not reported (some file systems cannot sync directories).
-    if let Ok(d) = File::open(dir) {
-        let _ = d.sync_all();
-    }
-    remove_stale_temporaries(dir, &name.to_string_lossy());
-    Ok(())
-}
-
-/// Removes the temporaries of `name` that writers killed mid-write left behind (kill -9
-/// between create and rename): those whose process no longer runs. Only where /proc tells
-/// which processes run; a temporary of a live process is never touched.
-fn remove_stale_temporaries(dir: &Path, name: &str) {
-    if !Path::new("/proc/self").exists() {
-        return;
-    }
-    let prefix = format!(".{name}.tmp-");
-    let Ok(entries) = fs::read_dir(dir) else { return };
-    for e in entries.flatten() {
-        let file = e.file_name();
-        let Some(rest) = file.to_str().and_then(|f| f.strip_prefix(&prefix)) else { continue };
-        let Some(pid) = rest.split('-').next().and_then(|p| p.parse::<u32>().ok()) else { continue };
-        if pid != std::process::id() && !Path::new(&format!("/proc/{pid}")).exists() {
-            let _ = fs::remove_file(e.path());
-        }
-    }
+    crate::files::write_atomic(path, contents).map_err(|source| ReportError::Io { path: path.to_path_buf(), source })
 }
 
 /// Renders `table` in every format (CSV, Markdown, LaTeX) and writes `dir/stem.csv`,
@@ -114,21 +62,15 @@ mod tests {
     use super::*;
     use crate::report::table::tests::sample_table;
 
-    /// A fresh, empty directory under the system temp dir, removed on drop.
-    struct TempDir(PathBuf);
+    use std::fs;
+
+    /// A fresh, empty directory, removed on drop (also when a test panics).
+    struct TempDir(PathBuf, #[allow(dead_code)] tempfile::TempDir);
 
     impl TempDir {
         fn new(label: &str) -> Self {
-            let dir = std::env::temp_dir().join(format!("clutterbench-report-{label}-{}-{}", std::process::id(), TEMP_COUNTER.fetch_add(1, Ordering::Relaxed)));
-            let _ = fs::remove_dir_all(&dir);
-            fs::create_dir_all(&dir).unwrap();
-            TempDir(dir)
-        }
-    }
-
-    impl Drop for TempDir {
-        fn drop(&mut self) {
-            let _ = fs::remove_dir_all(&self.0);
+            let t = tempfile::Builder::new().prefix(&format!("clutterbench-report-{label}-")).tempdir().unwrap();
+            TempDir(t.path().to_path_buf(), t)
         }
     }
 

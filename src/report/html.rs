@@ -5,7 +5,7 @@
 use super::figure::xml_escape;
 use super::pictures::{outcome_colour, TARGET_OUTLINE};
 use super::table::ResultTable;
-use crate::sim::execute::Outcome;
+use crate::outcome::Outcome;
 use std::fmt::Write as _;
 
 /// One trial shown in a gallery.

@@ -6,9 +6,11 @@ use super::raster::{text_width, Canvas};
 use crate::grasp::{Grasp, HandGeometry};
 use crate::math::Pose;
 use crate::observation::Intrinsics;
+use crate::outcome::Outcome;
 use crate::perception::overlay::hand_outline;
-use crate::sim::execute::Outcome;
-use crate::sim::scene::{FOOTPRINT_CENTRE, FOOTPRINT_HALF, TABLE_HEIGHT};
+use crate::workspace::FOOTPRINT_CENTRE;
+use crate::workspace::FOOTPRINT_HALF;
+use crate::workspace::TABLE_HEIGHT;
 use nalgebra::Point3;
 
 /// What the report keeps of a rendered scene.
@@ -178,7 +180,7 @@ mod tests {
     #[test]
     fn the_workspace_cut_keeps_the_aspect_and_the_pixels_where_they_project() {
         // The real camera: 1.05 m in front of the footprint, 0.62 m up, 42.5 degrees.
-        let intrinsics = crate::sim::camera::intrinsics_from_fovy(42.5, 640, 480);
+        let intrinsics = crate::observation::intrinsics_from_fovy(42.5, 640, 480);
         let world_from_camera = look_at(Point3::new(1.05, 0.0, 0.62), Point3::new(0.5, 0.0, 0.0));
         let rgb: Vec<u8> = (0..640 * 480).flat_map(|i| [(i % 640 / 3) as u8, (i / 640 / 2) as u8, 7]).collect();
         let full = View { intrinsics, world_from_camera, rgb, instance_mask: vec![-1; 640 * 480], targets: vec![], target_kind: String::new() };

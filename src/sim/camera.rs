@@ -5,6 +5,7 @@
 use super::depth_noise::DepthNoise;
 use super::world::Layout;
 use crate::math::{pose_from_pos_mat, Pose};
+use crate::observation::intrinsics_from_fovy;
 use crate::observation::{Intrinsics, Observation, NO_INSTANCE};
 use anyhow::{anyhow, Result};
 use mujoco_rs::prelude::*;
@@ -47,12 +48,6 @@ pub struct Frame {
     pub geom: Vec<i32>,
     /// Shaded colour image, RGB8 row-major.
     pub rgb: Vec<u8>,
-}
-
-/// Intrinsics from a vertical field of view and a resolution (square pixels, centred).
-pub fn intrinsics_from_fovy(fovy_deg: f64, width: usize, height: usize) -> Intrinsics {
-    let f = 0.5 * height as f64 / (0.5 * fovy_deg.to_radians()).tan();
-    Intrinsics { width, height, fx: f, fy: f, cx: 0.5 * width as f64, cy: 0.5 * height as f64 }
 }
 
 /// The camera's OpenCV-frame pose and intrinsics in the current state (`forward` done).

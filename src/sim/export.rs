@@ -2,10 +2,11 @@
 //! objects at rest), rgb.png, depth.png (16-bit mm), mask.png (16-bit, instance id + 1),
 //! mask_vis.png (false colour), and scene.json (objects, target, camera).
 use super::camera::{self, CameraConfig, Frame};
-use super::scene::{Scene, SettleStats, TABLE_HEIGHT};
+use super::scene::{Scene, SettleStats};
 use crate::imaging;
 use crate::math::{pos, quat_wxyz};
 use crate::observation::Intrinsics;
+use crate::workspace::TABLE_HEIGHT;
 use anyhow::{Context, Result};
 use serde::Serialize;
 use std::path::Path;

@@ -2,8 +2,8 @@
 //! for a planner): complete occupancy grids of objects at their rest poses.
 use super::scene::Scene;
 use crate::math::Pose;
-use crate::perception::voxel::{linear_index, voxel_centre, voxel_from_index, GRID_N};
-use crate::perception::OccupancyGrid;
+use crate::voxel::OccupancyGrid;
+use crate::voxel::{linear_index, voxel_centre, voxel_from_index, GRID_N};
 use anyhow::{anyhow, Result};
 use nalgebra::Point3;
 use parry3d::query::PointQuery;

@@ -8,6 +8,7 @@ use super::world::{Layout, FINGER_MAX, FINGER_SPEED, READY_Q};
 use crate::math::Pose;
 use crate::objects::ObjectKind;
 use crate::rng;
+use crate::workspace::{FOOTPRINT_CENTRE, FOOTPRINT_HALF, TABLE_HEIGHT, TABLE_X, TABLE_Y};
 use anyhow::{bail, Result};
 use mujoco_rs::prelude::*;
 use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3};
@@ -16,17 +17,6 @@ use rand::Rng;
 use serde::{Deserialize, Serialize};
 use std::sync::Arc;
 use std::time::Instant;
-
-/// Centre of the drop footprint on the table (world x, y), metres.
-pub const FOOTPRINT_CENTRE: [f64; 2] = [0.5, 0.0];
-/// Half side of the square drop footprint, metres (0.3 m x 0.3 m).
-pub const FOOTPRINT_HALF: f64 = 0.15;
-/// Table top height (world z), metres.
-pub const TABLE_HEIGHT: f64 = 0.0;
-/// The table's extent in x and y (an object outside it, or below its top, fell off).
-pub const TABLE_X: (f64, f64) = (-0.1, 1.0);
-/// See [`TABLE_X`].
-pub const TABLE_Y: (f64, f64) = (-0.6, 0.6);
 
 /// True when an object at world position `p` has left the table: outside its extent, or
 /// more than 3 cm below its top (fallen past the edge).

@@ -10,14 +10,15 @@ use crate::dataset::collect::rebuild;
 use crate::dataset::store::{self, ArrangementRecord, CandidateRecord, Manifest};
 use crate::grasp::Grasp;
 use crate::nn::bridge::sparse_grid as sparse;
+use crate::nn::graspnet::CLOUD_POINTS;
 use crate::nn::SparseGrid;
 use crate::objects::ObjectKind;
 use crate::observation::Observation;
 use crate::perception::cloud::{subsample_centred, SceneClouds};
 use crate::perception::graph::GraphBatch as PerceptionGraphs;
-use crate::perception::OccupancyGrid;
 use crate::sim::ground_truth::complete_grid;
 use crate::sim::scene::Scene;
+use crate::voxel::OccupancyGrid;
 use anyhow::{anyhow, bail, Context, Result};
 use nalgebra::{Isometry3, Quaternion, Translation3, UnitQuaternion};
 use rayon::prelude::*;
@@ -52,9 +53,6 @@ pub struct ObjectExample {
     /// Complete grid.
     pub complete: SparseGrid,
 }
-
-/// Points of an object cloud for the 6gn networks (the public 6-DoF GraspNet size).
-pub const CLOUD_POINTS: usize = 1024;
 
 /// One visible target instance's cloud for the 6gn networks: [`CLOUD_POINTS`] points drawn
 /// (seeded by the arrangement and the instance) from its observed cloud, centred on their mean.
@@ -128,7 +126,7 @@ impl DatasetFiles {
         let (manifest, mut arrangements, candidates) = store::read(dir)?;
         let want = serde_json::to_value(world)?;
         if manifest.world != want {
-            let diffs = crate::harness::manifest::differences(&manifest.world, &want);
+            let diffs = crate::provenance::differences(&manifest.world, &want);
             bail!("{} was collected with other world settings ({}); pass the camera flags it was collected with", dir.display(), diffs.join("; "));
         }
         if arrangements.is_empty() {
@@ -240,7 +238,8 @@ pub fn regenerate(files: &DatasetFiles, world: &World, blocks: &[ObjectKind], ne
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::dataset::{collect, CollectConfig, Shard};
+    use crate::dataset::{collect, CollectConfig};
+    use crate::shard::Shard;
     use crate::sim::camera::CameraConfig;
     use crate::sim::execute::ExecConfig;
     use crate::sim::scene::{test_kinds, SettleConfig};

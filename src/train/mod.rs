@@ -132,7 +132,7 @@ pub fn run(req: &TrainRequest<'_>) -> Result<TrainSummary> {
     }
     let dev = Device::Cpu;
     let varmap = VarMap::new();
-    let vb = optim::SeededInit::var_builder(&varmap, req.fit.seed, &dev);
+    let vb = crate::nn::init::SeededInit::var_builder(&varmap, req.fit.seed, &dev);
     let ckpt = Checkpoint::for_weights(&req.out);
     let progress = |r: &fit::CurveRow| {
         eprintln!(
@@ -316,7 +316,7 @@ fn save_with<N: Network>(varmap: &VarMap, cfg: &N::Config, req: &TrainRequest<'_
         validation,
         seed: req.fit.seed,
         command: req.command.clone(),
-        git_commit: format!("{}{}", crate::harness::manifest::GIT_COMMIT, if crate::harness::manifest::git_dirty() == Some(false) { "" } else { "+dirty" }),
+        git_commit: format!("{}{}", crate::provenance::GIT_COMMIT, if crate::provenance::git_dirty() == Some(false) { "" } else { "+dirty" }),
     };
     if let Some(dir) = req.out.parent().filter(|d| !d.as_os_str().is_empty()) {
         std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
@@ -333,7 +333,8 @@ pub fn default_weights(net: &str) -> PathBuf {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::dataset::{collect, CollectConfig, Shard};
+    use crate::dataset::{collect, CollectConfig};
+    use crate::shard::Shard;
     use crate::sim::camera::CameraConfig;
     use crate::sim::execute::ExecConfig;
     use crate::sim::scene::{test_kinds, SettleConfig};
@@ -443,7 +444,7 @@ mod tests {
         let cfg = FitConfig { epochs: 3, batch_size: 8, patience: 10, val_fraction: 0.3, ..Default::default() };
         let train = |epochs_first: Option<usize>, dir: &str| {
             let varmap = VarMap::new();
-            let net = Fcn::new(optim::SeededInit::var_builder(&varmap, 5, &Device::Cpu), &Default::default()).unwrap();
+            let net = Fcn::new(crate::nn::init::SeededInit::var_builder(&varmap, 5, &Device::Cpu), &Default::default()).unwrap();
             let task = tasks::GraphTask { net: &net, graphs: &graphs, features: &features };
             let ckpt = Checkpoint::for_weights(&tmp.join(dir).join("w.safetensors"));
             if let Some(e) = epochs_first {

@@ -140,7 +140,7 @@ impl Task for SamplerTask<'_> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::sim::execute::Outcome;
+    use crate::outcome::Outcome;
 
     #[test]
     fn attempts_become_object_frame_grasps_on_their_targets_cloud() {

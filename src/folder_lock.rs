@@ -60,7 +60,7 @@ impl FolderLock {
             Err(TryLockError::Error(e)) => return Err(e).with_context(|| format!("locking {}", path.display())),
         }
         let args: Vec<String> = std::env::args().collect();
-        let who = format!("PID {} on {}, `{what}` since {}: {}", std::process::id(), host(), crate::harness::manifest::utc_now(), args.join(" "));
+        let who = format!("PID {} on {}, `{what}` since {}: {}", std::process::id(), host(), crate::provenance::utc_now(), args.join(" "));
         file.set_len(0).and_then(|_| file.seek(SeekFrom::Start(0))).and_then(|_| file.write_all(who.as_bytes())).and_then(|_| file.flush()).with_context(|| format!("writing {}", path.display()))?;
         Ok(FolderLock { file, path })
     }
