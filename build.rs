@@ -7,7 +7,7 @@ use std::process::Command;
 /// What decides a run's results: the dirty flag looks at these, and they trigger a rerun.
 /// README and results/ are left out: writing a run into results/ must not make the next
 /// build "dirty".
-const CODE_PATHS: [&str; 10] = ["src", "tests", "benchmarks", "examples", "mjcf", "objects", "Cargo.toml", "Cargo.lock", "build.rs", ".cargo"];
+const CODE_PATHS: [&str; 11] = ["src", "crates", "tests", "benchmarks", "examples", "mjcf", "objects", "Cargo.toml", "Cargo.lock", "build.rs", ".cargo"];
 
 fn main() {
     println!("cargo:rerun-if-env-changed=MUJOCO_DYNAMIC_LINK_DIR");

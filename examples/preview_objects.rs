@@ -78,9 +78,6 @@ fn main() {
             render(&coll, rot, scale, &mut img, w, (views.len() + v) * S, r * S);
         }
     }
-    let f = std::fs::File::create(&out).unwrap();
-    let mut enc = png::Encoder::new(std::io::BufWriter::new(f), w as u32, h as u32);
-    enc.set_color(png::ColorType::Rgb);
-    enc.write_header().unwrap().write_image_data(&img).unwrap();
+    clutterbench::imaging::write_rgb(std::path::Path::new(&out), w, h, &img).unwrap();
     println!("wrote {out}");
 }

@@ -1,42 +1,34 @@
 //! clutterbench: a benchmark harness for target-driven 6-DoF grasping in dense clutter,
 //! reproducing G2N2 (Lou, Yang, Choi, ICRA 2022) on MuJoCo.
 //!
-//! Module map (one concern each):
-//! - [`math`]: poses, frames, small geometry helpers (nalgebra).
-//! - [`objects`]: the object library: mesh generator, URDF writer and loader.
-//! - [`sim`]: the only code that touches MuJoCo: world building, scenes, Panda control,
-//!   ray-cast camera, grasp execution.
-//! - [`observation`]: what a planner sees (depth, masks, clouds, target ids).
-//! - [`rng`]: seed derivation, so every scene and trial is reproducible from integers.
-//! - [`report`]: success-rate statistics (Wilson, Clopper-Pearson, McNemar) and table exports.
-//! - [`perception`]: grasp-frame voxel grids, grasp graphs, TSDF + mesh, parry collision
-//!   checks, clutteredness: planner-side geometry, no simulator.
-//! - [`grasp`]: `Grasp { pose, width }`, the hand geometry, grasp samplers.
-//! - [`planner`]: the `Planner` trait and every planner.
-//! - [`harness`]: trials, the resumable parallel runner, result files.
-//! - [`dataset`]: grasp data collection (labelled attempts on training clutter) and statistics.
-//! - [`nn`]: the networks (candle): 3D convolutions, autoencoder, shape completion, GSP, G2N2.
+//! The workspace's crates, bottom up (a crate uses only those above it in this list):
+//! - `clutterbench-geometry` ([`math`], [`rng`], [`imaging`], [`files`], [`workspace`],
+//!   [`outcome`], [`objects`], [`observation`], [`voxel`], [`grasp`], [`perception`]): the
+//!   world and a planner's view of it; no MuJoCo, no candle.
+//! - `clutterbench-report` ([`report`]): statistics, tables, the HTML report and its pictures.
+//! - `clutterbench-nn` ([`nn`]): the networks (candle).
+//! - `clutterbench-sim` ([`sim`]): the only code that touches MuJoCo.
+//! - this crate, bottom up: [`provenance`], [`folder_lock`], [`shard`] (what every result
+//!   folder records and how it is written and split); [`planner`] (the `Planner` trait and
+//!   every planner); [`dataset`] (grasp data collection); [`train`] (training and evaluation
+//!   of the networks); [`harness`] (trials, the resumable parallel runner, suites, result
+//!   files). [`alloc`] holds the binary's allocator settings. The git commit is stamped here
+//!   only, so a commit rebuilds this crate and nothing below it.
+//!
+//! The lower crates are re-exported under their module names, so `clutterbench::sim::scene`
+//! names the same thing as `clutterbench_sim::scene`.
 #![warn(missing_docs)]
+
+pub use ::nn;
+pub use ::report;
+pub use ::sim;
+pub use geometry::{files, grasp, imaging, math, objects, observation, outcome, perception, rng, voxel, workspace};
 
 pub mod alloc;
 pub mod dataset;
-pub mod files;
 pub mod folder_lock;
-pub mod grasp;
 pub mod harness;
-pub mod imaging;
-pub mod math;
-pub mod nn;
-pub mod objects;
-pub mod observation;
-pub mod outcome;
-pub mod perception;
 pub mod planner;
 pub mod provenance;
-pub mod report;
-pub mod rng;
 pub mod shard;
-pub mod sim;
 pub mod train;
-pub mod voxel;
-pub mod workspace;

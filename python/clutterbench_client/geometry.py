@@ -97,7 +97,7 @@ def backproject(depth, intrinsics, world_from_camera, mask: Optional[np.ndarray]
     with ``u`` the column and ``v`` the row: ``x = (u + pixel_offset - cx) / fx * z``,
     ``y = (v + pixel_offset - cy) / fy * z``. The default ``pixel_offset=0.5`` casts
     through the pixel's centre, as the harness does when it makes the ``cloud_<id>``
-    arrays (``Intrinsics::ray`` in src/observation.rs), so the points match those clouds
+    arrays (``Intrinsics::ray`` in crates/geometry/src/observation.rs), so the points match those clouds
     (to rounding); ``pixel_offset=0.0`` gives the textbook ``(u - cx) * z / fx``."""
     d = np.asarray(depth)
     if d.ndim != 2:
