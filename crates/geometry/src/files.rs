@@ -2,7 +2,7 @@
 //! killed at any moment leaves the previous complete file or the new one, never half of one.
 use std::fs::{self, File, OpenOptions};
 use std::io::Write;
-use std::path::Path;
+use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicU64, Ordering};
 
 /// Makes temporary names unique between threads of one process (the pid separates
@@ -59,4 +59,11 @@ fn remove_stale_temporaries(dir: &Path, name: &str) {
             let _ = fs::remove_file(e.path());
         }
     }
+}
+
+/// The checkout this build was compiled in (the workspace root, two folders above this
+/// crate): the data folders shipped with the code (objects/, mjcf/, weights/) are read from it.
+pub fn checkout_dir() -> PathBuf {
+    let crate_dir = Path::new(env!("CARGO_MANIFEST_DIR"));
+    crate_dir.parent().and_then(Path::parent).unwrap_or(crate_dir).to_path_buf()
 }

@@ -11,9 +11,9 @@ use std::path::{Path, PathBuf};
 /// Sections copied from fragments, in the order MuJoCo's own saved files use.
 const SECTIONS: [&str; 8] = ["default", "asset", "worldbody", "contact", "tendon", "equality", "actuator", "sensor"];
 
-/// The folder holding the MJCF fragments shipped with the crate.
+/// The folder holding the MJCF fragments shipped with the code (`mjcf/` of the checkout).
 pub fn mjcf_dir() -> PathBuf {
-    PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/mjcf"))
+    geometry::files::checkout_dir().join("mjcf")
 }
 
 /// Inner XML of each section of one MJCF fragment.

@@ -244,7 +244,7 @@ mod tests {
 
     #[test]
     fn default_matches_mjcf_panda() {
-        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("mjcf/panda.xml");
+        let path = crate::files::checkout_dir().join("mjcf/panda.xml");
         let from_file = HandGeometry::from_mjcf_file(&path).unwrap();
         let d = HandGeometry::default();
         assert_eq!(from_file.parts.len(), d.parts.len());

@@ -38,9 +38,9 @@ pub struct LoadOptions {
     pub exact_collision: bool,
 }
 
-/// The committed object library folder (`objects/` at the crate root).
+/// The committed object library folder (`objects/` of the checkout).
 pub fn library_dir() -> PathBuf {
-    PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/objects"))
+    crate::files::checkout_dir().join("objects")
 }
 
 fn pose_of(o: &urdf_rs::Pose) -> Pose {
