@@ -1,13 +1,17 @@
 //! Command-line interface: clap derive types and dispatch. No logic lives here beyond
-//! turning arguments into library calls.
+//! turning arguments into library calls. [`main`] is the whole `clutterbench` program, so a
+//! binary of your own can register planners first and then be the same tool
+//! (`examples/custom_planner.rs`).
+// Doc comments here are clap's help texts; flattened groups and the command enum have none.
+#![allow(missing_docs)]
+use crate::harness::object_source::ObjectSource;
+use crate::sim::camera::CameraConfig;
+use crate::sim::depth_noise::DepthNoise;
+use crate::sim::reflex::{ReflexConfig, ReflexThresholds};
+use crate::sim::scenario::Scenario;
+use crate::sim::scene::{Scene, SettleConfig};
 use anyhow::{bail, Context, Result};
 use clap::{Args, Parser, Subcommand};
-use clutterbench::harness::object_source::ObjectSource;
-use clutterbench::sim::camera::CameraConfig;
-use clutterbench::sim::depth_noise::DepthNoise;
-use clutterbench::sim::reflex::{ReflexConfig, ReflexThresholds};
-use clutterbench::sim::scenario::Scenario;
-use clutterbench::sim::scene::{Scene, SettleConfig};
 use std::path::PathBuf;
 
 /// Benchmark harness for target-driven 6-DoF grasping in dense clutter (MuJoCo).
@@ -36,11 +40,11 @@ pub struct ObjectArgs {
 
 impl ObjectArgs {
     fn source(&self) -> ObjectSource {
-        let load = clutterbench::objects::LoadOptions { exact_collision: self.exact_collision };
+        let load = crate::objects::LoadOptions { exact_collision: self.exact_collision };
         ObjectSource { root: self.objects.clone(), target_kind: self.target_kind.clone(), load }
     }
 
-    fn load(&self, scenario: Scenario) -> Result<Vec<clutterbench::objects::ObjectKind>> {
+    fn load(&self, scenario: Scenario) -> Result<Vec<crate::objects::ObjectKind>> {
         self.source().load(scenario)
     }
 }
@@ -120,12 +124,12 @@ pub struct TrainingWorldArgs {
 }
 
 impl TrainingWorldArgs {
-    fn blocks(&self) -> Result<Vec<clutterbench::objects::ObjectKind>> {
+    fn blocks(&self) -> Result<Vec<crate::objects::ObjectKind>> {
         self.objects.load(Scenario::BlockNormal)
     }
 
-    fn world(&self) -> clutterbench::dataset::arrangement::World {
-        clutterbench::dataset::arrangement::World { camera: self.camera.config(), settle: SettleConfig::default(), exec: Default::default() }
+    fn world(&self) -> crate::dataset::arrangement::World {
+        crate::dataset::arrangement::World { camera: self.camera.config(), settle: SettleConfig::default(), exec: Default::default() }
     }
 }
 
@@ -317,7 +321,7 @@ pub enum Command {
         /// Seed split: dev (debugging, tests, tuning) or test (published tables only; never
         /// tune on it).
         #[arg(long, default_value = "dev")]
-        split: clutterbench::harness::split::Split,
+        split: crate::harness::split::Split,
         /// Base seed S0 within the split.
         #[arg(long, default_value_t = 1)]
         seed: u64,
@@ -357,7 +361,7 @@ pub enum Command {
         scenario: Scenario,
         /// Seed split, as `run --split`.
         #[arg(long, default_value = "dev")]
-        split: clutterbench::harness::split::Split,
+        split: crate::harness::split::Split,
         /// Base seed, as `run --seed`.
         #[arg(long)]
         seed: u64,
@@ -588,33 +592,49 @@ fn parse_shares(s: &str, flag: &str) -> Result<Vec<(String, f64)>> {
 }
 
 /// The shape-completion weights at `path` and their record for a collection's manifest.
-fn load_completion(path: &std::path::Path) -> Result<(clutterbench::dataset::WeightsRef, clutterbench::nn::ShapeCompletion)> {
+fn load_completion(path: &std::path::Path) -> Result<(crate::dataset::WeightsRef, crate::nn::ShapeCompletion)> {
     if !path.exists() {
         bail!("--completion {}: no such file; train it with `clutterbench train shape-completion` (or `make weights`)", path.display());
     }
-    let (net, _) = clutterbench::nn::checkpoint::load_frozen::<clutterbench::nn::ShapeCompletion>(path, &candle_core::Device::Cpu)
+    let (net, _) = crate::nn::checkpoint::load_frozen::<crate::nn::ShapeCompletion>(path, &candle_core::Device::Cpu)
         .map_err(|e| anyhow::anyhow!("--completion {}: {e} (are these the weights of `clutterbench train shape-completion`?)", path.display()))?;
-    let sha256 = clutterbench::provenance::weights_sha256(&[path.to_path_buf()])?.into_values().next().unwrap_or_default();
-    Ok((clutterbench::dataset::WeightsRef { path: path.display().to_string(), sha256 }, net))
+    let sha256 = crate::provenance::weights_sha256(&[path.to_path_buf()])?.into_values().next().unwrap_or_default();
+    Ok((crate::dataset::WeightsRef { path: path.display().to_string(), sha256 }, net))
 }
 
 /// One line per (planner, scenario) summary.
-fn print_summaries(rows: &[clutterbench::report::SummaryRow]) {
+fn print_summaries(rows: &[crate::report::SummaryRow]) {
     for s in rows {
         println!("{} on {}: {}/{} successes = {:.1}% (95% Wilson CI {:.1}-{:.1})", s.planner, s.scenario, s.successes, s.trials, s.success_pct, s.ci95_low, s.ci95_high);
     }
 }
 
+/// The `clutterbench` program: parses the process's arguments, runs the command, prints the
+/// error chain and exits with status 1 on an error. Call [`crate::planner::register`] first
+/// to add planners of your own.
+pub fn main() {
+    crate::alloc::keep_freed_memory();
+    let cli = Cli::parse();
+    if let Err(err) = run(cli) {
+        eprintln!("error: {err}");
+        for cause in err.chain().skip(1) {
+            eprintln!("  caused by: {cause}");
+        }
+        std::process::exit(1);
+    }
+}
+
+/// Runs one parsed command.
 pub fn run(cli: Cli) -> Result<()> {
     match cli.command {
         Command::Collect { out, arrangements, attempts, seed, objects_per_scene, samplers, completion, no_shortcut, no_sleep, verify_shortcut, shard, jobs, world } => {
-            use clutterbench::dataset::{collect, CollectConfig};
-            use clutterbench::shard::Shard;
+            use crate::dataset::{collect, CollectConfig};
+            use crate::shard::Shard;
             let (min_objects, max_objects) = parse_range(&objects_per_scene, "--objects-per-scene")?;
             let samplers = parse_shares(&samplers, "--samplers")?;
             // The bootstrap sampler runs the trained shape completion; others need no network.
             let completion = match (samplers.iter().any(|s| s.0 == "normal_completed"), completion) {
-                (true, path) => Some(load_completion(&path.unwrap_or_else(|| clutterbench::planner::spec::committed_weights("shape-completion")))?),
+                (true, path) => Some(load_completion(&path.unwrap_or_else(|| crate::planner::spec::committed_weights("shape-completion")))?),
                 (false, Some(p)) => bail!("--completion {}: no sampler in --samplers uses it (add normal_completed=SHARE)", p.display()),
                 (false, None) => None,
             };
@@ -634,7 +654,7 @@ pub fn run(cli: Cli) -> Result<()> {
             // Each arrangement's training examples are cached as it finishes, so `train`
             // need not rebuild and settle it again.
             let (cache_dir, cache_world) = (out.clone(), world.clone());
-            let cache = move |scene: &_, obs: &_, record: &_, cands: &[_]| clutterbench::train::examples::cache_collected(&cache_dir, &cache_world, scene, obs, record, cands);
+            let cache = move |scene: &_, obs: &_, record: &_, cands: &[_]| crate::train::examples::cache_collected(&cache_dir, &cache_world, scene, obs, record, cands);
             let req = collect::CollectRequest {
                 config,
                 shard: Shard::parse_one_based(&shard)?,
@@ -667,7 +687,7 @@ pub fn run(cli: Cli) -> Result<()> {
             Ok(())
         }
         Command::Replay { run, trial, out, every, width } => {
-            use clutterbench::harness::replay;
+            use crate::harness::replay;
             let r = replay::replay(&replay::ReplayRequest { run_dir: run.clone(), trial, out: out.clone(), every: every as usize, width: width.map(|w| w as usize) })?;
             let videos = if r.videos.is_empty() { String::new() } else { format!(", {}", r.videos.join(", ")) };
             println!(
@@ -686,11 +706,11 @@ pub fn run(cli: Cli) -> Result<()> {
             Ok(())
         }
         Command::DatasetStats { dir } => {
-            clutterbench::dataset::stats::run(&dir)?;
+            crate::dataset::stats::run(&dir)?;
             Ok(())
         }
         Command::Train { net, data, out, report_dir, encoder, init, epochs, batch_size, lr, patience, val_fraction, seed, max_arrangements, max_examples, kl_warmup_steps, jobs, world } => {
-            use clutterbench::train;
+            use crate::train;
             let (blocks, world) = (world.blocks()?, world.world());
             if kl_warmup_steps > 0 && net != "6gn-sampler" {
                 bail!("--kl-warmup-steps: only 6gn-sampler has a KL term (training {net})");
@@ -729,7 +749,7 @@ pub fn run(cli: Cli) -> Result<()> {
             if let Some(row) = r.curve.last() {
                 println!("training speed: {:.0} samples/s (last epoch)", row.train_samples_per_s);
             }
-            let show = |m: &clutterbench::train::metrics::Metrics| {
+            let show = |m: &crate::train::metrics::Metrics| {
                 format!("AUC {} accuracy {:.3} precision {}", m.auc.map(|a| format!("{a:.3}")).unwrap_or("-".into()), m.accuracy, m.precision.map(|p| format!("{p:.3}")).unwrap_or("-".into()))
             };
             if let (Some(b), Some(u)) = (&r.best_metrics, &r.untrained_metrics) {
@@ -740,35 +760,35 @@ pub fn run(cli: Cli) -> Result<()> {
             Ok(())
         }
         Command::Evaluate { data, nets, encoder, weights_dir, val_fraction, dense_min_objects, out, jobs, world } => {
-            use clutterbench::train::evaluate;
+            use crate::train::evaluate;
             let (blocks, world) = (world.blocks()?, world.world());
             let nets = nets.split(',').map(|n| n.trim().to_string()).filter(|n| !n.is_empty()).map(|n| (n.clone(), weights_dir.join(format!("{n}.safetensors")))).collect();
-            let split_seed = clutterbench::train::fit::FitConfig::default().split_seed;
+            let split_seed = crate::train::fit::FitConfig::default().split_seed;
             let rows = evaluate::run(&evaluate::EvalRequest { data, nets, encoder, split_seed, val_fraction, dense_min_objects, jobs, blocks: &blocks, world })?;
             let text = evaluate::csv(&rows);
             print!("{text}");
             write_creating_parent(&out, &text)
         }
         Command::EvaluateSixDof { data, sampler, evaluator, val_fraction, samples, max_clouds, refine_clouds, out, jobs, world } => {
-            use clutterbench::train::sixdof_eval;
+            use crate::train::sixdof_eval;
             let (blocks, world) = (world.blocks()?, world.world());
-            let split_seed = clutterbench::train::fit::FitConfig::default().split_seed;
+            let split_seed = crate::train::fit::FitConfig::default().split_seed;
             let e = sixdof_eval::run(&sixdof_eval::SixDofEvalRequest { data, sampler, evaluator, split_seed, val_fraction, samples, max_clouds, refine_clouds, jobs, blocks: &blocks, world })?;
             let text = sixdof_eval::csv(&e);
             print!("{text}");
             write_creating_parent(&out, &text)
         }
         Command::Table { runs, out, name, order, allow_mixed_weights } => {
-            use clutterbench::harness::collect::{write_tables, TableNames, TableOptions};
-            clutterbench::harness::merge::refuse_unfinished(&runs)?;
+            use crate::harness::collect::{write_tables, TableNames, TableOptions};
+            crate::harness::merge::refuse_unfinished(&runs)?;
             for p in write_tables(&runs, &out, &TableNames::stem(&name), &TableOptions { order, allow_mixed_weights })? {
                 println!("wrote {}", p.display());
             }
             Ok(())
         }
         Command::Report { runs, out, per_cell, image_width, order, jobs, title, allow_mixed_weights } => {
-            use clutterbench::harness::report::{write_report, ReportOptions};
-            clutterbench::harness::merge::refuse_unfinished(&runs)?;
+            use crate::harness::report::{write_report, ReportOptions};
+            crate::harness::merge::refuse_unfinished(&runs)?;
             let options = ReportOptions { per_cell, image_width: image_width as usize, order, jobs, title, allow_mixed_weights };
             let s = write_report(&runs, &out, &options)?;
             for n in &s.notes {
@@ -778,23 +798,23 @@ pub fn run(cli: Cli) -> Result<()> {
             Ok(())
         }
         Command::GenObjects { out } => {
-            let kinds = clutterbench::objects::generate::write_library(&out)?;
+            let kinds = crate::objects::generate::write_library(&out)?;
             println!("wrote {} object kinds under {}", kinds.len(), out.display());
             Ok(())
         }
         Command::Inspect { scene: args, candidates } => {
             let scene = args.build()?;
-            let n = clutterbench::harness::inspect::inspect(&scene, &args.camera.config(), candidates as usize, &args.out)?;
+            let n = crate::harness::inspect::inspect(&scene, &args.camera.config(), candidates as usize, &args.out)?;
             println!("{n} candidates on the {} '{}' targets; wrote {}", scene.target_instances.len(), scene.target_kind_name(), args.out.display());
             Ok(())
         }
         Command::SampleQuality { scenario, scenes, seed, candidates, jobs, out, objects } => {
-            clutterbench::harness::sample_quality::run(scenario, &objects.load(scenario)?, scenes, seed, candidates as usize, jobs, &out)?;
+            crate::harness::sample_quality::run(scenario, &objects.load(scenario)?, scenes, seed, candidates as usize, jobs, &out)?;
             Ok(())
         }
-        Command::NnParityDump { out, seed } => clutterbench::nn::parity::dump(&out, seed),
+        Command::NnParityDump { out, seed } => crate::nn::parity::dump(&out, seed),
         Command::Compare { a, b } => {
-            let all = clutterbench::harness::compare::compare_planner_dirs(&a, &b).with_context(|| format!("comparing {} with {}", a.display(), b.display()))?;
+            let all = crate::harness::compare::compare_planner_dirs(&a, &b).with_context(|| format!("comparing {} with {}", a.display(), b.display()))?;
             let p = |p: f64| if p >= 1e-4 { format!("{p:.4}") } else { format!("{p:.2e}") };
             for (c, holm) in &all {
                 println!(
@@ -820,15 +840,15 @@ pub fn run(cli: Cli) -> Result<()> {
             Ok(())
         }
         Command::Planners => {
-            for (name, what) in clutterbench::planner::PLANNERS {
-                println!("{name:<10} {what}");
+            for e in crate::planner::registry::entries() {
+                println!("{:<10} {}", e.name, e.about);
             }
             Ok(())
         }
         Command::Suite { file, out, jobs, shard, force_resume, objects } => {
-            use clutterbench::harness::suite_run;
-            let suite = clutterbench::harness::suite::Suite::load(&file)?;
-            let shard = shard.as_deref().map(clutterbench::shard::Shard::parse_one_based).transpose()?.unwrap_or(clutterbench::shard::Shard::ALL);
+            use crate::harness::suite_run;
+            let suite = crate::harness::suite::Suite::load(&file)?;
+            let shard = shard.as_deref().map(crate::shard::Shard::parse_one_based).transpose()?.unwrap_or(crate::shard::Shard::ALL);
             let rows = suite_run::run(&suite_run::SuiteRequest { suite: &suite, out: out.clone(), jobs, shard, force_resume, objects: objects.source() })?;
             print_summaries(&rows);
             if shard.count > 1 {
@@ -839,34 +859,34 @@ pub fn run(cli: Cli) -> Result<()> {
             Ok(())
         }
         Command::Merge { shards, out } => {
-            let rows = clutterbench::harness::merge::merge(&shards, &out)?;
+            let rows = crate::harness::merge::merge(&shards, &out)?;
             print_summaries(&rows);
             println!("merged {} shards into {}; tables: {}", shards.len(), out.display(), out.join("table.md").display());
             Ok(())
         }
         Command::Run { planner, label, scenario, trials, split, seed, out, jobs, candidates, objects, camera, force_resume, save_candidates, reflex } => {
             let reflex = reflex.config()?;
-            let planner = clutterbench::planner::by_name(&planner)?;
+            let planner = crate::planner::by_name(&planner)?;
             let kinds = objects.load(scenario)?;
-            let req = clutterbench::harness::runner::RunRequest {
+            let req = crate::harness::runner::RunRequest {
                 planner: planner.as_ref(),
                 label,
                 scenario,
-                trials: clutterbench::harness::trial_set::TrialSet::all(trials),
-                seeds: clutterbench::harness::split::TrialSeeds { split, seed },
+                trials: crate::harness::trial_set::TrialSet::all(trials),
+                seeds: crate::harness::split::TrialSeeds { split, seed },
                 out: out.clone(),
                 jobs,
-                plan: clutterbench::planner::PlanConfig { candidates_per_instance: candidates as usize },
+                plan: crate::planner::PlanConfig { candidates_per_instance: candidates as usize },
                 camera: camera.config(),
                 settle: SettleConfig::default(),
-                exec: clutterbench::sim::execute::ExecConfig { reflex, ..Default::default() },
+                exec: crate::sim::execute::ExecConfig { reflex, ..Default::default() },
                 kinds: &kinds,
                 objects_dir: objects.source().manifest_dir(scenario),
                 force_resume,
                 save_candidates,
                 scenes: None,
             };
-            let s = clutterbench::harness::runner::run(&req)?;
+            let s = crate::harness::runner::run(&req)?;
             println!(
                 "{} on {}: {}/{} successes = {:.1}% (95% Wilson CI {:.1}-{:.1}), mean plan {:.0} ms; results in {}",
                 s.planner,
@@ -899,23 +919,23 @@ pub fn run(cli: Cli) -> Result<()> {
             Ok(())
         }
         Command::Observe { scenario, split, seed, trial, candidates, out, objects, camera } => {
-            use clutterbench::planner::{protocol, TrialInfo};
-            let scene_seed = clutterbench::harness::split::TrialSeeds { split, seed }.trial(scenario, trial);
+            use crate::planner::{protocol, TrialInfo};
+            let scene_seed = crate::harness::split::TrialSeeds { split, seed }.trial(scenario, trial);
             let scene = Scene::build(scenario, scene_seed, objects.load(scenario)?, &SettleConfig::default())?;
-            let mut rehearsal = clutterbench::sim::rehearsal::Rehearsal::new(&scene, Default::default())?;
+            let mut rehearsal = crate::sim::rehearsal::Rehearsal::new(&scene, Default::default())?;
             let (_, obs) = scene.observe(rehearsal.data_mut(), &camera.config())?;
             let info = TrialInfo { scenario: scenario.name(), index: trial, seed: scene_seed };
             let bytes = protocol::plan_message(&obs, &info, candidates);
             std::fs::create_dir_all(&out).with_context(|| format!("creating {}", out.display()))?;
             let path = out.join("observation.msg");
-            clutterbench::report::write_atomic(&path, &bytes)?;
+            crate::report::write_atomic(&path, &bytes)?;
             eprintln!("{scenario} trial {trial} (seed {scene_seed}): {} targets, {} instances seen; wrote {} ({} bytes)", obs.target_instances.len(), obs.clouds.len(), path.display(), bytes.len());
             Ok(())
         }
         Command::Scene(args) => {
             let scene = args.build()?;
             let (scenario, out) = (args.scenario, &args.out);
-            let rec = clutterbench::sim::export::write_scene_dir(&scene, &args.camera.config(), out)?;
+            let rec = crate::sim::export::write_scene_dir(&scene, &args.camera.config(), out)?;
             eprintln!(
                 "{}: {} objects, target '{}' ({} instances), settled in {:.2} s simulated ({} re-drops), build {:.3} s + settle {:.3} s wall; wrote {}",
                 scenario,
@@ -938,5 +958,5 @@ fn write_creating_parent(out: &std::path::Path, text: &str) -> Result<()> {
     if let Some(dir) = out.parent().filter(|d| !d.as_os_str().is_empty()) {
         std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
     }
-    Ok(clutterbench::report::write_atomic(out, text.as_bytes())?)
+    Ok(crate::report::write_atomic(out, text.as_bytes())?)
 }

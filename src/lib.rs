@@ -12,7 +12,7 @@
 //!   folder records and how it is written and split); [`planner`] (the `Planner` trait and
 //!   every planner); [`dataset`] (grasp data collection); [`train`] (training and evaluation
 //!   of the networks); [`harness`] (trials, the resumable parallel runner, suites, result
-//!   files). [`alloc`] holds the binary's allocator settings. The git commit is stamped here
+//!   files); [`cli`] (the command line). [`alloc`] holds the binary's allocator settings. The git commit is stamped here
 //!   only, so a commit rebuilds this crate and nothing below it.
 //!
 //! The lower crates are re-exported under their module names, so `clutterbench::sim::scene`
@@ -25,6 +25,7 @@ pub use ::sim;
 pub use geometry::{files, grasp, imaging, math, objects, observation, outcome, perception, rng, voxel, workspace};
 
 pub mod alloc;
+pub mod cli;
 pub mod dataset;
 pub mod folder_lock;
 pub mod harness;

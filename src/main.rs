@@ -1,17 +1,4 @@
-//! The `clutterbench` command: parse, run, print the error chain and set the exit code.
-use clap::Parser;
-
+//! The `clutterbench` command: everything is in [`clutterbench::cli`].
 fn main() {
-    clutterbench::alloc::keep_freed_memory();
-    let cli = clutterbench_cli::Cli::parse();
-    if let Err(err) = clutterbench_cli::run(cli) {
-        eprintln!("error: {err}");
-        for cause in err.chain().skip(1) {
-            eprintln!("  caused by: {cause}");
-        }
-        std::process::exit(1);
-    }
+    clutterbench::cli::main();
 }
-
-#[path = "cli.rs"]
-mod clutterbench_cli;

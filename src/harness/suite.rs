@@ -123,9 +123,8 @@ impl Suite {
         }
         for p in raw.planners.get_ref() {
             let spec = PlannerSpec::parse(p.spec.get_ref()).map_err(|e| at(p.spec.span(), format!("planner '{}': {e}", p.spec.get_ref())))?;
-            if !planner::PLANNERS.iter().any(|(name, _)| *name == spec.name) {
-                let known: Vec<&str> = planner::PLANNERS.iter().map(|p| p.0).collect();
-                return Err(at(p.spec.span(), format!("unknown planner '{}'; known: {}", spec.name, known.join(", "))));
+            if planner::registry::find(&spec.name).is_none() {
+                return Err(at(p.spec.span(), format!("unknown planner '{}'; known: {}", spec.name, planner::registry::known_names())));
             }
             let (label, span) = match &p.label {
                 Some(l) => (l.get_ref().clone(), l.span()),

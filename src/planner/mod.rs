@@ -25,6 +25,7 @@ mod gsp;
 mod oracle;
 pub mod protocol;
 mod random;
+pub mod registry;
 pub mod sampling;
 mod sixdof;
 pub mod spec;
@@ -35,6 +36,7 @@ pub use gsp::{collision_free_first, scene_collider, GspPlanner};
 pub use oracle::OraclePlanner;
 pub use protocol::TrialInfo;
 pub use random::RandomPlanner;
+pub use registry::{register, PlannerEntry};
 pub use sixdof::SixDofPlanner;
 pub use spec::PlannerSpec;
 
@@ -170,36 +172,13 @@ pub trait Planner: Send + Sync {
     fn set_output_dir(&self, _dir: &std::path::Path) {}
 }
 
-/// Every planner: (name, one-line description).
-pub const PLANNERS: [(&str, &str); 11] = [
-    ("random", "floor: uniform (GSP-sampler) 6-DoF candidates on the target clouds, one picked at random"),
-    ("oracle", "ceiling: every sampler's candidates rehearsed in a copy of the simulation (PRIVILEGED)"),
-    ("gsp", "GSP: uniform candidates, GSP score of the target's grasp-frame grid, best collision-free first"),
-    ("gsp-as", "GSP+AS: the least cluttered target instance (analytic search), then gsp on it"),
-    ("g2n2", "G2N2: shape-completion sampling, grasp graphs of target and neighbours, GENConv scores"),
-    ("g2n2-nosc", "ablation noSC: g2n2 with the uniform sampler instead of shape completion"),
-    ("g2n2-nomsg", "ablation noMsg: g2n2 with message passing switched off"),
-    ("g2n2-fcn", "ablation FCN: g2n2 with fully connected layers instead of the graph network"),
-    ("g2n2-gcn", "ablation GCN: g2n2 with GCN layers instead of GENConv"),
-    ("6gn", "6-DoF GraspNet-style: VAE samples on the target cloud, evaluator refinement, best collision-free first"),
-    ("external", "any planner in another process: external:cmd=COMMAND[,timeout=SECONDS,name=LABEL] (docs/planner-protocol.md)"),
-];
-
-/// Builds a planner from a spec, `NAME[:KEY=VALUE,...]` (see [`spec`]): learned planners
-/// load `weights/<net>.safetensors` unless an option names other weights.
+/// Builds a planner from a spec, `NAME[:KEY=VALUE,...]` (see [`spec`]), through the
+/// [`registry`]: learned planners load `weights/<net>.safetensors` unless an option names
+/// other weights.
 pub fn by_name(spec: &str) -> Result<Box<dyn Planner>> {
     let spec = PlannerSpec::parse(spec)?;
-    Ok(match spec.name.as_str() {
-        "random" => {
-            spec.only(&[])?;
-            Box::new(RandomPlanner)
-        }
-        "oracle" => Box::new(OraclePlanner::from_spec(&spec)?),
-        "gsp" => Box::new(GspPlanner::from_spec(&spec, false)?),
-        "gsp-as" => Box::new(GspPlanner::from_spec(&spec, true)?),
-        n if G2N2Planner::NAMES.contains(&n) => Box::new(G2N2Planner::from_spec(&spec)?),
-        "6gn" => Box::new(SixDofPlanner::from_spec(&spec)?),
-        "external" => Box::new(ExternalPlanner::from_spec(&spec)?),
-        name => bail!("unknown planner '{name}' (--planner); known: {}", PLANNERS.iter().map(|p| p.0).collect::<Vec<_>>().join(", ")),
-    })
+    match registry::find(&spec.name) {
+        Some(entry) => (entry.build)(&spec),
+        None => bail!("unknown planner '{}' (--planner); known: {}", spec.name, registry::known_names()),
+    }
 }
