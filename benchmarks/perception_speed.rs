@@ -10,7 +10,7 @@ use clutterbench::grasp::{Grasp, HandGeometry, NormalSampler, NormalSamplerConfi
 use clutterbench::math::Pose;
 use clutterbench::observation::{Intrinsics, Observation};
 use clutterbench::perception::synthetic::{look_at, render_spheres};
-use clutterbench::perception::{back_project, clutteredness, ClutterConfig, CollisionConfig, ExactScene, GraphBatch, Primitive, SceneClouds, SceneCollider, SceneMesh, Tsdf, TsdfConfig};
+use clutterbench::perception::{back_project, clutteredness, ClutterConfig, CollisionConfig, ExactScene, GraspGraphs, Primitive, SceneClouds, SceneCollider, SceneMesh, Tsdf, TsdfConfig};
 use clutterbench::voxel::OccupancyGrid;
 use clutterbench::voxel::GRID_VOXELS;
 use clutterbench::voxel::{linear_index, voxel_centre, voxel_from_index};
@@ -117,7 +117,7 @@ fn timings(rows: &mut Rows) {
 
     let (t_sc, _) = median(9, || SceneClouds::from_observation(&obs).objects.len());
     rows.time("scene cloud bounds (once per scene)", t_sc * 1e3, "ms");
-    let (t_g, batch) = median(5, || GraphBatch::build(&sc, &cands));
+    let (t_g, batch) = median(5, || GraspGraphs::build(&sc, &cands));
     rows.time(&format!("grasp graph, per candidate ({} cands, {:.1} nodes avg)", cands.len(), batch.num_nodes() as f64 / batch.len() as f64), t_g / cands.len() as f64 * 1e6, "us");
 
     let cfg = TsdfConfig::over_table(0.5, 0.0, 0.0);

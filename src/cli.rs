@@ -779,7 +779,7 @@ pub fn run(cli: Cli) -> Result<()> {
             write_creating_parent(&out, &text)
         }
         Command::Table { runs, out, name, order, allow_mixed_weights } => {
-            use crate::harness::collect::{write_tables, TableNames, TableOptions};
+            use crate::harness::tables::{write_tables, TableNames, TableOptions};
             crate::harness::merge::refuse_unfinished(&runs)?;
             for p in write_tables(&runs, &out, &TableNames::stem(&name), &TableOptions { order, allow_mixed_weights })? {
                 println!("wrote {}", p.display());
@@ -787,7 +787,7 @@ pub fn run(cli: Cli) -> Result<()> {
             Ok(())
         }
         Command::Report { runs, out, per_cell, image_width, order, jobs, title, allow_mixed_weights } => {
-            use crate::harness::report::{write_report, ReportOptions};
+            use crate::harness::report_page::{write_report, ReportOptions};
             crate::harness::merge::refuse_unfinished(&runs)?;
             let options = ReportOptions { per_cell, image_width: image_width as usize, order, jobs, title, allow_mixed_weights };
             let s = write_report(&runs, &out, &options)?;

@@ -118,7 +118,7 @@ pub struct CandidateRecord {
 
 /// What the manifest records.
 #[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
-pub struct Manifest {
+pub struct DatasetManifest {
     /// Collection settings.
     pub collect: CollectConfig,
     /// World settings (camera, settling, execution), as JSON.
@@ -176,10 +176,10 @@ fn complete_lines(path: &Path) -> Result<String> {
 }
 
 /// Reads a dataset folder (read only).
-pub fn read(dir: &Path) -> Result<(Manifest, Vec<ArrangementRecord>, Vec<CandidateRecord>)> {
+pub fn read(dir: &Path) -> Result<(DatasetManifest, Vec<ArrangementRecord>, Vec<CandidateRecord>)> {
     let mpath = dir.join("manifest.json");
     let text = std::fs::read_to_string(&mpath).with_context(|| format!("{} is not a dataset folder (no manifest.json)", dir.display()))?;
-    let manifest: Manifest = serde_json::from_str(&text).with_context(|| format!("{} is not a clutterbench dataset manifest", mpath.display()))?;
+    let manifest: DatasetManifest = serde_json::from_str(&text).with_context(|| format!("{} is not a clutterbench dataset manifest", mpath.display()))?;
     let apath = dir.join("arrangements.jsonl");
     let mut arrangements = Vec::new();
     let mut seen = BTreeSet::new();
@@ -217,7 +217,7 @@ impl Dataset {
         use crate::provenance::git_dirty;
         use crate::provenance::GIT_COMMIT;
         let this_code = format!("{GIT_COMMIT}{}", if git_dirty() == Some(false) { "" } else { "+dirty" });
-        let mut want = Manifest {
+        let mut want = DatasetManifest {
             collect: collect.clone(),
             world: serde_json::to_value(world)?,
             version: env!("CARGO_PKG_VERSION").to_string(),
@@ -226,7 +226,7 @@ impl Dataset {
         };
         let mpath = dir.join("manifest.json");
         if mpath.exists() {
-            let have: Manifest = serde_json::from_str(&std::fs::read_to_string(&mpath)?).with_context(|| format!("{} is not a clutterbench dataset manifest", mpath.display()))?;
+            let have: DatasetManifest = serde_json::from_str(&std::fs::read_to_string(&mpath)?).with_context(|| format!("{} is not a clutterbench dataset manifest", mpath.display()))?;
             // The arrangement count may grow: it only says how many to collect.
             let mut same = have.clone();
             same.collect.arrangements = want.collect.arrangements;

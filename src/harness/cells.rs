@@ -82,7 +82,7 @@ impl Cell {
 /// planner order (`order` first, others by name).
 pub fn read_runs(root: &Path, order: &[String]) -> Result<Vec<Vec<TrialRecord>>> {
     let mut runs = Vec::new();
-    for summary in super::collect::find_summaries(root)? {
+    for summary in super::tables::find_summaries(root)? {
         let trials = summary.with_file_name("trials.csv");
         let rows = read_trials(&trials)?;
         if !rows.is_empty() {

@@ -5,7 +5,7 @@ use crate::grasp::{Grasp, HandGeometry};
 use crate::imaging;
 use crate::math::{pos, quat_wxyz};
 use crate::perception::overlay;
-use crate::perception::{GraphBatch, SceneClouds};
+use crate::perception::{GraspGraphs, SceneClouds};
 use crate::planner::sampling::{sample_all, SamplerKind, Sources};
 use crate::rng;
 use crate::sim::camera::CameraConfig;
@@ -33,7 +33,7 @@ pub fn inspect(scene: &Scene, cam: &CameraConfig, k: usize, dir: &Path) -> Resul
     let clouds = SceneClouds::from_observation(&obs);
     let t = Instant::now();
     let pairs: Vec<(Grasp, usize)> = candidates.iter().map(|(_, i, g)| (*g, *i)).collect();
-    let all_graphs = GraphBatch::build(&clouds, &pairs);
+    let all_graphs = GraspGraphs::build(&clouds, &pairs);
     let graph_us = t.elapsed().as_secs_f64() * 1e6 / candidates.len().max(1) as f64;
     eprintln!(
         "timing: TSDF + surface nets + parry mesh {reconstruct_ms:.1} ms; collision test {collide_us:.0} us/candidate ({free} of {} free); \
@@ -92,7 +92,7 @@ pub fn inspect(scene: &Scene, cam: &CameraConfig, k: usize, dir: &Path) -> Resul
         let mut one = frame.rgb.clone();
         overlay::draw_segments(&mut one, w, h, &overlay::hand_outline(&frame.intrinsics, &frame.world_from_camera, &hand, g), [255, 255, 0]);
         imaging::write_rgb(&dir.join("candidate0_hand.png"), w, h, &one)?;
-        let batch = GraphBatch::build(&clouds, &[(*g, *inst)]);
+        let batch = GraspGraphs::build(&clouds, &[(*g, *inst)]);
         let (gw, gh, slices) = overlay::graph_slices(&batch.graph(0), 4);
         imaging::write_rgb(&dir.join("grid_slices.png"), gw, gh, &slices)?;
     }

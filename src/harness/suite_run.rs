@@ -8,11 +8,11 @@
 //!
 //! Every planner is built (its weights loaded) and every object set read before the first
 //! trial, so a mistake fails in seconds, not hours. Rerunning resumes, pair by pair.
-use super::collect::{write_tables, TableNames, TableOptions};
 use super::object_source::ObjectSource;
 use super::runner::{self, RunRequest};
 use super::scene_cache::SceneCache;
 use super::suite::Suite;
+use super::tables::{write_tables, TableNames, TableOptions};
 use super::trial_set::TrialSet;
 use crate::planner::PlanConfig;
 use crate::report::table::SummaryRow;
@@ -69,12 +69,12 @@ pub fn write_suite_tables(dir: &Path, suite: &Suite) -> Result<Vec<PathBuf>> {
 }
 
 /// A whole suite's outputs: its tables ([`write_suite_tables`]) and the page to browse,
-/// DIR/index.html with its charts and galleries ([`super::report::write_report`]).
+/// DIR/index.html with its charts and galleries ([`super::report_page::write_report`]).
 pub fn write_suite_outputs(dir: &Path, suite: &Suite, jobs: usize) -> Result<()> {
     write_suite_tables(dir, suite)?;
     let name = suite.path.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default();
-    let options = super::report::ReportOptions { order: suite.labels(), jobs: jobs.max(1), title: format!("clutterbench suite {name}"), ..Default::default() };
-    let summary = super::report::write_report(&dir.join("runs"), dir, &options)?;
+    let options = super::report_page::ReportOptions { order: suite.labels(), jobs: jobs.max(1), title: format!("clutterbench suite {name}"), ..Default::default() };
+    let summary = super::report_page::write_report(&dir.join("runs"), dir, &options)?;
     for n in &summary.notes {
         eprintln!("report: not shown: {n}");
     }

@@ -17,7 +17,7 @@ use crate::grasp::Grasp;
 use crate::nn::checkpoint::Network;
 use crate::nn::{bridge, Fcn, Gcn, GraphScorer, NoMsg, ShapeCompletion, SparseEncoder, VoxelAutoencoder, G2N2};
 use crate::observation::Observation;
-use crate::perception::{GraphBatch, SceneClouds};
+use crate::perception::{GraspGraphs, SceneClouds};
 use anyhow::{bail, Result};
 use rand::Rng;
 use rand_chacha::ChaCha8Rng;
@@ -136,7 +136,7 @@ impl Planner for G2N2Planner {
         let mut scores = Vec::with_capacity(pairs.len());
         let mut start = 0;
         while start < pairs.len() {
-            let graphs = GraphBatch::build_until(&clouds, &pairs[start..(start + SCORE_CHUNK).min(pairs.len())], EDGE_BUDGET);
+            let graphs = GraspGraphs::build_until(&clouds, &pairs[start..(start + SCORE_CHUNK).min(pairs.len())], EDGE_BUDGET);
             start += graphs.len();
             lap.lap(&mut times.graphs);
             scores.extend(self.scorer.as_dyn().score_graphs(&bridge::encode_graphs(&self.encoder, &graphs)?)?);
@@ -179,7 +179,7 @@ mod tests {
         assert!(ranked.len() > SCORE_CHUNK, "{} candidates: too few to span two chunks", ranked.len());
         assert!(times.completion > 0.0 && times.network > 0.0 && times.sampling > 0.0, "{times:?}");
         let pairs: Vec<(Grasp, usize)> = ranked.iter().map(|c| (Grasp { pose: c.pose, width: c.width }, c.instance)).collect();
-        let graphs = GraphBatch::build(&SceneClouds::from_observation(&obs), &pairs);
+        let graphs = GraspGraphs::build(&SceneClouds::from_observation(&obs), &pairs);
         let again = planner.scorer.as_dyn().score_graphs(&bridge::encode_graphs(&planner.encoder, &graphs).unwrap()).unwrap();
         for (c, s) in ranked.iter().zip(&again) {
             assert_eq!(c.score, *s as f64, "planner vs network");

@@ -11,7 +11,7 @@ use super::{Candidate, Lap, PlanInput, Planner};
 use crate::grasp::{Grasp, HandGeometry};
 use crate::nn::{bridge, Gsp, SparseEncoder};
 use crate::observation::Observation;
-use crate::perception::{clutteredness, least_cluttered, ClutterConfig, CollisionConfig, GraphBatch, SceneClouds, SceneCollider, SceneMesh, Tsdf, TsdfConfig};
+use crate::perception::{clutteredness, least_cluttered, ClutterConfig, CollisionConfig, GraspGraphs, SceneClouds, SceneCollider, SceneMesh, Tsdf, TsdfConfig};
 use crate::workspace::FOOTPRINT_CENTRE;
 use anyhow::Result;
 use rand::Rng;
@@ -78,7 +78,7 @@ impl Planner for GspPlanner {
         if pairs.is_empty() {
             return Ok(Vec::new());
         }
-        let graphs = GraphBatch::build(&clouds, &pairs);
+        let graphs = GraspGraphs::build(&clouds, &pairs);
         lap.lap(&mut times.graphs);
         let logits = self.net.head_logits(&self.encoder.encode(&bridge::target_grids(&graphs))?)?;
         let scores: Vec<f32> = candle_nn::ops::sigmoid(&logits)?.to_vec1()?;

@@ -11,11 +11,11 @@
 //! evaluator that never reaches 0.8 still has its collision filter), else the best of all.
 //!
 //! Option `refine=K` refines only the trial's K best samples (by the evaluator's first score,
-//! over every target instance; `refine=0`: none, the ablation that shows what refinement adds);
-//! the default refines all of them, as published. Refinement is
-//! 10 forward and backward passes of a 0.77 GFLOP network per grasp, so refining all 100
-//! samples of each of block-dense's ~5 target instances costs ~12 TFLOP a trial on this CPU;
-//! the suites use `refine=10` (see the README).
+//! over every target instance; `refine=0`: none, the ablation that shows what refinement adds;
+//! `refine=all`: every sample, as the paper does). The default is [`DEFAULT_REFINE_BEST`], what
+//! the published suites run: refinement is 10 forward and backward passes of a 0.77 GFLOP
+//! network per grasp, so refining all 100 samples of each of block-dense's ~5 target
+//! instances costs ~12 TFLOP a trial on this CPU (see the README).
 use super::spec::{load_weights, PlannerSpec};
 use super::{scene_collider, Candidate, Lap, PlanInput, Planner};
 use crate::grasp::{opening_for, Grasp, HandGeometry, WidthFit, MAX_WIDTH};

@@ -7,7 +7,7 @@
 use super::cache;
 use crate::dataset::arrangement::World;
 use crate::dataset::collect::rebuild;
-use crate::dataset::store::{self, ArrangementRecord, CandidateRecord, Manifest};
+use crate::dataset::store::{self, ArrangementRecord, CandidateRecord, DatasetManifest};
 use crate::grasp::Grasp;
 use crate::nn::bridge::sparse_grid as sparse;
 use crate::nn::graspnet::CLOUD_POINTS;
@@ -15,7 +15,7 @@ use crate::nn::SparseGrid;
 use crate::objects::ObjectKind;
 use crate::observation::Observation;
 use crate::perception::cloud::{subsample_centred, SceneClouds};
-use crate::perception::graph::GraphBatch as PerceptionGraphs;
+use crate::perception::graph::GraspGraphs as PerceptionGraphs;
 use crate::sim::ground_truth::complete_grid;
 use crate::sim::scene::Scene;
 use crate::voxel::OccupancyGrid;
@@ -112,7 +112,7 @@ pub struct DatasetFiles {
     /// Its folder.
     pub dir: std::path::PathBuf,
     /// Its manifest.
-    pub manifest: Manifest,
+    pub manifest: DatasetManifest,
     /// Finished arrangements, by index.
     pub arrangements: Vec<ArrangementRecord>,
     /// Their candidates.

@@ -1,11 +1,11 @@
-//! The one bridge from perception's grasp graphs ([`geometry::perception::GraphBatch`]: dense
+//! The one bridge from perception's grasp graphs ([`geometry::perception::GraspGraphs`]: dense
 //! 0/1 grids per node, centres, node offsets) to the networks' input ([`GraphBatch`]: node
 //! features from the encoder, fully connected graphs). Planners and training both go through
 //! it, so the networks see the same layout at training and at test time.
 use super::graph::GraphBatch;
 use super::sparse::{SparseEncoder, SparseGrid};
 use candle_core::Result;
-use geometry::perception::GraphBatch as GraspGraphs;
+use geometry::perception::GraspGraphs;
 
 /// The occupied voxels of a dense 0/1 grid (perception's flat layout, unchanged).
 pub fn sparse_grid(cells: &[u8]) -> SparseGrid {

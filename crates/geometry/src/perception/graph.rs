@@ -9,7 +9,7 @@
 //! Edges: fully connected and directed, every ordered pair (i, j), i != j, in the order
 //! i-major; edge (i -> j) carries d_ij = c_j - c_i and |d_ij|.
 //!
-//! [`GraphBatch`] holds many graphs in flat arrays (PyG-style): voxels are written once,
+//! [`GraspGraphs`] holds many graphs in flat arrays (PyG-style): voxels are written once,
 //! straight into the batch's grid buffer.
 use super::cloud::SceneClouds;
 use crate::grasp::Grasp;
@@ -18,7 +18,7 @@ use nalgebra::Vector3;
 
 /// Many grasp graphs in flat arrays. Node and edge indices are global across the batch.
 #[derive(Clone, Debug, Default)]
-pub struct GraphBatch {
+pub struct GraspGraphs {
     /// Occupancy, `[total_nodes, 32^3]` row-major, 0 / 1.
     pub grids: Vec<u8>,
     /// Node centres in their graph's grasp frame, metres.
@@ -42,10 +42,10 @@ pub struct GraphBatch {
     pub graph_edges: Vec<usize>,
 }
 
-impl GraphBatch {
+impl GraspGraphs {
     /// An empty batch.
     pub fn new() -> Self {
-        GraphBatch { graph_nodes: vec![0], graph_edges: vec![0], ..Default::default() }
+        GraspGraphs { graph_nodes: vec![0], graph_edges: vec![0], ..Default::default() }
     }
 
     /// Builds the graphs of `(candidate, target instance)` pairs, in order. The grid buffer
@@ -186,10 +186,10 @@ fn sphere_meets_cube(c: &nalgebra::Point3<f64>, radius: f64) -> bool {
     d.norm_squared() <= radius * radius
 }
 
-/// A view of one graph inside a [`GraphBatch`].
+/// A view of one graph inside a [`GraspGraphs`].
 #[derive(Clone, Copy, Debug)]
 pub struct GraspGraph<'a> {
-    batch: &'a GraphBatch,
+    batch: &'a GraspGraphs,
     index: usize,
 }
 
@@ -264,7 +264,7 @@ mod tests {
     fn nodes_edges_and_antisymmetry() {
         let clouds = scene();
         let sc = SceneClouds::from_clouds(&clouds);
-        let b = GraphBatch::build(&sc, &[(grasp_at([0.5, 0.0, 0.03], 0.3), 3), (grasp_at([0.51, 0.0, 0.04], 1.3), 3)]);
+        let b = GraspGraphs::build(&sc, &[(grasp_at([0.5, 0.0, 0.03], 0.3), 3), (grasp_at([0.51, 0.0, 0.04], 1.3), 3)]);
         assert_eq!(b.len(), 2);
         for g in 0..2 {
             let gr = b.graph(g);
@@ -297,7 +297,7 @@ mod tests {
         let clouds = scene();
         let sc = SceneClouds::from_clouds(&clouds);
         let grasp = grasp_at([0.52, 0.01, 0.03], 0.7);
-        let b = GraphBatch::build(&sc, &[(grasp, 3)]);
+        let b = GraspGraphs::build(&sc, &[(grasp, 3)]);
         let gr = b.graph(0);
         for i in 0..gr.num_nodes() {
             let cloud = clouds.iter().find(|c| c.instance == gr.instance(i)).unwrap();
@@ -315,11 +315,11 @@ mod tests {
         let clouds = scene();
         let sc = SceneClouds::from_clouds(&clouds);
         let cands: Vec<(Grasp, usize)> = (0..5).map(|i| (grasp_at([0.5 + 0.002 * i as f64, 0.0, 0.03], 0.4 * i as f64), 3)).collect();
-        let all = GraphBatch::build(&sc, &cands);
+        let all = GraspGraphs::build(&sc, &cands);
         assert_eq!(all.num_edges(), 5 * 6);
         let (mut start, mut sizes, mut grids) = (0, Vec::new(), Vec::new());
         while start < cands.len() {
-            let b = GraphBatch::build_until(&sc, &cands[start..], 10);
+            let b = GraspGraphs::build_until(&sc, &cands[start..], 10);
             assert!(b.num_edges() < 10 + 6, "{} edges", b.num_edges());
             sizes.push(b.len());
             grids.extend_from_slice(&b.grids);
@@ -328,14 +328,14 @@ mod tests {
         assert_eq!(sizes, vec![2, 2, 1]);
         assert_eq!(grids, all.grids);
         // A first graph over the budget is still taken: nothing is ever left unscored.
-        assert_eq!(GraphBatch::build_until(&sc, &cands, 1).len(), 1);
+        assert_eq!(GraspGraphs::build_until(&sc, &cands, 1).len(), 1);
     }
 
     #[test]
     fn invisible_target_gets_an_empty_node_zero() {
         let clouds = scene();
         let sc = SceneClouds::from_clouds(&clouds);
-        let b = GraphBatch::build(&sc, &[(grasp_at([0.5, 0.0, 0.03], 0.0), 42)]);
+        let b = GraspGraphs::build(&sc, &[(grasp_at([0.5, 0.0, 0.03], 0.0), 42)]);
         let gr = b.graph(0);
         assert_eq!(gr.instance(0), 42);
         assert!(gr.grid(0).iter().all(|&c| c == 0));

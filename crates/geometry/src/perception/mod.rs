@@ -26,6 +26,6 @@ pub use cloud::{back_project, ObjectCloud, SceneClouds};
 pub use clutter::{clutteredness, least_cluttered, ClutterConfig, Clutteredness};
 pub use collision::{CollisionConfig, CollisionReport, HandModel, SceneCollider};
 pub use exact::{ExactScene, Primitive};
-pub use graph::{GraphBatch, GraspGraph};
+pub use graph::{GraspGraph, GraspGraphs};
 pub use mesh::{MeshError, SceneMesh};
 pub use tsdf::{Tsdf, TsdfConfig};

@@ -100,7 +100,7 @@ mod tests {
     use crate::grasp::grasp_rotation;
     use crate::observation::InstanceCloud;
     use crate::perception::cloud::SceneClouds;
-    use crate::perception::graph::GraphBatch;
+    use crate::perception::graph::GraspGraphs;
     use crate::perception::synthetic::look_at;
     use nalgebra::Translation3;
 
@@ -129,7 +129,7 @@ mod tests {
         let clouds = vec![InstanceCloud { instance: 4, points: pts }];
         let sc = SceneClouds::from_clouds(&clouds);
         let g = Grasp { pose: Pose::from_parts(Translation3::new(0.5, 0.0, 0.05), grasp_rotation(&-Vector3::z(), 0.0)), width: 0.05 };
-        let b = GraphBatch::build(&sc, &[(g, 4)]);
+        let b = GraspGraphs::build(&sc, &[(g, 4)]);
         let (w, h, rgb) = graph_slices(&b.graph(0), 2);
         assert_eq!((w, h), (8 * 65 + 1, 4 * 65 + 1));
         assert_eq!(rgb.len(), w * h * 3);

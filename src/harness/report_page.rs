@@ -10,9 +10,9 @@
 //! Planners meet the same scenes (a trial's seed depends on the run's seed, the scenario
 //! and the index), so each distinct scene is built and rendered once for every cell.
 use super::clean::CleanCounts;
-use super::collect;
 use super::recorded::RecordedRun;
 use super::records::TrialRecord;
+use super::tables;
 use crate::imaging;
 use crate::objects::ObjectKind;
 use crate::outcome::Outcome;
@@ -141,13 +141,13 @@ pub fn write_report(runs_dir: &Path, out_dir: &Path, options: &ReportOptions) ->
     if options.jobs == 0 {
         bail!("--jobs must be at least 1");
     }
-    let files = collect::find_summaries(runs_dir)?;
-    let table_options = collect::TableOptions { order: options.order.clone(), allow_mixed_weights: options.allow_mixed_weights };
-    let (table, origins) = collect::table_of_runs(&files, &table_options)?;
+    let files = tables::find_summaries(runs_dir)?;
+    let table_options = tables::TableOptions { order: options.order.clone(), allow_mixed_weights: options.allow_mixed_weights };
+    let (table, origins) = tables::table_of_runs(&files, &table_options)?;
     let mut cells = Vec::new();
     for f in &files {
         let dir = f.parent().unwrap_or(runs_dir).to_path_buf();
-        for row in collect::read_summaries(std::slice::from_ref(f))? {
+        for row in tables::read_summaries(std::slice::from_ref(f))? {
             cells.push(Cell { planner: row.planner, scenario: row.scenario, run: RecordedRun::open(&dir).map_err(|e| format!("{e:#}")), dir: dir.clone() });
         }
     }

@@ -1,8 +1,8 @@
 //! Gathers the summary.csv of many run folders into one result table, and writes every table
 //! of a set of runs ([`write_tables`]: the `table` command's, a suite's and a merge's). Every
-//! table checks its runs' provenance first ([`super::provenance`]): one label, one weights.
+//! table checks its runs' provenance first ([`super::origins`]): one label, one weights.
 use super::cells;
-use super::provenance::{self, RunOrigin};
+use super::origins::{self, RunOrigin};
 use crate::report::table::{ResultTable, SummaryRow};
 use crate::sim::scenario::Scenario;
 use anyhow::{bail, Context, Result};
@@ -85,10 +85,10 @@ pub fn table_of_runs(files: &[PathBuf], options: &TableOptions) -> Result<(Resul
             rows.push(r);
         }
     }
-    let notes = provenance::check_weights(&origins, options.allow_mixed_weights)?;
+    let notes = origins::check_weights(&origins, options.allow_mixed_weights)?;
     let trials: Vec<u64> = rows.iter().map(|r| r.trials).collect();
     let dirs: Vec<PathBuf> = files.iter().filter_map(|f| f.parent().map(Path::to_path_buf)).collect();
-    let protocol = super::protocol::describe(&dirs, &trials)?;
+    let protocol = super::assumptions::describe(&dirs, &trials)?;
     let table = notes.into_iter().fold(table(rows, &options.order)?.with_protocol(protocol), ResultTable::with_note);
     Ok((table, origins))
 }
@@ -128,7 +128,7 @@ pub fn write_tables(runs: &Path, out: &Path, names: &TableNames, options: &Table
     // Provenance in the table's order: scenario by scenario, planners down.
     let at = |list: &[String], n: &str| list.iter().position(|x| x == n);
     origins.sort_by_key(|o| (at(table.scenarios(), &o.scenario), at(table.planners(), &o.label)));
-    let details = cells::cells_markdown(&all, &comparisons) + &provenance::markdown(&origins);
+    let details = cells::cells_markdown(&all, &comparisons) + &origins::markdown(&origins);
     for (file, text) in [(format!("{}-cells.csv", names.stem), cells::cells_csv(&all)), (format!("{}-details.md", names.stem), details)] {
         crate::report::write_atomic(&out.join(&file), text.as_bytes())?;
         written.push(out.join(file));
