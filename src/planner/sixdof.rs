@@ -35,6 +35,9 @@ pub const THRESHOLD: f64 = 0.8;
 /// instance at once held 10 GB for two workers.
 const CHUNK: usize = 25;
 
+/// Grasps per refinement pass when only the trial's best K are refined (see `plan`).
+const REFINE_BATCH: usize = 2;
+
 /// Samples refined per trial unless the spec says otherwise: the trial's best 10 by the
 /// first score, what the published suites run (refining every sample took over 8 minutes a
 /// block-normal trial on this machine).
@@ -118,7 +121,12 @@ impl Planner for SixDofPlanner {
                 continue;
             }
             let chosen: Vec<_> = order.iter().map(|&i| inst.grasps[i]).collect();
-            let refined = self.evaluator.refine_on_cloud(&inst.points, &chosen, &self.refine, CHUNK)?;
+            // The trial's best K are refined two at a time: how they fall across the instances
+            // then no longer sets the size of the backward pass's batch (whose activations are
+            // the planner's peak memory). Every grasp's gradient is its own, so the batch does
+            // not change a result. Refining every sample keeps the large chunks.
+            let batch = if self.refine_best.is_some() { REFINE_BATCH } else { CHUNK };
+            let refined = self.evaluator.refine_on_cloud(&inst.points, &chosen, &self.refine, batch)?;
             for (j, &i) in order.iter().enumerate() {
                 inst.grasps[i] = (refined.rotation[j], refined.translation[j]);
                 inst.scores[i] = refined.score[j];
