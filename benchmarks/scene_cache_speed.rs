@@ -3,8 +3,8 @@
 //! the same run on the same scenes (trial seeds of base seed 2, never the published seed 1),
 //! with the restored state checked equal to the settled one. Writes
 //! results/bench/scene_cache_speed.csv. Run: `cargo bench --bench scene_cache_speed -- [SCENES]`.
-use clutterbench::harness::scene_cache::SceneCache;
-use clutterbench::harness::split::{Split, TrialSeeds};
+use clutterbench::harness::running::scene_cache::SceneCache;
+use clutterbench::harness::running::split::{Split, TrialSeeds};
 use clutterbench::objects::{library_dir, load_set};
 use clutterbench::sim::scenario::Scenario;
 use clutterbench::sim::scene::SettleConfig;

@@ -1,7 +1,7 @@
 //! Arrangements: random clutter of the training blocks (never the novel objects) with an
 //! object count spread over normal to dense, and the grasp candidates attempted on each.
 //! Everything is a function of (collection seed, arrangement index).
-use super::store::{decode_f64s, ArrangementRecord};
+use super::records::{decode_f64s, ArrangementRecord};
 use crate::grasp::Grasp;
 use crate::nn::ShapeCompletion;
 use crate::objects::ObjectKind;

@@ -1,26 +1,12 @@
-//! The experiment harness: one trial, the parallel resumable runner, its result files and
-//! its manifest; suites of runs, their shards and the merge of shards; finished runs read
-//! back for replays and the browsable report.
-pub mod assumptions;
-pub mod cells;
-pub mod clean;
-pub mod compare;
-pub mod inspect;
-pub mod manifest;
-pub mod merge;
-pub mod object_source;
-pub mod origins;
-pub mod progress;
-pub mod recorded;
-pub mod records;
-pub mod replay;
-pub mod report_page;
-pub mod runner;
-pub mod sample_quality;
-pub mod scene_cache;
-pub mod split;
-pub mod suite;
-pub mod suite_run;
-pub mod tables;
-pub mod trial;
-pub mod trial_set;
+//! The experiment harness, by concern; a lower group never imports a higher one
+//! (running < suites < results; studies stand beside them):
+//! - [`running`]: one trial, the parallel resumable runner, what it writes (trials.csv,
+//!   summary.csv, run.json), seed splits, where objects come from, progress;
+//! - [`suites`]: suite files, running them, and joining their shards;
+//! - [`results`]: finished runs read back: tables, per-cell details, paired comparisons,
+//!   provenance, assumptions, replays and the browsable report;
+//! - [`studies`]: one-off looks at the samplers (`inspect`, `sample-quality`).
+pub mod results;
+pub mod running;
+pub mod studies;
+pub mod suites;

@@ -15,7 +15,7 @@ use super::spec::{load_weights, PlannerSpec};
 use super::{Candidate, Lap, PlanInput, PlanTimes, Planner};
 use crate::grasp::Grasp;
 use crate::nn::checkpoint::Network;
-use crate::nn::{bridge, Fcn, Gcn, GraphScorer, NoMsg, ShapeCompletion, SparseEncoder, VoxelAutoencoder, G2N2};
+use crate::nn::{bridge, Fcn, Gcn, GraphScorer, NetKind, NoMsg, ShapeCompletion, SparseEncoder, VoxelAutoencoder, G2N2};
 use crate::observation::Observation;
 use crate::perception::{GraspGraphs, SceneClouds};
 use anyhow::{bail, Result};
@@ -47,41 +47,38 @@ impl Scorer {
 
 /// G2N2 or one of its ablations.
 pub struct G2N2Planner {
-    name: &'static str,
+    name: String,
     scorer: Scorer,
     encoder: SparseEncoder,
     completion: Option<ShapeCompletion>,
     weights: Vec<PathBuf>,
 }
 
-fn load<N: Network>(spec: &PlannerSpec, key: &str, net: &str, files: &mut Vec<PathBuf>) -> Result<N> {
-    let path = spec.weights(key, net);
-    let n = load_weights::<N>(&spec.name, &path, net, key)?;
+fn load<N: Network>(spec: &PlannerSpec, key: &str, files: &mut Vec<PathBuf>) -> Result<N> {
+    let path = spec.weights(key, N::KIND);
+    let n = load_weights::<N>(&spec.name, &path, key)?;
     files.push(path);
     Ok(n)
 }
 
 impl G2N2Planner {
-    /// The planners this type builds.
-    pub const NAMES: [&'static str; 5] = ["g2n2", "g2n2-nosc", "g2n2-nomsg", "g2n2-fcn", "g2n2-gcn"];
-
-    /// From a spec; options `weights` (the scorer), `encoder` (the autoencoder whose encoder
-    /// makes node features) and, except for `g2n2-nosc`, `completion` (shape completion).
-    pub fn from_spec(spec: &PlannerSpec) -> Result<G2N2Planner> {
-        let Some(&name) = Self::NAMES.iter().find(|n| **n == spec.name) else { bail!("not a G2N2 planner: {}", spec.name) };
-        let shape_completion = name != "g2n2-nosc";
+    /// From a spec (named as its registry entry): the `scorer` network, with or without shape
+    /// completion. Options `weights` (the scorer), `encoder` (the autoencoder whose encoder
+    /// makes node features) and, with shape completion, `completion`.
+    pub fn from_spec(spec: &PlannerSpec, scorer: NetKind, shape_completion: bool) -> Result<G2N2Planner> {
         spec.only(if shape_completion { &["weights", "encoder", "completion"] } else { &["weights", "encoder"] })?;
         let mut files = Vec::new();
-        let scorer = match name {
-            "g2n2" | "g2n2-nosc" => Scorer::G2N2(load(spec, "weights", "g2n2", &mut files)?),
-            "g2n2-nomsg" => Scorer::NoMsg(load(spec, "weights", "g2n2-nomsg", &mut files)?),
-            "g2n2-fcn" => Scorer::Fcn(load(spec, "weights", "g2n2-fcn", &mut files)?),
-            _ => Scorer::Gcn(load(spec, "weights", "g2n2-gcn", &mut files)?),
+        let scorer = match scorer {
+            NetKind::G2n2 => Scorer::G2N2(load(spec, "weights", &mut files)?),
+            NetKind::G2n2NoMsg => Scorer::NoMsg(load(spec, "weights", &mut files)?),
+            NetKind::G2n2Fcn => Scorer::Fcn(load(spec, "weights", &mut files)?),
+            NetKind::G2n2Gcn => Scorer::Gcn(load(spec, "weights", &mut files)?),
+            other => bail!("planner {}: {other} is not a graph scorer", spec.name),
         };
-        let ae: VoxelAutoencoder = load(spec, "encoder", "autoencoder", &mut files)?;
+        let ae: VoxelAutoencoder = load(spec, "encoder", &mut files)?;
         let encoder = SparseEncoder::new(&ae.encoder)?;
-        let completion = if shape_completion { Some(load(spec, "completion", "shape-completion", &mut files)?) } else { None };
-        Ok(G2N2Planner { name, scorer, encoder, completion, weights: files })
+        let completion = if shape_completion { Some(load(spec, "completion", &mut files)?) } else { None };
+        Ok(G2N2Planner { name: spec.name.clone(), scorer, encoder, completion, weights: files })
     }
 
     fn sample(&self, obs: &Observation, instance: usize, k: usize, seed: u64, lap: &mut Lap, times: &mut PlanTimes) -> Result<(Vec<Grasp>, &'static str)> {
@@ -117,7 +114,7 @@ const EDGE_BUDGET: usize = 16_384;
 
 impl Planner for G2N2Planner {
     fn name(&self) -> &str {
-        self.name
+        &self.name
     }
 
     fn plan(&self, input: PlanInput<'_>, rng: &mut ChaCha8Rng) -> Result<Vec<Candidate>> {
@@ -170,7 +167,7 @@ mod tests {
     /// every score is the same to the bit and the order follows.
     #[test]
     fn the_ranking_is_the_networks_scores_on_the_same_candidates() {
-        let planner = G2N2Planner::from_spec(&PlannerSpec::parse("g2n2").unwrap()).unwrap();
+        let planner = G2N2Planner::from_spec(&PlannerSpec::parse("g2n2").unwrap(), NetKind::G2n2, true).unwrap();
         let scene = Scene::build(Scenario::BlockNormal, 11, test_kinds::three(), &SettleConfig::default()).unwrap();
         let (_, obs) = scene.observe(&mut scene.settled_data(), &CameraConfig { width: 160, height: 120, ..Default::default() }).unwrap();
         let mut times = PlanTimes::default();

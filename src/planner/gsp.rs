@@ -30,8 +30,8 @@ impl GspPlanner {
     /// From a spec (`gsp` or `gsp-as`, option `weights=PATH`).
     pub fn from_spec(spec: &PlannerSpec, analytic_search: bool) -> Result<GspPlanner> {
         spec.only(&["weights"])?;
-        let weights = spec.weights("weights", "gsp");
-        let net: Gsp = load_weights(&spec.name, &weights, "gsp", "weights")?;
+        let weights = spec.weights("weights", crate::nn::NetKind::Gsp);
+        let net: Gsp = load_weights(&spec.name, &weights, "weights")?;
         let encoder = SparseEncoder::new(net.trunk())?;
         Ok(GspPlanner { analytic_search, net, encoder, weights })
     }

@@ -4,6 +4,7 @@
 //! [`super::by_name`] all read it, so a planner is named in one place.
 use super::external::ExternalPlanner;
 use super::{G2N2Planner, GspPlanner, OraclePlanner, Planner, PlannerSpec, RandomPlanner, SixDofPlanner};
+use crate::nn::NetKind;
 use anyhow::{bail, Result};
 use std::sync::RwLock;
 
@@ -43,7 +44,23 @@ fn gsp_as(spec: &PlannerSpec) -> Result<Box<dyn Planner>> {
 }
 
 fn g2n2(spec: &PlannerSpec) -> Result<Box<dyn Planner>> {
-    Ok(Box::new(G2N2Planner::from_spec(spec)?))
+    Ok(Box::new(G2N2Planner::from_spec(spec, NetKind::G2n2, true)?))
+}
+
+fn g2n2_nosc(spec: &PlannerSpec) -> Result<Box<dyn Planner>> {
+    Ok(Box::new(G2N2Planner::from_spec(spec, NetKind::G2n2, false)?))
+}
+
+fn g2n2_nomsg(spec: &PlannerSpec) -> Result<Box<dyn Planner>> {
+    Ok(Box::new(G2N2Planner::from_spec(spec, NetKind::G2n2NoMsg, true)?))
+}
+
+fn g2n2_fcn(spec: &PlannerSpec) -> Result<Box<dyn Planner>> {
+    Ok(Box::new(G2N2Planner::from_spec(spec, NetKind::G2n2Fcn, true)?))
+}
+
+fn g2n2_gcn(spec: &PlannerSpec) -> Result<Box<dyn Planner>> {
+    Ok(Box::new(G2N2Planner::from_spec(spec, NetKind::G2n2Gcn, true)?))
 }
 
 fn sixdof(spec: &PlannerSpec) -> Result<Box<dyn Planner>> {
@@ -61,10 +78,10 @@ pub const BUILT_IN: &[PlannerEntry] = &[
     PlannerEntry { name: "gsp", about: "GSP: uniform candidates, GSP score of the target's grasp-frame grid, best collision-free first", build: gsp },
     PlannerEntry { name: "gsp-as", about: "GSP+AS: the least cluttered target instance (analytic search), then gsp on it", build: gsp_as },
     PlannerEntry { name: "g2n2", about: "G2N2: shape-completion sampling, grasp graphs of target and neighbours, GENConv scores", build: g2n2 },
-    PlannerEntry { name: "g2n2-nosc", about: "ablation noSC: g2n2 with the uniform sampler instead of shape completion", build: g2n2 },
-    PlannerEntry { name: "g2n2-nomsg", about: "ablation noMsg: g2n2 with message passing switched off", build: g2n2 },
-    PlannerEntry { name: "g2n2-fcn", about: "ablation FCN: g2n2 with fully connected layers instead of the graph network", build: g2n2 },
-    PlannerEntry { name: "g2n2-gcn", about: "ablation GCN: g2n2 with GCN layers instead of GENConv", build: g2n2 },
+    PlannerEntry { name: "g2n2-nosc", about: "ablation noSC: g2n2 with the uniform sampler instead of shape completion", build: g2n2_nosc },
+    PlannerEntry { name: "g2n2-nomsg", about: "ablation noMsg: g2n2 with message passing switched off", build: g2n2_nomsg },
+    PlannerEntry { name: "g2n2-fcn", about: "ablation FCN: g2n2 with fully connected layers instead of the graph network", build: g2n2_fcn },
+    PlannerEntry { name: "g2n2-gcn", about: "ablation GCN: g2n2 with GCN layers instead of GENConv", build: g2n2_gcn },
     PlannerEntry { name: "6gn", about: "6-DoF GraspNet-style: VAE samples on the target cloud, evaluator refinement of the best 10 (refine=K), best collision-free first", build: sixdof },
     PlannerEntry { name: "external", about: "any planner in another process: external:cmd=COMMAND[,timeout=SECONDS,name=LABEL] (docs/planner-protocol.md)", build: external },
 ];

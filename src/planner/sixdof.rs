@@ -21,6 +21,7 @@ use super::{scene_collider, Candidate, Lap, PlanInput, Planner};
 use crate::grasp::{opening_for, Grasp, HandGeometry, WidthFit, MAX_WIDTH};
 use crate::nn::graspnet::CLOUD_POINTS;
 use crate::nn::graspnet::{standard_normal, GraspArrays, GraspEvaluator, GraspVae, RefineConfig};
+use crate::nn::NetKind;
 use crate::perception::cloud::subsample_centred;
 use anyhow::{bail, Result};
 use nalgebra::{Isometry3, Matrix3, Point3, Rotation3, Translation3, UnitQuaternion};
@@ -57,9 +58,9 @@ impl SixDofPlanner {
     /// refined, default [`DEFAULT_REFINE_BEST`]; 0: none; `all`: every sample).
     pub fn from_spec(spec: &PlannerSpec) -> Result<SixDofPlanner> {
         spec.only(&["sampler", "evaluator", "refine"])?;
-        let (sp, ep) = (spec.weights("sampler", "6gn-sampler"), spec.weights("evaluator", "6gn-evaluator"));
-        let sampler: GraspVae = load_weights(&spec.name, &sp, "6gn-sampler", "sampler")?;
-        let evaluator: GraspEvaluator = load_weights(&spec.name, &ep, "6gn-evaluator", "evaluator")?;
+        let (sp, ep) = (spec.weights("sampler", NetKind::SixDofSampler), spec.weights("evaluator", NetKind::SixDofEvaluator));
+        let sampler: GraspVae = load_weights(&spec.name, &sp, "sampler")?;
+        let evaluator: GraspEvaluator = load_weights(&spec.name, &ep, "evaluator")?;
         // The default is what the published tables ran: the trial's 10 best samples.
         let refine_best = match spec.options.get("refine").map(String::as_str) {
             None => Some(DEFAULT_REFINE_BEST),

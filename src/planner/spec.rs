@@ -2,6 +2,7 @@
 //! (the committed weights) or `g2n2:weights=runs/g2n2.safetensors,encoder=runs/ae.safetensors`.
 //! Unknown keys are an error naming the keys the planner takes.
 use crate::nn::checkpoint::{self, Network, WeightsError};
+use crate::nn::NetKind;
 use anyhow::{bail, Result};
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -47,7 +48,7 @@ impl PlannerSpec {
     }
 
     /// The weights file under `key`, or the committed default `weights/<default>.safetensors`.
-    pub fn weights(&self, key: &str, default: &str) -> PathBuf {
+    pub fn weights(&self, key: &str, default: NetKind) -> PathBuf {
         self.options.get(key).map(PathBuf::from).unwrap_or_else(|| committed_weights(default))
     }
 }
@@ -87,10 +88,19 @@ fn unquote(v: &str) -> &str {
     v
 }
 
-/// The committed weights of a network: `weights/<net>.safetensors` under the repository root
-/// (found from the working directory, or from the crate's own folder when run elsewhere).
-pub fn committed_weights(net: &str) -> PathBuf {
-    let rel = Path::new("weights").join(format!("{net}.safetensors"));
+/// The folder of the weights files, relative to the working directory (or the checkout).
+pub const WEIGHTS_DIR: &str = "weights";
+
+/// Where `train` writes a network's weights by default, relative to the working directory:
+/// `weights/<net>.safetensors`.
+pub fn weights_file(net: NetKind) -> PathBuf {
+    Path::new(WEIGHTS_DIR).join(format!("{net}.safetensors"))
+}
+
+/// The committed weights of a network: [`weights_file`] under the repository root (found
+/// from the working directory, or from the crate's own folder when run elsewhere).
+pub fn committed_weights(net: NetKind) -> PathBuf {
+    let rel = weights_file(net);
     if rel.exists() {
         return rel;
     }
@@ -99,7 +109,8 @@ pub fn committed_weights(net: &str) -> PathBuf {
 
 /// Loads network weights for a planner; a missing or wrong file is an error naming the file
 /// and the command that makes it.
-pub fn load_weights<N: Network>(planner: &str, path: &Path, train_name: &str, key: &str) -> Result<N> {
+pub fn load_weights<N: Network>(planner: &str, path: &Path, key: &str) -> Result<N> {
+    let train_name = N::KIND;
     if !path.exists() {
         bail!("planner {planner}: {} does not exist; train it with `clutterbench train {train_name}` (or `make weights`), or name other weights with --planner {planner}:{key}=PATH", path.display());
     }
@@ -118,7 +129,7 @@ mod tests {
     fn specs_parse_and_bad_ones_say_what_to_fix() {
         let s = PlannerSpec::parse("g2n2:weights=a/b.safetensors, encoder=c.safetensors").unwrap();
         assert_eq!(s.name, "g2n2");
-        assert_eq!(s.weights("weights", "g2n2"), PathBuf::from("a/b.safetensors"));
+        assert_eq!(s.weights("weights", NetKind::G2n2), PathBuf::from("a/b.safetensors"));
         assert_eq!(s.options["encoder"], "c.safetensors");
         assert!(s.only(&["weights", "encoder"]).is_ok());
         assert!(s.only(&["weights"]).unwrap_err().to_string().contains("unknown option 'encoder'"));
@@ -126,7 +137,7 @@ mod tests {
         assert!(PlannerSpec::parse("g2n2:weights").unwrap_err().to_string().contains("KEY=VALUE"));
         assert!(PlannerSpec::parse(":x=1").is_err());
         assert!(PlannerSpec::parse("g:a=1,a=2").unwrap_err().to_string().contains("twice"));
-        let err = load_weights::<crate::nn::Gsp>("gsp", Path::new("/nonexistent/gsp.safetensors"), "gsp", "weights").unwrap_err().to_string();
+        let err = load_weights::<crate::nn::Gsp>("gsp", Path::new("/nonexistent/gsp.safetensors"), "weights").unwrap_err().to_string();
         assert!(err.contains("/nonexistent/gsp.safetensors") && err.contains("clutterbench train gsp"), "{err}");
     }
 

@@ -5,7 +5,7 @@
 //! the world and collection settings, the arrangement record and its candidate rows. Change
 //! any of those, or the regeneration code (bump [`FORMAT`]), and the entry is rebuilt.
 //! Delete the folder to start over; nothing else reads it.
-use super::examples::{CloudExample, Examples, GraphExample, ObjectExample};
+use super::items::{CloudExample, Examples, GraphExample, ObjectExample};
 use crate::dataset::store::{ArrangementRecord, CandidateRecord};
 use crate::nn::SparseGrid;
 use anyhow::{bail, Context, Result};

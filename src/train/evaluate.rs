@@ -7,19 +7,24 @@ use super::metrics::{evaluate as metrics_of, Metrics};
 use super::split::is_validation;
 use crate::dataset::arrangement::World;
 use crate::nn::checkpoint::{self, Network};
-use crate::nn::{Fcn, Gcn, GraphScorer, Gsp, NoMsg, SparseEncoder, VoxelAutoencoder, G2N2};
+use crate::nn::{Fcn, Gcn, GraphScorer, Gsp, NetKind, NoMsg, SparseEncoder, VoxelAutoencoder, G2N2};
 use crate::objects::ObjectKind;
 use anyhow::{bail, Context, Result};
 use candle_core::{Device, Tensor};
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
+/// Where `evaluate` writes its table by default.
+pub const DEFAULT_OUT: &str = "results/training/heldout.csv";
+/// The "dense" subset by default: arrangements with at least this many objects.
+pub const DENSE_MIN_OBJECTS: usize = 25;
+
 /// An evaluation request.
 pub struct EvalRequest<'a> {
     /// Dataset folders (their held-out arrangements are pooled).
     pub data: Vec<PathBuf>,
     /// (scorer name, weights) pairs; scorer names as in `train`.
-    pub nets: Vec<(String, PathBuf)>,
+    pub nets: Vec<(NetKind, PathBuf)>,
     /// The autoencoder whose encoder makes the graph networks' node features.
     pub encoder: PathBuf,
     /// Split seed and validation share (as in training).
@@ -40,7 +45,7 @@ pub struct EvalRequest<'a> {
 #[derive(Clone, Debug)]
 pub struct EvalRow {
     /// Scorer.
-    pub net: String,
+    pub net: NetKind,
     /// `all`, `dense`, a sampler name, or `dense/<sampler>`.
     pub subset: String,
     /// Its metrics at threshold 0.5.
@@ -115,13 +120,13 @@ pub fn run(req: &EvalRequest<'_>) -> Result<Vec<EvalRow>> {
     };
     let mut rows = Vec::new();
     for (name, path) in &req.nets {
-        let scores = match name.as_str() {
-            "gsp" => gsp_scores(&load::<Gsp>(path)?, &graphs)?,
-            "g2n2" => graph_scores(&load::<G2N2>(path)?, &graphs, features()?)?,
-            "g2n2-nomsg" => graph_scores(&load::<NoMsg>(path)?, &graphs, features()?)?,
-            "g2n2-fcn" => graph_scores(&load::<Fcn>(path)?, &graphs, features()?)?,
-            "g2n2-gcn" => graph_scores(&load::<Gcn>(path)?, &graphs, features()?)?,
-            other => bail!("--nets: '{other}' is not a scorer (gsp, g2n2, g2n2-nomsg, g2n2-fcn, g2n2-gcn)"),
+        let scores = match name {
+            NetKind::Gsp => gsp_scores(&load::<Gsp>(path)?, &graphs)?,
+            NetKind::G2n2 => graph_scores(&load::<G2N2>(path)?, &graphs, features()?)?,
+            NetKind::G2n2NoMsg => graph_scores(&load::<NoMsg>(path)?, &graphs, features()?)?,
+            NetKind::G2n2Fcn => graph_scores(&load::<Fcn>(path)?, &graphs, features()?)?,
+            NetKind::G2n2Gcn => graph_scores(&load::<Gcn>(path)?, &graphs, features()?)?,
+            other => bail!("--nets: '{other}' is not a candidate scorer ({})", NetKind::SCORERS.map(NetKind::name).join(", ")),
         };
         // Per sampler too: the samplers' success rates differ, so a scorer that only told them
         // apart would rank the mixture well; within one sampler it cannot.
@@ -133,7 +138,7 @@ pub fn run(req: &EvalRequest<'_>) -> Result<Vec<EvalRow>> {
         for (subset, keep) in subsets {
             let s: Vec<f32> = scores.iter().zip(&keep).filter(|p| *p.1).map(|p| *p.0).collect();
             let l: Vec<u8> = labels.iter().zip(&keep).filter(|p| *p.1).map(|p| *p.0).collect();
-            rows.push(EvalRow { net: name.clone(), subset, metrics: metrics_of(&s, &l, 0.5) });
+            rows.push(EvalRow { net: *name, subset, metrics: metrics_of(&s, &l, 0.5) });
         }
     }
     Ok(rows)

@@ -2,8 +2,10 @@
 //! `weights/<net>.safetensors` with its sidecar (config, provenance, validation metrics under
 //! `validation`, ROC-AUC as `val_auc`), the learning curve as CSV, and a checkpoint after every
 //! epoch (`<weights>.ckpt/`, removed when training ends) so a killed run resumes.
+//! - [`collection`]: `clutterbench collect`, caching each arrangement's examples as it lands;
 //! - [`examples`]: regenerates observations, grasp graphs and object grids from the dataset;
-//! - [`cache`]: keeps them, one file per arrangement, so they are built once;
+//! - [`items`]: what is regenerated (graphs, object grids, clouds); [`cache`]: keeps them, one
+//!   file per arrangement, so they are built once;
 //! - [`split`]: validation by arrangement;
 //! - [`tasks`]: what each network trains on;
 //! - [`fit`]: the shared loop (Adam, early stopping, curve, checkpoints);
@@ -13,9 +15,11 @@
 //! - [`sixdof`]: the 6gn evaluator and sampler on target clouds; [`sixdof_eval`] their
 //!   held-out AUC, coverage and refinement.
 pub mod cache;
+pub mod collection;
 pub mod evaluate;
 pub mod examples;
 pub mod fit;
+pub mod items;
 pub mod metrics;
 pub mod optim;
 pub mod sixdof;
@@ -26,7 +30,7 @@ pub mod tasks;
 use crate::dataset::arrangement::World;
 use crate::nn::checkpoint::{self, Network, Provenance};
 use crate::nn::graspnet::{GraspEvaluator, GraspVae};
-use crate::nn::{Fcn, Gcn, GraphScorer, Gsp, NoMsg, ShapeCompletion, SparseEncoder, VoxelAutoencoder, G2N2};
+use crate::nn::{Fcn, Gcn, GraphScorer, Gsp, NetKind, NoMsg, ShapeCompletion, SparseEncoder, VoxelAutoencoder, G2N2};
 use crate::objects::ObjectKind;
 use anyhow::{bail, Context, Result};
 use candle_core::Device;
@@ -35,13 +39,15 @@ use examples::{DatasetFiles, Examples, Needs};
 use fit::{Checkpoint, FitConfig, FitReport, Task};
 use std::path::{Path, PathBuf};
 
-/// The networks `train` knows, by their command-line names.
-pub const NETS: [&str; 9] = ["autoencoder", "shape-completion", "gsp", "g2n2", "g2n2-nomsg", "g2n2-fcn", "g2n2-gcn", "6gn-evaluator", "6gn-sampler"];
+/// Where `train` writes learning curves by default: `results/training/<net>/`.
+pub fn default_report_dir(net: NetKind) -> PathBuf {
+    Path::new("results/training").join(net.name())
+}
 
 /// A training request.
 pub struct TrainRequest<'a> {
-    /// Network name (one of [`NETS`]).
-    pub net: String,
+    /// Which network.
+    pub net: NetKind,
     /// Dataset folders (one collection, or it and its bootstrap round), trained on as one
     /// set. An arrangement's split side is a function of its index, whichever folder holds it.
     pub data: Vec<PathBuf>,
@@ -93,15 +99,15 @@ fn thin(n: usize, max: Option<usize>) -> Vec<usize> {
 /// Trains `req.net`.
 pub fn run(req: &TrainRequest<'_>) -> Result<TrainSummary> {
     let t0 = std::time::Instant::now();
-    if !NETS.contains(&req.net.as_str()) {
-        bail!("unknown network '{}'; train one of: {}", req.net, NETS.join(", "));
+    if req.fit.kl_warmup_steps > 0 && req.net != NetKind::SixDofSampler {
+        bail!("--kl-warmup-steps: only {} has a KL term (training {})", NetKind::SixDofSampler, req.net);
     }
     if req.data.is_empty() {
         bail!("--data: name at least one dataset folder");
     }
-    let six = req.net.starts_with("6gn");
-    let needs = Needs { graphs: !six && req.net != "shape-completion", objects: req.net == "shape-completion", clouds: six };
-    let is_graph_net = req.net.starts_with("g2n2");
+    let six = req.net.is_sixdof();
+    let needs = Needs { graphs: !six && req.net != NetKind::ShapeCompletion, objects: req.net == NetKind::ShapeCompletion, clouds: six };
+    let is_graph_net = req.net.is_graph_scorer();
     // Per folder: its examples, and for the graph networks its node features (cached in the
     // folder, keyed by its own graphs, so adding a folder does not re-encode the others).
     let (mut ex, mut features, mut grasps) = (Examples::default(), Vec::new(), Vec::new());
@@ -119,7 +125,7 @@ pub fn run(req: &TrainRequest<'_>) -> Result<TrainSummary> {
     let regenerate_seconds = t0.elapsed().as_secs_f64();
     if six {
         grasps = thin(grasps.len(), req.max_examples).into_iter().map(|i| grasps[i].clone()).collect();
-    } else if req.net != "autoencoder" {
+    } else if req.net != NetKind::Autoencoder {
         let keep = thin(if needs.objects { ex.objects.len() } else { ex.graphs.len() }, req.max_examples);
         if needs.objects {
             ex.objects = keep.iter().map(|&i| ex.objects[i].clone()).collect();
@@ -147,8 +153,8 @@ pub fn run(req: &TrainRequest<'_>) -> Result<TrainSummary> {
         )
     };
     let fit_with = |task: &dyn Task| fit::fit(task, &varmap, &req.fit, &ckpt, progress);
-    let report = match req.net.as_str() {
-        "autoencoder" => {
+    let report = match req.net {
+        NetKind::Autoencoder => {
             let net = VoxelAutoencoder::new(vb, &Default::default())?;
             start_from::<VoxelAutoencoder>(&varmap, req)?;
             let all: Vec<(usize, &crate::nn::SparseGrid)> = ex.graphs.iter().flat_map(|g| g.nodes.iter().map(move |n| (g.arrangement, n))).collect();
@@ -157,28 +163,28 @@ pub fn run(req: &TrainRequest<'_>) -> Result<TrainSummary> {
             save::<VoxelAutoencoder>(&varmap, req, &r)?;
             r
         }
-        "shape-completion" => {
+        NetKind::ShapeCompletion => {
             let net = ShapeCompletion::new(vb, &Default::default())?;
             start_from::<ShapeCompletion>(&varmap, req)?;
             let r = fit_with(&tasks::ShapeCompletionTask { net: &net, objects: &ex.objects })?;
             save::<ShapeCompletion>(&varmap, req, &r)?;
             r
         }
-        "gsp" => {
+        NetKind::Gsp => {
             let net = Gsp::new(vb, &Default::default())?;
             start_from::<Gsp>(&varmap, req)?;
             let r = fit_with(&tasks::GspTask { net: &net, graphs: &ex.graphs })?;
             save::<Gsp>(&varmap, req, &r)?;
             r
         }
-        "6gn-evaluator" => {
+        NetKind::SixDofEvaluator => {
             let net = GraspEvaluator::new(vb, &Default::default())?;
             start_from::<GraspEvaluator>(&varmap, req)?;
             let r = fit_with(&sixdof::EvaluatorTask { net: &net, items: &grasps, clouds: &ex.clouds })?;
             save::<GraspEvaluator>(&varmap, req, &r)?;
             r
         }
-        "6gn-sampler" => {
+        NetKind::SixDofSampler => {
             let net = GraspVae::new(vb, &Default::default())?;
             start_from::<GraspVae>(&varmap, req)?;
             let items = grasps.iter().filter(|g| g.label == 1).collect();
@@ -186,24 +192,21 @@ pub fn run(req: &TrainRequest<'_>) -> Result<TrainSummary> {
             save::<GraspVae>(&varmap, req, &r)?;
             r
         }
-        graph => match graph {
-            "g2n2" => graph_net::<G2N2>(vb, &varmap, req, &ex, &features, &fit_with)?,
-            "g2n2-nomsg" => graph_net::<NoMsg>(vb, &varmap, req, &ex, &features, &fit_with)?,
-            "g2n2-fcn" => graph_net::<Fcn>(vb, &varmap, req, &ex, &features, &fit_with)?,
-            "g2n2-gcn" => graph_net::<Gcn>(vb, &varmap, req, &ex, &features, &fit_with)?,
-            other => unreachable!("checked against NETS: {other}"),
-        },
+        NetKind::G2n2 => graph_net::<G2N2>(vb, &varmap, req, &ex, &features, &fit_with)?,
+        NetKind::G2n2NoMsg => graph_net::<NoMsg>(vb, &varmap, req, &ex, &features, &fit_with)?,
+        NetKind::G2n2Fcn => graph_net::<Fcn>(vb, &varmap, req, &ex, &features, &fit_with)?,
+        NetKind::G2n2Gcn => graph_net::<Gcn>(vb, &varmap, req, &ex, &features, &fit_with)?,
     };
     ckpt.remove()?;
     std::fs::create_dir_all(&req.report_dir).with_context(|| format!("creating {}", req.report_dir.display()))?;
     let curve_path = req.report_dir.join("curve.csv");
     crate::report::write_atomic(&curve_path, fit::curve_csv(&report.curve).as_bytes())?;
-    write_curve_png(&req.report_dir.join("curve.png"), &req.net, &report.curve)?;
+    write_curve_png(&req.report_dir.join("curve.png"), req.net, &report.curve)?;
     Ok(TrainSummary { parameters: checkpoint::parameter_count(&varmap), seconds: t0.elapsed().as_secs_f64(), regenerate_seconds, report })
 }
 
 /// The learning curve as PNG: losses, and for the scorers validation AUC and accuracy.
-fn write_curve_png(path: &Path, net: &str, curve: &[fit::CurveRow]) -> Result<()> {
+fn write_curve_png(path: &Path, net: NetKind, curve: &[fit::CurveRow]) -> Result<()> {
     use crate::report::plot::{write_panels, Panel, Series};
     let xy = |f: &dyn Fn(&fit::CurveRow) -> Option<f64>| curve.iter().filter_map(|r| f(r).map(|y| (r.epoch as f64, y))).collect::<Vec<_>>();
     let title = format!("{net} loss");
@@ -325,11 +328,6 @@ fn save_with<N: Network>(varmap: &VarMap, cfg: &N::Config, req: &TrainRequest<'_
     Ok(())
 }
 
-/// The default weights file of a network: `weights/<net>.safetensors`.
-pub fn default_weights(net: &str) -> PathBuf {
-    Path::new("weights").join(format!("{net}.safetensors"))
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -361,8 +359,8 @@ mod tests {
         collect::run(&collect::CollectRequest { config, shard: Shard::ALL, out: data.clone(), jobs: 2, blocks: &blocks, world: world.clone(), on_collected: None, completion: None }).unwrap();
         let files = DatasetFiles::read(&data, &world).unwrap();
         let split_seed = workable_split(&files, 0.5);
-        let req = |net: &str| TrainRequest {
-            net: net.into(),
+        let req = |net: NetKind| TrainRequest {
+            net,
             data: vec![data.clone()],
             out: tmp.join(format!("w/{net}.safetensors")),
             report_dir: tmp.join(format!("r/{net}")),
@@ -377,9 +375,9 @@ mod tests {
             command: "test".into(),
         };
         // The graph networks need the encoder first.
-        let err = run(&req("g2n2")).err().expect("no encoder yet").to_string();
+        let err = run(&req(NetKind::G2n2)).err().expect("no encoder yet").to_string();
         assert!(err.contains("train autoencoder"), "{err}");
-        for net in NETS {
+        for net in NetKind::ALL {
             let r = req(net);
             let s = run(&r).unwrap_or_else(|e| panic!("{net}: {e:#}"));
             assert_eq!(s.report.curve.len(), 2, "{net}: two epochs");
@@ -388,19 +386,19 @@ mod tests {
             assert_eq!(curve.lines().count(), 3, "{net}: header and two rows");
             let dev = Device::Cpu;
             let side = match net {
-                "autoencoder" => checkpoint::load::<VoxelAutoencoder>(&r.out, &dev).map(|x| x.2),
-                "shape-completion" => checkpoint::load::<ShapeCompletion>(&r.out, &dev).map(|x| x.2),
-                "gsp" => checkpoint::load::<Gsp>(&r.out, &dev).map(|x| x.2),
-                "g2n2" => checkpoint::load::<G2N2>(&r.out, &dev).map(|x| x.2),
-                "g2n2-nomsg" => checkpoint::load::<NoMsg>(&r.out, &dev).map(|x| x.2),
-                "g2n2-fcn" => checkpoint::load::<Fcn>(&r.out, &dev).map(|x| x.2),
-                "g2n2-gcn" => checkpoint::load::<Gcn>(&r.out, &dev).map(|x| x.2),
-                "6gn-evaluator" => checkpoint::load::<GraspEvaluator>(&r.out, &dev).map(|x| x.2),
-                _ => checkpoint::load::<GraspVae>(&r.out, &dev).map(|x| x.2),
+                NetKind::Autoencoder => checkpoint::load::<VoxelAutoencoder>(&r.out, &dev).map(|x| x.2),
+                NetKind::ShapeCompletion => checkpoint::load::<ShapeCompletion>(&r.out, &dev).map(|x| x.2),
+                NetKind::Gsp => checkpoint::load::<Gsp>(&r.out, &dev).map(|x| x.2),
+                NetKind::G2n2 => checkpoint::load::<G2N2>(&r.out, &dev).map(|x| x.2),
+                NetKind::G2n2NoMsg => checkpoint::load::<NoMsg>(&r.out, &dev).map(|x| x.2),
+                NetKind::G2n2Fcn => checkpoint::load::<Fcn>(&r.out, &dev).map(|x| x.2),
+                NetKind::G2n2Gcn => checkpoint::load::<Gcn>(&r.out, &dev).map(|x| x.2),
+                NetKind::SixDofEvaluator => checkpoint::load::<GraspEvaluator>(&r.out, &dev).map(|x| x.2),
+                NetKind::SixDofSampler => checkpoint::load::<GraspVae>(&r.out, &dev).map(|x| x.2),
             }
             .unwrap_or_else(|e| panic!("{net}: weights do not load: {e}"));
-            let classifier = !matches!(net, "autoencoder" | "shape-completion" | "6gn-sampler");
-            assert_eq!(side.provenance.validation.contains_key("val_auc"), classifier, "{net}: {:?}", side.provenance.validation);
+            assert_eq!(side.network, net.name(), "the sidecar says which network");
+            assert_eq!(side.provenance.validation.contains_key("val_auc"), net.is_classifier(), "{net}: {:?}", side.provenance.validation);
         }
         // The bootstrap round: two folders as one set, starting from the first round's weights.
         let round2 = |init: &Path| TrainRequest {
@@ -409,14 +407,14 @@ mod tests {
             out: tmp.join("w2/gsp.safetensors"),
             report_dir: tmp.join("r2/gsp"),
             max_examples: None,
-            ..req("gsp")
+            ..req(NetKind::Gsp)
         };
-        let s = run(&round2(&req("gsp").out)).unwrap();
+        let s = run(&round2(&req(NetKind::Gsp).out)).unwrap();
         let one = examples::regenerate(&DatasetFiles::read(&data, &world).unwrap(), &world, &blocks, Needs::GRAPHS, None, 1).unwrap();
         assert_eq!(s.report.examples.0 + s.report.examples.1, 2 * one.graphs.len(), "both folders are used");
         let side = checkpoint::load::<Gsp>(&tmp.join("w2/gsp.safetensors"), &Device::Cpu).unwrap().2;
         assert!(side.provenance.validation.contains_key("init_val_auc") && !side.provenance.validation.contains_key("untrained_val_auc"), "{:?}", side.provenance.validation);
-        let err = run(&round2(&req("g2n2").out)).err().expect("g2n2 weights are not gsp's").to_string();
+        let err = run(&round2(&req(NetKind::G2n2).out)).err().expect("g2n2 weights are not gsp's").to_string();
         assert!(err.contains("--init") && err.contains("gsp"), "{err}");
         let _ = std::fs::remove_dir_all(&tmp);
     }

@@ -12,13 +12,23 @@ use super::sixdof::{grasp_items, EvaluatorTask, GraspItem};
 use super::split::is_validation;
 use super::tasks::Classifier;
 use crate::dataset::arrangement::World;
-use crate::nn::checkpoint;
 use crate::nn::graspnet::{standard_normal, GraspArrays, GraspEvaluator, GraspVae, RefineConfig};
+use crate::nn::{checkpoint, NetKind};
 use crate::objects::ObjectKind;
 use anyhow::{bail, Context, Result};
 use candle_core::Device;
 use std::fmt::Write as _;
 use std::path::PathBuf;
+
+/// Where `evaluate-6gn` writes its metrics by default.
+pub const DEFAULT_OUT: &str = "results/training/6gn-heldout.csv";
+/// By default: grasps sampled per held-out cloud, clouds sampled for coverage, clouds whose
+/// samples are refined.
+pub const DEFAULT_SAMPLES: usize = 100;
+/// See [`DEFAULT_SAMPLES`].
+pub const DEFAULT_MAX_CLOUDS: usize = 100;
+/// See [`DEFAULT_SAMPLES`].
+pub const DEFAULT_REFINE_CLOUDS: usize = 10;
 
 /// Distance within which a sample covers a grasp, metres.
 pub const COVER_DISTANCE: f64 = 0.01;
@@ -161,9 +171,9 @@ fn median(v: &mut [f64]) -> f64 {
 /// Runs the evaluation; writes nothing.
 pub fn run(req: &SixDofEvalRequest<'_>) -> Result<SixDofEval> {
     let dev = Device::Cpu;
-    let load_err = |p: &PathBuf, net: &str| format!("loading {} (make it with `clutterbench train {net}`)", p.display());
-    let sampler = checkpoint::load_frozen::<GraspVae>(&req.sampler, &dev).with_context(|| load_err(&req.sampler, "6gn-sampler"))?.0;
-    let evaluator = checkpoint::load_frozen::<GraspEvaluator>(&req.evaluator, &dev).with_context(|| load_err(&req.evaluator, "6gn-evaluator"))?.0;
+    let load_err = |p: &PathBuf, net: NetKind| format!("loading {} (make it with `clutterbench train {net}`)", p.display());
+    let sampler = checkpoint::load_frozen::<GraspVae>(&req.sampler, &dev).with_context(|| load_err(&req.sampler, NetKind::SixDofSampler))?.0;
+    let evaluator = checkpoint::load_frozen::<GraspEvaluator>(&req.evaluator, &dev).with_context(|| load_err(&req.evaluator, NetKind::SixDofEvaluator))?.0;
     let (mut clouds, mut items): (Vec<examples::CloudExample>, Vec<GraspItem>) = (Vec::new(), Vec::new());
     for dir in &req.data {
         let mut files = DatasetFiles::read(dir, &req.world)?;

@@ -77,7 +77,7 @@ pub enum WeightsError {
 /// What is stored next to the weights.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Sidecar {
-    /// Which network ([`Network::NAME`]).
+    /// Which network ([`crate::NetKind::name`] of [`Network::KIND`]).
     pub network: String,
     /// The network's config as JSON.
     pub config: serde_json::Value,
@@ -107,32 +107,32 @@ pub struct Provenance {
 pub trait Network: Sized {
     /// Its config, stored in the sidecar.
     type Config: Serialize + DeserializeOwned + Clone;
-    /// Name stored in the sidecar; loading checks it.
-    const NAME: &'static str;
+    /// Which network: its name is stored in the sidecar, and loading checks it.
+    const KIND: crate::NetKind;
     /// Builds the network from `vb`.
     fn build(vb: VarBuilder, cfg: &Self::Config) -> candle_core::Result<Self>;
 }
 
 macro_rules! network {
-    ($t:ty, $c:ty, $n:literal) => {
+    ($t:ty, $c:ty, $k:ident) => {
         impl Network for $t {
             type Config = $c;
-            const NAME: &'static str = $n;
+            const KIND: crate::NetKind = crate::NetKind::$k;
             fn build(vb: VarBuilder, cfg: &$c) -> candle_core::Result<Self> {
                 <$t>::new(vb, cfg)
             }
         }
     };
 }
-network!(VoxelAutoencoder, AutoencoderConfig, "autoencoder");
-network!(ShapeCompletion, ShapeCompletionConfig, "shape_completion");
-network!(super::graspnet::GraspEvaluator, super::graspnet::GraspNetConfig, "6gn_evaluator");
-network!(super::graspnet::GraspVae, super::graspnet::GraspNetConfig, "6gn_sampler");
-network!(Gsp, GspConfig, "gsp");
-network!(G2N2, G2N2Config, "g2n2");
-network!(NoMsg, NoMsgConfig, "nomsg");
-network!(Fcn, FcnConfig, "fcn");
-network!(Gcn, GcnConfig, "gcn");
+network!(VoxelAutoencoder, AutoencoderConfig, Autoencoder);
+network!(ShapeCompletion, ShapeCompletionConfig, ShapeCompletion);
+network!(super::graspnet::GraspEvaluator, super::graspnet::GraspNetConfig, SixDofEvaluator);
+network!(super::graspnet::GraspVae, super::graspnet::GraspNetConfig, SixDofSampler);
+network!(Gsp, GspConfig, Gsp);
+network!(G2N2, G2N2Config, G2n2);
+network!(NoMsg, NoMsgConfig, G2n2NoMsg);
+network!(Fcn, FcnConfig, G2n2Fcn);
+network!(Gcn, GcnConfig, G2n2Gcn);
 
 /// The sidecar's path: the weights path with `.json` appended.
 pub fn sidecar_path(weights: &Path) -> PathBuf {
@@ -144,7 +144,8 @@ pub fn sidecar_path(weights: &Path) -> PathBuf {
 /// Writes `varmap` to `path` and its sidecar next to it.
 pub fn save<N: Network>(varmap: &VarMap, cfg: &N::Config, prov: &Provenance, path: &Path) -> Result<(), WeightsError> {
     varmap.save(path).map_err(|source| WeightsError::Candle { path: path.into(), source })?;
-    let side = Sidecar { network: N::NAME.into(), config: serde_json::to_value(cfg).map_err(|e| WeightsError::Sidecar { path: sidecar_path(path), reason: e.to_string() })?, provenance: prov.clone() };
+    let side =
+        Sidecar { network: N::KIND.name().into(), config: serde_json::to_value(cfg).map_err(|e| WeightsError::Sidecar { path: sidecar_path(path), reason: e.to_string() })?, provenance: prov.clone() };
     let sp = sidecar_path(path);
     let text = serde_json::to_string_pretty(&side).expect("sidecar serialises");
     std::fs::write(&sp, text).map_err(|source| WeightsError::Io { path: sp, source })
@@ -156,8 +157,8 @@ pub fn read_sidecar<N: Network>(weights: &Path) -> Result<(Sidecar, N::Config), 
     let bad = |reason: String| WeightsError::Sidecar { path: sp.clone(), reason };
     let text = std::fs::read_to_string(&sp).map_err(|e| bad(e.to_string()))?;
     let side: Sidecar = serde_json::from_str(&text).map_err(|e| bad(e.to_string()))?;
-    if side.network != N::NAME {
-        return Err(bad(format!("weights are for `{}`, not `{}`", side.network, N::NAME)));
+    if side.network != N::KIND.name() && side.network != N::KIND.former_sidecar_name() {
+        return Err(bad(format!("weights are for `{}`, not `{}`", side.network, N::KIND)));
     }
     let cfg = serde_json::from_value(side.config.clone()).map_err(|e| bad(format!("config: {e}")))?;
     Ok((side, cfg))
@@ -166,11 +167,17 @@ pub fn read_sidecar<N: Network>(weights: &Path) -> Result<(Sidecar, N::Config), 
 /// Loads network `N` from `path` and its sidecar. The returned `VarMap` holds the weights
 /// (trainable, e.g. for fine-tuning).
 pub fn load<N: Network>(path: &Path, dev: &Device) -> Result<(N, VarMap, Sidecar), WeightsError> {
+    let (net, varmap, side, _) = load_trainable::<N>(path, dev)?;
+    Ok((net, varmap, side))
+}
+
+/// [`load`], with the sidecar's config.
+fn load_trainable<N: Network>(path: &Path, dev: &Device) -> Result<(N, VarMap, Sidecar, N::Config), WeightsError> {
     let (side, cfg) = read_sidecar::<N>(path)?;
     let varmap = VarMap::new();
     let net = N::build(VarBuilder::from_varmap(&varmap, DType::F32, dev), &cfg).map_err(|source| WeightsError::Candle { path: path.into(), source })?;
     load_into(&varmap, path, dev)?;
-    Ok((net, varmap, side))
+    Ok((net, varmap, side, cfg))
 }
 
 /// Loads network `N` from `path` for inference: the same checks as [`load`], but the weights
@@ -179,8 +186,8 @@ pub fn load<N: Network>(path: &Path, dev: &Device) -> Result<(N, VarMap, Sidecar
 /// tensor alive until its output is dropped: 600 MB of G2N2's activations on a block-dense
 /// trial.) The outputs are the same to the bit.
 pub fn load_frozen<N: Network>(path: &Path, dev: &Device) -> Result<(N, Sidecar), WeightsError> {
-    let (_, varmap, side) = load::<N>(path, dev)?;
-    let (_, cfg) = read_sidecar::<N>(path)?;
+    // Built over variables first, so names and shapes are checked as `load` checks them.
+    let (_, varmap, side, cfg) = load_trainable::<N>(path, dev)?;
     let tensors: HashMap<String, Tensor> = varmap.data().lock().expect("varmap lock").iter().map(|(k, v)| (k.clone(), v.as_tensor().detach())).collect();
     let net = N::build(VarBuilder::from_tensors(tensors, DType::F32, dev), &cfg).map_err(|source| WeightsError::Candle { path: path.into(), source })?;
     Ok((net, side))

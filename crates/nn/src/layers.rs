@@ -1,8 +1,6 @@
 //! Layers shared by the networks: 3D (transposed) convolutions with weights, the paper's
 //! convolutional trunk, and a plain MLP. Weight names follow PyTorch (`weight`, `bias`).
 use super::ops3d::{self, Pooled};
-use super::sparse::SparseGrid;
-use super::sparse_train;
 use candle_core::{Module, Result, Tensor};
 use candle_nn::{Init, Linear, VarBuilder};
 
@@ -188,12 +186,6 @@ impl ConvTrunk {
         let pool2 = ops3d::max_pool3d_2(&h)?;
         let features = self.fc.forward(&pool2.values.reshape((b, TRUNK_FLAT))?)?;
         Ok(TrunkOutput { features, pool1, pool2 })
-    }
-
-    /// Features `[B, 128]` of sparse grids, differentiable in every weight: the training path,
-    /// equal to [`Module::forward`] on the dense grids (conv layers in [`sparse_train`]).
-    pub fn forward_sparse(&self, grids: &[SparseGrid]) -> Result<Tensor> {
-        self.fc.forward(&sparse_train::conv_features(self, grids)?)
     }
 }
 

@@ -49,7 +49,7 @@
 //! - The target is the first node of each graph.
 //!
 //! Files: [`ops3d`] (conv3d, pooling, unpooling, transposed conv), [`layers`] (shared trunk),
-//! one file per network, [`graph`] (batch type), [`sparse`] and [`sparse_train`] (the kernels in
+//! one file per network, [`kind`] (their names), [`graph`] (batch type), [`sparse`] and [`sparse_train`] (the kernels in
 //! `sparse_trunk.rs`, the decoders' in `sparse_decoder.rs`), [`checkpoint`], [`parity`].
 #![warn(missing_docs)]
 
@@ -64,6 +64,7 @@ pub mod graph;
 pub mod graspnet;
 pub mod gsp;
 pub mod init;
+pub mod kind;
 pub mod layers;
 pub mod nomsg;
 pub mod ops3d;
@@ -85,6 +86,7 @@ pub use g2n2::{Aggregation, G2N2Config, GenConv, G2N2};
 pub use gcn::{Gcn, GcnConfig};
 pub use graph::{GraphBatch, GraphScorer};
 pub use gsp::{Gsp, GspConfig};
+pub use kind::NetKind;
 pub use layers::ConvTrunk;
 pub use nomsg::{NoMsg, NoMsgConfig};
 pub use shape_completion::{ShapeCompletion, ShapeCompletionConfig};

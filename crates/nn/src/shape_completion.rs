@@ -7,7 +7,8 @@ use super::layers::{linear, ConvTranspose3d, ConvTrunk, FEATURES, TRUNK_CHANNELS
 use super::ops3d;
 use super::sparse::SparseGrid;
 use super::sparse_decoder::{self, Unpool};
-use super::sparse_train::{conv_features_pooled, pack};
+use super::sparse_train::conv_features_pooled;
+use super::sparse_trunk::pack;
 use candle_core::{Module, Result, Tensor};
 use candle_nn::{Linear, VarBuilder};
 use serde::{Deserialize, Serialize};

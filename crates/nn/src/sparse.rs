@@ -2,7 +2,7 @@
 //! as the dense [`ConvTrunk`] forward (tested to 1e-4), several times the throughput. The
 //! kernels (and why they are exact) are in `sparse_trunk.rs`.
 use super::layers::{ConvTrunk, FEATURES, GRID, TRUNK_FLAT};
-use super::sparse_train::packed_weights;
+use super::sparse_trunk::packed_weights;
 use super::sparse_trunk::{Kernels, Scratch, Tape};
 use candle_core::{Device, Module, Result, Tensor};
 use rayon::prelude::*;

@@ -5,23 +5,18 @@
 //! tape per grid for the backward. Kernels: `sparse_trunk.rs`.
 use super::layers::{ConvTrunk, TRUNK_FLAT};
 use super::sparse::SparseGrid;
-use super::sparse_trunk::{Grads, Kernels, PoolArgs, Scratch, Tape, PACKED};
-use candle_core::{CpuStorage, CustomOp1, Layout, Result, Shape, Tensor};
+use super::sparse_trunk::{packed_weights, Grads, Kernels, PoolArgs, Scratch, Tape, PACKED};
+use candle_core::{CpuStorage, CustomOp1, Layout, Module, Result, Shape, Tensor};
 use rayon::prelude::*;
 use std::sync::{Arc, Mutex};
 
-/// `[conv1.weight | conv1.bias | conv2.weight | conv2.bias]` flattened, differentiable.
-pub fn packed_weights(trunk: &ConvTrunk) -> Result<Tensor> {
-    pack(&[trunk.conv1.weight(), trunk.conv1.bias(), trunk.conv2.weight(), trunk.conv2.bias()])
-}
-
-/// `parts` flattened and concatenated (differentiable), for a custom op's weight argument.
-pub(crate) fn pack(parts: &[&Tensor]) -> Result<Tensor> {
-    let packed = Tensor::cat(&parts.iter().map(|t| t.flatten_all()).collect::<Result<Vec<_>>>()?, 0)?.contiguous()?;
-    if packed.dtype() != candle_core::DType::F32 {
-        candle_core::bail!("sparse ops: f32 weights only, got {:?}", packed.dtype());
+impl ConvTrunk {
+    /// Features `[B, 128]` of sparse grids, differentiable in every weight: the training path,
+    /// equal to [`candle_core::Module::forward`] on the dense grids (the conv layers as this
+    /// module's custom op).
+    pub fn forward_sparse(&self, grids: &[SparseGrid]) -> Result<Tensor> {
+        self.fc.forward(&conv_features(self, grids)?)
     }
-    Ok(packed)
 }
 
 /// The pooled conv features `[B, 6912]` of `grids` (what the dense path feeds to `fc`),

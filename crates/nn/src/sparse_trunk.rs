@@ -27,7 +27,8 @@
 //! weight block stays in L1. Each grid runs start to end in one task with cache-resident
 //! scratch; the kernels are built for AVX2 + FMA as well and picked at run time (the crate
 //! targets baseline x86-64).
-use super::layers::{GRID, TRUNK_CHANNELS as C};
+use super::layers::{ConvTrunk, GRID, TRUNK_CHANNELS as C};
+use candle_core::{Result, Tensor};
 
 const O1: usize = GRID - 4; // 28, conv1 output side
 const P1: usize = O1 / 2; // 14
@@ -532,4 +533,18 @@ pub(crate) fn outer_sum<const FMA: bool>(w: &mut [[f32; C]; C], pairs: &[(u16, u
         add(&mut w[i], &r0);
         add(&mut w[i + 1], &r1);
     }
+}
+
+/// `[conv1.weight | conv1.bias | conv2.weight | conv2.bias]` flattened, differentiable.
+pub fn packed_weights(trunk: &ConvTrunk) -> Result<Tensor> {
+    pack(&[trunk.conv1.weight(), trunk.conv1.bias(), trunk.conv2.weight(), trunk.conv2.bias()])
+}
+
+/// `parts` flattened and concatenated (differentiable), for a custom op's weight argument.
+pub(crate) fn pack(parts: &[&Tensor]) -> Result<Tensor> {
+    let packed = Tensor::cat(&parts.iter().map(|t| t.flatten_all()).collect::<Result<Vec<_>>>()?, 0)?.contiguous()?;
+    if packed.dtype() != candle_core::DType::F32 {
+        candle_core::bail!("sparse ops: f32 weights only, got {:?}", packed.dtype());
+    }
+    Ok(packed)
 }

@@ -247,18 +247,18 @@ fn save_then_load_gives_identical_outputs() {
     fn check<N: Network + GraphScorer>(dir: &std::path::Path, cfg: N::Config, b: &GraphBatch, prov: &Provenance) {
         let vm = VarMap::new();
         let net = N::build(VarBuilder::from_varmap(&vm, DType::F32, &Device::Cpu), &cfg).unwrap();
-        let path = dir.join(format!("{}.safetensors", N::NAME));
+        let path = dir.join(format!("{}.safetensors", N::KIND));
         checkpoint::save::<N>(&vm, &cfg, prov, &path).unwrap();
         let (loaded, vm2, side) = checkpoint::load::<N>(&path, &Device::Cpu).unwrap();
         assert_eq!(side.provenance.seed, 9);
         assert_eq!(checkpoint::parameter_count(&vm), checkpoint::parameter_count(&vm2));
         let a: Vec<f32> = net.logits(b).unwrap().to_vec1().unwrap();
         let c: Vec<f32> = loaded.logits(b).unwrap().to_vec1().unwrap();
-        assert_eq!(a, c, "{}", N::NAME);
+        assert_eq!(a, c, "{}", N::KIND);
         // For inference: the same checks and the same outputs, over plain tensors.
         let (frozen, _) = checkpoint::load_frozen::<N>(&path, &Device::Cpu).unwrap();
         let f: Vec<f32> = frozen.logits(b).unwrap().to_vec1().unwrap();
-        assert_eq!(a, f, "{} frozen", N::NAME);
+        assert_eq!(a, f, "{} frozen", N::KIND);
     }
     check::<G2N2>(&dir, G2N2Config::default(), &b, &prov);
     check::<NoMsg>(&dir, NoMsgConfig::default(), &b, &prov);

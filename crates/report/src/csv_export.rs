@@ -1,7 +1,7 @@
 //! CSV export: one [`SummaryRow`](super::SummaryRow) per line in table order, full
 //! precision, for analysis scripts (the pivot is for humans; this is for machines). Clean
 //! success columns are empty where the runs did not record it (unknown, never 0).
-use super::export::Exporter;
+use super::exporter::Exporter;
 use super::table::ResultTable;
 use super::ReportError;
 

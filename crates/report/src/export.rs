@@ -1,4 +1,4 @@
-//! The [`Exporter`] trait and crash-safe writing of every table format.
+//! Crash-safe writing of every table format (each through its [`Exporter`]).
 //!
 //! The runner can call [`write_all`] after every finished cell: each file is replaced by a
 //! rename, so a crash at any moment leaves either the previous complete table or the new
@@ -10,17 +10,7 @@ use super::latex::LatexExporter;
 use super::markdown::MarkdownExporter;
 use super::{ReportError, ResultTable};
 
-/// Turns a result table into the text of one file format.
-pub trait Exporter {
-    /// File extension of the format, without the dot (`md`, `tex`, `csv`).
-    fn extension(&self) -> &'static str;
-
-    /// Renders the whole table.
-    ///
-    /// # Errors
-    /// Only formats with a fallible serialiser fail ([`ReportError::Csv`]).
-    fn render(&self, table: &ResultTable) -> Result<String, ReportError>;
-}
+pub use crate::exporter::Exporter;
 
 /// [`geometry::files::write_atomic`] with the file named in the error.
 ///

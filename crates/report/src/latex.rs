@@ -1,6 +1,6 @@
 //! LaTeX export of the success table: a booktabs `tabular` ready to `\input` into a paper
 //! (needs `\usepackage{booktabs}`).
-use super::export::Exporter;
+use super::exporter::Exporter;
 use super::table::ResultTable;
 use super::ReportError;
 

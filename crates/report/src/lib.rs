@@ -2,7 +2,7 @@
 //!
 //! - [`stats`]: Wilson and Clopper-Pearson intervals, exact McNemar test, paired counts.
 //! - [`table`]: [`SummaryRow`] (one (planner, scenario) cell) and the [`ResultTable`] pivot.
-//! - [`export`]: the [`Exporter`] trait and atomic writing of every format.
+//! - [`exporter`]: the [`Exporter`] trait; [`export`]: atomic writing of every format.
 //! - [`markdown`], [`latex`], [`csv_export`]: one exporter per format.
 //! - `raster`: pixel drawing with a built-in font; [`plot`]: line plots (PNG);
 //!   [`figure`]: charts as marks written to SVG and PNG; [`bars`]: the success chart.
@@ -16,6 +16,7 @@ pub mod bars;
 pub mod csv_export;
 mod error;
 pub mod export;
+pub mod exporter;
 pub mod figure;
 pub mod html;
 pub mod latex;

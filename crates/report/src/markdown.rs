@@ -1,5 +1,5 @@
 //! GitHub-flavoured Markdown export of the success table (for READMEs and reports).
-use super::export::Exporter;
+use super::exporter::Exporter;
 use super::table::ResultTable;
 use super::ReportError;
 

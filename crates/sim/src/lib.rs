@@ -11,6 +11,7 @@ pub mod ground_truth;
 pub mod hand_probe;
 pub mod ik;
 pub mod mjcf;
+pub mod phase;
 pub mod reflex;
 pub mod rehearsal;
 pub mod scenario;

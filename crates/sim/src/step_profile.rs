@@ -3,7 +3,7 @@
 //! constraints, contacts), summed over every execution of the process while [`enable`]d.
 //! Off by default; when off an execution pays one atomic load. For measuring collection
 //! and trial speed (`cargo bench --bench collect_profile`), never for results.
-use super::execute::Phase;
+use super::phase::Phase;
 use mujoco_rs::prelude::*;
 use mujoco_rs::wrappers::mj_model::traits::ModelType;
 use std::sync::atomic::{AtomicBool, Ordering};

@@ -38,9 +38,12 @@ pub struct LoadOptions {
     pub exact_collision: bool,
 }
 
+/// The object library's folder name, below the checkout (and `gen-objects`' default).
+pub const LIBRARY_FOLDER: &str = "objects";
+
 /// The committed object library folder (`objects/` of the checkout).
 pub fn library_dir() -> PathBuf {
-    crate::files::checkout_dir().join("objects")
+    crate::files::checkout_dir().join(LIBRARY_FOLDER)
 }
 
 fn pose_of(o: &urdf_rs::Pose) -> Pose {

@@ -11,7 +11,7 @@
 //!   collision parts; `material`: the friction table; `error`: [`ObjectError`].
 pub use error::ObjectError;
 pub use kind::{CollisionPart, CollisionShape, ObjectKind};
-pub use load::{library_dir, load_kind, load_kind_with, load_set, load_set_with, source_files, LoadOptions, DEFAULT_FRICTION};
+pub use load::{library_dir, load_kind, load_kind_with, load_set, load_set_with, source_files, LoadOptions, DEFAULT_FRICTION, LIBRARY_FOLDER};
 pub use material::{Material, MATERIALS};
 pub use mesh::{MassProperties, TriMesh};
 

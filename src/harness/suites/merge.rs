@@ -6,20 +6,21 @@
 //! Refused, naming what differs: shards of different suite files (hash), shard counts, code
 //! commits, weights or settings (run.json), a shard given twice or missing, a trial in the
 //! wrong shard or in none (an unfinished shard).
-use super::manifest::{self, Manifest, MergedShard};
-use super::records::{read_errors, read_trials, summarize, write_errors, write_summary, write_trials, TrialRecord};
 use super::suite::Suite;
 use super::suite_run::{run_dir, write_suite_outputs, SuiteRecord};
-use super::trial_set::TrialSet;
+use crate::harness::running::manifest::{self, Manifest, MergedShard};
+use crate::harness::running::records::{read_errors, read_trials, summarize, write_errors, write_summary, write_trials, TrialRecord};
+use crate::harness::running::trial_set::TrialSet;
 use crate::report::table::SummaryRow;
 use crate::shard::Shard;
 use anyhow::{bail, Context, Result};
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
-/// Written into `--out` before anything else and removed when the merge is whole: a folder
-/// holding it is an unfinished merge (killed part-way), which the same merge may finish.
-pub const MERGING: &str = "merge-unfinished";
+// MERGING is written into `--out` before anything else and removed when the merge is
+// whole: a folder holding it is an unfinished merge (killed part-way), which the same merge
+// may finish; `results` refuses to read it.
+use crate::harness::results::MERGING;
 
 /// What a folder holds, for a message (a few names, sorted; a run's lock file left out);
 /// None when it is empty or missing.
@@ -30,16 +31,6 @@ fn holdings(dir: &Path) -> Option<String> {
         n if n <= 4 => Some(names.join(", ")),
         n => Some(format!("{}, ... ({n} entries)", names[..4].join(", "))),
     }
-}
-
-/// Refuses a folder (a suite folder or the runs/ folder in it) that an unfinished merge left.
-pub fn refuse_unfinished(dir: &Path) -> Result<()> {
-    for d in [Some(dir), dir.parent()].into_iter().flatten() {
-        if d.join(MERGING).exists() {
-            bail!("{} is an unfinished merge (it holds {MERGING}): run the same merge command again to finish it", d.display());
-        }
-    }
-    Ok(())
 }
 
 /// One pair's joined run, ready to be written.

@@ -16,6 +16,9 @@ use std::fmt::Write as _;
 use std::path::Path;
 use std::time::Instant;
 
+/// `inspect`'s default candidates per target instance and sampler.
+pub const DEFAULT_CANDIDATES: u64 = 20;
+
 /// Writes the inspection folder for one scene; returns the number of candidates.
 pub fn inspect(scene: &Scene, cam: &CameraConfig, k: usize, dir: &Path) -> Result<usize> {
     crate::sim::export::write_scene_dir(scene, cam, dir)?;

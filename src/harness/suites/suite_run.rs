@@ -8,12 +8,12 @@
 //!
 //! Every planner is built (its weights loaded) and every object set read before the first
 //! trial, so a mistake fails in seconds, not hours. Rerunning resumes, pair by pair.
-use super::object_source::ObjectSource;
-use super::runner::{self, RunRequest};
-use super::scene_cache::SceneCache;
 use super::suite::Suite;
-use super::tables::{write_tables, TableNames, TableOptions};
-use super::trial_set::TrialSet;
+use crate::harness::results::tables::{write_tables, TableNames, TableOptions};
+use crate::harness::running::object_source::ObjectSource;
+use crate::harness::running::runner::{self, RunRequest};
+use crate::harness::running::scene_cache::SceneCache;
+use crate::harness::running::trial_set::TrialSet;
 use crate::planner::PlanConfig;
 use crate::report::table::SummaryRow;
 use crate::shard::Shard;
@@ -69,12 +69,12 @@ pub fn write_suite_tables(dir: &Path, suite: &Suite) -> Result<Vec<PathBuf>> {
 }
 
 /// A whole suite's outputs: its tables ([`write_suite_tables`]) and the page to browse,
-/// DIR/index.html with its charts and galleries ([`super::report_page::write_report`]).
+/// DIR/index.html with its charts and galleries ([`crate::harness::results::report_page::write_report`]).
 pub fn write_suite_outputs(dir: &Path, suite: &Suite, jobs: usize) -> Result<()> {
     write_suite_tables(dir, suite)?;
     let name = suite.path.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default();
-    let options = super::report_page::ReportOptions { order: suite.labels(), jobs: jobs.max(1), title: format!("clutterbench suite {name}"), ..Default::default() };
-    let summary = super::report_page::write_report(&dir.join("runs"), dir, &options)?;
+    let options = crate::harness::results::report_page::ReportOptions { order: suite.labels(), jobs: jobs.max(1), title: format!("clutterbench suite {name}"), ..Default::default() };
+    let summary = crate::harness::results::report_page::write_report(&dir.join("runs"), dir, &options)?;
     for n in &summary.notes {
         eprintln!("report: not shown: {n}");
     }
@@ -173,7 +173,7 @@ impl SuiteProgress {
     /// folder's rows beyond the set are not subtracted).
     fn start(&mut self, label: &str, scenario: Scenario, dir: &Path, trials: u64) {
         self.cell += 1;
-        let done = super::records::read_trials(&dir.join("trials.csv")).map(|r| r.len() as u64).unwrap_or(0);
+        let done = crate::harness::running::records::read_trials(&dir.join("trials.csv")).map(|r| r.len() as u64).unwrap_or(0);
         self.current = trials.saturating_sub(done);
         // Later cells are counted whole: a resumed suite's estimate runs high.
         self.pending = trials * (self.cells - self.cell) as u64;

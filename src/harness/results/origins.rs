@@ -3,7 +3,7 @@
 //! commits that computed its trials (trials.csv's `commit`), and the sha256 of the weights
 //! its planner loaded (run.json's `weights`). A table refuses to put two different weights
 //! under one label (two networks would read as one method) unless told to, and then says so.
-use super::records::read_trials;
+use crate::harness::running::records::read_trials;
 use anyhow::{bail, Context, Result};
 use serde_json::Value;
 use std::collections::{BTreeMap, BTreeSet};
@@ -145,7 +145,7 @@ pub fn markdown(runs: &[RunOrigin]) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::harness::records::{write_trials, TrialRecord};
+    use crate::harness::running::records::{write_trials, TrialRecord};
     use serde_json::json;
 
     fn run_dir(tag: &str, manifest: Value, commits: &[Option<&str>]) -> PathBuf {

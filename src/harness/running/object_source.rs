@@ -27,7 +27,7 @@ impl ObjectSource {
     /// The set folder as recorded in run manifests.
     pub fn manifest_dir(&self, scenario: Scenario) -> PathBuf {
         match (&self.root, scenario.is_custom()) {
-            (None, _) => PathBuf::from("objects").join(scenario.object_set()),
+            (None, _) => PathBuf::from(crate::objects::LIBRARY_FOLDER).join(scenario.object_set()),
             (Some(root), false) => absolute(root).join(scenario.object_set()),
             (Some(root), true) => absolute(root),
         }
@@ -64,6 +64,32 @@ impl ObjectSource {
         }
         restrict_target(&mut kinds, self.target_kind.as_deref()).with_context(|| format!("--target-kind, in {what}"))?;
         Ok(kinds)
+    }
+}
+
+/// One line of `clutterbench scenarios`.
+pub struct ScenarioCount {
+    /// The scenario.
+    pub scenario: Scenario,
+    /// Kinds in its set (None: a custom scenario without a set of the user's own).
+    pub kinds: Option<usize>,
+}
+
+impl ObjectSource {
+    /// Every scenario with the number of kinds it drops. `root` is a library root for the
+    /// paper's six and a set of the user's own for the custom three: counted is whichever
+    /// it is (the shipped library for the paper's six when it is a user's set).
+    pub fn scenario_counts(&self) -> Result<Vec<ScenarioCount>> {
+        let custom = self.root.as_ref().is_some_and(|d| !d.join("blocks").is_dir() && !d.join("novel").is_dir());
+        let paper = if custom { ObjectSource { root: None, ..self.clone() } } else { self.clone() };
+        let mut out = Vec::new();
+        for scenario in Scenario::ALL {
+            out.push(ScenarioCount { scenario, kinds: Some(paper.load(scenario)?.len()) });
+        }
+        for scenario in Scenario::EVERY.into_iter().filter(|s| s.is_custom()) {
+            out.push(ScenarioCount { scenario, kinds: if custom { Some(self.load(scenario)?.len()) } else { None } });
+        }
+        Ok(out)
     }
 }
 

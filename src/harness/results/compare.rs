@@ -1,6 +1,6 @@
 //! Paired comparison of two runs: trials are matched by seed (every planner meets the same
 //! scenes), and the exact McNemar test says whether their success rates differ.
-use super::records::{read_trials, TrialRecord};
+use crate::harness::running::records::{read_trials, TrialRecord};
 use crate::report::stats::{holm, mcnemar_exact, paired_counts};
 use anyhow::{bail, Context, Result};
 use std::collections::BTreeMap;

@@ -1,12 +1,12 @@
 //! `clutterbench replay`: one recorded trial simulated again, with pictures. The scene is
 //! rebuilt and settled from the recorded seed, then the recorded executed grasp (pose and
 //! opening from trials.csv, not a new plan) goes through the trial's own execution path
-//! ([`super::trial::execute_recorded`]) with the run's execution settings, while an observer
+//! ([`crate::harness::running::trial::execute_recorded`]) with the run's execution settings, while an observer
 //! renders the planner's camera and a side view every few steps. replay.json puts the
 //! replayed outcome and disturbance beside the recorded ones.
 use super::recorded::RecordedRun;
-use super::records::TrialRecord;
-use super::trial::execute_recorded;
+use crate::harness::running::records::TrialRecord;
+use crate::harness::running::trial::execute_recorded;
 use crate::imaging;
 use crate::math::{look_at, Pose};
 use crate::observation::intrinsics_from_fovy;
@@ -21,6 +21,10 @@ use nalgebra::Point3;
 use serde::Serialize;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
+
+/// A frame every this many simulation steps by default (20 steps of 2 ms: 25 frames per
+/// simulated second).
+pub const DEFAULT_EVERY: u64 = 20;
 
 /// What to replay and how to film it.
 #[derive(Clone, Debug)]

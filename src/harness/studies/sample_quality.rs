@@ -33,6 +33,13 @@ pub struct SampleOutcome {
     pub outcome: Outcome,
 }
 
+/// `sample-quality`'s defaults: the scenario, scenes per run, candidates per target instance and sampler.
+pub const DEFAULT_SCENARIO: Scenario = Scenario::BlockDense;
+/// See [`DEFAULT_SCENARIO`].
+pub const DEFAULT_SCENES: usize = 5;
+/// See [`DEFAULT_SCENARIO`].
+pub const DEFAULT_CANDIDATES: u64 = 10;
+
 /// Runs the study and writes `out/candidates.csv` and `out/summary.csv`.
 pub fn run(scenario: Scenario, kinds: &[ObjectKind], scenes: usize, seed: u64, k: usize, jobs: usize, out: &Path) -> Result<Vec<SummaryRow>> {
     std::fs::create_dir_all(out).with_context(|| format!("creating {}", out.display()))?;

@@ -9,10 +9,10 @@
 //!
 //! Planners meet the same scenes (a trial's seed depends on the run's seed, the scenario
 //! and the index), so each distinct scene is built and rendered once for every cell.
-use super::clean::CleanCounts;
 use super::recorded::RecordedRun;
-use super::records::TrialRecord;
 use super::tables;
+use crate::harness::running::records::CleanCounts;
+use crate::harness::running::records::TrialRecord;
 use crate::imaging;
 use crate::objects::ObjectKind;
 use crate::outcome::Outcome;
@@ -134,6 +134,12 @@ fn outcomes(rows: &[TrialRecord]) -> Vec<(Outcome, usize)> {
     Outcome::ALL.iter().map(|&o| (o, rows.iter().filter(|r| r.outcome == o).count())).filter(|(_, n)| *n > 0).collect()
 }
 
+/// `clutterbench report`: [`write_report`] over a folder that no unfinished merge left.
+pub fn write_finished_report(runs_dir: &Path, out_dir: &Path, options: &ReportOptions) -> Result<ReportSummary> {
+    super::refuse_unfinished(runs_dir)?;
+    write_report(runs_dir, out_dir, options)
+}
+
 /// Writes the report of the runs under `runs_dir` into `out_dir` (see the module docs).
 /// A run folder whose trials cannot be shown (an older run.json, a missing object set, a
 /// scene that no longer builds) keeps its table cell; its gallery says why.
@@ -141,7 +147,7 @@ pub fn write_report(runs_dir: &Path, out_dir: &Path, options: &ReportOptions) ->
     if options.jobs == 0 {
         bail!("--jobs must be at least 1");
     }
-    let files = tables::find_summaries(runs_dir)?;
+    let files = super::find_summaries(runs_dir)?;
     let table_options = tables::TableOptions { order: options.order.clone(), allow_mixed_weights: options.allow_mixed_weights };
     let (table, origins) = tables::table_of_runs(&files, &table_options)?;
     let mut cells = Vec::new();

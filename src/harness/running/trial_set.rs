@@ -3,6 +3,9 @@
 //! the slices of one suite are disjoint and cover it.
 use crate::shard::Shard;
 
+/// Trials per (planner, scenario) cell in the paper's tables, and `run`'s default.
+pub const PAPER_TRIALS: u64 = 101;
+
 /// Trials `0..count` that belong to `shard`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct TrialSet {

@@ -21,7 +21,7 @@
 //! spec = "g2n2:weights=weights/round1/g2n2.safetensors"
 //! label = "g2n2-round1"                      # row name and folder (default: the planner name)
 //! ```
-use super::split::{Split, TrialSeeds};
+use crate::harness::running::split::{Split, TrialSeeds};
 use crate::planner::{self, Planner, PlannerSpec};
 use crate::provenance::sha256_hex;
 use crate::sim::camera::CameraConfig;

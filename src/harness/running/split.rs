@@ -62,6 +62,13 @@ pub struct TrialSeeds {
     pub seed: u64,
 }
 
+impl Default for TrialSeeds {
+    /// The dev split from S0 = 1.
+    fn default() -> Self {
+        TrialSeeds { split: Split::Dev, seed: 1 }
+    }
+}
+
 impl TrialSeeds {
     /// Trial `index`'s seed: a function of (split, S0, scenario, index) alone, so every planner
     /// meets the same scenes and targets, whatever the number of jobs or the order of

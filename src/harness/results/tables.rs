@@ -2,32 +2,12 @@
 //! of a set of runs ([`write_tables`]: the `table` command's, a suite's and a merge's). Every
 //! table checks its runs' provenance first ([`super::origins`]): one label, one weights.
 use super::cells;
+use super::find_summaries;
 use super::origins::{self, RunOrigin};
 use crate::report::table::{ResultTable, SummaryRow};
 use crate::sim::scenario::Scenario;
 use anyhow::{bail, Context, Result};
 use std::path::{Path, PathBuf};
-
-/// Every run folder's summary.csv below `root` (any depth), in sorted path order. A run
-/// folder holds trials.csv beside it; other summary.csv files (a suite folder's table,
-/// sample-quality's) are not runs.
-pub fn find_summaries(root: &Path) -> Result<Vec<PathBuf>> {
-    let mut out = Vec::new();
-    let mut stack = vec![root.to_path_buf()];
-    while let Some(dir) = stack.pop() {
-        let entries = std::fs::read_dir(&dir).with_context(|| format!("reading folder {}", dir.display()))?;
-        for e in entries {
-            let p = e?.path();
-            if p.is_dir() {
-                stack.push(p);
-            } else if p.file_name().is_some_and(|n| n == "summary.csv") && p.with_file_name("trials.csv").exists() {
-                out.push(p);
-            }
-        }
-    }
-    out.sort();
-    Ok(out)
-}
 
 /// Reads summary rows from files.
 pub fn read_summaries(paths: &[PathBuf]) -> Result<Vec<SummaryRow>> {
@@ -93,6 +73,9 @@ pub fn table_of_runs(files: &[PathBuf], options: &TableOptions) -> Result<(Resul
     Ok((table, origins))
 }
 
+/// The file stem of `table`'s tables by default (results.csv, results.md, results.tex).
+pub const DEFAULT_STEM: &str = "results";
+
 /// File names of the tables [`write_tables`] writes into one folder.
 pub struct TableNames {
     /// Stem of the success tables (STEM.md, STEM.tex) and of the details (STEM-cells.csv,
@@ -108,6 +91,12 @@ impl TableNames {
     pub fn stem(stem: &str) -> TableNames {
         TableNames { stem: stem.to_string(), csv: format!("{stem}.csv") }
     }
+}
+
+/// `clutterbench table`: [`write_tables`] over a folder that no unfinished merge left.
+pub fn write_finished_tables(runs: &Path, out: &Path, names: &TableNames, options: &TableOptions) -> Result<Vec<PathBuf>> {
+    super::refuse_unfinished(runs)?;
+    write_tables(runs, out, names, options)
 }
 
 /// Writes every table of the runs below `runs` into `out` (created if missing): the success

@@ -2,9 +2,9 @@
 //! trials failed (outcome counts), where planning time went (mean per phase), how much the
 //! grasps disturbed the other objects, and g2n2 against every other planner on the same
 //! trials (exact McNemar). Read from each run folder's trials.csv.
-use super::clean::CleanCounts;
 use super::compare::{compare_rows, Comparison};
-use super::records::{read_trials, TrialRecord};
+use crate::harness::running::records::CleanCounts;
+use crate::harness::running::records::{read_trials, TrialRecord};
 use crate::outcome::Outcome;
 use crate::sim::scenario::Scenario;
 use anyhow::{Context, Result};
@@ -82,7 +82,7 @@ impl Cell {
 /// planner order (`order` first, others by name).
 pub fn read_runs(root: &Path, order: &[String]) -> Result<Vec<Vec<TrialRecord>>> {
     let mut runs = Vec::new();
-    for summary in super::tables::find_summaries(root)? {
+    for summary in super::find_summaries(root)? {
         let trials = summary.with_file_name("trials.csv");
         let rows = read_trials(&trials)?;
         if !rows.is_empty() {

@@ -1,9 +1,9 @@
 //! A finished run folder read back: the configurations its run.json recorded, its trial rows,
 //! and any trial's settled scene rebuilt from the recorded seed (a scene is a function of
 //! scenario, seed, object set and settling rules alone). Replays and the report start here.
-use super::manifest::Manifest;
-use super::records::{read_trials, TrialRecord};
-use super::split::TrialSeeds;
+use crate::harness::running::manifest::Manifest;
+use crate::harness::running::records::{read_trials, TrialRecord};
+use crate::harness::running::split::TrialSeeds;
 use crate::objects::ObjectKind;
 use crate::sim::camera::CameraConfig;
 use crate::sim::execute::ExecConfig;
@@ -60,7 +60,7 @@ impl RecordedRun {
     pub fn load_kinds(&self) -> Result<Vec<ObjectKind>> {
         let dir = self.objects_dir();
         let mut kinds = crate::objects::load_set(&dir).with_context(|| format!("loading the object set {} of {}", dir.display(), self.dir.display()))?;
-        super::object_source::restrict_target(&mut kinds, self.manifest.target_kind.as_deref()).with_context(|| format!("{}: its target_kind", self.dir.display()))?;
+        crate::harness::running::object_source::restrict_target(&mut kinds, self.manifest.target_kind.as_deref()).with_context(|| format!("{}: its target_kind", self.dir.display()))?;
         Ok(kinds)
     }
 
