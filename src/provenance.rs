@@ -149,7 +149,7 @@ mod tests {
         std::fs::create_dir_all(&dir).unwrap();
         let f = dir.join("w.safetensors");
         std::fs::write(&f, b"abc").unwrap();
-        let w = weights_sha256(&[f.clone()]).unwrap();
+        let w = weights_sha256(std::slice::from_ref(&f)).unwrap();
         assert_eq!(w["w.safetensors"], "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
         assert!(weights_sha256(&[f.clone(), f]).unwrap_err().to_string().contains("w.safetensors"));
         let _ = std::fs::remove_dir_all(&dir);

@@ -500,6 +500,6 @@ fn table_refuses_two_weights_under_one_label_unless_allowed() {
     }
     // The details name each run's provenance: commits, adoption, weights.
     let details = std::fs::read_to_string(tables.join("mixed-details.md")).unwrap();
-    assert!(details.contains("## Provenance") && details.contains(&format!("| 000000000000 | w.safetensors aaaaaaaaaaaa |")) && details.contains("w.safetensors bbbbbbbbbbbb"), "{details}");
+    assert!(details.contains("## Provenance") && details.contains(&"| 000000000000 | w.safetensors aaaaaaaaaaaa |".to_string()) && details.contains("w.safetensors bbbbbbbbbbbb"), "{details}");
     let _ = std::fs::remove_dir_all(&dir);
 }

@@ -29,7 +29,7 @@ fn a_registered_rust_planner_runs_by_name_and_in_suites() {
     ok(example().args(["run", "--planner", "topmost"]).args(args).arg("--out").arg(&run).output().unwrap());
     let r = rows(&run);
     assert_eq!(r.len(), 2);
-    assert!(r.iter().all(|row| &row[1] == "topmost" && row[9].len() > 0), "{r:?}");
+    assert!(r.iter().all(|row| &row[1] == "topmost" && !row[9].is_empty()), "{r:?}");
 
     let suite = dir.join("mine.toml");
     std::fs::write(&suite, "trials = 1\nsplit = \"dev\"\nseed = 1\ncandidates = 10\nnoise = \"none\"\nwidth = 160\nheight = 120\nscenarios = [\"block-normal\"]\n\n[[planners]]\nspec = \"topmost\"\n\n[[planners]]\nspec = \"random\"\n").unwrap();

@@ -268,7 +268,8 @@ pub fn run(req: &CollectRequest<'_>) -> Result<CollectSummary> {
             Ok(())
         })
     })?;
-    drop(sink);
+    // The sink's borrow of `dataset` ends here.
+    let _ = sink.into_inner();
     progress.into_inner().map_err(|_| anyhow!("a worker panicked"))?.finish();
     let all_done = (0..req.config.arrangements).filter(|&a| req.shard.contains(a)).all(|a| dataset.finished().contains(&a));
     if all_done {

@@ -108,7 +108,7 @@ pub fn encode_f64s(v: &[f64]) -> String {
 
 /// Inverse of [`encode_f64s`].
 pub fn decode_f64s(s: &str) -> Result<Vec<f64>> {
-    if s.len() % 16 != 0 {
+    if !s.len().is_multiple_of(16) {
         bail!("settled_qpos has {} hex digits, not a multiple of 16", s.len());
     }
     (0..s.len() / 16).map(|i| Ok(f64::from_bits(u64::from_str_radix(&s[16 * i..16 * i + 16], 16)?))).collect()

@@ -42,7 +42,7 @@ impl Fcn {
     /// Builds (or loads, depending on `vb`) all weights.
     pub fn new(vb: VarBuilder, cfg: &FcnConfig) -> Result<Self> {
         let mut widths = vec![cfg.slots * (cfg.node_dim + 4)];
-        widths.extend(std::iter::repeat(cfg.hidden).take(cfg.layers));
+        widths.extend(std::iter::repeat_n(cfg.hidden, cfg.layers));
         Ok(Self { body: Mlp::new(vb.pp("body"), &widths)?, head: Mlp::new(vb.pp("head"), &[cfg.hidden, cfg.head_hidden, 1])?, cfg: cfg.clone() })
     }
 }

@@ -45,7 +45,7 @@ impl GraphBatch {
         let mut start = 0u32;
         for (g, &n) in nodes_per_graph.iter().enumerate() {
             let n = n as u32;
-            graph_of_node.extend(std::iter::repeat(g as u32).take(n as usize));
+            graph_of_node.extend(std::iter::repeat_n(g as u32, n as usize));
             for i in 0..n {
                 for j in 0..n {
                     if i != j {
@@ -82,7 +82,7 @@ impl GraphBatch {
             local.push(counts[g as usize]);
             counts[g as usize] += 1;
         }
-        if counts.iter().any(|&c| c == 0) {
+        if counts.contains(&0) {
             bail!("GraphBatch: every graph needs at least one node");
         }
         let max_nodes = *counts.iter().max().unwrap_or(&1) as usize;

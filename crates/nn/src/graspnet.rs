@@ -485,7 +485,7 @@ mod tests {
     #[test]
     fn quaternions_give_rotations() {
         let dev = Device::Cpu;
-        let q = Tensor::new(&[[1f32, 0., 0., 0.], [0.7071068, 0., 0., 0.7071068], [2.0, 0., 0., 0.]], &dev).unwrap();
+        let q = Tensor::new(&[[1f32, 0., 0., 0.], [std::f32::consts::FRAC_1_SQRT_2, 0., 0., std::f32::consts::FRAC_1_SQRT_2], [2.0, 0., 0., 0.]], &dev).unwrap();
         let r = quat_to_rotation(&q).unwrap().to_vec3::<f32>().unwrap();
         let close = |a: &[Vec<f32>], b: [[f32; 3]; 3]| a.iter().zip(b).all(|(x, y)| x.iter().zip(y).all(|(u, v)| (u - v).abs() < 1e-5));
         assert!(close(&r[0], [[1., 0., 0.], [0., 1., 0.], [0., 0., 1.]]));

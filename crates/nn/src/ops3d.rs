@@ -160,7 +160,7 @@ pub fn upsample_conv_transpose3d(x: &Tensor, w: &Tensor, b: Option<&Tensor>) -> 
     if ci != ci_w || k != k2 || k != k3 || k % 2 == 0 {
         candle_core::bail!("upsample_conv_transpose3d: need {ci} input channels and an odd cubic kernel, got {:?}", w.dims());
     }
-    let j = (k + 1) / 2;
+    let j = k.div_ceil(2);
     // Per dimension: tap t at output 2m + r reads upsampled 2m + r - t, coarse cell
     // m - ceil((t - r) / 2), so it joins coarse tap ceil((t - r) / 2);
     // fold[((rz, ry, rx), (tz', ty', tx')), (tz, ty, tx)].

@@ -1,6 +1,6 @@
 //! The shape-completion network of the paper's sampler (Lou, Yang, Choi, ICRA 2022, Sec. III-A):
-//! Conv3D(1,32,5) - ELU - MaxPool(2) - Conv3D(32,32,3) - ELU - MaxPool(2) - FC(6912,128) - ReLU
-//! - FC(128,6912) - MaxUnpool(2) - ConvTranspose3D(32,32,3) - MaxUnpool(2) - ConvTranspose3D(32,1,5),
+//! Conv3D(1,32,5) - ELU - MaxPool(2) - Conv3D(32,32,3) - ELU - MaxPool(2) - FC(6912,128) - ReLU -
+//! FC(128,6912) - MaxUnpool(2) - ConvTranspose3D(32,32,3) - MaxUnpool(2) - ConvTranspose3D(32,1,5),
 //! exactly in that order (no activation where the paper lists none). The unpooling layers reuse
 //! the encoder's pooling indices. Trained with voxel-wise BCE against the complete grid.
 use super::layers::{linear, ConvTranspose3d, ConvTrunk, FEATURES, TRUNK_CHANNELS, TRUNK_FLAT};

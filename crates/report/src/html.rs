@@ -131,9 +131,9 @@ pub fn page(p: &Page<'_>) -> String {
         for o in Outcome::ALL {
             let _ = write!(s, "{}{}", swatch(outcome_colour(o)), o.name());
         }
-        let _ = write!(
+        let _ = writeln!(
             s,
-            "; targets are outlined in white{}. Failures first. Disturbance: mean / largest displacement of the other objects, mm, and how many moved over 1 cm.</p>\n",
+            "; targets are outlined in white{}. Failures first. Disturbance: mean / largest displacement of the other objects, mm, and how many moved over 1 cm.</p>",
             swatch(TARGET_OUTLINE)
         );
     }
@@ -266,7 +266,7 @@ mod tests {
             provenance: None,
             note: None,
         };
-        let html = page(&Page { title: "Report", subtitle: "two runs", table: &t, chart: Some("plots/success"), strip: Some("scenes/strip.png"), galleries: &[g.clone()] });
+        let html = page(&Page { title: "Report", subtitle: "two runs", table: &t, chart: Some("plots/success"), strip: Some("scenes/strip.png"), galleries: std::slice::from_ref(&g) });
         assert!(html.contains("<td><a href=\"#cell-random-block-normal\">50.0 [9.5, 90.5]</a> <small>(1/2)</small></td>"), "{html}");
         assert!(html.contains("<tr><th>a&lt;b</th><td class=\"best\">100.0"), "{html}");
         assert!(html.contains("<section class=\"cell\" id=\"cell-random-block-normal\">"));

@@ -315,7 +315,7 @@ pub fn plan(ik: &mut ArmIk, grasp: &Pose, cfg: &ExecConfig) -> Option<ArmPlan> {
             continue;
         }
         let cost = max_joint_jump(&pregrasp, &READY_Q);
-        if best.as_ref().map_or(true, |(c, _)| cost < *c) {
+        if best.as_ref().is_none_or(|(c, _)| cost < *c) {
             best = Some((cost, ArmPlan { pregrasp, approach, lift, tcp }));
         }
     }
@@ -479,7 +479,7 @@ impl<M: ModelType> Stepper<'_, '_, M> {
         }
         let trip = self.mon.observe(self.data, self.layout);
         (self.observer)(self.data, self.steps);
-        if self.steps % 25 == 0 && unstable(self.data) {
+        if self.steps.is_multiple_of(25) && unstable(self.data) {
             return Err(Stop::Unstable);
         }
         match trip {

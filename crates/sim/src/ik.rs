@@ -132,7 +132,7 @@ impl ArmIk {
             let s = self.descend(target, start);
             if ok(&s) {
                 let dist = |s: &IkSolution| s.q.iter().zip(seed).map(|(a, b)| (a - b).powi(2)).sum::<f64>();
-                if best.map_or(true, |b| dist(&s) < dist(&b)) {
+                if best.is_none_or(|b| dist(&s) < dist(&b)) {
                     best = Some(s);
                 }
                 break;

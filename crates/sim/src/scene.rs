@@ -624,10 +624,8 @@ mod tests {
                 let r = k.ray(u, v);
                 let z = frame.depth[i] as f64;
                 let p = frame.world_from_camera * nalgebra::Point3::new(r[0] * z, r[1] * z, z);
-                if p.x > 0.2 && p.x < 0.95 && p.y.abs() < 0.5 {
-                    if p.z.abs() < 1e-4 {
-                        checked += 1;
-                    }
+                if p.x > 0.2 && p.x < 0.95 && p.y.abs() < 0.5 && p.z.abs() < 1e-4 {
+                    checked += 1;
                 }
             }
         }

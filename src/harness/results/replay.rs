@@ -155,7 +155,7 @@ pub fn replay(req: &ReplayRequest) -> Result<ReplayReport> {
     let expected = row.exec_steps.div_ceil(req.every).max(1);
     let mut last_note = std::time::Instant::now();
     let mut film = |data: &mut MjData<Arc<MjModel>>, step: usize| {
-        if step % req.every != 0 || failed.is_some() {
+        if !step.is_multiple_of(req.every) || failed.is_some() {
             return;
         }
         if last_note.elapsed().as_secs_f64() >= 1.0 {
@@ -173,7 +173,7 @@ pub fn replay(req: &ReplayRequest) -> Result<ReplayReport> {
     };
     let mut rec = TrialRecord::new(&row.scenario, &row.planner, row.trial, row.seed);
     let reached = execute_recorded(&mut rehearsal, &grasp.pose, grasp.width, instance, &mut rec, &mut film);
-    if rec.exec_steps % req.every != 0 {
+    if !rec.exec_steps.is_multiple_of(req.every) {
         // The end of the hold, where the outcome was judged.
         film(rehearsal.data_mut(), 0);
     }

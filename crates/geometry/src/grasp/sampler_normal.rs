@@ -194,7 +194,7 @@ mod tests {
         let top_centre = linear_index([15, 15, 19]);
         let n = s.iter().find(|(i, _)| *i == top_centre).unwrap().1;
         assert!((n - Vector3::z()).norm() < 1e-9);
-        assert!(GRID_N == 32);
+        const { assert!(GRID_N == 32) };
     }
 
     #[test]

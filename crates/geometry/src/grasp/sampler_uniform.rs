@@ -168,8 +168,7 @@ mod tests {
             let d = pts.iter().map(|p| (p - g.position()).norm()).fold(f64::MAX, f64::min);
             assert!(d <= 0.03 + 1e-9);
         }
-        let mut cfg = UniformSamplerConfig::default();
-        cfg.hemisphere = Hemisphere::TowardCamera;
+        let cfg = UniformSamplerConfig { hemisphere: Hemisphere::TowardCamera, ..Default::default() };
         let s = UniformSampler::new(cfg, HandGeometry::default());
         for g in s.sample_cloud(&pts, cam, 3) {
             // The hand sits on the camera's side of the grasp point.
