@@ -3,12 +3,7 @@
 /// candle allocates a fresh buffer for every tensor op, and glibc's malloc gives the big ones
 /// back to the kernel and maps them anew each time, so every op page-faults and zeroes its
 /// memory again (~15% of a G2N2 training step). Keep freed memory in the process instead:
-/// big blocks come from the heap, and its top is not trimmed. And one arena for every thread:
-/// with an arena per thread (glibc's default), each kept its own freed blocks, so the
-/// process's peak grew trial after trial as every arena reached its own high-water mark (6gn
-/// block-dense, one worker: 492 -> 551 MiB over six trials; with one arena 469 -> 475). Small
-/// blocks still come from each thread's cache without the arena's lock. Only glibc;
-/// elsewhere a no-op.
+/// big blocks come from the heap, and its top is not trimmed. Only glibc; elsewhere a no-op.
 pub fn keep_freed_memory() {
     #[cfg(all(target_os = "linux", target_env = "gnu"))]
     // SAFETY: mallopt only changes malloc's tuning parameters; called before other threads
@@ -19,6 +14,5 @@ pub fn keep_freed_memory() {
         libc::mallopt(libc::M_MMAP_MAX, 0);
         libc::mallopt(libc::M_TRIM_THRESHOLD, 1 << 30);
         libc::mallopt(libc::M_TOP_PAD, 256 << 20);
-        libc::mallopt(libc::M_ARENA_MAX, 1);
     }
 }
