@@ -84,7 +84,8 @@ mod tests {
 
     #[test]
     fn a_second_writer_is_refused_with_the_holders_pid_and_a_released_lock_is_taken_again() {
-        let dir = std::env::temp_dir().join(format!("clutterbench-lock-{}", std::process::id()));
+        let dir_scratch = tempfile::tempdir().unwrap();
+        let dir = dir_scratch.path().join("clutterbench-lock");
         let _ = std::fs::remove_dir_all(&dir);
         let first = FolderLock::acquire(&dir, "run").unwrap();
         let e = FolderLock::acquire(&dir, "run").unwrap_err().to_string();

@@ -145,7 +145,8 @@ mod tests {
 
     #[test]
     fn sha256_and_utc_match_known_values() {
-        let dir = std::env::temp_dir().join(format!("cb_manifest_{}", std::process::id()));
+        let dir_scratch = tempfile::tempdir().unwrap();
+        let dir = dir_scratch.path().join("cb_manifest");
         std::fs::create_dir_all(&dir).unwrap();
         let f = dir.join("w.safetensors");
         std::fs::write(&f, b"abc").unwrap();

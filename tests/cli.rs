@@ -136,7 +136,7 @@ fn bad_input_names_what_to_fix() {
     let e = err(bin().args(["train", "gsp", "--kl-warmup-steps", "10", "--out", "/tmp/x"]).output().unwrap());
     assert!(e.contains("--kl-warmup-steps") && e.contains("6gn-sampler"), "{e}");
     // collect counts its shards from 1, as suite does; nothing is written for a bad one.
-    let out = std::env::temp_dir().join(format!("clutterbench-bad-shard-{}", std::process::id()));
+    let out = temp_dir("bad-shard");
     let e = err(bin().args(["collect", "--arrangements", "2", "--shard", "0/2", "--out"]).arg(&out).output().unwrap());
     assert!(e.contains("--shard '0/2'") && e.contains("1 <= K <= N"), "{e}");
     assert!(!out.exists(), "a refused collection writes nothing");

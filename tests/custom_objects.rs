@@ -3,6 +3,7 @@
 //! tool does not know) and a block whose material is Blender's "Material.001". The custom
 //! scenarios drop them; the bracket's mesh is decomposed and the scene settles; the target
 //! kind is fixed; exact collision refuses the mesh; the paper's scenarios are untouched.
+mod common;
 use clutterbench::objects::{obj::write_obj, shapes};
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -11,10 +12,10 @@ fn bin() -> Command {
     Command::new(env!("CARGO_BIN_EXE_clutterbench"))
 }
 
-fn temp_dir(tag: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("clutterbench-custom-{tag}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
+/// A fresh, created scratch folder (removed when dropped, also on a panic).
+fn temp_dir(tag: &str) -> common::Scratch {
+    let d = common::temp_dir(tag);
+    std::fs::create_dir_all(&*d).unwrap();
     d
 }
 

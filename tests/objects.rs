@@ -1,16 +1,17 @@
 //! The committed object library: loads, is up to date with the generator, and keeps the
 //! rules the simulator relies on (closed outward visuals, convex collision parts,
 //! graspable widths, decomposed concave kinds).
+mod common;
 use clutterbench::objects::catalog::KINDS;
 use clutterbench::objects::generate::write_library;
 use clutterbench::objects::{library_dir, load_kind, load_set, CollisionShape, ObjectError, ObjectKind};
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
-fn temp_dir(tag: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("clutterbench-objects-{tag}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
+/// A fresh, created scratch folder (removed when dropped, also on a panic).
+fn temp_dir(tag: &str) -> common::Scratch {
+    let d = common::temp_dir(tag);
+    std::fs::create_dir_all(&*d).unwrap();
     d
 }
 

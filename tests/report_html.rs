@@ -1,18 +1,15 @@
 //! `clutterbench report` end to end: a tiny run, its report, and the page loaded in headless
 //! Chromium, which must show the success table and decode every image. Chromium is installed
 //! with apt-get when it is missing; the test is skipped (saying so) only where that fails.
-use std::path::{Path, PathBuf};
+mod common;
+use std::path::Path;
 use std::process::{Command, Output};
 
 fn bin() -> Command {
     Command::new(env!("CARGO_BIN_EXE_clutterbench"))
 }
 
-fn temp_dir(tag: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("clutterbench-report-{tag}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    d
-}
+use common::temp_dir;
 
 fn ok(out: Output) -> String {
     assert!(out.status.success(), "command failed:\n{}\n{}", String::from_utf8_lossy(&out.stdout), String::from_utf8_lossy(&out.stderr));

@@ -28,9 +28,9 @@ spec = "oracle"
 "#;
 
 /// A scratch folder holding `tiny.toml`.
-fn suite_file(tag: &str, text: &str) -> (PathBuf, PathBuf) {
+fn suite_file(tag: &str, text: &str) -> (common::Scratch, PathBuf) {
     let dir = temp_dir(tag);
-    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::create_dir_all(&*dir).unwrap();
     let file = dir.join("tiny.toml");
     std::fs::write(&file, text).unwrap();
     (dir, file)

@@ -374,7 +374,8 @@ mod tests {
         let blocks = test_kinds::three();
         let config = CollectConfig { arrangements: 3, attempts: 3, min_objects: 4, max_objects: 8, ..Default::default() };
         let world = World { camera: CameraConfig { width: 160, height: 120, ..Default::default() }, settle: SettleConfig::default(), exec: ExecConfig::default() };
-        let tmp = std::env::temp_dir().join(format!("cb_collect_{}", std::process::id()));
+        let tmp_scratch = tempfile::tempdir().unwrap();
+        let tmp = tmp_scratch.path().join("cb_collect");
         let _ = std::fs::remove_dir_all(&tmp);
         let req = |n: usize, jobs: usize, dir: &str| CollectRequest {
             config: CollectConfig { arrangements: n, ..config.clone() },
@@ -430,7 +431,8 @@ mod tests {
         let quick = SettleConfig { max_time: 0.3, max_rebuilds: 0, ..SettleConfig::default() };
         let world = World { camera: CameraConfig { width: 160, height: 120, ..Default::default() }, settle: quick, exec: ExecConfig::default() };
         let config = CollectConfig { arrangements: 2, attempts: 2, min_objects: 6, max_objects: 8, ..Default::default() };
-        let tmp = std::env::temp_dir().join(format!("cb_collect_skip_{}", std::process::id()));
+        let tmp_scratch = tempfile::tempdir().unwrap();
+        let tmp = tmp_scratch.path().join("cb_collect_skip");
         let _ = std::fs::remove_dir_all(&tmp);
         let req = CollectRequest { config: config.clone(), shard: Shard::ALL, out: tmp.clone(), jobs: 1, blocks: &blocks, world, on_collected: None, completion: None };
         let s = run(&req).unwrap();
@@ -457,7 +459,8 @@ mod tests {
         let net = ShapeCompletion::new(crate::nn::init::SeededInit::var_builder(&varmap, 3, &candle_core::Device::Cpu), &Default::default()).unwrap();
         let weights = WeightsRef { path: "sc.safetensors".into(), sha256: "ab".into() };
         let config = CollectConfig { arrangements: 1, attempts: 4, min_objects: 4, max_objects: 6, samplers: vec![("normal_completed".into(), 1.0)], completion: Some(weights), ..Default::default() };
-        let tmp = std::env::temp_dir().join(format!("cb_collect_sc_{}", std::process::id()));
+        let tmp_scratch = tempfile::tempdir().unwrap();
+        let tmp = tmp_scratch.path().join("cb_collect_sc");
         let _ = std::fs::remove_dir_all(&tmp);
         let req = |config: CollectConfig, completion| CollectRequest { config, shard: Shard::ALL, out: tmp.clone(), jobs: 1, blocks: &blocks, world: world.clone(), on_collected: None, completion };
         let s = run(&req(config.clone(), Some(&net))).unwrap();

@@ -243,7 +243,8 @@ mod tests {
             clouds: vec![CloudExample { arrangement: 7, instance: 2, mean: [0.5, -0.25, 0.0625], points: vec![[0.01, -0.02, 0.03]; 3] }],
             arrangements: 1,
         };
-        let dir = std::env::temp_dir().join(format!("cb_cache_{}", std::process::id()));
+        let dir_scratch = tempfile::tempdir().unwrap();
+        let dir = dir_scratch.path().join("cb_cache");
         let _ = std::fs::remove_dir_all(&dir);
         let k = [9u8; 32];
         store(&dir, 7, &k, &ex).unwrap();
@@ -265,7 +266,8 @@ mod tests {
 
     #[test]
     fn node_features_are_computed_once_per_encoder_and_graphs() {
-        let dir = std::env::temp_dir().join(format!("cb_features_{}", std::process::id()));
+        let dir_scratch = tempfile::tempdir().unwrap();
+        let dir = dir_scratch.path().join("cb_features");
         let _ = std::fs::remove_dir_all(&dir);
         std::fs::create_dir_all(&dir).unwrap();
         let encoder = dir.join("encoder.safetensors");

@@ -182,7 +182,8 @@ mod tests {
     fn examples_cached_while_collecting_equal_the_rebuilt_ones() {
         let blocks = test_kinds::three();
         let world = World { camera: CameraConfig { width: 160, height: 120, ..Default::default() }, settle: SettleConfig::default(), exec: ExecConfig::default() };
-        let tmp = std::env::temp_dir().join(format!("cb_examples_{}", std::process::id()));
+        let tmp_scratch = tempfile::tempdir().unwrap();
+        let tmp = tmp_scratch.path().join("cb_examples");
         let _ = std::fs::remove_dir_all(&tmp);
         let data = tmp.join("data");
         let config = CollectConfig { arrangements: 2, attempts: 4, min_objects: 4, max_objects: 7, ..Default::default() };

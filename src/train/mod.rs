@@ -352,7 +352,8 @@ mod tests {
     fn every_network_trains_two_epochs_on_a_tiny_dataset_and_its_weights_load() {
         let blocks = test_kinds::three();
         let world = World { camera: CameraConfig { width: 160, height: 120, ..Default::default() }, settle: SettleConfig::default(), exec: ExecConfig::default() };
-        let tmp = std::env::temp_dir().join(format!("cb_train_{}", std::process::id()));
+        let tmp_scratch = tempfile::tempdir().unwrap();
+        let tmp = tmp_scratch.path().join("cb_train");
         let _ = std::fs::remove_dir_all(&tmp);
         let data = tmp.join("data");
         let config = CollectConfig { arrangements: 4, attempts: 4, min_objects: 4, max_objects: 7, ..Default::default() };
@@ -437,7 +438,8 @@ mod tests {
             .enumerate()
             .map(|(i, g)| (0..g.nodes.len() * crate::nn::layers::FEATURES).map(|k| if k == 0 { g.label as f32 - 0.5 } else { ((i * 31 + k) % 7) as f32 * 0.01 }).collect())
             .collect();
-        let tmp = std::env::temp_dir().join(format!("cb_resume_{}", std::process::id()));
+        let tmp_scratch = tempfile::tempdir().unwrap();
+        let tmp = tmp_scratch.path().join("cb_resume");
         let _ = std::fs::remove_dir_all(&tmp);
         let cfg = FitConfig { epochs: 3, batch_size: 8, patience: 10, val_fraction: 0.3, ..Default::default() };
         let train = |epochs_first: Option<usize>, dir: &str| {

@@ -105,7 +105,8 @@ mod tests {
         let after = loss(&w_now).to_scalar::<f32>().unwrap();
         assert!(after < 0.1 * before, "{before} -> {after}");
         // Saved and loaded moments give the same next step.
-        let tmp = std::env::temp_dir().join(format!("cb_adam_{}.safetensors", std::process::id()));
+        let tmp_scratch = tempfile::tempdir().unwrap();
+        let tmp = tmp_scratch.path().join("cb_adam.safetensors");
         adam.save(&tmp).unwrap();
         let mut again = Adam::new(&vm, 0.1).unwrap();
         again.load(&tmp, adam.t).unwrap();

@@ -9,11 +9,37 @@ pub fn bin() -> Command {
     Command::new(env!("CARGO_BIN_EXE_clutterbench"))
 }
 
-/// A fresh (removed) scratch folder, one per tag and test process.
-pub fn temp_dir(tag: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("clutterbench-cli-{tag}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    d
+/// A scratch folder's path that does not exist yet (`<tag>` inside a fresh temporary folder),
+/// removed with that folder when this is dropped, also when the test panics.
+pub struct Scratch {
+    _root: tempfile::TempDir,
+    path: PathBuf,
+}
+
+impl std::ops::Deref for Scratch {
+    type Target = Path;
+    fn deref(&self) -> &Path {
+        &self.path
+    }
+}
+
+impl AsRef<Path> for Scratch {
+    fn as_ref(&self) -> &Path {
+        &self.path
+    }
+}
+
+impl AsRef<std::ffi::OsStr> for Scratch {
+    fn as_ref(&self) -> &std::ffi::OsStr {
+        self.path.as_os_str()
+    }
+}
+
+/// A fresh scratch folder path for `tag` (not created).
+pub fn temp_dir(tag: &str) -> Scratch {
+    let root = tempfile::Builder::new().prefix(&format!("clutterbench-{tag}-")).tempdir().expect("a temporary folder");
+    let path = root.path().join(tag);
+    Scratch { _root: root, path }
 }
 
 /// The stdout of a command that must succeed.

@@ -11,10 +11,12 @@ fn dev() -> Device {
     Device::Cpu
 }
 
-fn tmp(name: &str) -> std::path::PathBuf {
-    let d = std::env::temp_dir().join(format!("clutterbench-nn-test-{}-{name}", std::process::id()));
+/// A created scratch folder and its guard (removed when dropped, also on a panic).
+fn tmp(name: &str) -> (tempfile::TempDir, std::path::PathBuf) {
+    let root = tempfile::tempdir().unwrap();
+    let d = root.path().join(name);
     std::fs::create_dir_all(&d).unwrap();
-    d
+    (root, d)
 }
 
 #[test]
@@ -241,7 +243,7 @@ fn gsp_and_autoencoder_sparse_paths_equal_dense_with_gradients() {
 
 #[test]
 fn save_then_load_gives_identical_outputs() {
-    let dir = tmp("roundtrip");
+    let (_dir_scratch, dir) = tmp("roundtrip");
     let b = GraphBatch::random(&[4, 2, 6], 128, 12, &dev()).unwrap();
     let prov = Provenance { training_examples: 3, epochs: 1, seed: 9, command: "test".into(), git_commit: "abc".into(), ..Default::default() };
     fn check<N: Network + GraphScorer>(dir: &std::path::Path, cfg: N::Config, b: &GraphBatch, prov: &Provenance) {
@@ -279,7 +281,7 @@ fn save_then_load_gives_identical_outputs() {
 
 #[test]
 fn bad_weight_files_are_clear_errors() {
-    let dir = tmp("bad");
+    let (_dir_scratch, dir) = tmp("bad");
     let small = G2N2Config { hidden: 16, head_hidden: 8, ..Default::default() };
     let vm = VarMap::new();
     G2N2::new(VarBuilder::from_varmap(&vm, DType::F32, &dev()), &small).unwrap();

@@ -607,7 +607,8 @@ mod tests {
         let mut data = scene.settled_data();
         let cfg = super::super::camera::CameraConfig::default();
         let frame = super::super::camera::render(&mut data, &scene.layout, &cfg, &mut geometry::rng::stream(0)).unwrap();
-        let dir = std::env::temp_dir().join("cb_scene_test");
+        let dir_scratch = tempfile::tempdir().unwrap();
+        let dir = dir_scratch.path().join("cb_scene_test");
         std::fs::create_dir_all(&dir).unwrap();
         geometry::imaging::write_rgb(&dir.join("rgb.png"), 640, 480, &frame.rgb).unwrap();
         geometry::imaging::write_rgb(&dir.join("mask.png"), 640, 480, &geometry::imaging::mask_colours(&frame.instance_mask)).unwrap();

@@ -60,20 +60,21 @@ mod tests {
     use super::*;
     use serde_json::json;
 
-    fn run_dir(tag: &str, manifest: Value) -> PathBuf {
-        let d = std::env::temp_dir().join(format!("cb_protocol_{tag}_{}", std::process::id()));
+    fn run_dir(tag: &str, manifest: Value) -> (tempfile::TempDir, PathBuf) {
+        let root = tempfile::tempdir().unwrap();
+        let d = root.path().join(tag);
         std::fs::create_dir_all(&d).unwrap();
         std::fs::write(d.join("run.json"), manifest.to_string()).unwrap();
-        d
+        (root, d)
     }
 
     #[test]
     fn the_caption_states_masks_noise_camera_trials_and_split() {
-        let a = run_dir("a", json!({"camera": {"width": 640, "height": 480, "noise": null}, "split": "test", "seed": 1}));
+        let (_a_scratch, a) = run_dir("a", json!({"camera": {"width": 640, "height": 480, "noise": null}, "split": "test", "seed": 1}));
         let text = describe(std::slice::from_ref(&a), &[101]).unwrap();
         assert_eq!(text, "Assumptions: perfect instance masks (ground-truth segmentation of the rendered scene); depth noise-free; one static 640x480 RGB-D camera; 101 paired trials per cell; trial seeds from the test split, seed 1.");
         // An older run (no split) with noise, beside it: both are listed.
-        let b = run_dir("b", json!({"camera": {"width": 640, "height": 480, "noise": {"model": "giga", "sigma": 0.005}}, "seed": 1}));
+        let (_b_scratch, b) = run_dir("b", json!({"camera": {"width": 640, "height": 480, "noise": {"model": "giga", "sigma": 0.005}}, "seed": 1}));
         let text = describe(&[a.clone(), b.clone()], &[101, 20]).unwrap();
         assert!(text.contains("depth noise-free / with giga noise (sigma 0.005)") && text.contains("20 / 101 paired trials") && text.contains("dev split, seed 1 / test split, seed 1"), "{text}");
         let missing = describe(&[a.join("nothing")], &[1]).unwrap_err().to_string();

@@ -148,26 +148,26 @@ mod tests {
     use crate::harness::running::records::{write_trials, TrialRecord};
     use serde_json::json;
 
-    fn run_dir(tag: &str, manifest: Value, commits: &[Option<&str>]) -> PathBuf {
-        let d = std::env::temp_dir().join(format!("cb_provenance_{tag}_{}", std::process::id()));
-        let _ = std::fs::remove_dir_all(&d);
+    fn run_dir(tag: &str, manifest: Value, commits: &[Option<&str>]) -> (tempfile::TempDir, PathBuf) {
+        let root = tempfile::tempdir().unwrap();
+        let d = root.path().join(tag);
         std::fs::create_dir_all(&d).unwrap();
         std::fs::write(d.join("run.json"), manifest.to_string()).unwrap();
         let rows: Vec<TrialRecord> = commits.iter().enumerate().map(|(i, c)| TrialRecord { commit: c.map(str::to_string), ..TrialRecord::new("block-dense", "g2n2", i as u64, i as u64) }).collect();
         write_trials(&d.join("trials.csv"), &rows).unwrap();
-        d
+        (root, d)
     }
 
     #[test]
     fn a_label_with_two_weights_is_refused_unless_allowed_and_then_noted() {
         let (a_sha, b_sha) = ("a".repeat(64), "b".repeat(64));
-        let a = run_dir("a", json!({"commit": "1".repeat(40), "dirty": false, "weights": {"g2n2.safetensors": a_sha}}), &[Some(&"1".repeat(40)), None]);
-        let b = run_dir(
+        let (_a_scratch, a) = run_dir("a", json!({"commit": "1".repeat(40), "dirty": false, "weights": {"g2n2.safetensors": a_sha}}), &[Some(&"1".repeat(40)), None]);
+        let (_b_scratch, b) = run_dir(
             "b",
             json!({"commit": "2".repeat(40), "weights": {"g2n2.safetensors": b_sha}, "adopted_by": [{"commit": "2".repeat(40), "from_commit": "1".repeat(40)}]}),
             &[Some(&"1".repeat(40))],
         );
-        let c = run_dir("c", json!({"commit": "3".repeat(40)}), &[]);
+        let (_c_scratch, c) = run_dir("c", json!({"commit": "3".repeat(40)}), &[]);
         let runs = [RunOrigin::read(&a, "g2n2", "block-dense").unwrap(), RunOrigin::read(&b, "g2n2", "block-normal").unwrap(), RunOrigin::read(&c, "g2n2", "novel-dense").unwrap()];
         assert_eq!(runs[0].trial_commits, BTreeSet::from(["1".repeat(40), "unknown".to_string()]), "rows without the column are unknown");
         assert_eq!((runs[1].adopted_from.clone(), runs[2].weights.clone()), (vec!["1".repeat(40)], None));

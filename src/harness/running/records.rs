@@ -463,16 +463,17 @@ mod clean_tests {
 mod tests {
     use super::*;
 
-    fn temp(tag: &str) -> std::path::PathBuf {
-        let d = std::env::temp_dir().join(format!("cb_records_{tag}_{}", std::process::id()));
-        let _ = std::fs::remove_dir_all(&d);
+    /// A created scratch folder and its guard (removed when dropped, also on a panic).
+    fn temp(tag: &str) -> (tempfile::TempDir, std::path::PathBuf) {
+        let root = tempfile::tempdir().unwrap();
+        let d = root.path().join(tag);
         std::fs::create_dir_all(&d).unwrap();
-        d
+        (root, d)
     }
 
     #[test]
     fn rows_round_trip_and_a_success_flag_must_match_the_outcome() {
-        let dir = temp("flag");
+        let (_dir_scratch, dir) = temp("flag");
         let path = dir.join("trials.csv");
         let mut rec = TrialRecord::new("block-dense", "random", 0, 11);
         rec.set_outcome(Outcome::WrongObject);
@@ -518,7 +519,7 @@ mod tests {
         }
         let old = summarize("block-dense", "g2n2", &rows, &set);
         assert_eq!((old.successes, old.clean_successes, old.clean_pct, old.co_lifted), (3, None, None, None));
-        let dir = temp("summary");
+        let (_dir_scratch, dir) = temp("summary");
         write_summary(&dir.join("summary.csv"), &old).unwrap();
         let text = std::fs::read_to_string(dir.join("summary.csv")).unwrap();
         assert!(
@@ -531,7 +532,7 @@ mod tests {
 
     #[test]
     fn older_files_read_but_are_never_appended_to() {
-        let dir = temp("old");
+        let (_dir_scratch, dir) = temp("old");
         let path = dir.join("trials.csv");
         let header = "scenario,planner,trial,seed,target_kind,n_objects,n_target_instances,chosen_instance,success,outcome,score,x,y,z,qw,qx,qy,qz,width,plan_ms,sim_ms,settle_ms,settle_steps,exec_steps,candidates,ik_tried,visible_targets,held_instance";
         std::fs::write(&path, format!("{header}\nblock-dense,random,0,5,cube,35,5,,0,no_grasp,,,,,,,,,,1.0,2.0,3.0,100,0,0,0,5,\n")).unwrap();

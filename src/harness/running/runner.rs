@@ -264,10 +264,12 @@ mod tests {
         }
     }
 
-    fn temp(tag: &str) -> PathBuf {
-        let d = std::env::temp_dir().join(format!("cb_runner_{tag}_{}", std::process::id()));
-        let _ = std::fs::remove_dir_all(&d);
-        d
+    /// A scratch folder's path (not created) and its guard (removed when dropped, also on a
+    /// panic).
+    fn temp(tag: &str) -> (tempfile::TempDir, PathBuf) {
+        let root = tempfile::tempdir().unwrap();
+        let d = root.path().join(tag);
+        (root, d)
     }
 
     fn outcome_columns(dir: &Path) -> Vec<(u64, u64, String, Outcome, Option<usize>, Option<u8>)> {
@@ -284,7 +286,7 @@ mod tests {
     fn jobs_do_not_change_outcomes_and_runs_resume() {
         let kinds = test_kinds::three();
         let planner = by_name("random").unwrap();
-        let tmp = temp("resume");
+        let (_tmp_scratch, tmp) = temp("resume");
         let (a, b, c) = (tmp.join("a"), tmp.join("b"), tmp.join("c"));
         let sa = run(&request(planner.as_ref(), &kinds, &a, 4, 1)).unwrap();
         run(&request(planner.as_ref(), &kinds, &b, 4, 2)).unwrap();
@@ -353,7 +355,7 @@ mod tests {
     #[test]
     fn learned_planners_score_the_same_whatever_the_jobs() {
         let kinds = test_kinds::three();
-        let tmp = temp("learned");
+        let (_tmp_scratch, tmp) = temp("learned");
         let w = tmp.join("w");
         seeded_weights(&w);
         let d = |f: &str| w.join(f).display().to_string();
@@ -391,7 +393,7 @@ mod tests {
         let mut kinds = test_kinds::three();
         kinds.push(spinner);
         let planner = by_name("random").unwrap();
-        let out = temp("diverge");
+        let (_out_scratch, out) = temp("diverge");
         // Each scene gets one 6 s drop (the settling this test was written against; with more
         // time every one of these scenes diverges).
         let mut req = request(planner.as_ref(), &kinds, &out, 12, 1);
@@ -440,7 +442,7 @@ mod tests {
     #[test]
     fn a_changed_config_is_refused_on_resume_unless_forced_and_forcing_is_recorded() {
         let kinds = test_kinds::three();
-        let dir = temp("config");
+        let (_dir_scratch, dir) = temp("config");
         std::fs::create_dir_all(&dir).unwrap();
         let weights = dir.join("w.safetensors");
         std::fs::write(&weights, b"first").unwrap();
@@ -484,7 +486,7 @@ mod tests {
     fn a_forced_resume_by_other_code_is_an_adoption_and_every_row_names_its_commit() {
         let kinds = test_kinds::three();
         let planner = by_name("random").unwrap();
-        let out = temp("adopt");
+        let (_out_scratch, out) = temp("adopt");
         run(&request(planner.as_ref(), &kinds, &out, 2, 1)).unwrap();
         // As if another commit had made the folder: a plain resume is refused, a forced one
         // adopts it and says from which commit, with how many rows.
@@ -517,7 +519,7 @@ mod tests {
     fn an_old_format_manifest_names_the_way_out() {
         let kinds = test_kinds::three();
         let planner = by_name("random").unwrap();
-        let dir = temp("old");
+        let (_dir_scratch, dir) = temp("old");
         std::fs::create_dir_all(&dir).unwrap();
         let old = r#"{"planner":"random","scenario":"block-normal","seed":7,"candidates":20,"width":160,"height":120,"noise":false,"objects":"test","version":"0.1.0"}"#;
         std::fs::write(dir.join("run.json"), old).unwrap();
@@ -537,11 +539,11 @@ mod tests {
     fn rows_without_a_manifest_or_of_another_run_are_refused() {
         let kinds = test_kinds::three();
         let planner = by_name("random").unwrap();
-        let dir = temp("identity");
+        let (_dir_scratch, dir) = temp("identity");
         run(&request(planner.as_ref(), &kinds, &dir, 2, 1)).unwrap();
         let rows = std::fs::read_to_string(dir.join("trials.csv")).unwrap();
         // trials.csv without run.json: nothing says whose rows they are.
-        let bare = temp("identity_bare");
+        let (_bare_scratch, bare) = temp("identity_bare");
         std::fs::create_dir_all(&bare).unwrap();
         std::fs::write(bare.join("trials.csv"), &rows).unwrap();
         let err = run(&request(planner.as_ref(), &kinds, &bare, 2, 1)).unwrap_err().to_string();

@@ -163,7 +163,8 @@ mod tests {
     fn an_l_bracket_is_split_into_convex_parts_close_to_it_and_cached() {
         let mesh = l_bracket();
         assert!(mesh.is_closed() && mesh.convexity_violation() > 1e-3, "the test mesh is closed and not convex");
-        let dir = std::env::temp_dir().join(format!("clutterbench-vhacd-{}", std::process::id()));
+        let dir_scratch = tempfile::tempdir().unwrap();
+        let dir = dir_scratch.path().join("clutterbench-vhacd");
         let _ = std::fs::remove_dir_all(&dir);
         std::fs::create_dir_all(&dir).unwrap();
         let file = dir.join("bracket.obj");

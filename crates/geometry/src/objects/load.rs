@@ -404,11 +404,12 @@ pub fn load_set_with(dir: &Path, options: &LoadOptions) -> Result<Vec<ObjectKind
 mod tests {
     use super::*;
 
-    fn temp_dir(tag: &str) -> PathBuf {
-        let d = std::env::temp_dir().join(format!("clutterbench-load-{tag}-{}", std::process::id()));
-        let _ = std::fs::remove_dir_all(&d);
+    /// A created scratch folder and its guard (removed when dropped, also on a panic).
+    fn temp_dir(tag: &str) -> (tempfile::TempDir, PathBuf) {
+        let root = tempfile::tempdir().unwrap();
+        let d = root.path().join(tag);
         std::fs::create_dir_all(&d).unwrap();
-        d
+        (root, d)
     }
 
     const PRIMITIVE: &str = r#"<robot name="b"><link name="b">
@@ -421,7 +422,7 @@ mod tests {
 
     #[test]
     fn primitive_urdf_loads() {
-        let d = temp_dir("prim");
+        let (_d_scratch, d) = temp_dir("prim");
         let p = d.join("b.urdf");
         std::fs::write(&p, PRIMITIVE.replace("MAT", "wood")).unwrap();
         let k = load_kind(&p).unwrap();
@@ -435,7 +436,7 @@ mod tests {
 
     #[test]
     fn an_unknown_material_gets_the_default_friction_with_a_warning_naming_it() {
-        let d = temp_dir("mat");
+        let (_d_scratch, d) = temp_dir("mat");
         let p = d.join("b.urdf");
         std::fs::write(&p, PRIMITIVE.replace("MAT", "granite")).unwrap();
         let k = load_kind(&p).unwrap();
@@ -451,7 +452,7 @@ mod tests {
 
     #[test]
     fn friction_comes_from_the_urdf_then_materials_toml_then_the_table() {
-        let d = temp_dir("friction");
+        let (_d_scratch, d) = temp_dir("friction");
         let sub = d.join("kind");
         std::fs::create_dir_all(&sub).unwrap();
         let p = sub.join("b.urdf");
@@ -479,7 +480,7 @@ mod tests {
 
     #[test]
     fn a_set_takes_one_kind_per_subfolder_and_names_a_crowded_one() {
-        let d = temp_dir("set");
+        let (_d_scratch, d) = temp_dir("set");
         std::fs::write(d.join("a.urdf"), PRIMITIVE.replace("MAT", "wood")).unwrap();
         std::fs::create_dir_all(d.join("b_kind")).unwrap();
         std::fs::write(d.join("b_kind/b.urdf"), PRIMITIVE.replace("MAT", "wood")).unwrap();
@@ -496,7 +497,7 @@ mod tests {
 
     #[test]
     fn garbage_and_missing_inertial_are_errors() {
-        let d = temp_dir("bad");
+        let (_d_scratch, d) = temp_dir("bad");
         let p = d.join("x.urdf");
         std::fs::write(&p, "<robot><link name=").unwrap();
         assert!(matches!(load_kind(&p), Err(ObjectError::Urdf { .. })));
