@@ -5,9 +5,12 @@
 
 A module is one .rs file; an edge A -> B is a path in A (a `use`, or a path in code) naming
 B through `crate::`, `super::` or one of the lower crates' names. Submodules of A are not
-edges (a mod.rs lists its children), nor are a file's own tests. Prints every cycle (a
-strongly connected set of more than one module) and exits 1 when there is any; --graph
-prints the edges too. Lower crates cannot import higher ones at all: Cargo refuses.
+edges (a mod.rs lists its children), nor are a file's own tests. The same graph is checked
+again with every file collapsed into its folder, at each depth (harness::running::runner
+into harness::running, then into harness), so a cycle through a folder's mod.rs shows there.
+Prints every cycle (a strongly connected set of more than one module) and exits 1 when there
+is any; --graph prints the file edges too. Lower crates cannot import higher ones at all:
+Cargo refuses.
 """
 import re
 import sys
@@ -91,7 +94,34 @@ def main():
             if best[0] == crate and (best[1][: len(mod)] == mod or mod[: len(best[1])] == best[1]):
                 continue
             edges[(crate, mod)].add(best)
-    # Tarjan's strongly connected components.
+    name = lambda m: m[0] + "::" + "::".join(m[1]) if m[1] else m[0]
+    if show:
+        for v in sorted(edges, key=name):
+            for w in sorted(edges[v], key=name):
+                print(f"{name(v)} -> {name(w)}")
+    cycles = [sorted(map(name, c)) for c in components(edges) if len(c) > 1]
+    for c in cycles:
+        print("cycle: " + ", ".join(c))
+    depth = max(len(m[1]) for m in modules)
+    folder_cycles = 0
+    for d in range(depth - 1, 0, -1):
+        up = lambda m: (m[0], m[1][:d])
+        folded = {}
+        for v, ws in edges.items():
+            for w in ws:
+                if up(v) != up(w):
+                    folded.setdefault(up(v), set()).add(up(w))
+                    folded.setdefault(up(w), set())
+        for c in components(folded):
+            if len(c) > 1:
+                folder_cycles += 1
+                print(f"cycle between folders (depth {d}): " + ", ".join(sorted(map(name, c))))
+    print(f"{len(modules)} modules, {sum(map(len, edges.values()))} edges, {len(cycles)} cycles between files, {folder_cycles} between folders")
+    return 1 if cycles or folder_cycles else 0
+
+
+def components(edges):
+    """Tarjan's strongly connected components of {node: set(nodes)}."""
     index, low, stack, on, comps = {}, {}, [], set(), []
     counter = [0]
 
@@ -120,16 +150,7 @@ def main():
     for v in edges:
         if v not in index:
             visit(v)
-    name = lambda m: m[0] + "::" + "::".join(m[1]) if m[1] else m[0]
-    if show:
-        for v in sorted(edges, key=name):
-            for w in sorted(edges[v], key=name):
-                print(f"{name(v)} -> {name(w)}")
-    cycles = [sorted(map(name, c)) for c in comps if len(c) > 1]
-    for c in cycles:
-        print("cycle: " + ", ".join(c))
-    print(f"{len(modules)} modules, {sum(map(len, edges.values()))} edges, {len(cycles)} cycles")
-    return 1 if cycles else 0
+    return comps
 
 
 if __name__ == "__main__":
