@@ -43,14 +43,17 @@ fn suite(file: &Path, out: &Path, extra: &[&str]) -> std::process::Command {
 }
 
 /// The tiny suite run whole, once for every test of this file: (suite file, suite folder).
-fn whole() -> &'static (PathBuf, PathBuf) {
-    static WHOLE: OnceLock<(PathBuf, PathBuf)> = OnceLock::new();
-    WHOLE.get_or_init(|| {
+/// Its scratch folder lives in the static, so it stays for every test of the process (a
+/// static is never dropped: this one folder is left behind).
+fn whole() -> (&'static PathBuf, &'static PathBuf) {
+    static WHOLE: OnceLock<(common::Scratch, PathBuf, PathBuf)> = OnceLock::new();
+    let (_, file, out) = WHOLE.get_or_init(|| {
         let (dir, file) = suite_file("suite-whole", TINY);
         let out = dir.join("out");
         ok(suite(&file, &out, &[]).output().unwrap());
-        (file, out)
-    })
+        (dir, file, out)
+    });
+    (file, out)
 }
 
 fn json(path: &Path) -> serde_json::Value {
