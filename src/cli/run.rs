@@ -134,7 +134,7 @@ pub(super) fn observe(a: ObserveArgs) -> Result<()> {
         kinds,
         camera: a.camera.config(),
     };
-    let w = crate::harness::running::observe::write_observation(&req, &a.out)?;
+    let w = crate::harness::running::observe::write_observation(req, &a.out)?;
     eprintln!("{} trial {} (seed {}): {} targets, {} instances seen; wrote {} ({} bytes)", a.scenario, a.trial, w.seed, w.targets, w.instances, w.path.display(), w.bytes);
     Ok(())
 }

@@ -2,7 +2,7 @@
 //! `nn-parity-dump` (for benchmarks/torch_parity.py).
 use super::args::TrainingWorldArgs;
 use crate::nn::NetKind;
-use crate::planner::spec::{weights_file, WEIGHTS_DIR};
+use crate::planner::spec::{weights_file, weights_file_in, WEIGHTS_DIR};
 use crate::train::fit::FitConfig;
 use crate::train::{evaluate, sixdof_eval};
 use anyhow::{Context, Result};
@@ -154,7 +154,7 @@ fn scorer(s: &str) -> Result<NetKind, String> {
 
 pub(super) fn evaluate(a: EvaluateArgs) -> Result<()> {
     let blocks = a.world.blocks()?;
-    let nets = a.nets.iter().map(|&n| (n, a.weights_dir.join(format!("{n}.safetensors")))).collect();
+    let nets = a.nets.iter().map(|&n| (n, weights_file_in(&a.weights_dir, n))).collect();
     let split_seed = FitConfig::default().split_seed;
     let req = evaluate::EvalRequest {
         data: a.data,

@@ -94,7 +94,12 @@ pub const WEIGHTS_DIR: &str = "weights";
 /// Where `train` writes a network's weights by default, relative to the working directory:
 /// `weights/<net>.safetensors`.
 pub fn weights_file(net: NetKind) -> PathBuf {
-    Path::new(WEIGHTS_DIR).join(format!("{net}.safetensors"))
+    weights_file_in(Path::new(WEIGHTS_DIR), net)
+}
+
+/// A network's weights file in the folder `dir`: `dir/<net>.safetensors`.
+pub fn weights_file_in(dir: &Path, net: NetKind) -> PathBuf {
+    dir.join(format!("{net}.safetensors"))
 }
 
 /// The committed weights of a network: [`weights_file`] under the repository root (found

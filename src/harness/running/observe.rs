@@ -40,9 +40,9 @@ pub struct WrittenObservation {
 }
 
 /// Builds and settles the trial's scene, renders it and writes `out/observation.msg`.
-pub fn write_observation(req: &ObservationRequest, out: &Path) -> Result<WrittenObservation> {
+pub fn write_observation(req: ObservationRequest, out: &Path) -> Result<WrittenObservation> {
     let seed = req.seeds.trial(req.scenario, req.trial);
-    let scene = Scene::build(req.scenario, seed, req.kinds.clone(), &SettleConfig::default())?;
+    let scene = Scene::build(req.scenario, seed, req.kinds, &SettleConfig::default())?;
     let mut rehearsal = crate::sim::rehearsal::Rehearsal::new(&scene, Default::default())?;
     let (_, obs) = scene.observe(rehearsal.data_mut(), &req.camera)?;
     let info = TrialInfo { scenario: req.scenario.name(), index: req.trial, seed };
