@@ -93,10 +93,7 @@ impl GenConv {
         let xs = apply(&self.lin_src, x)?;
         let ye = apply(&self.lin_edge, y)?;
         let agg = match mode {
-            Aggregation::Index => {
-                let m = (xs.index_select(&b.src, 0)?.add(&ye)?.relu()? + self.eps)?;
-                softmax_aggregate_index(&m, &self.t, b)?
-            }
+            Aggregation::Index => message_aggregate(&xs, &ye, &self.t, self.eps, b)?,
             Aggregation::Dense => self.softmax_aggregate_dense(&xs, &ye, b)?,
         };
         self.mlp.forward(&(agg + apply(&self.lin_dst, x)?)?)
@@ -223,6 +220,152 @@ impl CustomOp2 for SoftmaxAggregate {
         }
         let dev = m.device();
         Ok((Some(Tensor::from_vec(gm, m.dims(), dev)?), Some(Tensor::from_vec(gt, h, dev)?)))
+    }
+}
+
+/// The messages `m_ji = ReLU(xs_j + ye_ji) + eps` and their softmax aggregation
+/// [`softmax_aggregate_index`] in one candle `CustomOp3` on `(xs [N, H], ye [E, H], t [H])`:
+/// the `[E, H]` messages are never stored, and each `exp` is taken once a pass. The forward
+/// values are those of the composed ops to the bit (the same f32 operations in the same order,
+/// tested); the gradients equal theirs up to summation order. (Composed, the messages and
+/// their gradients were about a fifth of a G2N2 training step.)
+pub fn message_aggregate(xs: &Tensor, ye: &Tensor, t: &Tensor, eps: f64, b: &GraphBatch) -> Result<Tensor> {
+    let src: Vec<u32> = b.edges.iter().map(|e| e.0).collect();
+    let op = MessageAggregate { csr: b.in_edges.clone(), src: std::sync::Arc::new(src), n: b.num_nodes(), eps: eps as f32 };
+    xs.contiguous()?.apply_op3(&ye.contiguous()?, &t.contiguous()?, op)
+}
+
+struct MessageAggregate {
+    csr: std::sync::Arc<(Vec<u32>, Vec<u32>)>,
+    src: std::sync::Arc<Vec<u32>>,
+    n: usize,
+    eps: f32,
+}
+
+/// Node `i`'s incoming messages, their pre-activations and softmax terms, row by row in CSR
+/// order: `pre = xs_j + ye_ji`, `m = max(pre, 0) * 1 + eps` (candle's relu, then its affine
+/// `+ eps`), `ex = exp(t m - max_j t m)`, `den = 1e-16 + sum_j ex`.
+struct NodeMessages {
+    pre: Vec<f32>,
+    m: Vec<f32>,
+    ex: Vec<f32>,
+    den: Vec<f32>,
+}
+
+impl MessageAggregate {
+    fn edges(&self, i: usize) -> &[u32] {
+        let (off, ids) = (&self.csr.0, &self.csr.1);
+        &ids[off[i] as usize..off[i + 1] as usize]
+    }
+
+    fn messages(&self, i: usize, xs: &[f32], ye: &[f32], t: &[f32]) -> NodeMessages {
+        let h = t.len();
+        let edges = self.edges(i);
+        let mut pre = Vec::with_capacity(edges.len() * h);
+        for &e in edges {
+            let (j, e) = (self.src[e as usize] as usize, e as usize);
+            pre.extend(xs[j * h..(j + 1) * h].iter().zip(&ye[e * h..(e + 1) * h]).map(|(a, b)| a + b));
+        }
+        let m: Vec<f32> = pre.iter().map(|&p| p.max(0.0) * 1.0 + self.eps).collect();
+        let mut mx = vec![f32::NEG_INFINITY; h];
+        for row in m.chunks_exact(h) {
+            for k in 0..h {
+                mx[k] = mx[k].max(t[k] * row[k]);
+            }
+        }
+        let mut ex = vec![0f32; m.len()];
+        let mut den = vec![1e-16f32; h];
+        for (row, erow) in m.chunks_exact(h).zip(ex.chunks_exact_mut(h)) {
+            for k in 0..h {
+                erow[k] = (t[k] * row[k] - mx[k]).exp();
+                den[k] += erow[k];
+            }
+        }
+        NodeMessages { pre, m, ex, den }
+    }
+}
+
+impl candle_core::CustomOp3 for MessageAggregate {
+    fn name(&self) -> &'static str {
+        "message-aggregate"
+    }
+
+    fn cpu_fwd(&self, s1: &CpuStorage, l1: &Layout, s2: &CpuStorage, l2: &Layout, s3: &CpuStorage, l3: &Layout) -> Result<(CpuStorage, Shape)> {
+        use rayon::prelude::*;
+        let (xs, ye, t) = (f32_slice(s1, l1)?, f32_slice(s2, l2)?, f32_slice(s3, l3)?);
+        let h = t.len();
+        let mut out = vec![0f32; self.n * h];
+        out.par_chunks_mut(h).enumerate().for_each(|(i, o)| {
+            if self.edges(i).is_empty() {
+                return;
+            }
+            let nm = self.messages(i, xs, ye, t);
+            for (row, erow) in nm.m.chunks_exact(h).zip(nm.ex.chunks_exact(h)) {
+                for k in 0..h {
+                    o[k] += erow[k] * row[k];
+                }
+            }
+            for k in 0..h {
+                o[k] /= nm.den[k];
+            }
+        });
+        Ok((CpuStorage::F32(out), Shape::from((self.n, h))))
+    }
+
+    fn bwd(&self, xs: &Tensor, ye: &Tensor, t: &Tensor, res: &Tensor, grad: &Tensor) -> Result<(Option<Tensor>, Option<Tensor>, Option<Tensor>)> {
+        use rayon::prelude::*;
+        let h = t.dim(0)?;
+        let e_count = ye.dim(0)?;
+        let v = |x: &Tensor| -> Result<Vec<f32>> { x.contiguous()?.flatten_all()?.to_vec1() };
+        let (xv, yv, tv, out, g) = (v(xs)?, v(ye)?, v(t)?, v(res)?, v(grad)?);
+        // Per node: the gradients of its incoming pre-activations (CSR order) and its share of
+        // the temperature's gradient.
+        let per_node: Vec<(Vec<f32>, Vec<f32>)> = (0..self.n)
+            .into_par_iter()
+            .map(|i| {
+                if self.edges(i).is_empty() {
+                    return (Vec::new(), Vec::new());
+                }
+                let nm = self.messages(i, &xv, &yv, &tv);
+                let (gi, oi) = (&g[i * h..(i + 1) * h], &out[i * h..(i + 1) * h]);
+                let mut gpre = vec![0f32; nm.m.len()];
+                let mut s2 = vec![0f32; h];
+                for (r, row) in nm.m.chunks_exact(h).enumerate() {
+                    let (erow, prow) = (&nm.ex[r * h..(r + 1) * h], &nm.pre[r * h..(r + 1) * h]);
+                    for k in 0..h {
+                        let w = erow[k] / nm.den[k];
+                        let gm = gi[k] * w * (1.0 + tv[k] * (row[k] - oi[k]));
+                        // Back through the affine (* 1 + 0) and the relu (1 where pre >= 0).
+                        let mask = if prow[k] >= 0.0 { 1.0 } else { 0.0 };
+                        gpre[r * h + k] = (gm * 1.0 + 0.0) * mask;
+                        s2[k] += w * row[k] * row[k];
+                    }
+                }
+                let gt: Vec<f32> = (0..h).map(|k| gi[k] * (s2[k] - oi[k] * oi[k])).collect();
+                (gpre, gt)
+            })
+            .collect();
+        let mut gye = vec![0f32; e_count * h];
+        let mut gt = vec![0f32; h];
+        for (i, (gpre, gti)) in per_node.iter().enumerate() {
+            for (r, &e) in self.edges(i).iter().enumerate() {
+                gye[e as usize * h..(e as usize + 1) * h].copy_from_slice(&gpre[r * h..(r + 1) * h]);
+            }
+            for (a, b) in gt.iter_mut().zip(gti) {
+                *a += b;
+            }
+        }
+        // xs_j's gradient: its outgoing edges' pre-activation gradients, in edge order (as
+        // index_select's backward adds them).
+        let mut gxs = vec![0f32; xv.len()];
+        for (e, &j) in self.src.iter().enumerate() {
+            let j = j as usize;
+            for (a, b) in gxs[j * h..(j + 1) * h].iter_mut().zip(&gye[e * h..(e + 1) * h]) {
+                *a += b;
+            }
+        }
+        let dev = xs.device();
+        Ok((Some(Tensor::from_vec(gxs, xs.dims(), dev)?), Some(Tensor::from_vec(gye, ye.dims(), dev)?), Some(Tensor::from_vec(gt, h, dev)?)))
     }
 }
 

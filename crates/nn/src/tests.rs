@@ -83,6 +83,34 @@ fn fused_softmax_aggregation_matches_composed_ops_values_and_gradients() {
     assert!(max_diff(gf.get(&t).unwrap(), gr.get(&t).unwrap()) < 1e-4);
 }
 
+#[test]
+fn fused_messages_equal_composed_ops_to_the_bit_and_their_gradients() {
+    use candle_core::Var;
+    let b = GraphBatch::random(&[1, 4, 3, 7, 2], 8, 22, &dev()).unwrap();
+    let (n, e, h) = (b.num_nodes(), b.edges.len(), 6);
+    // Pre-activations of both signs (the relu cuts some), a temperature of both signs.
+    let xs = Var::from_tensor(&Tensor::rand(-1f32, 1.0, (n, h), &dev()).unwrap()).unwrap();
+    let ye = Var::from_tensor(&Tensor::rand(-1f32, 2.0, (e, h), &dev()).unwrap()).unwrap();
+    let t = Var::from_tensor(&Tensor::new(&[0.5f32, 1.0, 2.0, -1.0, 3.0, 0.1], &dev()).unwrap()).unwrap();
+    let eps = 1e-7;
+    let fused = g2n2::message_aggregate(xs.as_tensor(), ye.as_tensor(), t.as_tensor(), eps, &b).unwrap();
+    let src: Vec<u32> = b.edges.iter().map(|p| p.0).collect();
+    let src = Tensor::from_vec(src, e, &dev()).unwrap();
+    let m = (xs.as_tensor().index_select(&src, 0).unwrap().add(ye.as_tensor()).unwrap().relu().unwrap() + eps).unwrap();
+    let composed = g2n2::softmax_aggregate_index(&m, t.as_tensor(), &b).unwrap();
+    let bits = |x: &Tensor| x.flatten_all().unwrap().to_vec1::<f32>().unwrap().iter().map(|v| v.to_bits()).collect::<Vec<_>>();
+    assert_eq!(bits(&fused), bits(&composed));
+    let r = Tensor::rand(-1f32, 1.0, (n, h), &dev()).unwrap();
+    let gf = (fused * &r).unwrap().sum_all().unwrap().backward().unwrap();
+    let gc = (composed * &r).unwrap().sum_all().unwrap().backward().unwrap();
+    let max_diff = |a: &Tensor, c: &Tensor| (a - c).unwrap().abs().unwrap().max_all().unwrap().to_scalar::<f32>().unwrap();
+    for (name, v) in [("xs", &xs), ("ye", &ye), ("t", &t)] {
+        let (a, c) = (gf.get(v).unwrap(), gc.get(v).unwrap());
+        assert!(c.abs().unwrap().max_all().unwrap().to_scalar::<f32>().unwrap() > 0.0, "{name}: zero gradient");
+        assert!(max_diff(a, c) < 1e-5, "{name}: {}", max_diff(a, c));
+    }
+}
+
 /// Every variable of `vm` has a gradient in both `want` and `got`, equal to `rel` of the
 /// largest magnitude in `want`.
 pub(super) fn assert_grads_match(vm: &VarMap, want: &candle_core::backprop::GradStore, got: &candle_core::backprop::GradStore, rel: f32) {
