@@ -1,43 +1,37 @@
 #!/usr/bin/env bash
 # `make weights`: the grasp datasets and every network's weights, from scratch, in the paper's
 # two rounds: scorers trained on uniform and ground-truth-normal candidates, then a bootstrap
-# collection sampled on the trained shape completion and a second round on both datasets.
-# Each step resumes where a killed run stopped (collection per arrangement, training per
-# epoch) and skips what is already there: delete a data/ folder or weights/<net>.safetensors
-# to redo a step. ARRANGEMENTS (default 3000) and BOOT_ARRANGEMENTS change the datasets' sizes.
+# collection sampled on the trained shape completion and a second round on both datasets;
+# and the 6gn baseline's networks on a household object set, as the paper's 6-DoF GraspNet
+# was trained on household objects (its evaluator with hard negatives, as 6-DoF GraspNet's).
+# Every network trains until its validation plateaus (the paper's rule: up to 40 epochs,
+# stopping after 3 without improvement, the best epoch kept), not for a fixed few epochs.
 #
-# The training commands are the ones that made the committed weights. On 2 cores two
-# trainings run side by side with one thread each (RAYON_NUM_THREADS=1): candle's elementwise
-# ops spin in thread barriers, so two one-thread trainings get more done than one on two
-# threads. Weights are reproducible for a given thread count (gemm's summation order
-# depends on it).
+# Each step resumes where a killed run stopped (collection per arrangement, training per
+# epoch) and skips what is already there: delete a data/ folder or a weights file to redo a
+# step. WEIGHTS (default weights/) is where the weights go; ARRANGEMENTS (3000),
+# BOOT_ARRANGEMENTS (500, the first round's 200 of 1,185 scaled to 3,000) and
+# HOUSEHOLD_ARRANGEMENTS (1500) change the datasets' sizes.
+#
+# On 2 cores two trainings run side by side with one thread each (RAYON_NUM_THREADS=1):
+# candle's elementwise ops spin in thread barriers, so two one-thread trainings get more
+# done than one on two threads. Weights are reproducible for a given thread count (gemm's
+# summation order depends on it).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BIN=target/release/clutterbench
+W="${WEIGHTS:-weights}"
 ARRANGEMENTS="${ARRANGEMENTS:-3000}"
+BOOT_ARRANGEMENTS="${BOOT_ARRANGEMENTS:-500}"
+HOUSEHOLD_ARRANGEMENTS="${HOUSEHOLD_ARRANGEMENTS:-1500}"
 DATA=data/train-blocks
 BOOT=data/train-blocks-bootstrap
-BOOT_ARRANGEMENTS="${BOOT_ARRANGEMENTS:-200}"
+HOUSE=data/train-household
+PLATEAU=(--epochs 40 --patience 3)
 
-# The committed weights were trained on the committed datasets (a collection stopped at 1,185
-# of its 3,000 arrangements, and the bootstrap): while every final weights file is there, the
-# datasets are left as they are, so the weights keep matching them.
-final_weights_exist() {
-  for net in autoencoder shape-completion gsp g2n2 g2n2-nomsg g2n2-fcn g2n2-gcn; do
-    [ -f "weights/$net.safetensors" ] || return 1
-  done
-}
 collect() {
-  if final_weights_exist; then
-    echo "== $1: every final weights file exists, the dataset is kept as it is (delete weights/ to redo everything)"
-    return
-  fi
   "$BIN" collect --out "$@" --jobs "$(nproc)"
 }
-
-echo "== dataset: $ARRANGEMENTS arrangements x 32 attempts ($DATA)"
-collect "$DATA" --arrangements "$ARRANGEMENTS"
-"$BIN" dataset-stats "$DATA"
 
 # train NET OUT_DIR REPORT_DIR [ARGS...]: one training, one thread, skipped when its weights exist.
 train() {
@@ -49,65 +43,71 @@ train() {
   fi
   echo "== train $net -> $out"
   mkdir -p "$out" "$report/$net"
-  RAYON_NUM_THREADS=1 "$BIN" train "$net" --out "$out/$net.safetensors" --report-dir "$report/$net" --jobs 1 "$@" > "$report/$net/train.log" 2>&1 \
+  RAYON_NUM_THREADS=1 "$BIN" train "$net" --out "$out/$net.safetensors" --report-dir "$report/$net" --jobs 1 --encoder "$W/autoencoder.safetensors" "$@" > "$report/$net/train.log" 2>&1 \
     || { cat "$report/$net/train.log"; return 1; }
   tail -n 3 "$report/$net/train.log"
 }
 
-# Round 1: every scorer on the uniform and ground-truth normal candidates (weights/round1/,
-# not committed: the committed round-1 weights are in the history at 8d816fb). Skipped for a
-# network whose final weights exist.
-R1=weights/round1
+echo "== dataset: $ARRANGEMENTS arrangements x 32 attempts ($DATA)"
+collect "$DATA" --arrangements "$ARRANGEMENTS"
+"$BIN" dataset-stats "$DATA"
+
+# The autoencoder and shape completion learn from the first 600 arrangements (thinned),
+# plenty for reconstruction; the autoencoder's frozen encoder gives the graph networks their
+# node features, the shape completion is the bootstrap round's sampler.
+train autoencoder "$W" results/training --data "$DATA" --max-arrangements 600 --max-examples 16000 "${PLATEAU[@]}" --batch-size 32 &
+ae=$!
+train shape-completion "$W" results/training --data "$DATA" --max-arrangements 600 --max-examples 10000 "${PLATEAU[@]}" --batch-size 32
+wait "$ae"
+
+# Round 1: every scorer on the uniform and ground-truth normal candidates ($W/round1/, not
+# committed), skipped for a network whose final weights exist.
+R1="$W/round1"
 round1() {
   local net=$1
   shift
-  if [ -f "weights/$net.safetensors" ]; then
+  if [ -f "$W/$net.safetensors" ]; then
     echo "== $net: final weights exist, round 1 not needed"
     return
   fi
   train "$net" "$R1" results/training/round1 "$@"
 }
-# The autoencoder first: its frozen encoder gives the graph networks their node features.
-# It and shape completion learn from the first 600 arrangements (thinned), which is plenty
-# for reconstruction and keeps them to minutes.
-train autoencoder weights results/training --data "$DATA" --max-arrangements 600 --max-examples 16000 --epochs 5 --patience 2 --batch-size 32
-train shape-completion weights results/training --data "$DATA" --max-arrangements 600 --max-examples 10000 --epochs 14 --patience 3 --batch-size 32 &
-sc=$!
-round1 gsp --data "$DATA" --epochs 10 --patience 3
-# The graph networks share one budget (6 epochs, patience 2) so the ablations compare fairly.
-round1 g2n2 --data "$DATA" --epochs 6 --patience 2 &
-g2n2=$!
-for net in g2n2-nomsg g2n2-gcn g2n2-fcn; do
-  round1 "$net" --data "$DATA" --epochs 6 --patience 2
+round1 gsp --data "$DATA" "${PLATEAU[@]}" &
+gsp=$!
+for net in g2n2 g2n2-nomsg g2n2-gcn g2n2-fcn; do
+  round1 "$net" --data "$DATA" "${PLATEAU[@]}"
 done
-wait "$g2n2" "$sc"
+wait "$gsp"
 
 # Round 2, the paper's bootstrap: new arrangements whose candidates are sampled on the
 # trained shape completion's output (the distribution the g2n2 planner ranks), then every
 # scorer continues from its round-1 weights on both folders.
 echo "== bootstrap dataset: $BOOT_ARRANGEMENTS arrangements x 32 attempts on normal_completed ($BOOT)"
-collect "$BOOT" --seed 2 --arrangements "$BOOT_ARRANGEMENTS" --samplers normal_completed=1 --completion weights/shape-completion.safetensors
+collect "$BOOT" --seed 2 --arrangements "$BOOT_ARRANGEMENTS" --samplers normal_completed=1 --completion "$W/shape-completion.safetensors"
 "$BIN" dataset-stats "$BOOT"
 both=(--data "$DATA" --data "$BOOT")
-train g2n2 weights results/training "${both[@]}" --init "$R1/g2n2.safetensors" --epochs 2 --patience 2 &
-g2n2=$!
-for net in gsp g2n2-nomsg g2n2-gcn g2n2-fcn; do
-  train "$net" weights results/training "${both[@]}" --init "$R1/$net.safetensors" --epochs 2 --patience 2
+train gsp "$W" results/training "${both[@]}" --init "$R1/gsp.safetensors" "${PLATEAU[@]}" &
+gsp=$!
+for net in g2n2 g2n2-nomsg g2n2-gcn g2n2-fcn; do
+  train "$net" "$W" results/training "${both[@]}" --init "$R1/$net.safetensors" "${PLATEAU[@]}"
 done
-wait "$g2n2"
+wait "$gsp"
 
 echo "== held-out evaluation (results/training/heldout.csv)"
-"$BIN" evaluate "${both[@]}" --jobs "$(nproc)" --out results/training/heldout.csv
+"$BIN" evaluate "${both[@]}" --encoder "$W/autoencoder.safetensors" --weights-dir "$W" --jobs "$(nproc)" --out results/training/heldout.csv
 
-# The 6gn baseline's networks on both folders (an epoch on all attempts is hours per network
-# here; see the README's 6gn deviations), side by side on one thread each: the evaluator one
-# epoch on every fourth-or-so attempt; the sampler one epoch on every success of every
-# arrangement, its KL weight warming up over the first 300 steps (thinning the attempts
-# instead left about one success per cloud, and the decoder learnt the grasp from the cloud
-# alone).
-train 6gn-evaluator weights results/training "${both[@]}" --max-examples 12000 --epochs 1 --patience 1 --batch-size 16 --lr 0.0005 &
+# The 6gn baseline on the household set (objects/household: 16 kinds disjoint from the
+# novel test kinds), 8-24 objects a scene as the novel scenarios drop. The evaluator learns
+# from every attempt plus two perturbed copies of each training success kept as hard
+# negatives when the cloud shows they collide or hold nothing; the sampler from every
+# success, its KL weight warming up over the first 300 steps.
+echo "== household dataset: $HOUSEHOLD_ARRANGEMENTS arrangements x 32 attempts ($HOUSE)"
+collect "$HOUSE" --seed 3 --arrangements "$HOUSEHOLD_ARRANGEMENTS" --objects objects/household --objects-per-scene 8-24
+"$BIN" dataset-stats "$HOUSE"
+house=(--data "$HOUSE" --objects objects/household)
+train 6gn-evaluator "$W" results/training "${house[@]}" --hard-negatives 2 "${PLATEAU[@]}" --batch-size 16 --lr 0.0005 &
 ev=$!
-train 6gn-sampler weights results/training "${both[@]}" --epochs 1 --patience 1 --batch-size 16 --lr 0.001 --kl-warmup-steps 300
+train 6gn-sampler "$W" results/training "${house[@]}" "${PLATEAU[@]}" --batch-size 16 --lr 0.001 --kl-warmup-steps 300
 wait "$ev"
 echo "== 6gn held-out evaluation (results/training/6gn-heldout.csv)"
-RAYON_NUM_THREADS=1 "$BIN" evaluate-6gn "${both[@]}" --max-clouds 30 --samples 100 --refine-clouds 1 --out results/training/6gn-heldout.csv
+RAYON_NUM_THREADS=1 "$BIN" evaluate-6gn "${house[@]}" --sampler "$W/6gn-sampler.safetensors" --evaluator "$W/6gn-evaluator.safetensors" --max-clouds 30 --samples 100 --refine-clouds 10 --out results/training/6gn-heldout.csv

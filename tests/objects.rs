@@ -1,9 +1,10 @@
 //! The committed object library: loads, is up to date with the generator, and keeps the
 //! rules the simulator relies on (closed outward visuals, convex collision parts,
-//! graspable widths, decomposed concave kinds).
+//! graspable widths, decomposed concave kinds), the household training set included.
 mod common;
-use clutterbench::objects::catalog::KINDS;
+use clutterbench::objects::catalog::{KindSpec, KINDS};
 use clutterbench::objects::generate::write_library;
+use clutterbench::objects::household::HOUSEHOLD;
 use clutterbench::objects::{library_dir, load_kind, load_set, CollisionShape, ObjectError, ObjectKind};
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -15,10 +16,16 @@ fn temp_dir(tag: &str) -> common::Scratch {
     d
 }
 
+/// Every committed kind: the benchmark's blocks and novel objects, and the household set.
 fn library() -> Vec<ObjectKind> {
     let mut all = load_set(&library_dir().join("blocks")).unwrap();
     all.extend(load_set(&library_dir().join("novel")).unwrap());
+    all.extend(load_set(&library_dir().join("household")).unwrap());
     all
+}
+
+fn spec(name: &str) -> &'static KindSpec {
+    KINDS.iter().chain(&HOUSEHOLD).find(|s| s.name == name).unwrap_or_else(|| panic!("{name}: not in the catalogue"))
 }
 
 /// Every file under `dir`, relative path -> bytes.
@@ -49,6 +56,10 @@ fn every_committed_urdf_loads_in_sorted_order() {
     assert_eq!(names, expected);
     assert!(blocks.iter().all(|k| k.set == "blocks" && k.material.name == "wood"));
     assert!(novel.iter().all(|k| k.set == "novel"));
+    let household = load_set(&library_dir().join("household")).unwrap();
+    let names: Vec<_> = household.iter().map(|k| k.name.as_str()).collect();
+    assert_eq!(names, HOUSEHOLD.iter().map(|k| k.name).collect::<Vec<_>>());
+    assert!(household.iter().all(|k| k.set == "household"));
 }
 
 #[test]
@@ -98,7 +109,7 @@ fn collision_parts_are_convex_and_cover_the_visual_bbox() {
 #[test]
 fn concave_kinds_have_several_parts() {
     for k in library() {
-        if ["arch", "mug", "banana"].contains(&k.name.as_str()) {
+        if ["arch", "mug", "banana", "bottle", "slim_bottle", "bowl", "small_bowl", "large_mug", "cup"].contains(&k.name.as_str()) {
             assert!(k.collision.len() > 1, "{}", k.name);
         }
     }
@@ -107,11 +118,11 @@ fn concave_kinds_have_several_parts() {
 #[test]
 fn every_kind_has_a_graspable_width_under_80mm() {
     for k in library() {
-        let spec = KINDS.iter().find(|s| s.name == k.name).unwrap();
+        let spec = spec(&k.name);
         let e = k.extents();
         let min_extent = e.iter().copied().fold(f64::INFINITY, f64::min);
-        if k.name == "mug" {
-            // The body is 80 mm: graspable across the handle or the rim wall (documented).
+        if ["mug", "large_mug", "cup", "bowl", "small_bowl"].contains(&k.name.as_str()) {
+            // Graspable across the handle or the rim wall, not the body (documented).
             assert!(spec.grasp_width < 0.08);
         } else {
             assert!(min_extent < 0.08, "{}: {e:?}", k.name);

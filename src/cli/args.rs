@@ -17,6 +17,8 @@ pub struct ObjectArgs {
     /// Object library root holding blocks/ and novel/ folders of URDF files; for the
     /// custom-normal, custom-medium and custom-dense scenarios, your own set: one URDF, or
     /// one subfolder holding a URDF and its meshes, per kind (README: your own objects).
+    /// `collect` and the training commands work on blocks/, or on the set DIR names when it
+    /// is a set folder (objects/household: the 6gn baseline's training objects).
     #[arg(long, value_name = "DIR")]
     pub objects: Option<PathBuf>,
     /// Only this kind is ever the target (default: drawn from every kind on the table).
@@ -114,7 +116,7 @@ pub struct TrainingWorldArgs {
 
 impl TrainingWorldArgs {
     pub(super) fn blocks(&self) -> Result<Vec<ObjectKind>> {
-        self.objects.load(Scenario::BlockNormal)
+        self.objects.source().training_kinds()
     }
 
     pub(super) fn world(&self) -> crate::dataset::arrangement::World {

@@ -59,6 +59,11 @@ pub struct TrainArgs {
     /// 6gn-sampler: optimiser steps over which the KL weight rises from 0 to 0.01.
     #[arg(long, default_value_t = FitConfig::default().kl_warmup_steps)]
     kl_warmup_steps: u64,
+    /// 6gn-evaluator: perturbed copies of each training success tried as hard negatives
+    /// (kept when the target's cloud shows they collide or hold nothing), as 6-DoF
+    /// GraspNet trains its evaluator; 0: none.
+    #[arg(long, default_value_t = 0)]
+    hard_negatives: usize,
     /// Worker threads for regenerating the examples.
     #[arg(long, default_value_t = 1)]
     jobs: usize,
@@ -85,6 +90,7 @@ pub(super) fn train(a: TrainArgs) -> Result<()> {
         blocks: &blocks,
         world: a.world.world(),
         command: std::env::args().collect::<Vec<_>>().join(" "),
+        hard_negatives: train::hard_negatives::HardNegativeConfig { per_positive: a.hard_negatives, ..Default::default() },
     };
     let s = train::run(&req)?;
     let r = &s.report;

@@ -12,13 +12,15 @@
 //! - [`optim`]: seeded initialisation and Adam with savable state;
 //! - [`metrics`]: ROC-AUC, accuracy, precision;
 //! - [`evaluate`]: every scorer on the same held-out candidates (`clutterbench evaluate`);
-//! - [`sixdof`]: the 6gn evaluator and sampler on target clouds; [`sixdof_eval`] their
+//! - [`sixdof`]: the 6gn evaluator and sampler on target clouds; [`hard_negatives`] the
+//!   evaluator's perturbed failures, as 6-DoF GraspNet's; [`sixdof_eval`] their
 //!   held-out AUC, coverage and refinement.
 pub mod cache;
 pub mod collection;
 pub mod evaluate;
 pub mod examples;
 pub mod fit;
+pub mod hard_negatives;
 pub mod items;
 pub mod metrics;
 pub mod optim;
@@ -37,6 +39,7 @@ use candle_core::Device;
 use candle_nn::VarMap;
 use examples::{DatasetFiles, Examples, Needs};
 use fit::{Checkpoint, FitConfig, FitReport, Task};
+use sixdof::GraspItem;
 use std::path::{Path, PathBuf};
 
 /// Where `train` writes learning curves by default: `results/training/<net>/`.
@@ -74,6 +77,9 @@ pub struct TrainRequest<'a> {
     pub world: World,
     /// The command line, for the sidecar.
     pub command: String,
+    /// 6gn-evaluator: hard negatives added to the training side ([`hard_negatives`];
+    /// `per_positive` 0: none).
+    pub hard_negatives: hard_negatives::HardNegativeConfig,
 }
 
 /// What a training produced.
@@ -101,6 +107,9 @@ pub fn run(req: &TrainRequest<'_>) -> Result<TrainSummary> {
     let t0 = std::time::Instant::now();
     if req.fit.kl_warmup_steps > 0 && req.net != NetKind::SixDofSampler {
         bail!("--kl-warmup-steps: only {} has a KL term (training {})", NetKind::SixDofSampler, req.net);
+    }
+    if req.hard_negatives.per_positive > 0 && req.net != NetKind::SixDofEvaluator {
+        bail!("--hard-negatives: only {} learns from hard negatives (training {})", NetKind::SixDofEvaluator, req.net);
     }
     if req.data.is_empty() {
         bail!("--data: name at least one dataset folder");
@@ -180,7 +189,21 @@ pub fn run(req: &TrainRequest<'_>) -> Result<TrainSummary> {
         NetKind::SixDofEvaluator => {
             let net = GraspEvaluator::new(vb, &Default::default())?;
             start_from::<GraspEvaluator>(&varmap, req)?;
-            let r = fit_with(&sixdof::EvaluatorTask { net: &net, items: &grasps, clouds: &ex.clouds })?;
+            // Hard negatives of the training side's successes only: validation stays the
+            // recorded attempts, comparable with an evaluator trained without them.
+            let train_side: Vec<GraspItem> = grasps.iter().filter(|g| !split::is_validation(req.fit.split_seed, g.arrangement, req.fit.val_fraction)).cloned().collect();
+            let negatives = hard_negatives::hard_negatives(&train_side, &ex.clouds, &crate::grasp::HandGeometry::default(), &req.hard_negatives, req.fit.seed);
+            if req.hard_negatives.per_positive > 0 {
+                eprintln!(
+                    "train {}: {} hard negatives from {} successes ({} tries each)",
+                    req.net,
+                    negatives.len(),
+                    train_side.iter().filter(|g| g.label == 1).count(),
+                    req.hard_negatives.per_positive
+                );
+            }
+            let items: Vec<GraspItem> = grasps.iter().cloned().chain(negatives).collect();
+            let r = fit_with(&sixdof::EvaluatorTask { net: &net, items: &items, clouds: &ex.clouds })?;
             save::<GraspEvaluator>(&varmap, req, &r)?;
             r
         }
@@ -374,6 +397,7 @@ mod tests {
             blocks: &blocks,
             world: world.clone(),
             command: "test".into(),
+            hard_negatives: Default::default(),
         };
         // The graph networks need the encoder first.
         let err = run(&req(NetKind::G2n2)).err().expect("no encoder yet").to_string();

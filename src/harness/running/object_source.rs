@@ -67,6 +67,21 @@ impl ObjectSource {
     }
 }
 
+impl ObjectSource {
+    /// Whether `--objects` names a set of kinds (no blocks/ or novel/ inside) rather than a
+    /// library root.
+    pub fn is_set_folder(&self) -> bool {
+        self.root.as_ref().is_some_and(|d| !d.join("blocks").is_dir() && !d.join("novel").is_dir())
+    }
+
+    /// The kinds `collect` and the training commands work on: the library's blocks/, or the
+    /// set `--objects` names when it is a set folder (objects/household for the 6gn
+    /// baseline's household data, or a set of the user's own).
+    pub fn training_kinds(&self) -> Result<Vec<ObjectKind>> {
+        self.load(if self.is_set_folder() { Scenario::CustomNormal } else { Scenario::BlockNormal })
+    }
+}
+
 /// One line of `clutterbench scenarios`.
 pub struct ScenarioCount {
     /// The scenario.
@@ -80,7 +95,7 @@ impl ObjectSource {
     /// paper's six and a set of the user's own for the custom three: counted is whichever
     /// it is (the shipped library for the paper's six when it is a user's set).
     pub fn scenario_counts(&self) -> Result<Vec<ScenarioCount>> {
-        let custom = self.root.as_ref().is_some_and(|d| !d.join("blocks").is_dir() && !d.join("novel").is_dir());
+        let custom = self.is_set_folder();
         let paper = if custom { ObjectSource { root: None, ..self.clone() } } else { self.clone() };
         let mut out = Vec::new();
         for scenario in Scenario::ALL {

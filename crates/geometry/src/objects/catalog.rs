@@ -59,11 +59,11 @@ pub struct KindSpec {
     pub build: fn() -> Geometry,
 }
 
-fn at(x: f64, y: f64, z: f64) -> Pose {
+pub(super) fn at(x: f64, y: f64, z: f64) -> Pose {
     Pose::from_parts(Translation3::new(x, y, z), nalgebra::UnitQuaternion::identity())
 }
 
-fn hull_part(points: &[[f64; 3]]) -> CollisionPart {
+pub(super) fn hull_part(points: &[[f64; 3]]) -> CollisionPart {
     let m = convex_hull(points).expect("catalogue collision pieces are full-dimensional");
     CollisionPart { origin: Pose::identity(), shape: CollisionShape::ConvexMesh(m) }
 }
@@ -72,15 +72,15 @@ fn mesh_part(m: &TriMesh) -> CollisionPart {
     CollisionPart { origin: Pose::identity(), shape: CollisionShape::ConvexMesh(m.clone()) }
 }
 
-fn box_kind(size: [f64; 3]) -> Geometry {
+pub(super) fn box_kind(size: [f64; 3]) -> Geometry {
     Geometry { visual: shapes::cuboid(size), collision: vec![CollisionPart { origin: Pose::identity(), shape: CollisionShape::Box { half_extents: [size[0] / 2.0, size[1] / 2.0, size[2] / 2.0] } }] }
 }
 
-fn cylinder_kind(r: f64, h: f64, n: usize) -> Geometry {
+pub(super) fn cylinder_kind(r: f64, h: f64, n: usize) -> Geometry {
     Geometry { visual: shapes::cylinder(r, h, n), collision: vec![CollisionPart { origin: Pose::identity(), shape: CollisionShape::Cylinder { radius: r, length: h } }] }
 }
 
-fn convex_kind(visual: TriMesh) -> Geometry {
+pub(super) fn convex_kind(visual: TriMesh) -> Geometry {
     let collision = vec![mesh_part(&visual)];
     Geometry { visual, collision }
 }
@@ -228,8 +228,15 @@ const MUG_WALL_PIECES: usize = 12;
 const MUG_HANDLE_ARC_SEGMENTS: usize = 8;
 
 fn mug() -> Geometry {
-    let [r, h, t, tb] = MUG;
-    let [w, th, z_lo, z_hi, standoff] = MUG_HANDLE;
+    mug_with(MUG, MUG_HANDLE)
+}
+
+/// A mug of body `[outer radius, height, wall, bottom]` and handle `[width (y), thickness,
+/// lower and upper attachment heights, stand-off]` (m): one closed surface, wall sectors,
+/// the bottom disc and handle pieces as convex parts.
+pub(super) fn mug_with(body: [f64; 4], handle: [f64; 5]) -> Geometry {
+    let [r, h, t, tb] = body;
+    let [w, th, z_lo, z_hi, standoff] = handle;
     let (za, zb, zc, zd) = (z_lo - th / 2.0, z_lo + th / 2.0, z_hi - th / 2.0, z_hi + th / 2.0);
     // Cup as a lathe whose first angular column spans exactly the handle width, so the two
     // wall quads there can be cut out and stitched to the handle tube: one closed surface.
@@ -314,8 +321,14 @@ fn apple() -> Geometry {
 
 fn pear() -> Geometry {
     // Convex hull of two spheres on the z axis: bottom R 33 mm, top R 21 mm, 100 mm tall.
-    let (r1, z1, r2): (f64, f64, f64) = (0.033, 0.033, 0.021);
-    let z2 = 0.1 - r2;
+    convex_kind(sphere_pair_hull(0.033, 0.021, 0.1))
+}
+
+/// The convex hull of a sphere of radius `r1` resting on z = 0 and one of radius `r2`
+/// touching z = `height`, both on the z axis: a lathe of their tangent profile.
+pub(super) fn sphere_pair_hull(r1: f64, r2: f64, height: f64) -> TriMesh {
+    let z1 = r1;
+    let z2 = height - r2;
     let phi = ((r1 - r2) / (z2 - z1)).asin();
     let mut profile = Vec::new();
     let n1 = 14;
@@ -331,7 +344,7 @@ fn pear() -> Geometry {
     profile[0][0] = 0.0;
     let last = profile.len() - 1;
     profile[last][0] = 0.0;
-    convex_kind(shapes::lathe(&profile, 32))
+    shapes::lathe(&profile, 32)
 }
 
 fn foam_brick() -> Geometry {

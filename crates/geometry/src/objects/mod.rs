@@ -4,7 +4,8 @@
 //! - [`shapes`]: closed-mesh generators (boxes, prisms, lathes, ellipsoids, tubes).
 //! - [`hull`]: 3D convex hull for the convex collision pieces.
 //! - [`obj`]: OBJ writer and reader.
-//! - [`catalog`]: the 15 kinds (7 blocks, 8 household objects).
+//! - [`catalog`]: the 15 benchmark kinds (7 blocks, 8 novel household objects).
+//! - [`household`]: the 16 kinds of the household training set (the 6gn baseline's).
 //! - [`generate`]: writes the catalogue as URDF + OBJ (`clutterbench gen-objects`).
 //! - [`decompose`]: convex parts of a non-convex collision mesh (VHACD), cached beside it.
 //! - `load`: reads URDF kinds ([`load_kind`], [`load_set`]); `kind`: [`ObjectKind`] and its
@@ -19,6 +20,7 @@ pub mod catalog;
 pub mod decompose;
 mod error;
 pub mod generate;
+pub mod household;
 pub mod hull;
 mod kind;
 mod load;
