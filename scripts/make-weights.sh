@@ -4,7 +4,7 @@
 # collection sampled on the trained shape completion and a second round on both datasets;
 # and the 6gn baseline's networks on a household object set, as the paper's 6-DoF GraspNet
 # was trained on household objects (its evaluator with hard negatives, as 6-DoF GraspNet's).
-# Every network trains until its validation plateaus (the paper's rule: up to 40 epochs,
+# Every network trains until its validation plateaus (the paper's rule: up to 80 epochs,
 # stopping after 3 without improvement, the best epoch kept), not for a fixed few epochs.
 #
 # Each step resumes where a killed run stopped (collection per arrangement, training per
@@ -27,7 +27,7 @@ HOUSEHOLD_ARRANGEMENTS="${HOUSEHOLD_ARRANGEMENTS:-1500}"
 DATA=data/train-blocks
 BOOT=data/train-blocks-bootstrap
 HOUSE=data/train-household
-PLATEAU=(--epochs 40 --patience 3)
+PLATEAU=(--epochs 80 --patience 3)
 
 collect() {
   "$BIN" collect --out "$@" --jobs "$(nproc)"

@@ -142,6 +142,37 @@ fn bad_input_names_what_to_fix() {
     assert!(!out.exists(), "a refused collection writes nothing");
     let planners = ok(bin().arg("planners").output().unwrap());
     assert!(planners.contains("random") && planners.contains("oracle"));
+    let e = err(bin().args(["train", "gsp", "--hard-negatives", "2", "--out", "/tmp/x"]).output().unwrap());
+    assert!(e.contains("--hard-negatives") && e.contains("6gn-evaluator"), "{e}");
+}
+
+/// `evaluate-6gn` with the committed 6gn weights on a tiny collection: the held-out clouds'
+/// samples executed with the arm as sampled and as refined, the counts consistent, and the
+/// same files giving the same figures.
+#[test]
+fn evaluate_6gn_executes_samples_before_and_after_refinement() {
+    let dir = temp_dir("eval-6gn");
+    let data = dir.join("data");
+    let collect = ["collect", "--arrangements", "6", "--attempts", "8", "--objects-per-scene", "4-6", "--samplers", "normal_truth=1", "--width", "160", "--height", "120", "--jobs", "2", "--out"];
+    ok(bin().args(collect).arg(&data).output().unwrap());
+    let eval = |out: &std::path::Path| {
+        let args = ["--val-fraction", "0.5", "--max-clouds", "2", "--samples", "4", "--refine-clouds", "2", "--execute", "3", "--width", "160", "--height", "120", "--out"];
+        ok(bin().arg("evaluate-6gn").arg("--data").arg(&data).args(args).arg(out).output().unwrap());
+        let text = std::fs::read_to_string(out).unwrap();
+        text.lines().skip(1).map(|l| l.split_once(',').map(|(k, v)| (k.to_string(), v.to_string())).unwrap()).collect::<std::collections::BTreeMap<_, _>>()
+    };
+    let m = eval(&dir.join("a.csv"));
+    let n = |k: &str| m[k].parse::<f64>().unwrap_or_else(|_| panic!("{k}: {}", m[k]));
+    let refined = n("refine_clouds");
+    assert!(refined >= 1.0, "no held-out cloud with a success: {m:?}");
+    assert_eq!(n("executed_grasps"), 3.0 * refined, "{m:?}");
+    for side in ["before", "after"] {
+        assert!(n(&format!("executed_success_{side}")) + n(&format!("executed_unreachable_{side}")) <= n("executed_grasps"), "{m:?}");
+    }
+    assert_eq!(n("executed_success_after") - n("executed_success_before"), n("executed_only_after") - n("executed_only_before"), "{m:?}");
+    let p = n("executed_mcnemar_p");
+    assert!((0.0..=1.0).contains(&p), "{m:?}");
+    assert_eq!(m, eval(&dir.join("b.csv")), "the same data, the same figures");
 }
 
 /// Every learned planner with the committed weights, 3 trials of block-normal through the CLI

@@ -202,6 +202,10 @@ pub struct EvaluateSixDofArgs {
     /// Clouds whose samples are refined.
     #[arg(long, default_value_t = sixdof_eval::DEFAULT_REFINE_CLOUDS)]
     refine_clouds: usize,
+    /// Samples of each refined cloud executed with the arm as sampled and as refined, in
+    /// the arrangement's recorded state (0: none): whether refinement helps in the physics.
+    #[arg(long, default_value_t = sixdof_eval::DEFAULT_EXECUTE)]
+    execute: usize,
     /// Write the metrics here as CSV.
     #[arg(long, default_value = sixdof_eval::DEFAULT_OUT)]
     out: PathBuf,
@@ -224,6 +228,7 @@ pub(super) fn evaluate_sixdof(a: EvaluateSixDofArgs) -> Result<()> {
         samples: a.samples,
         max_clouds: a.max_clouds,
         refine_clouds: a.refine_clouds,
+        execute: a.execute,
         jobs: a.jobs,
         blocks: &blocks,
         world: a.world.world(),

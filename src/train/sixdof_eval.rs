@@ -5,7 +5,12 @@
 //!   degrees (either finger order) of at least one of `samples` grasps drawn from the prior
 //!   on their cloud (the public paper's coverage measure), on the first `max_clouds` clouds;
 //! - refinement: the evaluator's mean success probability of sampled grasps before and after
-//!   refinement (the kept grasp of each trajectory), on the first `refine_clouds` clouds.
+//!   refinement (the kept grasp of each trajectory), on the first `refine_clouds` clouds;
+//! - refinement in the physics: the first `execute` samples of each refined cloud executed
+//!   with the arm in their arrangement's recorded settled state, as sampled and as refined
+//!   (the hand fully open, the trial's success rule; no collision check), and the exact
+//!   McNemar p of the paired outcomes. The evaluator's own scores always rise under its
+//!   gradient; only the physics says whether the grasps got better.
 use super::examples::{self, DatasetFiles, Needs};
 use super::metrics::{evaluate as metrics_of, Metrics};
 use super::sixdof::{grasp_items, EvaluatorTask, GraspItem};
@@ -29,6 +34,8 @@ pub const DEFAULT_SAMPLES: usize = 100;
 pub const DEFAULT_MAX_CLOUDS: usize = 100;
 /// See [`DEFAULT_SAMPLES`].
 pub const DEFAULT_REFINE_CLOUDS: usize = 10;
+/// Samples of each refined cloud executed before and after refinement, by default.
+pub const DEFAULT_EXECUTE: usize = 10;
 
 /// Distance within which a sample covers a grasp, metres.
 pub const COVER_DISTANCE: f64 = 0.01;
@@ -55,6 +62,8 @@ pub struct SixDofEvalRequest<'a> {
     pub max_clouds: usize,
     /// Clouds whose samples are refined (refinement costs 10 forward and backward passes).
     pub refine_clouds: usize,
+    /// Samples of each refined cloud executed before and after refinement (0: none).
+    pub execute: usize,
     /// Worker threads for regeneration.
     pub jobs: usize,
     /// The training blocks.
@@ -104,6 +113,33 @@ pub struct SixDofEval {
     pub improved: f64,
     /// Largest translation step refinement took, metres.
     pub largest_step: f64,
+    /// Refinement in the physics: grasps executed (each as sampled and as refined).
+    pub executed: usize,
+    /// Successes as sampled, and as refined.
+    pub success_before: usize,
+    /// See [`SixDofEval::success_before`].
+    pub success_after: usize,
+    /// Grasps the arm could not reach as sampled, and as refined (failures).
+    pub unreachable_before: usize,
+    /// See [`SixDofEval::unreachable_before`].
+    pub unreachable_after: usize,
+    /// Pairs that succeeded only as sampled, and only as refined.
+    pub only_before: usize,
+    /// See [`SixDofEval::only_before`].
+    pub only_after: usize,
+}
+
+/// Grasp `g` of a cloud whose mean is `mean` executed in `rehearsal` with the hand fully
+/// open: (reached, succeeded).
+fn execute_grasp(rehearsal: &mut crate::sim::rehearsal::Rehearsal<'_>, g: &GraspArrays, mean: [f64; 3]) -> (bool, bool) {
+    let (r, t) = g;
+    let m = nalgebra::Matrix3::from_fn(|i, j| r[i][j] as f64);
+    let rotation = nalgebra::UnitQuaternion::from_matrix(&m);
+    let pose = crate::math::Pose::from_parts(nalgebra::Translation3::new(t[0] as f64 + mean[0], t[1] as f64 + mean[1], t[2] as f64 + mean[2]), rotation);
+    match rehearsal.plan(&pose) {
+        None => (false, false),
+        Some(plan) => (true, rehearsal.execute(&plan, crate::grasp::MAX_WIDTH).outcome == crate::outcome::Outcome::Success),
+    }
 }
 
 /// Rotation angle between two rotations, radians.
@@ -175,6 +211,8 @@ pub fn run(req: &SixDofEvalRequest<'_>) -> Result<SixDofEval> {
     let sampler = checkpoint::load_frozen::<GraspVae>(&req.sampler, &dev).with_context(|| load_err(&req.sampler, NetKind::SixDofSampler))?.0;
     let evaluator = checkpoint::load_frozen::<GraspEvaluator>(&req.evaluator, &dev).with_context(|| load_err(&req.evaluator, NetKind::SixDofEvaluator))?.0;
     let (mut clouds, mut items): (Vec<examples::CloudExample>, Vec<GraspItem>) = (Vec::new(), Vec::new());
+    // Each cloud's folder, to rebuild its arrangement for execution.
+    let (mut folders, mut folder_of): (Vec<DatasetFiles>, Vec<usize>) = (Vec::new(), Vec::new());
     for dir in &req.data {
         let mut files = DatasetFiles::read(dir, &req.world)?;
         files.arrangements.retain(|a| is_validation(req.split_seed, a.index, req.val_fraction));
@@ -183,7 +221,9 @@ pub fn run(req: &SixDofEvalRequest<'_>) -> Result<SixDofEval> {
         }
         let ex = examples::regenerate(&files, &req.world, req.blocks, Needs { graphs: false, objects: false, clouds: true }, None, req.jobs)?;
         items.extend(grasp_items(&files.candidates, &ex.clouds, clouds.len()));
+        folder_of.extend(std::iter::repeat_n(folders.len(), ex.clouds.len()));
         clouds.extend(ex.clouds);
+        folders.push(files);
     }
     // The evaluator on every held-out attempt, batched as in training.
     let task = EvaluatorTask { net: &evaluator, items: &items, clouds: &clouds };
@@ -211,6 +251,13 @@ pub fn run(req: &SixDofEvalRequest<'_>) -> Result<SixDofEval> {
         mean_after: 0.0,
         improved: 0.0,
         largest_step: 0.0,
+        executed: 0,
+        success_before: 0,
+        success_after: 0,
+        unreachable_before: 0,
+        unreachable_after: 0,
+        only_before: 0,
+        only_after: 0,
     };
     // Coverage and refinement per cloud with a successful attempt.
     let (mut before, mut after, mut up) = (0.0, 0.0, 0usize);
@@ -250,6 +297,24 @@ pub fn run(req: &SixDofEvalRequest<'_>) -> Result<SixDofEval> {
             after += refined.score.iter().map(|&s| s as f64).sum::<f64>();
             up += refined.score.iter().zip(&refined.start_score).filter(|(a, b)| a > b).count();
             out.largest_step = out.largest_step.max(refined.largest_step as f64);
+            if req.execute > 0 {
+                let files = &folders[folder_of[ci]];
+                let record = files.arrangements.iter().find(|a| a.index == cloud.arrangement).context("a held-out cloud's arrangement record")?;
+                let (scene, _) = crate::dataset::collect::rebuild(&files.manifest.collect, &req.world, req.blocks, record)?;
+                let mut rehearsal = crate::sim::rehearsal::Rehearsal::new(&scene, req.world.exec)?;
+                for k in 0..req.execute.min(samples.len()) {
+                    let after = (refined.rotation[k], refined.translation[k]);
+                    let (reach_b, win_b) = execute_grasp(&mut rehearsal, &samples[k], cloud.mean);
+                    let (reach_a, win_a) = execute_grasp(&mut rehearsal, &after, cloud.mean);
+                    out.executed += 1;
+                    out.success_before += win_b as usize;
+                    out.success_after += win_a as usize;
+                    out.unreachable_before += !reach_b as usize;
+                    out.unreachable_after += !reach_a as usize;
+                    out.only_before += (win_b && !win_a) as usize;
+                    out.only_after += (win_a && !win_b) as usize;
+                }
+            }
         }
     }
     for k in &mut out.posterior_kl {
@@ -296,6 +361,12 @@ pub fn csv(e: &SixDofEval) -> String {
         s,
         "refine_clouds,{}\nrefine_grasps,{}\nrefine_mean_before,{:.6}\nrefine_mean_after,{:.6}\nrefine_improved_share,{:.4}\nrefine_largest_step_m,{:.5}",
         e.refined_clouds, e.refined, e.mean_before, e.mean_after, e.improved, e.largest_step
+    );
+    let p = crate::report::stats::mcnemar_exact(e.only_before as u64, e.only_after as u64);
+    let _ = writeln!(
+        s,
+        "executed_grasps,{}\nexecuted_success_before,{}\nexecuted_success_after,{}\nexecuted_unreachable_before,{}\nexecuted_unreachable_after,{}\nexecuted_only_before,{}\nexecuted_only_after,{}\nexecuted_mcnemar_p,{p:.4}",
+        e.executed, e.success_before, e.success_after, e.unreachable_before, e.unreachable_after, e.only_before, e.only_after
     );
     s
 }
