@@ -9,7 +9,8 @@
 #
 # Each step resumes where a killed run stopped (collection per arrangement, training per
 # epoch) and skips what is already there: delete a data/ folder or a weights file to redo a
-# step. WEIGHTS (default weights/) is where the weights go; ARRANGEMENTS (3000),
+# step. WEIGHTS (default weights/) is where the weights go, REPORTS (default results/training)
+# where their learning curves and logs go; ARRANGEMENTS (3000),
 # BOOT_ARRANGEMENTS (500, the first round's 200 of 1,185 scaled to 3,000) and
 # HOUSEHOLD_ARRANGEMENTS (1500) change the datasets' sizes.
 #
@@ -21,6 +22,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 BIN=target/release/clutterbench
 W="${WEIGHTS:-weights}"
+REP="${REPORTS:-results/training}"
 ARRANGEMENTS="${ARRANGEMENTS:-3000}"
 BOOT_ARRANGEMENTS="${BOOT_ARRANGEMENTS:-500}"
 HOUSEHOLD_ARRANGEMENTS="${HOUSEHOLD_ARRANGEMENTS:-1500}"
@@ -55,9 +57,9 @@ collect "$DATA" --arrangements "$ARRANGEMENTS"
 # The autoencoder and shape completion learn from the first 600 arrangements (thinned),
 # plenty for reconstruction; the autoencoder's frozen encoder gives the graph networks their
 # node features, the shape completion is the bootstrap round's sampler.
-train autoencoder "$W" results/training --data "$DATA" --max-arrangements 600 --max-examples 16000 "${PLATEAU[@]}" --batch-size 32 &
+train autoencoder "$W" "$REP" --data "$DATA" --max-arrangements 600 --max-examples 16000 "${PLATEAU[@]}" --batch-size 32 &
 ae=$!
-train shape-completion "$W" results/training --data "$DATA" --max-arrangements 600 --max-examples 10000 "${PLATEAU[@]}" --batch-size 32
+train shape-completion "$W" "$REP" --data "$DATA" --max-arrangements 600 --max-examples 10000 "${PLATEAU[@]}" --batch-size 32
 wait "$ae"
 
 # Round 1: every scorer on the uniform and ground-truth normal candidates ($W/round1/, not
@@ -70,7 +72,7 @@ round1() {
     echo "== $net: final weights exist, round 1 not needed"
     return
   fi
-  train "$net" "$R1" results/training/round1 "$@"
+  train "$net" "$R1" "$REP/round1" "$@"
 }
 round1 gsp --data "$DATA" "${PLATEAU[@]}" &
 gsp=$!
@@ -86,15 +88,15 @@ echo "== bootstrap dataset: $BOOT_ARRANGEMENTS arrangements x 32 attempts on nor
 collect "$BOOT" --seed 2 --arrangements "$BOOT_ARRANGEMENTS" --samplers normal_completed=1 --completion "$W/shape-completion.safetensors"
 "$BIN" dataset-stats "$BOOT"
 both=(--data "$DATA" --data "$BOOT")
-train gsp "$W" results/training "${both[@]}" --init "$R1/gsp.safetensors" "${PLATEAU[@]}" &
+train gsp "$W" "$REP" "${both[@]}" --init "$R1/gsp.safetensors" "${PLATEAU[@]}" &
 gsp=$!
 for net in g2n2 g2n2-nomsg g2n2-gcn g2n2-fcn; do
-  train "$net" "$W" results/training "${both[@]}" --init "$R1/$net.safetensors" "${PLATEAU[@]}"
+  train "$net" "$W" "$REP" "${both[@]}" --init "$R1/$net.safetensors" "${PLATEAU[@]}"
 done
 wait "$gsp"
 
-echo "== held-out evaluation (results/training/heldout.csv)"
-"$BIN" evaluate "${both[@]}" --encoder "$W/autoencoder.safetensors" --weights-dir "$W" --jobs "$(nproc)" --out results/training/heldout.csv
+echo "== held-out evaluation ($REP/heldout.csv)"
+"$BIN" evaluate "${both[@]}" --encoder "$W/autoencoder.safetensors" --weights-dir "$W" --jobs "$(nproc)" --out "$REP/heldout.csv"
 
 # The 6gn baseline on the household set (objects/household: 16 kinds disjoint from the
 # novel test kinds), 8-24 objects a scene as the novel scenarios drop. The evaluator learns
@@ -105,9 +107,9 @@ echo "== household dataset: $HOUSEHOLD_ARRANGEMENTS arrangements x 32 attempts (
 collect "$HOUSE" --seed 3 --arrangements "$HOUSEHOLD_ARRANGEMENTS" --objects objects/household --objects-per-scene 8-24
 "$BIN" dataset-stats "$HOUSE"
 house=(--data "$HOUSE" --objects objects/household)
-train 6gn-evaluator "$W" results/training "${house[@]}" --hard-negatives 2 "${PLATEAU[@]}" --batch-size 16 --lr 0.0005 &
+train 6gn-evaluator "$W" "$REP" "${house[@]}" --hard-negatives 2 "${PLATEAU[@]}" --batch-size 16 --lr 0.0005 &
 ev=$!
-train 6gn-sampler "$W" results/training "${house[@]}" "${PLATEAU[@]}" --batch-size 16 --lr 0.001 --kl-warmup-steps 300
+train 6gn-sampler "$W" "$REP" "${house[@]}" "${PLATEAU[@]}" --batch-size 16 --lr 0.001 --kl-warmup-steps 300
 wait "$ev"
-echo "== 6gn held-out evaluation (results/training/6gn-heldout.csv)"
-RAYON_NUM_THREADS=1 "$BIN" evaluate-6gn "${house[@]}" --sampler "$W/6gn-sampler.safetensors" --evaluator "$W/6gn-evaluator.safetensors" --max-clouds 30 --samples 100 --refine-clouds 10 --out results/training/6gn-heldout.csv
+echo "== 6gn held-out evaluation ($REP/6gn-heldout.csv)"
+RAYON_NUM_THREADS=1 "$BIN" evaluate-6gn "${house[@]}" --sampler "$W/6gn-sampler.safetensors" --evaluator "$W/6gn-evaluator.safetensors" --max-clouds 30 --samples 100 --refine-clouds 10 --out "$REP/6gn-heldout.csv"

@@ -9,8 +9,8 @@ use std::collections::BTreeMap;
 use std::fmt::Write as _;
 use std::path::Path;
 
-/// Density bins by object count (inclusive ranges).
-pub const DENSITY_BINS: [(usize, usize); 5] = [(10, 14), (15, 19), (20, 24), (25, 29), (30, 35)];
+/// Density bins by object count (inclusive ranges); a bin no arrangement falls in gets no row.
+pub const DENSITY_BINS: [(usize, usize); 6] = [(1, 9), (10, 14), (15, 19), (20, 24), (25, 29), (30, 35)];
 
 /// One row of stats.csv.
 #[derive(Clone, Debug, PartialEq)]
@@ -49,6 +49,9 @@ pub fn compute(arrangements: &[ArrangementRecord], candidates: &[CandidateRecord
         let in_bin = |c: &&CandidateRecord| n_objects.get(&c.arrangement).is_some_and(|n| (lo..=hi).contains(n));
         let cands: Vec<&CandidateRecord> = candidates.iter().filter(in_bin).collect();
         let arrs = arrangements.iter().filter(|a| (lo..=hi).contains(&a.n_objects)).count();
+        if arrs == 0 {
+            continue;
+        }
         rows.push(StatsRow { arrangements: arrs, ..row("objects", &format!("{lo}-{hi}"), &cands) });
     }
     let skipped = arrangements.iter().filter(|a| a.skipped.is_some()).count();
@@ -93,4 +96,49 @@ pub fn run(dir: &Path) -> Result<Vec<StatsRow>> {
     }
     crate::report::write_atomic(&dir.join("stats.csv"), csv.as_bytes())?;
     Ok(rows)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::outcome::Outcome;
+
+    fn arrangement(index: usize, n_objects: usize) -> ArrangementRecord {
+        ArrangementRecord { n_objects, skipped: None, ..ArrangementRecord::skipped(index, 0, String::new()) }
+    }
+
+    fn attempt(arrangement: usize, label: u8) -> CandidateRecord {
+        let outcome = if label == 1 { Outcome::Success } else { Outcome::Empty };
+        CandidateRecord {
+            arrangement,
+            attempt: 0,
+            sampler: "uniform".into(),
+            instance: 0,
+            x: 0.0,
+            y: 0.0,
+            z: 0.0,
+            qw: 1.0,
+            qx: 0.0,
+            qy: 0.0,
+            qz: 0.0,
+            width: 0.08,
+            outcome,
+            label,
+            held_instance: None,
+            steps: 0,
+            label_full: None,
+        }
+    }
+
+    #[test]
+    fn every_arrangement_falls_in_one_density_bin_and_empty_bins_get_no_row() {
+        // 8 objects (the household collection's fewest) and 12: bins 1-9 and 10-14 only.
+        let arrs = [arrangement(0, 8), arrangement(1, 12)];
+        let cands = [attempt(0, 1), attempt(0, 0), attempt(1, 0)];
+        let rows = compute(&arrs, &cands);
+        let bins: Vec<(&str, usize, usize, usize)> = rows.iter().filter(|r| r.group == "objects").map(|r| (r.value.as_str(), r.arrangements, r.candidates, r.positives)).collect();
+        assert_eq!(bins, vec![("1-9", 1, 2, 1), ("10-14", 1, 1, 0)]);
+        let binned: usize = rows.iter().filter(|r| r.group == "objects").map(|r| r.candidates).sum();
+        assert_eq!(binned, cands.len());
+    }
 }

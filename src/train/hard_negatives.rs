@@ -14,7 +14,7 @@
 //! so the same data and seed give the same negatives.
 use super::items::CloudExample;
 use super::sixdof::GraspItem;
-use crate::grasp::hand::{HandGeometry, PartShape};
+use crate::grasp::hand::HandGeometry;
 use crate::rng;
 use nalgebra::{Rotation3, Vector3};
 use rand_distr::{Distribution, Normal};
@@ -54,13 +54,7 @@ pub enum Verdict {
 /// The hand at `width` as boxes in the TCP frame (centre, half extents); the mount's
 /// cylinder as its bounding box.
 fn hand_boxes(hand: &HandGeometry, width: f64) -> Vec<(Vector3<f64>, Vector3<f64>)> {
-    hand.parts_tcp(width)
-        .into_iter()
-        .map(|(c, shape)| match shape {
-            PartShape::Box { half } => (c, half),
-            PartShape::Cylinder { radius, half_height } => (c, Vector3::new(radius, radius, half_height)),
-        })
-        .collect()
+    hand.parts_tcp(width).into_iter().map(|(c, shape)| (c, shape.half_extents())).collect()
 }
 
 /// What the cloud says of a grasp with rotation `r` (world-from-TCP, rows) and translation

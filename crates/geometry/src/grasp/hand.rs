@@ -25,6 +25,17 @@ pub enum PartShape {
     },
 }
 
+impl PartShape {
+    /// Half-extents of the part's bounding box in the hand frame (a cylinder about z is
+    /// bounded by its square prism).
+    pub fn half_extents(&self) -> Vector3<f64> {
+        match *self {
+            PartShape::Box { half } => half,
+            PartShape::Cylinder { radius, half_height } => Vector3::new(radius, radius, half_height),
+        }
+    }
+}
+
 /// One rigid (non-moving) part of the hand, axis-aligned in the hand frame.
 #[derive(Clone, Debug, PartialEq)]
 pub struct HandPart {
@@ -112,10 +123,7 @@ impl HandGeometry {
     pub fn corners_tcp(&self, width: f64) -> Vec<nalgebra::Point3<f64>> {
         let mut out = Vec::new();
         for (c, shape) in self.parts_tcp(width) {
-            let half = match shape {
-                PartShape::Box { half } => half,
-                PartShape::Cylinder { radius, half_height } => Vector3::new(radius, radius, half_height),
-            };
+            let half = shape.half_extents();
             for k in 0..8 {
                 let s = |b: usize| if k & b != 0 { 1.0 } else { -1.0 };
                 out.push(nalgebra::Point3::from(c + Vector3::new(s(1) * half.x, s(2) * half.y, s(4) * half.z)));

@@ -520,48 +520,66 @@ pub const KINDS: [KindSpec; 15] = [
     },
 ];
 
+/// Checks shared by the tests of every object set.
 #[cfg(test)]
-mod tests {
+pub(super) mod checks {
     use super::*;
 
-    #[test]
-    fn every_kind_is_closed_convex_parted_and_graspable() {
-        for k in &KINDS {
-            let g = (k.build)();
-            assert!(g.visual.is_closed(), "{} visual not closed ({} bad edges)", k.name, g.visual.open_edges());
-            assert!(g.visual.volume() > 0.0, "{}", k.name);
-            assert!(k.grasp_width < 0.08, "{}", k.name);
-            for (i, p) in g.collision.iter().enumerate() {
-                if let CollisionShape::ConvexMesh(m) = &p.shape {
-                    assert!(m.is_closed(), "{} part {i} open", k.name);
-                    assert!(m.is_convex(1e-9), "{} part {i} not convex: {}", k.name, m.convexity_violation());
-                }
+    /// A kind's visual mesh is closed with a volume, its collision meshes closed and convex,
+    /// and it is narrow enough for the hand.
+    pub fn assert_kind_well_formed(k: &KindSpec) {
+        let g = (k.build)();
+        assert!(g.visual.is_closed(), "{} visual not closed ({} bad edges)", k.name, g.visual.open_edges());
+        assert!(g.visual.volume() > 0.0, "{}", k.name);
+        assert!(k.grasp_width < 0.08, "{}", k.name);
+        for (i, p) in g.collision.iter().enumerate() {
+            if let CollisionShape::ConvexMesh(m) = &p.shape {
+                assert!(m.is_closed(), "{} part {i} open", k.name);
+                assert!(m.is_convex(1e-9), "{} part {i} not convex: {}", k.name, m.convexity_violation());
             }
         }
     }
 
+    /// The summed volume of a geometry's collision parts.
+    pub fn collision_volume(g: &Geometry) -> f64 {
+        g.collision
+            .iter()
+            .map(|p| match &p.shape {
+                CollisionShape::ConvexMesh(m) => m.volume(),
+                CollisionShape::Box { half_extents: h } => 8.0 * h[0] * h[1] * h[2],
+                CollisionShape::Cylinder { radius, length } => PI * radius * radius * length,
+                CollisionShape::Sphere { radius } => 4.0 / 3.0 * PI * radius.powi(3),
+            })
+            .sum()
+    }
+
+    /// The collision parts of the named concave kinds fill their visual volume to within
+    /// `tolerance` (overlaps and chords make it differ a little).
+    pub fn assert_parts_fill_visual(kinds: &[KindSpec], names: &[&str], tolerance: f64) {
+        for &name in names {
+            let k = kinds.iter().find(|k| k.name == name).unwrap_or_else(|| panic!("no kind {name}"));
+            let g = (k.build)();
+            let (v, c) = (g.visual.volume(), collision_volume(&g));
+            eprintln!("{name}: collision / visual volume = {:.4}", c / v);
+            assert!(g.collision.len() > 1, "{name}: one collision part");
+            assert!((c - v).abs() / v < tolerance, "{name}: visual {v} collision {c}");
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::checks::*;
+    use super::*;
+
+    #[test]
+    fn every_kind_is_closed_convex_parted_and_graspable() {
+        KINDS.iter().for_each(assert_kind_well_formed);
+    }
+
     #[test]
     fn collision_parts_fill_about_the_visual_volume() {
-        // Convex pieces of the concave kinds: total volume within a few percent of the
-        // visual (overlaps and chords make it differ a little).
-        for name in ["arch", "banana", "mug"] {
-            let k = KINDS.iter().find(|k| k.name == name).unwrap();
-            let g = (k.build)();
-            let v = g.visual.volume();
-            let c: f64 = g
-                .collision
-                .iter()
-                .map(|p| match &p.shape {
-                    CollisionShape::ConvexMesh(m) => m.volume(),
-                    CollisionShape::Box { half_extents: h } => 8.0 * h[0] * h[1] * h[2],
-                    CollisionShape::Cylinder { radius, length } => PI * radius * radius * length,
-                    CollisionShape::Sphere { radius } => 4.0 / 3.0 * PI * radius.powi(3),
-                })
-                .sum();
-            eprintln!("{name}: collision / visual volume = {:.4}", c / v);
-            assert!(g.collision.len() > 1);
-            assert!((c - v).abs() / v < 0.03, "{name}: visual {v} collision {c}");
-        }
+        assert_parts_fill_visual(&KINDS, &["arch", "banana", "mug"], 0.03);
     }
 
     #[test]

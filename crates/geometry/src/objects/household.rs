@@ -167,7 +167,7 @@ pub fn size_difference(a: [f64; 3], b: [f64; 3]) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::objects::catalog::KINDS;
+    use crate::objects::catalog::{checks, KINDS};
 
     fn extents(k: &KindSpec) -> [f64; 3] {
         let (lo, hi) = (k.build)().visual.aabb();
@@ -202,38 +202,11 @@ mod tests {
         let mut sorted = names.clone();
         sorted.sort();
         assert_eq!(names, sorted);
-        for k in &HOUSEHOLD {
-            let g = (k.build)();
-            assert!(g.visual.is_closed(), "{} visual not closed ({} bad edges)", k.name, g.visual.open_edges());
-            assert!(g.visual.volume() > 0.0, "{}", k.name);
-            assert!(k.grasp_width < 0.08, "{}", k.name);
-            for (i, p) in g.collision.iter().enumerate() {
-                if let CollisionShape::ConvexMesh(m) = &p.shape {
-                    assert!(m.is_closed(), "{} part {i} open", k.name);
-                    assert!(m.is_convex(1e-9), "{} part {i} not convex: {}", k.name, m.convexity_violation());
-                }
-            }
-        }
+        HOUSEHOLD.iter().for_each(checks::assert_kind_well_formed);
     }
 
     #[test]
     fn concave_household_parts_fill_about_the_visual_volume() {
-        for name in ["bottle", "slim_bottle", "bowl", "small_bowl", "large_mug", "cup"] {
-            let k = HOUSEHOLD.iter().find(|k| k.name == name).unwrap();
-            let g = (k.build)();
-            let v = g.visual.volume();
-            let c: f64 = g
-                .collision
-                .iter()
-                .map(|p| match &p.shape {
-                    CollisionShape::ConvexMesh(m) => m.volume(),
-                    CollisionShape::Box { half_extents: h } => 8.0 * h[0] * h[1] * h[2],
-                    CollisionShape::Cylinder { radius, length } => PI * radius * radius * length,
-                    CollisionShape::Sphere { radius } => 4.0 / 3.0 * PI * radius.powi(3),
-                })
-                .sum();
-            eprintln!("{name}: collision / visual volume = {:.4}", c / v);
-            assert!((c - v).abs() / v < 0.05, "{name}: visual {v} collision {c}");
-        }
+        checks::assert_parts_fill_visual(&HOUSEHOLD, &["bottle", "slim_bottle", "bowl", "small_bowl", "large_mug", "cup"], 0.05);
     }
 }
