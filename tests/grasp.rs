@@ -133,7 +133,7 @@ fn the_external_torques_are_the_contact_forces_through_the_jacobians() {
     let plan = rehearsal.plan(&pose).unwrap();
     let layout = scene.layout.clone();
     let (mut worst_gap, mut largest) = (0.0f64, 0.0f64);
-    rehearsal.execute_observed(&plan, 0.07, &mut |d, step| {
+    rehearsal.execute_observed(&plan, 0.07, &mut |d, step, _| {
         if step == 0 {
             return;
         }
@@ -168,7 +168,7 @@ fn the_fingers_never_outrun_the_hand_in_any_phase_even_after_a_slip() {
     let (a, d) = (scene.layout.object_qpos[cube], scene.layout.object_dof[cube]);
     let rest_z = cp.translation.vector.z;
     let mut taken = false;
-    let e = rehearsal.execute_observed(&plan, 0.05, &mut |data, _| {
+    let e = rehearsal.execute_observed(&plan, 0.05, &mut |data, _, _| {
         if !taken && data.qpos()[a + 2] > rest_z + 0.05 {
             data.qpos_mut()[a..a + 3].copy_from_slice(&[0.3, -0.4, rest_z]);
             data.qvel_mut()[d..d + 6].fill(0.0);

@@ -1,5 +1,6 @@
 //! `clutterbench replay` reproduces recorded trials: two random trials on block-normal, each
-//! replayed from its run folder, must give the recorded outcome and disturbance exactly.
+//! replayed from its run folder, must give the recorded outcome and disturbance exactly; so
+//! must `slip-study`'s executions of the same trials.
 mod common;
 use std::path::Path;
 use std::process::{Command, Output};
@@ -78,6 +79,42 @@ fn replays_reproduce_the_recorded_outcomes_and_disturbance() {
             }
         }
     }
+    // The slip study measures the grip while executing the same grasps: its observer must not
+    // change them, so its replayed outcomes are the recorded ones. The random trials collide
+    // before closing; an oracle trial closes on its target and lifts it.
+    let oracle = root.join("oracle");
+    ok(bin()
+        .args(["run", "--planner", "oracle", "--scenario", "block-normal", "--trials", "1", "--seed", "1", "--candidates", "5", "--width", "160", "--height", "120", "--out"])
+        .arg(&oracle)
+        .output()
+        .unwrap());
+    let slip = root.join("slip");
+    ok(bin().args(["slip-study"]).arg(&run).arg(&oracle).args(["--out"]).arg(&slip).output().unwrap());
+    let mut grip = csv::Reader::from_path(slip.join("grip.csv")).unwrap();
+    let h = grip.headers().unwrap().clone();
+    let grip: Vec<std::collections::HashMap<String, String>> = grip.records().map(|r| h.iter().zip(r.unwrap().iter()).map(|(k, v)| (k.to_string(), v.to_string())).collect()).collect();
+    let mut all = recorded.clone();
+    all.extend(rows(&oracle));
+    assert_eq!(grip.len(), all.len());
+    for (g, row) in grip.iter().zip(&all) {
+        assert_eq!((&g["trial"], &g["recorded"], &g["replayed"]), (&row["trial"], &row["outcome"], &row["outcome"]), "{g:?}");
+        assert!(g["mass_g"].parse::<f64>().unwrap() > 0.0);
+    }
+    let held = grip.last().unwrap();
+    assert_eq!(held["replayed"], "success", "the oracle's trial failed: nothing closed, the study's measures go untested");
+    for c in ["closed_left_contacts", "closed_right_contacts"] {
+        assert!(held[c].parse::<usize>().unwrap() >= 1, "{c}: {held:?}");
+    }
+    // Held at the end: both pads still squeeze it; the squeeze needs far less friction than the pads' 1.0.
+    assert!(held["lost_phase"].is_empty() && held["hold_left_n"].parse::<f64>().unwrap() > 1.0 && held["hold_right_n"].parse::<f64>().unwrap() > 1.0, "{held:?}");
+    assert!(held["friction_needed"].parse::<f64>().unwrap() < 0.5, "{held:?}");
+    // A held object is squeezed between the pads, not pushed by the fingertips.
+    assert!(held["squeeze_share"].parse::<f64>().unwrap() > 0.5, "{held:?}");
+    assert!(held["slide_mm"].parse::<f64>().unwrap() < 20.0, "{held:?}");
+    assert!(std::fs::read_to_string(slip.join("summary.md")).unwrap().contains("| (all) | success | 1 |"));
+    let bad = bin().args(["slip-study"]).arg(&run).args(["--outcomes", "slipped,flew", "--out"]).arg(root.join("bad")).output().unwrap();
+    assert!(!bad.status.success() && String::from_utf8_lossy(&bad.stderr).contains("'flew' is not an outcome"), "{}", String::from_utf8_lossy(&bad.stderr));
+
     // A record the execution cannot give (the grasp moved 2 cm) is caught, not passed off.
     let text = std::fs::read_to_string(run.join("trials.csv")).unwrap();
     let x = &recorded[0]["x"];

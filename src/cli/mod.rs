@@ -92,6 +92,11 @@ pub enum Command {
     /// OUT/{camera,side}.mp4 when ffmpeg is on PATH, and OUT/replay.json with the replayed
     /// outcome and disturbance beside the recorded ones. Fails when they differ.
     Replay(results::ReplayArgs),
+    /// Why held objects slip: every selected trial's executed grasp executed again from its
+    /// rebuilt scene while the grip on the instance aimed at is measured (its centre of mass in
+    /// the hand's frame, each pad's force and contacts, the friction the squeeze would need,
+    /// slide and turn in the hand, when it lost a pad): OUT/grip.csv and OUT/summary.md.
+    SlipStudy(results::SlipStudyArgs),
     /// Arrangements, attempts and positives per sampler and per density of a dataset folder
     /// (printed and written to DIR/stats.csv).
     DatasetStats(data::DatasetStatsArgs),
@@ -134,6 +139,7 @@ pub fn dispatch(cli: Cli) -> Result<()> {
         Command::Evaluate(a) => train::evaluate(a),
         Command::EvaluateSixDof(a) => train::evaluate_sixdof(a),
         Command::Replay(a) => results::replay(a),
+        Command::SlipStudy(a) => results::slip_study(a),
         Command::DatasetStats(a) => data::dataset_stats(a),
     }
 }

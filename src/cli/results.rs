@@ -1,6 +1,7 @@
 //! Finished runs: `table`, `report`, `compare`, `replay`.
 use crate::harness::results::replay;
 use crate::harness::results::report_page::ReportOptions;
+use crate::harness::studies::slip;
 use anyhow::{bail, Context, Result};
 use clap::Args;
 use std::path::PathBuf;
@@ -108,6 +109,34 @@ pub(super) fn compare(args: CompareArgs) -> Result<()> {
             p(*holm)
         );
     }
+    Ok(())
+}
+
+/// `slip-study`.
+#[derive(Args, Debug)]
+pub struct SlipStudyArgs {
+    /// Run folders (each holding run.json and trials.csv).
+    #[arg(required = true)]
+    runs: Vec<PathBuf>,
+    /// Only trials with these recorded outcomes, comma-separated (e.g. slipped,success)
+    /// [default: every trial that executed a grasp].
+    #[arg(long, default_value = "")]
+    outcomes: String,
+    /// At most this many selected trials per run folder, in trial order.
+    #[arg(long)]
+    max_per_run: Option<usize>,
+    /// Worker threads.
+    #[arg(long, default_value_t = 1)]
+    jobs: usize,
+    /// Output folder.
+    #[arg(long)]
+    out: PathBuf,
+}
+
+pub(super) fn slip_study(a: SlipStudyArgs) -> Result<()> {
+    let outcomes = slip::parse_outcomes(&a.outcomes)?;
+    let rows = slip::run(&slip::SlipRequest { runs: a.runs, outcomes, max_per_run: a.max_per_run, jobs: a.jobs, out: a.out.clone() })?;
+    println!("{} trials measured; wrote {} and {}", rows.len(), a.out.join("grip.csv").display(), a.out.join("summary.md").display());
     Ok(())
 }
 

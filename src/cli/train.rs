@@ -3,7 +3,7 @@
 use super::args::TrainingWorldArgs;
 use crate::nn::NetKind;
 use crate::planner::spec::{weights_file, weights_file_in, WEIGHTS_DIR};
-use crate::train::fit::FitConfig;
+use crate::train::fit::{FitConfig, Selection};
 use crate::train::{evaluate, sixdof_eval};
 use anyhow::{Context, Result};
 use clap::Args;
@@ -40,10 +40,14 @@ pub struct TrainArgs {
     /// Adam learning rate.
     #[arg(long, default_value_t = FitConfig::default().lr)]
     lr: f64,
-    /// Stop after this many epochs without better validation accuracy (loss for the
-    /// reconstruction networks).
+    /// Stop after this many epochs without a better validation --select measure (loss for
+    /// the reconstruction networks).
     #[arg(long, default_value_t = FitConfig::default().patience)]
     patience: usize,
+    /// What a classifier's best epoch and plateau are judged on: auc (ROC-AUC, threshold-free)
+    /// or accuracy (at 0.5; with few successes it rewards calling every grasp a failure).
+    #[arg(long, value_enum, default_value_t = FitConfig::default().select)]
+    select: Selection,
     /// Share of arrangements held out for validation.
     #[arg(long, default_value_t = FitConfig::default().val_fraction)]
     val_fraction: f64,
@@ -74,8 +78,17 @@ pub struct TrainArgs {
 pub(super) fn train(a: TrainArgs) -> Result<()> {
     use crate::train;
     let blocks = a.world.blocks()?;
-    let fit =
-        FitConfig { epochs: a.epochs, batch_size: a.batch_size, lr: a.lr, patience: a.patience, seed: a.seed, val_fraction: a.val_fraction, kl_warmup_steps: a.kl_warmup_steps, ..Default::default() };
+    let fit = FitConfig {
+        epochs: a.epochs,
+        batch_size: a.batch_size,
+        lr: a.lr,
+        patience: a.patience,
+        seed: a.seed,
+        val_fraction: a.val_fraction,
+        kl_warmup_steps: a.kl_warmup_steps,
+        select: a.select,
+        ..Default::default()
+    };
     let req = train::TrainRequest {
         out: a.out.unwrap_or_else(|| weights_file(a.net)),
         report_dir: a.report_dir.unwrap_or_else(|| train::default_report_dir(a.net)),

@@ -72,11 +72,42 @@ pub struct FitConfig {
     /// networks have no KL term).
     #[serde(default)]
     pub kl_warmup_steps: u64,
+    /// What a classifier's best epoch and plateau are judged on (reconstruction networks:
+    /// validation loss). Checkpoints from before the choice existed were judged on accuracy.
+    #[serde(default = "Selection::accuracy")]
+    pub select: Selection,
+}
+
+/// The validation measure a classifier is kept and stopped on.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, clap::ValueEnum)]
+#[serde(rename_all = "snake_case")]
+pub enum Selection {
+    /// ROC-AUC: threshold-free, the ranking a planner's choice rests on. With few positives
+    /// (13% of the reflex-execution grasps) accuracy at 0.5 rewards calling every grasp a
+    /// failure: an untrained g2n2 scores 0.868 on it.
+    Auc,
+    /// Accuracy at a 0.5 threshold (the paper's wording, on data with about as many
+    /// successes as failures).
+    Accuracy,
+}
+
+impl Selection {
+    fn accuracy() -> Selection {
+        Selection::Accuracy
+    }
+
+    /// Its value for validation metrics (accuracy where the AUC is undefined: one class).
+    pub fn value(self, m: &super::metrics::Metrics) -> f64 {
+        match self {
+            Selection::Auc => m.auc.unwrap_or(m.accuracy),
+            Selection::Accuracy => m.accuracy,
+        }
+    }
 }
 
 impl Default for FitConfig {
     fn default() -> Self {
-        FitConfig { epochs: 30, batch_size: 64, lr: 1e-3, patience: 5, seed: 1, val_fraction: 0.1, split_seed: 1, kl_warmup_steps: 0 }
+        FitConfig { epochs: 30, batch_size: 64, lr: 1e-3, patience: 5, seed: 1, val_fraction: 0.1, split_seed: 1, kl_warmup_steps: 0, select: Selection::Auc }
     }
 }
 
@@ -310,7 +341,7 @@ pub fn fit(task: &dyn Task, varmap: &VarMap, cfg: &FitConfig, ckpt: &Checkpoint,
         };
         on_epoch(&row);
         let value = match m {
-            Some(m) => m.accuracy,
+            Some(m) => cfg.select.value(&m),
             None => -val_loss,
         };
         if value > state.best_value {
@@ -350,4 +381,26 @@ pub fn curve_csv(curve: &[CurveRow]) -> String {
         s.push_str(&format!("{},{:.6},{:.6},{},{},{},{:.1},{:.1}\n", r.epoch, r.train_loss, r.val_loss, f(r.val_auc), f(r.val_accuracy), f(r.val_precision), r.train_samples_per_s, r.seconds));
     }
     s
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::train::metrics::Metrics;
+
+    #[test]
+    fn selection_judges_on_auc_or_accuracy_and_old_checkpoints_read_as_accuracy() {
+        // An all-negative scorer on 13% positives: high accuracy, chance AUC.
+        let trivial = Metrics { auc: Some(0.5), accuracy: 0.87, ..Default::default() };
+        let ranking = Metrics { auc: Some(0.93), accuracy: 0.86, ..Default::default() };
+        assert!(Selection::Auc.value(&ranking) > Selection::Auc.value(&trivial));
+        assert!(Selection::Accuracy.value(&ranking) < Selection::Accuracy.value(&trivial));
+        // One class in validation: no AUC, accuracy stands in.
+        assert_eq!(Selection::Auc.value(&Metrics { auc: None, accuracy: 0.7, ..Default::default() }), 0.7);
+        assert_eq!(FitConfig::default().select, Selection::Auc);
+        // A state.json written before the choice existed was judged on accuracy, and resumes so.
+        let mut old = serde_json::to_value(FitConfig::default()).unwrap();
+        old.as_object_mut().unwrap().remove("select");
+        assert_eq!(serde_json::from_value::<FitConfig>(old).unwrap().select, Selection::Accuracy);
+    }
 }

@@ -334,6 +334,10 @@ fn save_with<N: Network>(varmap: &VarMap, cfg: &N::Config, req: &TrainRequest<'_
         validation.insert("val_loss".to_string(), row.val_loss);
     }
     validation.insert("best_epoch".to_string(), r.best_epoch as f64);
+    if r.best_metrics.is_some() {
+        // 1: the best epoch is the one of highest validation AUC; 0: of highest accuracy.
+        validation.insert("selected_on_auc".to_string(), (req.fit.select == fit::Selection::Auc) as u8 as f64);
+    }
     validation.insert("train_arrangements".to_string(), r.arrangements.0 as f64);
     validation.insert("val_arrangements".to_string(), r.arrangements.1 as f64);
     let prov = Provenance {

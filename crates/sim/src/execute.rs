@@ -378,8 +378,9 @@ fn unstable<M: ModelType>(data: &MjData<M>) -> bool {
 }
 
 /// Called with the simulation before the first step (step 0) and after every step (its
-/// count), e.g. to render frames of a replay. It must leave the state as it found it.
-pub type StepObserver<'o, M> = dyn FnMut(&mut MjData<M>, usize) + 'o;
+/// count), with the phase the step belongs to, e.g. to render frames of a replay or to
+/// measure the grip. It must leave the state as it found it.
+pub type StepObserver<'o, M> = dyn FnMut(&mut MjData<M>, usize, Phase) + 'o;
 
 /// The stepping loop of one execution: arm servo targets with velocity feed-forward, the
 /// instability check, the fidelity monitor and the caller's observer.
@@ -478,7 +479,7 @@ impl<M: ModelType> Stepper<'_, '_, M> {
             *last = now;
         }
         let trip = self.mon.observe(self.data, self.layout);
-        (self.observer)(self.data, self.steps);
+        (self.observer)(self.data, self.steps, self.mon.diag.last_phase);
         if self.steps.is_multiple_of(25) && unstable(self.data) {
             return Err(Stop::Unstable);
         }
@@ -555,7 +556,7 @@ impl<M: ModelType> Stepper<'_, '_, M> {
 /// TCP arrives; approach in a straight line; wait until the TCP arrives at the grasp; close
 /// with the squeeze force; lift; hold; judge.
 pub fn execute<M: ModelType>(data: &mut MjData<M>, layout: &Layout, plan: &ArmPlan, width: f64, rest_heights: &[f64], targets: &[usize], cfg: &ExecConfig) -> Execution {
-    execute_observed(data, layout, plan, width, rest_heights, targets, cfg, &mut |_, _| {})
+    execute_observed(data, layout, plan, width, rest_heights, targets, cfg, &mut |_, _, _| {})
 }
 
 /// [`execute`], showing the simulation to `observer` before the first step and after each.
@@ -573,7 +574,7 @@ pub fn execute_observed<M: ModelType>(
     let dt = data.model().opt().timestep;
     let start = layout.arm_q(data);
     let open = ((width + cfg.open_margin) / 2.0).min(FINGER_MAX);
-    observer(data, 0);
+    observer(data, 0, Phase::Move);
     let mon = Monitor { diag: ExecDiagnostics::default(), reflex: cfg.reflex, recent: LoadWindow::new(dt) };
     let mut run = Stepper { data, layout, dt, steps: 0, mon, fingers: Fingers::To(open), locked: false, stalled_steps: 0, locked_steps: 0, profile: step_profile::start(), observer };
     let result = (|| -> Result<(Outcome, Option<usize>), Stop> {

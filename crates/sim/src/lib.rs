@@ -7,6 +7,7 @@ pub mod disturbance;
 pub mod error;
 pub mod execute;
 pub mod export;
+pub mod grip;
 pub mod ground_truth;
 pub mod hand_probe;
 pub mod ik;

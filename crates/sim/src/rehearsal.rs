@@ -89,7 +89,7 @@ impl<'s> Rehearsal<'s> {
 
     /// Restores the settled state and executes `plan` with opening `width`.
     pub fn execute(&mut self, plan: &ArmPlan, width: f64) -> Execution {
-        self.execute_observed(plan, width, &mut |_, _| {})
+        self.execute_observed(plan, width, &mut |_, _, _| {})
     }
 
     /// [`Rehearsal::execute`], showing every step to `observer` (a replay's frames).

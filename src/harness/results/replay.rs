@@ -12,6 +12,7 @@ use crate::math::{look_at, Pose};
 use crate::observation::intrinsics_from_fovy;
 use crate::outcome::Outcome;
 use crate::sim::camera::{camera_pose, render_view, CameraConfig};
+use crate::sim::execute::Phase;
 use crate::sim::rehearsal::Rehearsal;
 use crate::workspace::FOOTPRINT_CENTRE;
 use crate::workspace::TABLE_HEIGHT;
@@ -154,7 +155,7 @@ pub fn replay(req: &ReplayRequest) -> Result<ReplayReport> {
     // Progress about once a second: the recorded trial says how many steps it ran.
     let expected = row.exec_steps.div_ceil(req.every).max(1);
     let mut last_note = std::time::Instant::now();
-    let mut film = |data: &mut MjData<Arc<MjModel>>, step: usize| {
+    let mut film = |data: &mut MjData<Arc<MjModel>>, step: usize, _phase: Phase| {
         if !step.is_multiple_of(req.every) || failed.is_some() {
             return;
         }
@@ -175,7 +176,7 @@ pub fn replay(req: &ReplayRequest) -> Result<ReplayReport> {
     let reached = execute_recorded(&mut rehearsal, &grasp.pose, grasp.width, instance, &mut rec, &mut film);
     if !rec.exec_steps.is_multiple_of(req.every) {
         // The end of the hold, where the outcome was judged.
-        film(rehearsal.data_mut(), 0);
+        film(rehearsal.data_mut(), 0, Phase::Hold);
     }
     if let Some(e) = failed {
         return Err(e);

@@ -93,7 +93,7 @@ pub fn run_trial(ctx: &TrialContext<'_>, index: u64) -> Result<TrialRecord> {
     let mut executed = None;
     for (rank, c) in candidates.iter().enumerate() {
         rec.ik_tried += 1;
-        if !execute_recorded(&mut rehearsal, &c.pose, c.width, c.instance, &mut rec, &mut |_, _| {}) {
+        if !execute_recorded(&mut rehearsal, &c.pose, c.width, c.instance, &mut rec, &mut |_, _, _| {}) {
             continue;
         }
         executed = Some(rank);

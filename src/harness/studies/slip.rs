@@ -1,0 +1,436 @@
+//! The slip study (`clutterbench slip-study`): why held objects slip. Each recorded trial's
+//! executed grasp is executed again from its rebuilt settled scene, as a replay does, while
+//! an observer measures the grip on the instance aimed at: where its centre of mass sat in
+//! the hand's frame when the fingers began to close (the grasp's position on the object),
+//! the force and contacts of each pad once closed, the friction coefficient that force would
+//! need to carry the object's weight, and, while lifting and holding, the weakest squeeze,
+//! how far the object slid and turned in the hand, and when it lost a pad. The execution
+//! does not read any of it, so the replayed outcome is the recorded one whenever the code
+//! and settings are (grip.csv has both). Writes OUT/grip.csv (one row per trial) and
+//! OUT/summary.md (per target kind and replayed outcome).
+use super::super::results::recorded::RecordedRun;
+use crate::harness::running::records::TrialRecord;
+use crate::harness::running::trial::execute_recorded;
+use crate::outcome::Outcome;
+use crate::sim::execute::Phase;
+use crate::sim::grip::{self, PadContact};
+use crate::sim::rehearsal::Rehearsal;
+use anyhow::{anyhow, bail, Context, Result};
+use mujoco_rs::prelude::{MjData, MjModel};
+use nalgebra::{UnitQuaternion, Vector3};
+use rayon::prelude::*;
+use std::collections::BTreeMap;
+use std::fmt::Write as _;
+use std::path::PathBuf;
+use std::sync::Arc;
+
+/// Gravity the object's weight is computed with, m/s^2 (the scenes' MuJoCo default).
+const GRAVITY: f64 = 9.81;
+
+/// What to study.
+#[derive(Clone, Debug)]
+pub struct SlipRequest {
+    /// Run folders (run.json, trials.csv).
+    pub runs: Vec<PathBuf>,
+    /// Only trials whose recorded outcome is one of these (all executed trials when empty).
+    pub outcomes: Vec<Outcome>,
+    /// At most this many trials per run folder, in trial order.
+    pub max_per_run: Option<usize>,
+    /// Worker threads.
+    pub jobs: usize,
+    /// Output folder.
+    pub out: PathBuf,
+}
+
+/// The grip on the instance aimed at, over one execution.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct GripTrace {
+    /// Centre of mass in the TCP frame when closing began, metres.
+    pub com_at_close: Option<Vector3<f64>>,
+    /// Each pad's contact over the last [`WINDOW`] steps of closing (means; contacts: the most).
+    pub closed: Option<[PadContact; 2]>,
+    /// The mean total pad normal force while lifting and holding, up to a lost pad, N.
+    pub lift_normal_n: Option<f64>,
+    /// The phase, and the seconds after the lift began, when the object first lost a pad.
+    pub lost: Option<(Phase, f64)>,
+    /// Largest displacement of the centre of mass in the hand since closing ended, metres.
+    pub slide_m: f64,
+    /// Largest rotation of the object in the hand since closing ended, radians.
+    pub turn_rad: f64,
+    /// Each pad's contact over the last [`WINDOW`] steps of the hold (as `closed`).
+    pub end: Option<[PadContact; 2]>,
+}
+
+/// Steps a pad measurement is averaged over: the squeeze's force chatters from step to step
+/// (a single step can read 0 N while the object sits still between the pads), so single
+/// steps are not what the pads do.
+pub const WINDOW: usize = 25;
+
+/// The mean of some pad measurements (the most contacts any of them had).
+fn mean_pads(samples: &std::collections::VecDeque<[PadContact; 2]>) -> Option<[PadContact; 2]> {
+    if samples.is_empty() {
+        return None;
+    }
+    let n = samples.len() as f64;
+    Some(std::array::from_fn(|k| {
+        let mut m = PadContact::default();
+        for s in samples {
+            let p = &s[k];
+            m.contacts = m.contacts.max(p.contacts);
+            m.normal_n += p.normal_n / n;
+            m.tangential_n += p.tangential_n / n;
+            for a in 0..3 {
+                m.force_tcp[a] += p.force_tcp[a] / n;
+                // Points weighted by force, as within one step.
+                m.point_tcp[a] += p.point_tcp[a] * p.normal_n;
+            }
+        }
+        if m.normal_n > 0.0 {
+            m.point_tcp = m.point_tcp.map(|v| v / (m.normal_n * n));
+        }
+        m
+    }))
+}
+
+/// Follows the grip through the steps of one execution (an execution observer's state).
+struct Tracker {
+    instance: usize,
+    dt: f64,
+    trace: GripTrace,
+    closed_pose: Option<(Vector3<f64>, UnitQuaternion<f64>)>,
+    recent: std::collections::VecDeque<[PadContact; 2]>,
+    lift_steps: usize,
+    lift_normal_sum: f64,
+    lift_normal_steps: usize,
+}
+
+impl Tracker {
+    fn new(instance: usize, dt: f64) -> Tracker {
+        Tracker { instance, dt, trace: GripTrace::default(), closed_pose: None, recent: Default::default(), lift_steps: 0, lift_normal_sum: 0.0, lift_normal_steps: 0 }
+    }
+
+    fn remember(&mut self, pads: [PadContact; 2]) {
+        if self.recent.len() == WINDOW {
+            self.recent.pop_front();
+        }
+        self.recent.push_back(pads);
+    }
+
+    fn observe(&mut self, data: &MjData<Arc<MjModel>>, layout: &crate::sim::world::Layout, phase: Phase) {
+        let i = self.instance;
+        match phase {
+            Phase::Close => {
+                if self.trace.com_at_close.is_none() {
+                    self.trace.com_at_close = Some(grip::com_in_tcp(data, layout, i));
+                }
+                self.remember(grip::pad_contacts(data, layout, i));
+                self.trace.closed = mean_pads(&self.recent);
+                self.closed_pose = Some((grip::com_in_tcp(data, layout, i), grip::pose_in_tcp(data, layout, i).rotation));
+            }
+            Phase::Lift | Phase::Hold => {
+                if self.lift_steps == 0 {
+                    self.recent.clear();
+                }
+                self.lift_steps += 1;
+                let pads = grip::pad_contacts(data, layout, i);
+                if pads.iter().any(|p| p.contacts == 0) {
+                    self.trace.lost.get_or_insert((phase, self.lift_steps as f64 * self.dt));
+                } else if self.trace.lost.is_none() {
+                    self.lift_normal_sum += pads[0].normal_n + pads[1].normal_n;
+                    self.lift_normal_steps += 1;
+                    self.trace.lift_normal_n = Some(self.lift_normal_sum / self.lift_normal_steps as f64);
+                }
+                if let Some((com0, rot0)) = self.closed_pose {
+                    self.trace.slide_m = self.trace.slide_m.max((grip::com_in_tcp(data, layout, i) - com0).norm());
+                    self.trace.turn_rad = self.trace.turn_rad.max(grip::pose_in_tcp(data, layout, i).rotation.angle_to(&rot0));
+                }
+                self.remember(pads);
+                self.trace.end = mean_pads(&self.recent);
+            }
+            _ => {}
+        }
+    }
+}
+
+/// One row of grip.csv.
+#[derive(Clone, Debug)]
+pub struct GripRow {
+    /// The run folder.
+    pub run: String,
+    /// The trial's record.
+    pub planner: String,
+    /// Scenario.
+    pub scenario: String,
+    /// Trial index.
+    pub trial: u64,
+    /// Trial seed.
+    pub seed: u64,
+    /// Target kind.
+    pub kind: String,
+    /// The instance aimed at.
+    pub instance: usize,
+    /// Its mass, kg.
+    pub mass_kg: f64,
+    /// The recorded outcome.
+    pub recorded: Outcome,
+    /// The outcome of the execution measured here.
+    pub replayed: Outcome,
+    /// What the grip did.
+    pub trace: GripTrace,
+}
+
+impl GripRow {
+    /// The share of the closed pads' force along the closing axis, |F_y| / |F| summed over
+    /// both pads: near 1 a squeeze, near 0 fingertips pushing on the object.
+    pub fn squeeze_share(&self) -> Option<f64> {
+        let c = self.trace.closed?;
+        let norm = |f: [f64; 3]| (f[0] * f[0] + f[1] * f[1] + f[2] * f[2]).sqrt();
+        let total = norm(c[0].force_tcp) + norm(c[1].force_tcp);
+        (total > 0.0).then(|| (c[0].force_tcp[1].abs() + c[1].force_tcp[1].abs()) / total)
+    }
+
+    /// The friction coefficient two pads squeezing with the closed force would need to carry
+    /// the object's weight by friction alone (the pads' own is 1.0): far below 1 means force
+    /// was not what let it go.
+    pub fn friction_needed(&self) -> Option<f64> {
+        let c = self.trace.closed?;
+        let n = c[0].normal_n + c[1].normal_n;
+        (c[0].contacts > 0 && c[1].contacts > 0 && n > 0.0).then(|| self.mass_kg * GRAVITY / n)
+    }
+}
+
+/// The trials of `run` the request selects.
+fn selected<'r>(run: &'r RecordedRun, req: &SlipRequest) -> Vec<&'r TrialRecord> {
+    let rows = run.rows.iter().filter(|r| r.executed_grasp().is_some() && (req.outcomes.is_empty() || req.outcomes.contains(&r.outcome)));
+    rows.take(req.max_per_run.unwrap_or(usize::MAX)).collect()
+}
+
+/// Executes one recorded trial's grasp again and measures the grip.
+fn study_trial(run: &RecordedRun, kinds: &[crate::objects::ObjectKind], row: &TrialRecord) -> Result<GripRow> {
+    let (grasp, instance) = row.executed_grasp().ok_or_else(|| anyhow!("trial {} executed no grasp", row.trial))?;
+    let scene = run.scene(row, kinds)?;
+    let mut rehearsal = Rehearsal::new(&scene, run.exec)?;
+    let mut tracker = Tracker::new(instance, scene.model.opt().timestep);
+    let layout = &scene.layout;
+    let mut rec = TrialRecord::new(&row.scenario, &row.planner, row.trial, row.seed);
+    let reached = execute_recorded(&mut rehearsal, &grasp.pose, grasp.width, instance, &mut rec, &mut |data, _, phase| tracker.observe(data, layout, phase));
+    let replayed = if reached { rec.outcome } else { Outcome::IkFailed };
+    Ok(GripRow {
+        run: run.dir.display().to_string(),
+        planner: row.planner.clone(),
+        scenario: row.scenario.clone(),
+        trial: row.trial,
+        seed: row.seed,
+        kind: row.target_kind.clone(),
+        instance,
+        mass_kg: grip::mass(&scene.model, layout, instance),
+        recorded: row.outcome,
+        replayed,
+        trace: tracker.trace,
+    })
+}
+
+/// Runs the study: OUT/grip.csv and OUT/summary.md.
+pub fn run(req: &SlipRequest) -> Result<Vec<GripRow>> {
+    if req.runs.is_empty() {
+        bail!("name at least one run folder");
+    }
+    let runs: Vec<RecordedRun> = req.runs.iter().map(|d| RecordedRun::open(d)).collect::<Result<_>>()?;
+    let kinds: Vec<_> = runs.iter().map(|r| r.load_kinds()).collect::<Result<_>>()?;
+    let jobs: Vec<(usize, &TrialRecord)> = runs.iter().enumerate().flat_map(|(k, r)| selected(r, req).into_iter().map(move |row| (k, row))).collect();
+    if jobs.is_empty() {
+        bail!("no trial of {} executed a grasp with a recorded outcome in --outcomes", req.runs.iter().map(|d| d.display().to_string()).collect::<Vec<_>>().join(", "));
+    }
+    std::fs::create_dir_all(&req.out).with_context(|| format!("creating {}", req.out.display()))?;
+    eprintln!("slip-study: {} trials from {} run folders", jobs.len(), runs.len());
+    let pool = rayon::ThreadPoolBuilder::new().num_threads(req.jobs.max(1)).build().map_err(|e| anyhow!("{e}"))?;
+    let done = std::sync::atomic::AtomicUsize::new(0);
+    let rows: Vec<GripRow> = pool.install(|| {
+        jobs.par_iter()
+            .map(|&(k, row)| {
+                let r = study_trial(&runs[k], &kinds[k], row).with_context(|| format!("{}: trial {}", runs[k].dir.display(), row.trial));
+                let n = done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
+                if n.is_multiple_of(10) {
+                    eprintln!("slip-study: {n} of {}", jobs.len());
+                }
+                r
+            })
+            .collect::<Result<_>>()
+    })?;
+    crate::report::write_atomic(&req.out.join("grip.csv"), grip_csv(&rows).as_bytes())?;
+    crate::report::write_atomic(&req.out.join("summary.md"), summary_md(&rows).as_bytes())?;
+    Ok(rows)
+}
+
+fn opt(v: Option<f64>, scale: f64) -> String {
+    v.map(|x| format!("{:.2}", x * scale)).unwrap_or_default()
+}
+
+/// grip.csv: one row per trial; lengths in mm, angles in degrees, forces in N; `closed_*`,
+/// the forces and points: the last [`WINDOW`] steps of closing; `hold_*`: of the hold.
+pub fn grip_csv(rows: &[GripRow]) -> String {
+    let mut s = String::from(
+        "run,planner,scenario,trial,seed,target_kind,instance,mass_g,recorded,replayed,com_x_mm,com_y_mm,com_z_mm,closed_left_n,closed_right_n,closed_left_contacts,closed_right_contacts,\
+         left_fx_n,left_fy_n,left_fz_n,right_fx_n,right_fy_n,right_fz_n,left_px_mm,left_py_mm,left_pz_mm,right_px_mm,right_py_mm,right_pz_mm,squeeze_share,\
+         friction_needed,lift_normal_n,lost_phase,lost_after_s,slide_mm,turn_deg,hold_left_n,hold_right_n\n",
+    );
+    for r in rows {
+        let t = &r.trace;
+        let com = |k: usize| opt(t.com_at_close.map(|c| c[k]), 1e3);
+        let pad = |p: Option<[PadContact; 2]>, k: usize| opt(p.map(|p| p[k].normal_n), 1.0);
+        let contacts = |k: usize| t.closed.map(|p| p[k].contacts.to_string()).unwrap_or_default();
+        let vectors: Vec<String> = (0..2)
+            .flat_map(|k| (0..3).map(move |a| (k, a, true)))
+            .chain((0..2).flat_map(|k| (0..3).map(move |a| (k, a, false))))
+            .map(|(k, a, force)| opt(t.closed.map(|p| if force { p[k].force_tcp[a] } else { p[k].point_tcp[a] }), if force { 1.0 } else { 1e3 }))
+            .collect();
+        let (lost_phase, lost_s) = t.lost.map(|(p, s)| (p.name().to_string(), format!("{s:.3}"))).unwrap_or_default();
+        let _ = writeln!(
+            s,
+            "{},{},{},{},{},{},{},{:.1},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{:.2},{:.2},{},{}",
+            r.run,
+            r.planner,
+            r.scenario,
+            r.trial,
+            r.seed,
+            r.kind,
+            r.instance,
+            r.mass_kg * 1e3,
+            r.recorded,
+            r.replayed,
+            com(0),
+            com(1),
+            com(2),
+            pad(t.closed, 0),
+            pad(t.closed, 1),
+            contacts(0),
+            contacts(1),
+            vectors.join(","),
+            opt(r.squeeze_share(), 1.0),
+            r.friction_needed().map(|f| format!("{f:.4}")).unwrap_or_default(),
+            opt(t.lift_normal_n, 1.0),
+            lost_phase,
+            lost_s,
+            t.slide_m * 1e3,
+            t.turn_rad.to_degrees(),
+            pad(t.end, 0),
+            pad(t.end, 1),
+        );
+    }
+    s
+}
+
+/// The finger pads' extent along the approach in the TCP frame, for the summary's text.
+fn pad_span() -> String {
+    let (z0, z1) = crate::grasp::hand::HandGeometry::default().pad_z_range_tcp();
+    format!("z {:.0} to {:.0} mm", z0 * 1e3, z1 * 1e3)
+}
+
+/// The median of some values (None when there are none).
+fn median(mut v: Vec<f64>) -> Option<f64> {
+    if v.is_empty() {
+        return None;
+    }
+    v.sort_by(f64::total_cmp);
+    let n = v.len();
+    Some(if n % 2 == 1 { v[n / 2] } else { 0.5 * (v[n / 2 - 1] + v[n / 2]) })
+}
+
+/// summary.md: per target kind and replayed outcome, the medians of the grip's measures.
+pub fn summary_md(rows: &[GripRow]) -> String {
+    let mut groups: BTreeMap<(String, String), Vec<&GripRow>> = BTreeMap::new();
+    for r in rows {
+        groups.entry((r.kind.clone(), r.replayed.to_string())).or_default().push(r);
+        groups.entry(("(all)".into(), r.replayed.to_string())).or_default().push(r);
+    }
+    let agree = rows.iter().filter(|r| r.recorded == r.replayed).count();
+    let mut s = format!(
+        "# Slip study: the grip on the instance aimed at\n\n{} trials; the replayed outcome equals the recorded one in {agree}. Medians per target kind and replayed outcome. \
+         Centre of mass in the TCP frame when closing began (x across the pads' width, y the closing direction, z the approach: positive is beyond the TCP, towards the palm's far side), mm; \
+         closed: both pads' summed normal force, N; squeeze share: the share of the pads' force along the closing axis (1: a squeeze; 0: fingertips pushing along the approach); contact z: the pads' contact points along the approach, mm (the pads span {pads}); friction needed: the object's weight over that force (the pads' friction is 1.0); slide and turn: the object's largest displacement and rotation in the hand while lifting and holding; \
+         lost a pad: trials where a pad lost all contact with the object after closing.\n\n",
+        rows.len(),
+        pads = pad_span()
+    );
+    s.push_str("| kind | outcome | trials | mass g | abs com x | abs com y | com z | closed N | squeeze share | contact z | friction needed | slide mm | turn deg | lost a pad |\n|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+    let f = |v: Option<f64>| v.map(|x| format!("{x:.1}")).unwrap_or_else(|| "-".into());
+    for ((kind, outcome), rs) in &groups {
+        let m = |g: &dyn Fn(&GripRow) -> Option<f64>| median(rs.iter().filter_map(|r| g(r)).collect());
+        let _ = writeln!(
+            s,
+            "| {kind} | {outcome} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |",
+            rs.len(),
+            f(m(&|r| Some(r.mass_kg * 1e3))),
+            f(m(&|r| r.trace.com_at_close.map(|c| c.x.abs() * 1e3))),
+            f(m(&|r| r.trace.com_at_close.map(|c| c.y.abs() * 1e3))),
+            f(m(&|r| r.trace.com_at_close.map(|c| c.z * 1e3))),
+            f(m(&|r| r.trace.closed.map(|c| c[0].normal_n + c[1].normal_n))),
+            m(&|r| r.squeeze_share()).map(|x| format!("{x:.2}")).unwrap_or_else(|| "-".into()),
+            f(m(&|r| r.trace.closed.map(|c| 0.5 * (c[0].point_tcp[2] + c[1].point_tcp[2]) * 1e3))),
+            m(&|r| r.friction_needed()).map(|x| format!("{x:.3}")).unwrap_or_else(|| "-".into()),
+            f(m(&|r| Some(r.trace.slide_m * 1e3))),
+            f(m(&|r| Some(r.trace.turn_rad.to_degrees()))),
+            rs.iter().filter(|r| r.trace.lost.is_some()).count(),
+        );
+    }
+    s
+}
+
+/// Parses `--outcomes a,b` (outcome names as trials.csv writes them).
+pub fn parse_outcomes(text: &str) -> Result<Vec<Outcome>> {
+    let names = || Outcome::ALL.map(Outcome::name).join(", ");
+    text.split(',').map(str::trim).filter(|t| !t.is_empty()).map(|t| Outcome::parse(t).ok_or_else(|| anyhow!("--outcomes: '{t}' is not an outcome (one of {})", names()))).collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn median_of_odd_even_and_empty() {
+        assert_eq!(median(vec![3.0, 1.0, 2.0]), Some(2.0));
+        assert_eq!(median(vec![4.0, 1.0, 2.0, 3.0]), Some(2.5));
+        assert_eq!(median(vec![]), None);
+    }
+
+    #[test]
+    fn friction_needed_is_weight_over_squeeze_and_needs_both_pads() {
+        let pad = |contacts, normal_n| PadContact { contacts, normal_n, force_tcp: [0.0, normal_n, 0.0], ..Default::default() };
+        let mut row = GripRow {
+            run: String::new(),
+            planner: String::new(),
+            scenario: String::new(),
+            trial: 0,
+            seed: 0,
+            kind: "can".into(),
+            instance: 0,
+            mass_kg: 0.5,
+            recorded: Outcome::Slipped,
+            replayed: Outcome::Slipped,
+            trace: GripTrace { closed: Some([pad(2, 60.0), pad(1, 40.0)]), ..Default::default() },
+        };
+        assert!((row.friction_needed().unwrap() - 0.5 * GRAVITY / 100.0).abs() < 1e-12);
+        assert_eq!(row.squeeze_share(), Some(1.0));
+        row.trace.closed = Some([pad(2, 60.0), pad(0, 0.0)]);
+        assert_eq!(row.friction_needed(), None);
+    }
+
+    #[test]
+    fn pad_means_average_forces_and_weight_points_by_force() {
+        let at = |normal_n, z| PadContact { contacts: 1, normal_n, force_tcp: [0.0, normal_n, 0.0], point_tcp: [0.0, 0.0, z], ..Default::default() };
+        let samples: std::collections::VecDeque<_> = [[at(60.0, 0.004), at(10.0, 0.0)], [at(0.0, 0.0), at(30.0, 0.008)]].into_iter().collect();
+        let m = mean_pads(&samples).unwrap();
+        assert!((m[0].normal_n - 30.0).abs() < 1e-12 && (m[0].force_tcp[1] - 30.0).abs() < 1e-12);
+        // A step that read 0 N does not pull the contact point to the origin.
+        assert!((m[0].point_tcp[2] - 0.004).abs() < 1e-12, "{:?}", m[0].point_tcp);
+        assert!((m[1].point_tcp[2] - 0.006).abs() < 1e-12, "{:?}", m[1].point_tcp);
+        assert_eq!(mean_pads(&Default::default()), None);
+    }
+
+    #[test]
+    fn outcome_lists_parse_and_name_a_bad_one() {
+        assert_eq!(parse_outcomes("slipped,success").unwrap(), vec![Outcome::Slipped, Outcome::Success]);
+        let e = parse_outcomes("slipped,flew").unwrap_err().to_string();
+        assert!(e.contains("--outcomes"), "{e}");
+    }
+}
