@@ -346,7 +346,7 @@ pub fn summary_md(rows: &[GripRow]) -> String {
     let agree = rows.iter().filter(|r| r.recorded == r.replayed).count();
     let mut s = format!(
         "# Slip study: the grip on the instance aimed at\n\n{} trials; the replayed outcome equals the recorded one in {agree}. Medians per target kind and replayed outcome. \
-         Centre of mass in the TCP frame when closing began (x across the pads' width, y the closing direction, z the approach: positive is beyond the TCP, towards the palm's far side), mm; \
+         Centre of mass in the TCP frame when closing began (x across the pads' width, y the closing direction, z the approach: positive is beyond the TCP, away from the palm), mm; \
          closed: both pads' summed normal force, N; squeeze share: the share of the pads' force along the closing axis (1: a squeeze; 0: fingertips pushing along the approach); contact z: the pads' contact points along the approach, mm (the pads span {pads}); friction needed: the object's weight over that force (the pads' friction is 1.0); slide and turn: the object's largest displacement and rotation in the hand while lifting and holding; \
          lost a pad: trials where a pad lost all contact with the object after closing.\n\n",
         rows.len(),
