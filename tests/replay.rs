@@ -17,11 +17,25 @@ fn ok(out: Output) -> (String, String) {
     (o, e)
 }
 
-/// The recorded columns of every row of a trials.csv, by name.
-fn rows(run: &Path) -> Vec<std::collections::HashMap<String, String>> {
-    let mut rdr = csv::Reader::from_path(run.join("trials.csv")).unwrap();
+/// Every row of a CSV file, its columns by name.
+fn csv_rows(path: &Path) -> Vec<std::collections::HashMap<String, String>> {
+    let mut rdr = csv::Reader::from_path(path).unwrap();
     let h = rdr.headers().unwrap().clone();
     rdr.records().map(|r| h.iter().zip(r.unwrap().iter()).map(|(k, v)| (k.to_string(), v.to_string())).collect()).collect()
+}
+
+/// The recorded columns of every row of a run's trials.csv, by name.
+fn rows(run: &Path) -> Vec<std::collections::HashMap<String, String>> {
+    csv_rows(&run.join("trials.csv"))
+}
+
+/// `trials` trials of `planner` on block-normal (dev seed 1, small images) into `out`.
+fn record(planner: &str, trials: &str, candidates: &str, out: &Path) {
+    ok(bin()
+        .args(["run", "--planner", planner, "--scenario", "block-normal", "--trials", trials, "--seed", "1", "--candidates", candidates, "--width", "160", "--height", "120", "--out"])
+        .arg(out)
+        .output()
+        .unwrap());
 }
 
 fn replay_json(dir: &Path) -> serde_json::Value {
@@ -40,11 +54,7 @@ fn same(json: &serde_json::Value, csv: &str) -> bool {
 fn replays_reproduce_the_recorded_outcomes_and_disturbance() {
     let root = temp_dir("two");
     let run = root.join("run");
-    ok(bin()
-        .args(["run", "--planner", "random", "--scenario", "block-normal", "--trials", "2", "--seed", "1", "--candidates", "20", "--width", "160", "--height", "120", "--out"])
-        .arg(&run)
-        .output()
-        .unwrap());
+    record("random", "2", "20", &run);
     let recorded = rows(&run);
     assert_eq!(recorded.len(), 2);
     let has_ffmpeg = Command::new("ffmpeg").arg("-version").output().is_ok_and(|o| o.status.success());
@@ -83,16 +93,10 @@ fn replays_reproduce_the_recorded_outcomes_and_disturbance() {
     // change them, so its replayed outcomes are the recorded ones. The random trials collide
     // before closing; an oracle trial closes on its target and lifts it.
     let oracle = root.join("oracle");
-    ok(bin()
-        .args(["run", "--planner", "oracle", "--scenario", "block-normal", "--trials", "1", "--seed", "1", "--candidates", "5", "--width", "160", "--height", "120", "--out"])
-        .arg(&oracle)
-        .output()
-        .unwrap());
+    record("oracle", "1", "5", &oracle);
     let slip = root.join("slip");
     ok(bin().args(["slip-study"]).arg(&run).arg(&oracle).args(["--out"]).arg(&slip).output().unwrap());
-    let mut grip = csv::Reader::from_path(slip.join("grip.csv")).unwrap();
-    let h = grip.headers().unwrap().clone();
-    let grip: Vec<std::collections::HashMap<String, String>> = grip.records().map(|r| h.iter().zip(r.unwrap().iter()).map(|(k, v)| (k.to_string(), v.to_string())).collect()).collect();
+    let grip = csv_rows(&slip.join("grip.csv"));
     let mut all = recorded.clone();
     all.extend(rows(&oracle));
     assert_eq!(grip.len(), all.len());

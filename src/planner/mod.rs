@@ -37,7 +37,7 @@ pub use oracle::OraclePlanner;
 pub use protocol::TrialInfo;
 pub use random::RandomPlanner;
 pub use registry::{register, PlannerEntry};
-pub use sixdof::SixDofPlanner;
+pub use sixdof::{grasp_pose, SixDofPlanner};
 pub use spec::PlannerSpec;
 
 /// One grasp candidate: a TCP pose in the world (+z = approach, +y = finger closing axis),

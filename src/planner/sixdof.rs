@@ -29,6 +29,14 @@ use rand::Rng;
 use rand_chacha::ChaCha8Rng;
 use std::path::PathBuf;
 
+/// A decoded grasp (rotation rows, translation from the cloud's mean) as a world pose around
+/// the cloud's `mean`, its rotation re-orthonormalised first (f32 round-off).
+pub fn grasp_pose(g: &GraspArrays, mean: [f64; 3]) -> Isometry3<f64> {
+    let m = Matrix3::from_fn(|i, j| g.0[i][j] as f64);
+    let rot = UnitQuaternion::from_rotation_matrix(&Rotation3::from_matrix(&m));
+    Isometry3::from_parts(Translation3::new(g.1[0] as f64 + mean[0], g.1[1] as f64 + mean[1], g.1[2] as f64 + mean[2]), rot)
+}
+
 /// Evaluator score a grasp needs to go first (the public threshold).
 pub const THRESHOLD: f64 = 0.8;
 
@@ -138,10 +146,7 @@ impl Planner for SixDofPlanner {
         for inst in &instances {
             let cloud = obs.cloud(inst.inst).expect("kept only instances with a cloud");
             for (g, &s) in inst.grasps.iter().zip(&inst.scores) {
-                let m = Matrix3::from_fn(|i, j| g.0[i][j] as f64);
-                // Re-orthonormalise the decoded rotation (f32 round-off) before it becomes a pose.
-                let rot = UnitQuaternion::from_rotation_matrix(&Rotation3::from_matrix(&m));
-                let pose = Isometry3::from_parts(Translation3::new(g.1[0] as f64 + inst.mean[0], g.1[1] as f64 + inst.mean[1], g.1[2] as f64 + inst.mean[2]), rot);
+                let pose = grasp_pose(g, inst.mean);
                 let local: Vec<Point3<f64>> = cloud.points.iter().map(|p| pose.inverse_transform_point(p)).collect();
                 let width = opening_for(&local, &hand, &WidthFit::default()).unwrap_or(MAX_WIDTH);
                 out.push(Candidate { pose, width, score: s as f64, instance: inst.inst, sampler: "6gn_vae", collides: None });

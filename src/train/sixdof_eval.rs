@@ -132,11 +132,7 @@ pub struct SixDofEval {
 /// Grasp `g` of a cloud whose mean is `mean` executed in `rehearsal` with the hand fully
 /// open: (reached, succeeded).
 fn execute_grasp(rehearsal: &mut crate::sim::rehearsal::Rehearsal<'_>, g: &GraspArrays, mean: [f64; 3]) -> (bool, bool) {
-    let (r, t) = g;
-    let m = nalgebra::Matrix3::from_fn(|i, j| r[i][j] as f64);
-    let rotation = nalgebra::UnitQuaternion::from_matrix(&m);
-    let pose = crate::math::Pose::from_parts(nalgebra::Translation3::new(t[0] as f64 + mean[0], t[1] as f64 + mean[1], t[2] as f64 + mean[2]), rotation);
-    match rehearsal.plan(&pose) {
+    match rehearsal.plan(&crate::planner::grasp_pose(g, mean)) {
         None => (false, false),
         Some(plan) => (true, rehearsal.execute(&plan, crate::grasp::MAX_WIDTH).outcome == crate::outcome::Outcome::Success),
     }

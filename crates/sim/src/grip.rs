@@ -1,6 +1,7 @@
 //! What the finger pads do to one object: the contact force each pad exerts on it, where its
 //! centre of mass sits in the hand's frame, and its mass. For studies of why grasps slip;
 //! the execution never reads it.
+use super::reflex::contact_wrench_on;
 use super::world::Layout;
 use geometry::math::{pose_from_pos_mat, Pose};
 use mujoco_rs::prelude::*;
@@ -42,11 +43,7 @@ pub fn pad_contacts<M: ModelType>(data: &MjData<M>, layout: &Layout, i: usize) -
             if let Some(side) = layout.finger_geoms.iter().position(|&f| f == pad) {
                 // Contact frame: normal first, then the two tangents.
                 let f = data.contact_force(k);
-                // Contact frame rows: normal (geom1 -> geom2), tangent 1, tangent 2; the force
-                // acts on geom2 along them and on geom1 opposite.
-                let sign = if other == g2 { 1.0 } else { -1.0 };
-                let world = Vector3::from_fn(|a, _| sign * (0..3).map(|row| c.frame[3 * row + a] * f[row]).sum::<f64>());
-                let local = r.inverse() * world;
+                let local = r.inverse() * Vector3::from(contact_wrench_on(data, k, other).0);
                 let point = r.inverse() * (Vector3::from(c.pos) - t);
                 let p = &mut out[side];
                 p.contacts += 1;

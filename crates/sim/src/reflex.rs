@@ -115,6 +115,22 @@ impl ExternalLoad {
     }
 }
 
+/// The force and torque contact `k` exerts on `geom`, one of its two geoms, in world
+/// coordinates.
+pub fn contact_wrench_on<M: ModelType>(data: &MjData<M>, k: usize, geom: usize) -> ([f64; 3], [f64; 3]) {
+    let c = &data.contact()[k];
+    let local = data.contact_force(k);
+    // Contact frame rows: normal (geom1 -> geom2), tangent 1, tangent 2. The force acts on
+    // geom2 along +normal and on geom1 opposite (as MuJoCo's cfrc_ext adds it).
+    let to_world = |v: &[f64]| -> [f64; 3] { std::array::from_fn(|a| (0..3).map(|r| c.frame[3 * r + a] * v[r]).sum()) };
+    let (f, t) = (to_world(&local[..3]), to_world(&local[3..]));
+    if geom == c.geom1 as usize {
+        (f.map(|v| -v), t.map(|v| -v))
+    } else {
+        (f, t)
+    }
+}
+
 /// The contact force on each robot geom in contact with a non-robot geom, in world
 /// coordinates, with its point and the robot body it acts on: (body, point, force, torque).
 fn robot_contact_wrenches<M: ModelType>(data: &MjData<M>, layout: &Layout) -> Vec<(usize, [f64; 3], [f64; 3], [f64; 3])> {
@@ -128,16 +144,8 @@ fn robot_contact_wrenches<M: ModelType>(data: &MjData<M>, layout: &Layout) -> Ve
         if r1 == r2 || c.efc_address < 0 {
             continue;
         }
-        let local = data.contact_force(k);
-        // Contact frame rows: normal (geom1 -> geom2), tangent 1, tangent 2. The force acts
-        // on geom2 along +normal and on geom1 opposite (as MuJoCo's cfrc_ext adds it).
-        let to_world = |v: &[f64]| -> [f64; 3] { std::array::from_fn(|a| (0..3).map(|r| c.frame[3 * r + a] * v[r]).sum()) };
-        let (mut f, mut t) = (to_world(&local[..3]), to_world(&local[3..]));
         let robot = if r2 { g2 } else { g1 };
-        if r1 {
-            f = f.map(|v| -v);
-            t = t.map(|v| -v);
-        }
+        let (f, t) = contact_wrench_on(data, k, robot);
         out.push((geom_body[robot] as usize, c.pos, f, t));
     }
     out

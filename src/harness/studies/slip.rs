@@ -92,12 +92,16 @@ fn mean_pads(samples: &std::collections::VecDeque<[PadContact; 2]>) -> Option<[P
     }))
 }
 
-/// Follows the grip through the steps of one execution (an execution observer's state).
+/// Follows the grip through the steps of one execution (an execution observer's state);
+/// [`Tracker::finish`] gives the trace.
 struct Tracker {
     instance: usize,
     dt: f64,
     trace: GripTrace,
+    /// The centre of mass and rotation in the hand at the latest closing step.
     closed_pose: Option<(Vector3<f64>, UnitQuaternion<f64>)>,
+    /// The latest [`WINDOW`] pad measurements of the current phase group (closing, then
+    /// lifting and holding).
     recent: std::collections::VecDeque<[PadContact; 2]>,
     lift_steps: usize,
     lift_normal_sum: f64,
@@ -120,15 +124,15 @@ impl Tracker {
         let i = self.instance;
         match phase {
             Phase::Close => {
-                if self.trace.com_at_close.is_none() {
-                    self.trace.com_at_close = Some(grip::com_in_tcp(data, layout, i));
-                }
+                let com = grip::com_in_tcp(data, layout, i);
+                self.trace.com_at_close.get_or_insert(com);
                 self.remember(grip::pad_contacts(data, layout, i));
-                self.trace.closed = mean_pads(&self.recent);
-                self.closed_pose = Some((grip::com_in_tcp(data, layout, i), grip::pose_in_tcp(data, layout, i).rotation));
+                self.closed_pose = Some((com, grip::pose_in_tcp(data, layout, i).rotation));
             }
             Phase::Lift | Phase::Hold => {
                 if self.lift_steps == 0 {
+                    // Closing is over: its last steps are what the pads did once closed.
+                    self.trace.closed = mean_pads(&self.recent);
                     self.recent.clear();
                 }
                 self.lift_steps += 1;
@@ -138,17 +142,28 @@ impl Tracker {
                 } else if self.trace.lost.is_none() {
                     self.lift_normal_sum += pads[0].normal_n + pads[1].normal_n;
                     self.lift_normal_steps += 1;
-                    self.trace.lift_normal_n = Some(self.lift_normal_sum / self.lift_normal_steps as f64);
                 }
                 if let Some((com0, rot0)) = self.closed_pose {
                     self.trace.slide_m = self.trace.slide_m.max((grip::com_in_tcp(data, layout, i) - com0).norm());
                     self.trace.turn_rad = self.trace.turn_rad.max(grip::pose_in_tcp(data, layout, i).rotation.angle_to(&rot0));
                 }
                 self.remember(pads);
-                self.trace.end = mean_pads(&self.recent);
             }
             _ => {}
         }
+    }
+
+    /// The trace, once the execution is over (it may have ended while closing).
+    fn finish(mut self) -> GripTrace {
+        if self.lift_steps == 0 {
+            self.trace.closed = mean_pads(&self.recent);
+        } else {
+            self.trace.end = mean_pads(&self.recent);
+        }
+        if self.lift_normal_steps > 0 {
+            self.trace.lift_normal_n = Some(self.lift_normal_sum / self.lift_normal_steps as f64);
+        }
+        self.trace
     }
 }
 
@@ -157,7 +172,7 @@ impl Tracker {
 pub struct GripRow {
     /// The run folder.
     pub run: String,
-    /// The trial's record.
+    /// Planner of the trial.
     pub planner: String,
     /// Scenario.
     pub scenario: String,
@@ -226,7 +241,7 @@ fn study_trial(run: &RecordedRun, kinds: &[crate::objects::ObjectKind], row: &Tr
         mass_kg: grip::mass(&scene.model, layout, instance),
         recorded: row.outcome,
         replayed,
-        trace: tracker.trace,
+        trace: tracker.finish(),
     })
 }
 
