@@ -6,8 +6,9 @@
 //! passes, against ~33% in the matrix products.
 //! - [`linear_relu`]: `relu(x W^T + b)`; backward: one pass for the ReLU mask and one column
 //!   sum for the bias.
-//! - [`group_max`]: the maximum over the middle axis of `[G, K, C]`; backward: each gradient
-//!   goes to the first member that holds the maximum.
+//! - [`group_max`]: the maximum over the middle axis of `[G, K, C]`, and [`segment_max`] over
+//!   segments of rows of any lengths; backward: each gradient goes to the first member that
+//!   holds the maximum.
 //!
 //! Values are bit-identical to the composed ops' (the same additions in the same order); the
 //! gradients equal theirs up to summation order, except at ties of the maximum, where candle
@@ -124,45 +125,73 @@ pub fn group_max(x: &Tensor) -> Result<Tensor> {
     if x.dtype() != DType::F32 {
         return x.max(1);
     }
-    x.contiguous()?.apply_op1(GroupMax)
+    let (g, k, c) = x.dims3()?;
+    segment_max(&x.reshape((g * k, c))?, &(0..=g).map(|i| i * k).collect::<Vec<_>>())
 }
 
-struct GroupMax;
+/// The maximum over each segment of rows of `x [R, C]`, segment `s` being rows
+/// `offsets[s]..offsets[s + 1]` (each non-empty; `offsets` starts at 0 and ends at `R`):
+/// `[S, C]`. PointNet++'s groups of distinct members, of as many rows as each has.
+pub fn segment_max(x: &Tensor, offsets: &[usize]) -> Result<Tensor> {
+    let (r, _) = x.dims2()?;
+    if offsets.first() != Some(&0) || offsets.last() != Some(&r) || offsets.windows(2).any(|w| w[1] <= w[0]) {
+        candle_core::bail!("segment_max: offsets must rise from 0 to the {r} rows, no segment empty");
+    }
+    if x.dtype() != DType::F32 {
+        let parts = offsets.windows(2).map(|w| x.narrow(0, w[0], w[1] - w[0])?.max(0)).collect::<Result<Vec<_>>>()?;
+        return Tensor::stack(&parts, 0);
+    }
+    x.contiguous()?.apply_op1(SegmentMax { offsets: offsets.to_vec() })
+}
 
-impl CustomOp1 for GroupMax {
+struct SegmentMax {
+    offsets: Vec<usize>,
+}
+
+impl CustomOp1 for SegmentMax {
     fn name(&self) -> &'static str {
-        "group-max"
+        "segment-max"
     }
 
     fn cpu_fwd(&self, s: &CpuStorage, l: &Layout) -> Result<(CpuStorage, Shape)> {
-        let x = f32_slice(s, l, "group-max")?;
-        let (g, k, c) = l.shape().dims3()?;
-        let mut out = vec![f32::NEG_INFINITY; g * c];
-        out.par_chunks_mut(c).zip(x.par_chunks(k * c)).for_each(|(o, x)| {
-            for row in x.chunks_exact(c) {
+        let x = f32_slice(s, l, "segment-max")?;
+        let (_, c) = l.shape().dims2()?;
+        let segments = self.offsets.len() - 1;
+        let mut out = vec![f32::NEG_INFINITY; segments * c];
+        out.par_chunks_mut(c).enumerate().for_each(|(i, o)| {
+            for row in x[self.offsets[i] * c..self.offsets[i + 1] * c].chunks_exact(c) {
                 for j in 0..c {
                     o[j] = o[j].max(row[j]);
                 }
             }
         });
-        Ok((CpuStorage::F32(out), Shape::from((g, c))))
+        Ok((CpuStorage::F32(out), Shape::from((segments, c))))
     }
 
     fn bwd(&self, arg: &Tensor, res: &Tensor, grad: &Tensor) -> Result<Option<Tensor>> {
-        let (g, k, c) = arg.dims3()?;
+        let (r, c) = arg.dims2()?;
         let x: Vec<f32> = arg.flatten_all()?.to_vec1()?;
         let m: Vec<f32> = res.flatten_all()?.to_vec1()?;
         let d: Vec<f32> = grad.contiguous()?.flatten_all()?.to_vec1()?;
-        let mut out = vec![0f32; g * k * c];
-        out.par_chunks_mut(k * c).enumerate().for_each(|(i, o)| {
-            let (x, m, d) = (&x[i * k * c..(i + 1) * k * c], &m[i * c..(i + 1) * c], &d[i * c..(i + 1) * c]);
+        let mut out = vec![0f32; r * c];
+        // Each segment's rows are its own slice of the output.
+        let mut slices = Vec::with_capacity(self.offsets.len() - 1);
+        let mut rest = out.as_mut_slice();
+        for w in self.offsets.windows(2) {
+            let (seg, tail) = rest.split_at_mut((w[1] - w[0]) * c);
+            slices.push(seg);
+            rest = tail;
+        }
+        slices.into_par_iter().enumerate().for_each(|(i, o)| {
+            let k = self.offsets[i + 1] - self.offsets[i];
+            let (x, m, d) = (&x[self.offsets[i] * c..self.offsets[i + 1] * c], &m[i * c..(i + 1) * c], &d[i * c..(i + 1) * c]);
             for j in 0..c {
-                if let Some(r) = (0..k).find(|&r| x[r * c + j] == m[j]) {
-                    o[r * c + j] = d[j];
+                if let Some(row) = (0..k).find(|&row| x[row * c + j] == m[j]) {
+                    o[row * c + j] = d[j];
                 }
             }
         });
-        Tensor::from_vec(out, (g, k, c), arg.device()).map(Some)
+        Tensor::from_vec(out, (r, c), arg.device()).map(Some)
     }
 }
 
@@ -229,5 +258,43 @@ mod tests {
         let gf = (&fused * &up).unwrap().sum_all().unwrap().backward().unwrap();
         let gc = (&composed * &up).unwrap().sum_all().unwrap().backward().unwrap();
         assert!(close(gf.get(x.as_tensor()).unwrap(), gc.get(x.as_tensor()).unwrap(), 0.0));
+    }
+
+    #[test]
+    fn segment_max_equals_max_per_segment_and_padding_changes_nothing() {
+        let offsets = [0, 1, 5, 6, 13];
+        let x = Var::from_tensor(&random(&[13, 9], 11)).unwrap();
+        let up = random(&[4, 9], 12);
+        let fused = segment_max(x.as_tensor(), &offsets).unwrap();
+        let parts: Vec<Tensor> = offsets.windows(2).map(|w| x.as_tensor().narrow(0, w[0], w[1] - w[0]).unwrap().max(0).unwrap()).collect();
+        let composed = Tensor::stack(&parts, 0).unwrap();
+        assert!(close(&fused, &composed, 0.0));
+        let gf = (&fused * &up).unwrap().sum_all().unwrap().backward().unwrap();
+        let gc = (&composed * &up).unwrap().sum_all().unwrap().backward().unwrap();
+        assert!(close(gf.get(x.as_tensor()).unwrap(), gc.get(x.as_tensor()).unwrap(), 0.0));
+        // PointNet++'s padding: each segment filled to 7 rows with copies of its first row,
+        // as group_max sees it, gives the same maxima; the copies get no gradient.
+        let rows: Vec<Tensor> = offsets
+            .windows(2)
+            .map(|w| {
+                let seg = x.as_tensor().narrow(0, w[0], w[1] - w[0]).unwrap();
+                let pad = seg.narrow(0, 0, 1).unwrap().broadcast_as((7 - (w[1] - w[0]), 9)).unwrap();
+                Tensor::cat(&[&seg, &pad.contiguous().unwrap()], 0).unwrap()
+            })
+            .collect();
+        let padded = Var::from_tensor(&Tensor::stack(&rows, 0).unwrap()).unwrap();
+        let gm = group_max(padded.as_tensor()).unwrap();
+        assert!(close(&gm, &fused, 0.0));
+        let gp = (&gm * &up).unwrap().sum_all().unwrap().backward().unwrap();
+        let gp = gp.get(padded.as_tensor()).unwrap().to_vec3::<f32>().unwrap();
+        let gs = gf.get(x.as_tensor()).unwrap().to_vec2::<f32>().unwrap();
+        for (s, w) in offsets.windows(2).enumerate() {
+            for r in 0..7 {
+                let want = if r < w[1] - w[0] { gs[w[0] + r].clone() } else { vec![0.0; 9] };
+                assert_eq!(gp[s][r], want, "segment {s} row {r}");
+            }
+        }
+        assert!(segment_max(x.as_tensor(), &[0, 4, 4, 13]).is_err(), "an empty segment");
+        assert!(segment_max(x.as_tensor(), &[0, 12]).is_err(), "offsets short of the rows");
     }
 }

@@ -44,6 +44,20 @@ pub fn farthest_point_sample(points: &[[f32; 3]], n: usize, start: usize) -> Vec
 /// point in range (impossible when the centres are points of the cloud) gets its nearest
 /// point `k` times.
 pub fn ball_query(points: &[[f32; 3]], centres: &[[f32; 3]], radius: f32, k: usize) -> Vec<Vec<usize>> {
+    let mut groups = ball_query_distinct(points, centres, radius, k);
+    for g in &mut groups {
+        if let Some(&first) = g.first() {
+            g.resize(k, first);
+        }
+    }
+    groups
+}
+
+/// [`ball_query`] without the padding: each group's distinct members (at most `k`, at least
+/// one). A padded copy repeats the first member, so it changes no channel-wise maximum: the
+/// network runs its shared MLP on these alone (on a one-view cloud most of a level-2 group
+/// is padding).
+pub fn ball_query_distinct(points: &[[f32; 3]], centres: &[[f32; 3]], radius: f32, k: usize) -> Vec<Vec<usize>> {
     let r2 = radius * radius;
     centres
         .iter()
@@ -57,12 +71,9 @@ pub fn ball_query(points: &[[f32; 3]], centres: &[[f32; 3]], radius: f32, k: usi
                     }
                 }
             }
-            if found.is_empty() {
+            if found.is_empty() && k > 0 {
                 let nearest = (0..points.len()).min_by(|&a, &b| d2(&points[a], c).total_cmp(&d2(&points[b], c)));
                 found.extend(nearest);
-            }
-            if let Some(&first) = found.first() {
-                found.resize(k, first);
             }
             found
         })
@@ -119,5 +130,11 @@ mod tests {
         let far = ball_query(&p, &[[1.0, 1.0, 1.0]], 0.01, 4);
         assert_eq!(far[0].len(), 4);
         assert!(far[0].iter().all(|&i| i == far[0][0]), "no point in range: the nearest, repeated");
+        // The distinct groups are the padded ones up to their first repeat.
+        for (d, g) in ball_query_distinct(&p, &centres, 0.02, 32).iter().zip(&got) {
+            assert_eq!(&g[..d.len()], &d[..]);
+            assert!(g[d.len()..].iter().all(|&i| i == d[0]));
+        }
+        assert_eq!(ball_query_distinct(&p, &[[1.0, 1.0, 1.0]], 0.01, 4)[0].len(), 1);
     }
 }

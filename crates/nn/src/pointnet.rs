@@ -8,6 +8,9 @@
 //! absolute). Sampling and grouping choose indices from the values (no gradient, as in
 //! PointNet++); positions and features are gathered with differentiable ops, so the
 //! evaluator's gradient reaches the input positions (refinement moves gripper points).
+//! The MLP runs on each group's distinct members only: the ball query pads a group to
+//! `nsample` with copies of its first member, which change no maximum, and on a one-view
+//! cloud most of a level-2 group is padding (about three quarters on a 5 x 7 x 10 cm box).
 //!
 //! Sizes are the public 6-DoF GraspNet defaults (`SA(128, 0.02, 64, [64, 64, 128])`,
 //! `SA(32, 0.04, 128, [128, 128, 256])`, `SA(all, [256, 256, 512])`, FC 512-1024-1024).
@@ -16,7 +19,7 @@
 //! initialisation ([`super::layers::linear_he`]), which keeps the signal's scale through the
 //! depth as batch norm would.
 use super::layers::linear_he;
-use super::point_ops::{ball_query, farthest_point_sample};
+use super::point_ops::{ball_query_distinct, farthest_point_sample};
 use candle_core::{DType, Device, Result, Tensor};
 use candle_nn::{Linear, VarBuilder};
 use serde::{Deserialize, Serialize};
@@ -59,8 +62,9 @@ impl PointNetConfig {
         }
     }
 
-    /// Multiply-adds of one forward pass on `n` points (the shared MLPs and the FC layers;
-    /// gathers and max pooling are not counted).
+    /// Multiply-adds of one forward pass on `n` points counting every group full, the
+    /// nominal PointNet++ cost (the shared MLPs and the FC layers; gathers and max pooling
+    /// are not counted; the network itself skips the padding, see the module's note).
     pub fn macs(&self, n: usize) -> u64 {
         let (mut total, mut points, mut c) = (0u64, n, self.in_features);
         for l in &self.levels {
@@ -119,21 +123,33 @@ struct SetAbstraction {
     mlp: SharedMlp,
 }
 
-/// Gather indices of one level for a batch: centres `[B*M]` and group members `[B*M*K]`,
-/// both into the flattened `[B*N]` rows.
-fn group_indices(xyz: &[Vec<[f32; 3]>], cfg: &SaConfig, n: usize) -> (Vec<u32>, Vec<u32>) {
-    let (mut centres, mut members) = (Vec::new(), Vec::new());
+/// Gather indices of one level for a batch, into the flattened `[B*N]` rows: the centres
+/// `[B*M]`; each group's distinct members one after another (the ball query without its
+/// padding, which repeats the first member and so changes no maximum: on a one-view cloud
+/// three quarters of a level-2 group is padding); for each member row, its group (`0..B*M`);
+/// and the `B*M + 1` offsets where each group's rows start.
+struct Groups {
+    centres: Vec<u32>,
+    members: Vec<u32>,
+    member_groups: Vec<u32>,
+    offsets: Vec<usize>,
+}
+
+fn group_indices(xyz: &[Vec<[f32; 3]>], cfg: &SaConfig, n: usize) -> Groups {
+    let mut out = Groups { centres: Vec::new(), members: Vec::new(), member_groups: Vec::new(), offsets: vec![0] };
     for (b, pts) in xyz.iter().enumerate() {
         let m = cfg.npoint.unwrap_or(1);
         let c = farthest_point_sample(pts, m, 0);
         let cxyz: Vec<[f32; 3]> = c.iter().map(|&i| pts[i]).collect();
         let base = (b * n) as u32;
-        centres.extend(c.iter().map(|&i| base + i as u32));
-        for g in ball_query(pts, &cxyz, cfg.radius, cfg.nsample) {
-            members.extend(g.into_iter().map(|i| base + i as u32));
+        for (g, &centre) in ball_query_distinct(pts, &cxyz, cfg.radius, cfg.nsample).into_iter().zip(&c) {
+            out.member_groups.extend(std::iter::repeat(out.centres.len() as u32).take(g.len()));
+            out.centres.push(base + centre as u32);
+            out.members.extend(g.into_iter().map(|i| base + i as u32));
+            out.offsets.push(out.members.len());
         }
     }
-    (centres, members)
+    out
 }
 
 impl SetAbstraction {
@@ -149,17 +165,20 @@ impl SetAbstraction {
             return Ok((Tensor::zeros((b, 1, 3), DType::F32, dev)?, super::fused::group_max(&h.reshape((b, n, w))?)?.unsqueeze(1)?));
         }
         let pts: Vec<Vec<[f32; 3]>> = xyz.to_vec3::<f32>()?.into_iter().map(|p| p.into_iter().map(|v| [v[0], v[1], v[2]]).collect()).collect();
-        let (centres, members) = group_indices(&pts, &self.cfg, n);
-        let (m, k) = (self.cfg.npoint.unwrap_or(1), self.cfg.nsample);
+        let g = group_indices(&pts, &self.cfg, n);
+        let m = self.cfg.npoint.unwrap_or(1);
         let flat_xyz = xyz.reshape((b * n, 3))?;
         let flat_feats = feats.reshape((b * n, c))?;
-        let centre_xyz = flat_xyz.index_select(&Tensor::new(centres.as_slice(), dev)?, 0)?;
-        let members = Tensor::new(members.as_slice(), dev)?;
-        let rel = (flat_xyz.index_select(&members, 0)?.reshape((b * m, k, 3))? - centre_xyz.reshape((b * m, 1, 3))?.broadcast_as((b * m, k, 3))?)?;
-        let grouped = Tensor::cat(&[rel.reshape((b * m * k, 3))?, flat_feats.index_select(&members, 0)?], 1)?;
+        let centre_xyz = flat_xyz.index_select(&Tensor::new(g.centres.as_slice(), dev)?, 0)?;
+        let members = Tensor::new(g.members.as_slice(), dev)?;
+        // Each row's centre gathered from the centres (not from the points): a centre's
+        // gradient is then summed over its group first, in row order, as the padded layout's
+        // broadcast did, so refinement's gradients keep their bits.
+        let rel = (flat_xyz.index_select(&members, 0)? - centre_xyz.index_select(&Tensor::new(g.member_groups.as_slice(), dev)?, 0)?)?;
+        let grouped = Tensor::cat(&[rel, flat_feats.index_select(&members, 0)?], 1)?;
         let h = self.mlp.forward(&grouped)?;
         let w = h.dim(1)?;
-        Ok((centre_xyz.reshape((b, m, 3))?, super::fused::group_max(&h.reshape((b * m, k, w))?)?.reshape((b, m, w))?))
+        Ok((centre_xyz.reshape((b, m, 3))?, super::fused::segment_max(&h, &g.offsets)?.reshape((b, m, w))?))
     }
 }
 
@@ -249,7 +268,7 @@ mod tests {
         let (cx, f) = (cx.to_vec3::<f32>().unwrap(), f.to_vec3::<f32>().unwrap());
         for (b, pts) in clouds.iter().enumerate() {
             let c = farthest_point_sample(pts, 16, 0);
-            let groups = ball_query(pts, &c.iter().map(|&i| pts[i]).collect::<Vec<_>>(), 0.03, 8);
+            let groups = crate::point_ops::ball_query(pts, &c.iter().map(|&i| pts[i]).collect::<Vec<_>>(), 0.03, 8);
             for (m, (ci, g)) in c.iter().zip(&groups).enumerate() {
                 assert_eq!(cx[b][m], pts[*ci].to_vec());
                 // The shared MLP on every member, then the channel-wise max.
@@ -260,6 +279,66 @@ mod tests {
                 }
             }
         }
+    }
+
+    /// The padded layout PointNet++ defines: every group `nsample` rows (the ball query's
+    /// padding repeats its first member), the MLP on all of them, the maximum over each.
+    fn padded_level(l: &SetAbstraction, xyz: &Tensor, feats: &Tensor) -> Tensor {
+        let (b, n, _) = xyz.dims3().unwrap();
+        let c = feats.dim(2).unwrap();
+        let (m, k) = (l.cfg.npoint.unwrap(), l.cfg.nsample);
+        let pts: Vec<Vec<[f32; 3]>> = xyz.to_vec3::<f32>().unwrap().into_iter().map(|p| p.into_iter().map(|v| [v[0], v[1], v[2]]).collect()).collect();
+        let (mut centres, mut members) = (Vec::new(), Vec::new());
+        for (bi, p) in pts.iter().enumerate() {
+            let cs = farthest_point_sample(p, m, 0);
+            centres.extend(cs.iter().map(|&i| (bi * n + i) as u32));
+            for g in crate::point_ops::ball_query(p, &cs.iter().map(|&i| p[i]).collect::<Vec<_>>(), l.cfg.radius, k) {
+                members.extend(g.into_iter().map(|i| (bi * n + i) as u32));
+            }
+        }
+        let dev = xyz.device();
+        let fx = xyz.reshape((b * n, 3)).unwrap();
+        let cx = fx.index_select(&Tensor::new(centres.as_slice(), dev).unwrap(), 0).unwrap();
+        let mi = Tensor::new(members.as_slice(), dev).unwrap();
+        let rel = (fx.index_select(&mi, 0).unwrap().reshape((b * m, k, 3)).unwrap() - cx.reshape((b * m, 1, 3)).unwrap().broadcast_as((b * m, k, 3)).unwrap()).unwrap();
+        let grouped = Tensor::cat(&[rel.reshape((b * m * k, 3)).unwrap(), feats.reshape((b * n, c)).unwrap().index_select(&mi, 0).unwrap()], 1).unwrap();
+        let h = l.mlp.forward(&grouped).unwrap();
+        let w = h.dim(1).unwrap();
+        crate::fused::group_max(&h.reshape((b * m, k, w)).unwrap()).unwrap().reshape((b, m, w)).unwrap()
+    }
+
+    #[test]
+    fn skipping_the_padding_keeps_values_and_gradients() {
+        let dev = Device::Cpu;
+        let vm = VarMap::new();
+        let net = PointNet::new(crate::init::SeededInit::var_builder(&vm, 3, &dev), &small()).unwrap();
+        // Sparse clouds, so most groups are short of nsample and padded.
+        let clouds: Vec<Vec<[f32; 3]>> = (0..3).map(|i| shape(i % 2, 20 + i as u64).into_iter().map(|p| [p[0] * 2.0, p[1] * 2.0, p[2] * 2.0]).collect()).collect();
+        let xyz = candle_core::Var::from_tensor(&points_tensor(&clouds, &dev).unwrap()).unwrap();
+        let feats = Tensor::ones((3, 64, 1), DType::F32, &dev).unwrap();
+        let up = Tensor::randn(0f32, 1.0, (3, 16, 32), &dev).unwrap();
+        let rows = group_indices(&clouds, &net.levels[0].cfg, 64).members.len();
+        assert!(rows < 3 * 16 * 8 * 3 / 4, "{rows} distinct rows: the clouds must leave groups padded");
+        let (_, ours) = net.levels[0].forward(xyz.as_tensor(), &feats).unwrap();
+        let theirs = padded_level(&net.levels[0], xyz.as_tensor(), &feats);
+        assert_eq!(ours.flatten_all().unwrap().to_vec1::<f32>().unwrap(), theirs.flatten_all().unwrap().to_vec1::<f32>().unwrap(), "values to the bit");
+        let g1 = (&ours * &up).unwrap().sum_all().unwrap().backward().unwrap();
+        let g2 = (&theirs * &up).unwrap().sum_all().unwrap().backward().unwrap();
+        // The points' gradient keeps its bits (refinement's path); the weights' gradients
+        // are the same sums in another order.
+        assert_eq!(g1.get(xyz.as_tensor()).unwrap().flatten_all().unwrap().to_vec1::<f32>().unwrap(), g2.get(xyz.as_tensor()).unwrap().flatten_all().unwrap().to_vec1::<f32>().unwrap());
+        let mut compared = 0;
+        for v in vm.all_vars() {
+            let (Some(a), Some(b)) = (g1.get(v.as_tensor()), g2.get(v.as_tensor())) else {
+                assert!(g1.get(v.as_tensor()).is_none() && g2.get(v.as_tensor()).is_none(), "a gradient in one layout only");
+                continue;
+            };
+            let scale = b.abs().unwrap().max_all().unwrap().to_scalar::<f32>().unwrap().max(1e-6);
+            let diff = (a - b).unwrap().abs().unwrap().max_all().unwrap().to_scalar::<f32>().unwrap();
+            assert!(diff <= 1e-5 * scale, "a weight's gradient differs by {diff} (scale {scale})");
+            compared += 1;
+        }
+        assert!(compared >= 4, "level 0's weights and biases had gradients");
     }
 
     #[test]
