@@ -39,7 +39,8 @@ pub enum Command {
     /// folders (e.g. OUT/runs/g2n2 and OUT/runs/gsp), one comparison per scenario in both, with
     /// p also adjusted by Holm's correction across them.
     Compare(results::CompareArgs),
-    /// Write a random G2N2, graph batches and our outputs for benchmarks/torch_parity.py.
+    /// Write a random G2N2, graph batches and our outputs for benchmarks/torch_parity.py, and
+    /// random 6gn networks, a cloud and our outputs and times for benchmarks/torch_graspnet.py.
     NnParityDump(train::ParityDumpArgs),
     /// Execute every sampler's candidates in simulation on a few scenes: the fraction that
     /// succeeds per sampler (candidates.csv, summary.csv).

@@ -260,10 +260,20 @@ pub struct ParityDumpArgs {
     /// Seed of the weights and graphs.
     #[arg(long, default_value_t = 0)]
     seed: u64,
+    /// Grasps (and latents) per 6gn pass, as the planner's passes take them.
+    #[arg(long, default_value_t = 25)]
+    graspnet_batch: usize,
+    /// Timed repetitions of each 6gn pass (the median is kept).
+    #[arg(long, default_value_t = 5)]
+    graspnet_reps: usize,
 }
 
 pub(super) fn parity_dump(a: ParityDumpArgs) -> Result<()> {
-    crate::nn::parity::dump(&a.out, a.seed)
+    if a.graspnet_batch == 0 || a.graspnet_reps == 0 {
+        anyhow::bail!("--graspnet-batch and --graspnet-reps must be at least 1");
+    }
+    crate::nn::parity::dump(&a.out, a.seed)?;
+    crate::nn::parity::dump_graspnet(&a.out, a.seed, a.graspnet_batch, a.graspnet_reps)
 }
 
 /// Writes `text` to `out` (atomically), creating its folder.

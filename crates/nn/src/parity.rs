@@ -1,5 +1,6 @@
-//! Files for `benchmarks/torch_parity.py`: a G2N2 with random weights, random graph batches
-//! and our outputs and timings on them, so PyTorch + PyG can be checked against us.
+//! Files for `benchmarks/torch_parity.py` (a G2N2 with random weights, random graph batches
+//! and our outputs and timings on them, so PyTorch + PyG can be checked against us) and for
+//! `benchmarks/torch_graspnet.py` (the same for the 6gn networks, see [`dump_graspnet`]).
 use super::checkpoint::{self, Provenance};
 use super::g2n2::{Aggregation, G2N2Config, G2N2};
 use super::graph::{GraphBatch, GraphScorer};
@@ -81,5 +82,99 @@ fn write_batch(net: &G2N2, b: &GraphBatch, path: &Path) -> anyhow::Result<()> {
     ];
     let map: std::collections::HashMap<String, Tensor> = tensors.into_iter().map(|(k, v)| (k.to_string(), v)).collect();
     candle_core::safetensors::save(&map, path).with_context(|| format!("writing {}", path.display()))?;
+    Ok(())
+}
+
+/// Files for `benchmarks/torch_graspnet.py`: the 6gn evaluator and sampler with seeded random
+/// weights (`6gn-evaluator.safetensors`, `6gn-sampler.safetensors`, sidecars), one one-view
+/// cloud of a box with grasps and latents, our outputs on them (`graspnet.safetensors`) and
+/// our median times of the planner's passes (`graspnet-timing.json`): the evaluator's forward
+/// pass on `batch` grasps, its forward and backward pass to the grasps' translations (one
+/// refinement step), and the sampler's decoder on `batch` latents.
+pub fn dump_graspnet(out: &Path, seed: u64, batch: usize, reps: usize) -> anyhow::Result<()> {
+    use super::graspnet::{grasp_tensors, standard_normal, GraspEvaluator, GraspNetConfig, GraspVae, CLOUD_POINTS};
+    use super::pointnet::points_tensor;
+    std::fs::create_dir_all(out).with_context(|| format!("creating {}", out.display()))?;
+    let dev = Device::Cpu;
+    let cfg = GraspNetConfig::default();
+    let (ev_vars, vae_vars) = (VarMap::new(), VarMap::new());
+    let ev = GraspEvaluator::new(super::init::SeededInit::var_builder(&ev_vars, seed, &dev), &cfg)?;
+    let vae = GraspVae::new(super::init::SeededInit::var_builder(&vae_vars, seed + 1, &dev), &cfg)?;
+    let prov = Provenance { command: "clutterbench nn-parity-dump".into(), seed, ..Default::default() };
+    checkpoint::save::<GraspEvaluator>(&ev_vars, &cfg, &prov, &out.join("6gn-evaluator.safetensors"))?;
+    checkpoint::save::<GraspVae>(&vae_vars, &cfg, &prov, &out.join("6gn-sampler.safetensors"))?;
+    // A 5 x 7 x 10 cm box seen from one side (its top and two faces, area-weighted), centred.
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed + 2);
+    let (sx, sy, sz) = (0.05f32, 0.07f32, 0.10f32);
+    let faces = [sx * sy, sy * sz, sx * sz];
+    let mut cloud: Vec<[f32; 3]> = (0..CLOUD_POINTS)
+        .map(|_| {
+            let (u, v): (f32, f32) = (rng.gen(), rng.gen());
+            let pick = rng.gen::<f32>() * faces.iter().sum::<f32>();
+            if pick < faces[0] {
+                [u * sx, v * sy, sz]
+            } else if pick < faces[0] + faces[1] {
+                [sx, u * sy, v * sz]
+            } else {
+                [u * sx, sy, v * sz]
+            }
+        })
+        .collect();
+    let mean = [0, 1, 2].map(|k| cloud.iter().map(|p| p[k]).sum::<f32>() / cloud.len() as f32);
+    cloud.iter_mut().for_each(|p| (0..3).for_each(|k| p[k] -= mean[k]));
+    // Top-down grasps around the box's top, turned about the approach.
+    let grasps: Vec<([[f32; 3]; 3], [f32; 3])> = (0..batch)
+        .map(|i| {
+            let a = i as f32 * 0.3;
+            let (c, s) = (a.cos(), a.sin());
+            ([[c, s, 0.0], [s, -c, 0.0], [0.0, 0.0, -1.0]], [rng.gen_range(-0.02..0.02), rng.gen_range(-0.02..0.02), sz - mean[2] + 0.02])
+        })
+        .collect();
+    let xyz = points_tensor(&vec![cloud; batch], &dev)?;
+    let (r, t) = grasp_tensors(&grasps, &dev)?;
+    let z = standard_normal(seed + 3, batch, cfg.latent)?;
+    let logits = ev.logits(&xyz, &r, &t)?;
+    let tv = candle_core::Var::from_tensor(&t)?;
+    let refine_step = || -> candle_core::Result<Tensor> {
+        let p = candle_nn::ops::sigmoid(&ev.logits(&xyz, &r, tv.as_tensor())?)?;
+        let grads = p.sum_all()?.backward()?;
+        Ok(grads.get(tv.as_tensor()).cloned().unwrap_or(tv.as_tensor().zeros_like()?))
+    };
+    let grad_t = refine_step()?;
+    let (dr, dt) = vae.decode(&xyz, &z)?;
+    let hand = geometry::grasp::gripper_points::surface_points(&Default::default());
+    let tensors = [
+        ("cloud", xyz.narrow(0, 0, 1)?.squeeze(0)?),
+        ("hand_points", Tensor::from_iter(hand.iter().flatten().copied(), &dev)?.reshape((hand.len(), 3))?),
+        ("rotation", r.clone()),
+        ("translation", t.clone()),
+        ("z", z.clone()),
+        ("evaluator_logits", logits),
+        ("evaluator_grad_translation", grad_t),
+        ("decoder_rotation", dr),
+        ("decoder_translation", dt),
+    ];
+    let map: std::collections::HashMap<String, Tensor> = tensors.into_iter().map(|(k, v)| (k.to_string(), v)).collect();
+    let path = out.join("graspnet.safetensors");
+    candle_core::safetensors::save(&map, &path).with_context(|| format!("writing {}", path.display()))?;
+    let median = |f: &dyn Fn() -> candle_core::Result<()>| -> candle_core::Result<f64> {
+        f()?;
+        let mut v = (0..reps)
+            .map(|_| {
+                let s = Instant::now();
+                f().map(|_| s.elapsed().as_secs_f64() * 1e3)
+            })
+            .collect::<candle_core::Result<Vec<f64>>>()?;
+        v.sort_by(|a, b| a.total_cmp(b));
+        Ok(v[v.len() / 2])
+    };
+    let mut timing = serde_json::Map::new();
+    timing.insert("batch".into(), batch.into());
+    timing.insert("reps".into(), reps.into());
+    timing.insert("candle_evaluator_forward_ms".into(), median(&|| ev.logits(&xyz, &r, &t).map(drop))?.into());
+    timing.insert("candle_evaluator_refine_step_ms".into(), median(&|| refine_step().map(drop))?.into());
+    timing.insert("candle_decoder_forward_ms".into(), median(&|| vae.decode(&xyz, &z).map(drop))?.into());
+    timing.insert("rayon_threads".into(), rayon::current_num_threads().into());
+    std::fs::write(out.join("graspnet-timing.json"), serde_json::to_string_pretty(&timing)?)?;
     Ok(())
 }
