@@ -21,7 +21,6 @@ crates/nn/src/pointnet.rs, which is most of the ratio); exits 1 when an output d
 1e-4 or more (relative to its scale).
 """
 import json
-import struct
 import sys
 import time
 from pathlib import Path
@@ -30,27 +29,13 @@ import numpy as np
 import torch
 from torch import nn
 
+from torch_safetensors import load_safetensors
+
 TOL = 1e-4
-DTYPES = {"F32": torch.float32, "F64": torch.float64, "I64": torch.int64, "U32": torch.int32, "U8": torch.uint8}
 # PointNet++ as 6-DoF GraspNet configures it (our PointNetConfig::graspnet): (npoint, radius m,
 # nsample, MLP widths); None: group every point. Then the fully connected widths.
 LEVELS = [(128, 0.02, 64, [64, 64, 128]), (32, 0.04, 128, [128, 128, 256]), (None, 0.0, 0, [256, 256, 512])]
 FC = [1024, 1024]
-
-
-def load_safetensors(path):
-    """Reads a safetensors file without the safetensors package (8-byte header size, JSON, data)."""
-    raw = Path(path).read_bytes()
-    (n,) = struct.unpack("<Q", raw[:8])
-    header = json.loads(raw[8 : 8 + n])
-    data = raw[8 + n :]
-    out = {}
-    for name, meta in header.items():
-        if name == "__metadata__":
-            continue
-        a, b = meta["data_offsets"]
-        out[name] = torch.frombuffer(bytearray(data[a:b]), dtype=DTYPES[meta["dtype"]]).reshape(meta["shape"]).clone()
-    return out
 
 
 def farthest_point_sample(xyz, m):

@@ -13,33 +13,17 @@ aggregation implementations. Times the forward pass on `bench` in both stacks.
 Exits 1 when any max abs difference is 1e-4 or more.
 """
 import json
-import struct
 import sys
 import time
 from pathlib import Path
 
 import torch
 from torch import nn
+
+from torch_safetensors import load_safetensors
 from torch_geometric.nn import GENConv, global_mean_pool
 
 TOL = 1e-4
-DTYPES = {"F32": torch.float32, "F64": torch.float64, "I64": torch.int64, "U32": torch.int32, "U8": torch.uint8}
-
-
-def load_safetensors(path):
-    """Reads a safetensors file without the safetensors package (8-byte header size, JSON, data)."""
-    raw = Path(path).read_bytes()
-    (n,) = struct.unpack("<Q", raw[:8])
-    header = json.loads(raw[8 : 8 + n])
-    data = raw[8 + n :]
-    out = {}
-    for name, meta in header.items():
-        if name == "__metadata__":
-            continue
-        a, b = meta["data_offsets"]
-        t = torch.frombuffer(bytearray(data[a:b]), dtype=DTYPES[meta["dtype"]]).reshape(meta["shape"])
-        out[name] = t.clone()
-    return out
 
 
 class Mlp(nn.Module):
