@@ -144,6 +144,27 @@ fn bad_input_names_what_to_fix() {
     assert!(planners.contains("random") && planners.contains("oracle"));
     let e = err(bin().args(["train", "gsp", "--hard-negatives", "2", "--out", "/tmp/x"]).output().unwrap());
     assert!(e.contains("--hard-negatives") && e.contains("6gn-evaluator"), "{e}");
+    let out = temp_dir("bad-parity");
+    let e = err(bin().args(["nn-parity-dump", "--graspnet-batch", "0", "--out"]).arg(&out).output().unwrap());
+    assert!(e.contains("--graspnet-batch"), "{e}");
+    assert!(!out.exists(), "a refused dump writes nothing");
+}
+
+/// `nn-parity-dump` writes what benchmarks/torch_parity.py and torch_graspnet.py read, the
+/// 6gn timings as positive medians.
+#[test]
+fn nn_parity_dump_writes_both_scripts_files() {
+    let out = temp_dir("parity");
+    ok(bin().args(["nn-parity-dump", "--graspnet-batch", "2", "--graspnet-reps", "1", "--out"]).arg(&out).output().unwrap());
+    for f in ["g2n2.safetensors", "bench.safetensors", "timing.json", "6gn-evaluator.safetensors", "6gn-evaluator.safetensors.json", "6gn-sampler.safetensors", "graspnet.safetensors"] {
+        assert!(out.join(f).exists(), "{f} missing");
+    }
+    let t: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(out.join("graspnet-timing.json")).unwrap()).unwrap();
+    assert_eq!(t["batch"], 2);
+    for k in ["candle_evaluator_forward_ms", "candle_evaluator_refine_step_ms", "candle_decoder_forward_ms"] {
+        assert!(t[k].as_f64().is_some_and(|v| v > 0.0), "{k}: {}", t[k]);
+    }
+    let _ = std::fs::remove_dir_all(out);
 }
 
 /// `evaluate-6gn` with the committed 6gn weights on a tiny collection: the held-out clouds'
