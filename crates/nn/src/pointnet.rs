@@ -143,7 +143,7 @@ fn group_indices(xyz: &[Vec<[f32; 3]>], cfg: &SaConfig, n: usize) -> Groups {
         let cxyz: Vec<[f32; 3]> = c.iter().map(|&i| pts[i]).collect();
         let base = (b * n) as u32;
         for (g, &centre) in ball_query_distinct(pts, &cxyz, cfg.radius, cfg.nsample).into_iter().zip(&c) {
-            out.member_groups.extend(std::iter::repeat(out.centres.len() as u32).take(g.len()));
+            out.member_groups.extend(std::iter::repeat_n(out.centres.len() as u32, g.len()));
             out.centres.push(base + centre as u32);
             out.members.extend(g.into_iter().map(|i| base + i as u32));
             out.offsets.push(out.members.len());
