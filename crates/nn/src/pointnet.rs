@@ -123,7 +123,7 @@ struct SetAbstraction {
     mlp: SharedMlp,
 }
 
-/// Gather indices of one level for a batch, into the flattened `[B*N]` rows: the centres
+/// The gather indices of one level for a batch, into the flattened `[B*N]` rows: the centres
 /// `[B*M]`; each group's distinct members one after another (the ball query without its
 /// padding, which repeats the first member and so changes no maximum: on a one-view cloud
 /// three quarters of a level-2 group is padding); for each member row, its group (`0..B*M`);
@@ -135,6 +135,7 @@ struct Groups {
     offsets: Vec<usize>,
 }
 
+/// The [`Groups`] of one level for clouds `xyz` of `n` points each.
 fn group_indices(xyz: &[Vec<[f32; 3]>], cfg: &SaConfig, n: usize) -> Groups {
     let mut out = Groups { centres: Vec::new(), members: Vec::new(), member_groups: Vec::new(), offsets: vec![0] };
     for (b, pts) in xyz.iter().enumerate() {
