@@ -2,7 +2,10 @@
 //! runs per candidate and per refinement step, with a backward pass for refinement) and one
 //! AdamW training step of the evaluator and of the sampler, in samples/s, beside the machine's
 //! matrix-multiply rate measured in the same run on a product of the first level's shape. The
-//! ratio says how far each path is from what the FLOPs allow.
+//! ratio says how far each path is from what the FLOPs allow. The FLOPs are PointNet++'s
+//! nominal count, every group full: since 303da11 the network skips the groups' padding, so
+//! on clouds whose groups are short of `nsample` the rates are nominal (a ratio above 1 is
+//! skipped work). The clouds here fill a 6 cm cube, denser than a one-view surface cloud.
 //!
 //! `cargo bench --bench graspnet_speed [-- BATCH STEPS]` (defaults 8 and 3).
 use candle_core::{DType, Device, Tensor};
