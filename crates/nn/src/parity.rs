@@ -54,14 +54,19 @@ pub fn dump(out: &Path, seed: u64) -> anyhow::Result<()> {
 
 /// Median wall time in ms of `reps` forward passes (after one warm-up).
 pub fn median_ms(net: &dyn GraphScorer, b: &GraphBatch, reps: usize) -> candle_core::Result<f64> {
-    net.logits(b)?;
+    median_ms_of(reps, || net.logits(b).map(drop))
+}
+
+/// Median wall time in ms of `reps` calls of `f` (after one warm-up call).
+pub fn median_ms_of(reps: usize, f: impl Fn() -> candle_core::Result<()>) -> candle_core::Result<f64> {
+    f()?;
     let mut v: Vec<f64> = (0..reps)
         .map(|_| {
             let t = Instant::now();
-            net.logits(b).map(|_| t.elapsed().as_secs_f64() * 1e3)
+            f().map(|_| t.elapsed().as_secs_f64() * 1e3)
         })
         .collect::<candle_core::Result<_>>()?;
-    v.sort_by(|a, b| a.partial_cmp(b).unwrap());
+    v.sort_by(|a, b| a.total_cmp(b));
     Ok(v[v.len() / 2])
 }
 
@@ -157,23 +162,12 @@ pub fn dump_graspnet(out: &Path, seed: u64, batch: usize, reps: usize) -> anyhow
     let map: std::collections::HashMap<String, Tensor> = tensors.into_iter().map(|(k, v)| (k.to_string(), v)).collect();
     let path = out.join("graspnet.safetensors");
     candle_core::safetensors::save(&map, &path).with_context(|| format!("writing {}", path.display()))?;
-    let median = |f: &dyn Fn() -> candle_core::Result<()>| -> candle_core::Result<f64> {
-        f()?;
-        let mut v = (0..reps)
-            .map(|_| {
-                let s = Instant::now();
-                f().map(|_| s.elapsed().as_secs_f64() * 1e3)
-            })
-            .collect::<candle_core::Result<Vec<f64>>>()?;
-        v.sort_by(|a, b| a.total_cmp(b));
-        Ok(v[v.len() / 2])
-    };
     let mut timing = serde_json::Map::new();
     timing.insert("batch".into(), batch.into());
     timing.insert("reps".into(), reps.into());
-    timing.insert("candle_evaluator_forward_ms".into(), median(&|| ev.logits(&xyz, &r, &t).map(drop))?.into());
-    timing.insert("candle_evaluator_refine_step_ms".into(), median(&|| refine_step().map(drop))?.into());
-    timing.insert("candle_decoder_forward_ms".into(), median(&|| vae.decode(&xyz, &z).map(drop))?.into());
+    timing.insert("candle_evaluator_forward_ms".into(), median_ms_of(reps, || ev.logits(&xyz, &r, &t).map(drop))?.into());
+    timing.insert("candle_evaluator_refine_step_ms".into(), median_ms_of(reps, || refine_step().map(drop))?.into());
+    timing.insert("candle_decoder_forward_ms".into(), median_ms_of(reps, || vae.decode(&xyz, &z).map(drop))?.into());
     timing.insert("rayon_threads".into(), rayon::current_num_threads().into());
     std::fs::write(out.join("graspnet-timing.json"), serde_json::to_string_pretty(&timing)?)?;
     Ok(())
