@@ -20,6 +20,7 @@ use crate::dataset::arrangement::World;
 use crate::nn::graspnet::{standard_normal, GraspArrays, GraspEvaluator, GraspVae, RefineConfig};
 use crate::nn::{checkpoint, NetKind};
 use crate::objects::ObjectKind;
+use crate::report::stats::median;
 use anyhow::{bail, Context, Result};
 use candle_core::Device;
 use std::fmt::Write as _;
@@ -186,20 +187,6 @@ fn mean_pair_angle_deg(g: &[GraspArrays]) -> Option<f64> {
     (!angles.is_empty()).then(|| mean(&angles))
 }
 
-/// Median of `v` (NaN when empty).
-fn median(v: &mut [f64]) -> f64 {
-    if v.is_empty() {
-        return f64::NAN;
-    }
-    v.sort_by(f64::total_cmp);
-    let n = v.len();
-    if n % 2 == 1 {
-        v[n / 2]
-    } else {
-        (v[n / 2 - 1] + v[n / 2]) / 2.0
-    }
-}
-
 /// Runs the evaluation; writes nothing.
 pub fn run(req: &SixDofEvalRequest<'_>) -> Result<SixDofEval> {
     let dev = Device::Cpu;
@@ -316,8 +303,8 @@ pub fn run(req: &SixDofEvalRequest<'_>) -> Result<SixDofEval> {
     for k in &mut out.posterior_kl {
         *k /= out.positives.max(1) as f64;
     }
-    out.median_nearest_m = median(&mut nearest_m);
-    out.median_nearest_deg = median(&mut nearest_deg);
+    out.median_nearest_m = median(nearest_m).unwrap_or(f64::NAN);
+    out.median_nearest_deg = median(nearest_deg).unwrap_or(f64::NAN);
     (out.mean_spread_m, out.success_spread_m) = (mean(&spread_m), mean(&win_spread_m));
     (out.rotation_spread_deg, out.success_rotation_spread_deg) = (mean(&spread_deg), mean(&win_spread_deg));
     if out.refined > 0 {

@@ -1,5 +1,6 @@
 //! Statistics for success tables: binomial confidence intervals for one (method, scenario)
-//! cell and the exact McNemar test for two methods run on the same seeded trials.
+//! cell and the exact McNemar test for two methods run on the same seeded trials (and the
+//! median the studies summarise with).
 //!
 //! Everything here is written from the formulas, without a statistics crate:
 //! - the normal quantile is Acklam's rational approximation followed by one Halley step
@@ -7,6 +8,17 @@
 //! - binomial probabilities are summed in log space, so counts in the millions neither
 //!   overflow nor underflow.
 use super::ReportError;
+
+/// The median of `v` (the mean of the two middle values when their number is even), or None
+/// when it is empty.
+pub fn median(mut v: Vec<f64>) -> Option<f64> {
+    if v.is_empty() {
+        return None;
+    }
+    v.sort_by(f64::total_cmp);
+    let n = v.len();
+    Some(if n % 2 == 1 { v[n / 2] } else { 0.5 * (v[n / 2 - 1] + v[n / 2]) })
+}
 
 /// Quantile of the standard normal distribution (inverse CDF): the `x` with `Phi(x) = p`.
 ///
@@ -298,6 +310,13 @@ pub fn paired_counts(a: &[bool], b: &[bool]) -> Result<(u64, u64, u64, u64), Rep
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn median_of_odd_even_and_empty() {
+        assert_eq!(median(vec![3.0, 1.0, 2.0]), Some(2.0));
+        assert_eq!(median(vec![4.0, 1.0, 2.0, 3.0]), Some(2.5));
+        assert_eq!(median(vec![]), None);
+    }
 
     fn close(actual: f64, expected: f64, tol: f64) -> bool {
         (actual - expected).abs() <= tol

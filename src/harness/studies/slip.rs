@@ -12,6 +12,7 @@ use super::super::results::recorded::RecordedRun;
 use crate::harness::running::records::TrialRecord;
 use crate::harness::running::trial::execute_recorded;
 use crate::outcome::Outcome;
+use crate::report::stats::median;
 use crate::sim::execute::Phase;
 use crate::sim::grip::{self, PadContact};
 use crate::sim::rehearsal::Rehearsal;
@@ -341,16 +342,6 @@ fn pad_span() -> String {
     format!("z {:.0} to {:.0} mm", z0 * 1e3, z1 * 1e3)
 }
 
-/// The median of some values (None when there are none).
-fn median(mut v: Vec<f64>) -> Option<f64> {
-    if v.is_empty() {
-        return None;
-    }
-    v.sort_by(f64::total_cmp);
-    let n = v.len();
-    Some(if n % 2 == 1 { v[n / 2] } else { 0.5 * (v[n / 2 - 1] + v[n / 2]) })
-}
-
 /// summary.md: per target kind and replayed outcome, the medians of the grip's measures.
 pub fn summary_md(rows: &[GripRow]) -> String {
     let mut groups: BTreeMap<(String, String), Vec<&GripRow>> = BTreeMap::new();
@@ -400,13 +391,6 @@ pub fn parse_outcomes(text: &str) -> Result<Vec<Outcome>> {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn median_of_odd_even_and_empty() {
-        assert_eq!(median(vec![3.0, 1.0, 2.0]), Some(2.0));
-        assert_eq!(median(vec![4.0, 1.0, 2.0, 3.0]), Some(2.5));
-        assert_eq!(median(vec![]), None);
-    }
 
     #[test]
     fn friction_needed_is_weight_over_squeeze_and_needs_both_pads() {
