@@ -4,6 +4,11 @@ clutterbench process, sampled each time a trial row lands, from the first trial 
 
     python3 benchmarks/memory.py [--bin BIN] [--trials N] [--suite-trials M] [--out DIR]
 
+After each sample the process's peak is reset (`5` into /proc/PID/clear_refs), so each
+sample also gives that trial's own peak; the peak after trial k is the largest own peak so
+far (the first one includes start-up). A peak that grows while the resident set between
+trials stays flat is the largest trial so far, not a leak.
+
 Two measurements, each one process with one worker (--jobs 1, so rows land in trial order):
   run:   `run --planner g2n2 --scenario block-dense --trials N` (default 101), dev split seed 2;
   suite: benchmarks/suites/memory.toml (every learned planner on the densest scenarios).
@@ -32,6 +37,16 @@ def status_kib(pid, field):
     except FileNotFoundError:
         return None
     return None
+
+
+def reset_peak(pid):
+    """Resets the process's VmHWM to its current resident set; False where not allowed."""
+    try:
+        with open(f"/proc/{pid}/clear_refs", "w") as f:
+            f.write("5")
+        return True
+    except OSError:
+        return False
 
 
 def rows_by_folder(folder):
@@ -70,9 +85,13 @@ def watch(name, cmd, out_dir, total):
             if hwm is not None:
                 grown = [k for k in by_folder if by_folder[k] > last_counts.get(k, 0)]
                 cell = grown[0] if grown else ""
-                samples.append((name, n, round(time.time() - t0, 1), hwm / 1024, None if rss is None else rss / 1024, cell, by_folder.get(cell, 0)))
+                own = hwm / 1024
+                peak = max(own, samples[-1][3] if samples and samples[-1][0] == name else 0.0)
+                samples.append((name, n, round(time.time() - t0, 1), peak, None if rss is None else rss / 1024, cell, by_folder.get(cell, 0), own))
+                if not done and not reset_peak(proc.pid):
+                    sys.exit(f"{name}: cannot reset the peak through /proc/{proc.pid}/clear_refs (needs Linux and the same user)")
                 now = "exited" if rss is None else f"now {rss / 1024:.0f} MiB"
-                print(f"{name}: trial {n}/{total}: peak {hwm / 1024:.0f} MiB, {now}", flush=True)
+                print(f"{name}: trial {n}/{total}: peak {peak:.0f} MiB, this trial's {own:.0f}, {now}", flush=True)
             seen = n
             last_counts = dict(by_folder)
         if done:
@@ -105,9 +124,9 @@ def main():
     out.mkdir(parents=True, exist_ok=True)
     with open(out / "memory.csv", "w", newline="") as f:
         w = csv.writer(f)
-        w.writerow(["what", "cell", "cell_trials_done", "trials_done", "seconds", "peak_rss_mib", "rss_mib"])
+        w.writerow(["what", "cell", "cell_trials_done", "trials_done", "seconds", "peak_rss_mib", "trial_peak_mib", "rss_mib"])
         for s in samples:
-            w.writerow([s[0], s[5], s[6], s[1], s[2], f"{s[3]:.1f}", "" if s[4] is None else f"{s[4]:.1f}"])
+            w.writerow([s[0], s[5], s[6], s[1], s[2], f"{s[3]:.1f}", f"{s[7]:.1f}", "" if s[4] is None else f"{s[4]:.1f}"])
     lines = [
         "# Memory over a run and a suite (benchmarks/memory.py)",
         "",
@@ -117,14 +136,23 @@ def main():
         "the end within 10% of its largest cell's peak after that cell's first trial (cells do",
         "not add up).",
         "",
-        "| what | trials | peak after trial 1 (MiB) | after trial 10 | after the last | last / first |",
-        "|---|---:|---:|---:|---:|---:|",
+        "Beside it, each trial's own peak (the process's peak since the previous row; a cell's",
+        "first trial in a suite also holds that planner's loading) and the resident set between",
+        "trials (the last trial's is not taken: the process has exited), first and last.",
+        "",
+        "| what | trials | peak after trial 1 (MiB) | after trial 10 | after the last | last / first | own peak: trial 1, median, largest (trial) | between trials: first, last |",
+        "|---|---:|---:|---:|---:|---:|---|---|",
     ]
 
     def row(label, s):
         f, l = s[0], s[-1]
         tenth = f"{s[9][3]:.0f}" if len(s) >= 10 else "–"
-        return f"| {label} | {len(s)} | {f[3]:.0f} | {tenth} | {l[3]:.0f} | {l[3] / f[3]:.3f} |"
+        owns = sorted(x[7] for x in s)
+        med = owns[len(owns) // 2] if len(owns) % 2 else 0.5 * (owns[len(owns) // 2 - 1] + owns[len(owns) // 2])
+        big = max(range(len(s)), key=lambda i: s[i][7])
+        rss = [x[4] for x in s if x[4] is not None]
+        between = f"{rss[0]:.0f}, {rss[-1]:.0f}" if rss else "–"
+        return f"| {label} | {len(s)} | {f[3]:.0f} | {tenth} | {l[3]:.0f} | {l[3] / f[3]:.3f} | {f[7]:.0f}, {med:.0f}, {s[big][7]:.0f} ({big + 1}) | {between} |"
 
     run = [x for x in samples if x[0] == "run"]
     if run:
@@ -137,7 +165,7 @@ def main():
             cs = [x for x in suite if x[5] == c]
             firsts.append(cs[0][3])
             lines.append(row(f"suite cell {c}", cs))
-        lines.append(f"| suite, whole | {len(suite)} | largest cell after its first trial: {max(firsts):.0f} | | {suite[-1][3]:.0f} | {suite[-1][3] / max(firsts):.3f} |")
+        lines.append(f"| suite, whole | {len(suite)} | largest cell after its first trial: {max(firsts):.0f} | | {suite[-1][3]:.0f} | {suite[-1][3] / max(firsts):.3f} | | |")
     lines += ["", f"run: `run --planner g2n2 --scenario block-dense --trials {a.trials} --seed 2 --jobs 1` (dev split); suite: benchmarks/suites/memory.toml, `--jobs 1`."]
     (out / "memory.md").write_text("\n".join(lines) + "\n")
     print("\n".join(lines))
