@@ -21,7 +21,13 @@ import torch
 from torch import nn
 
 from torch_safetensors import load_safetensors
-from torch_geometric.nn import GENConv, global_mean_pool
+
+# PyG 2.8.1 scripts a dataclass with torch.jit.script when it is imported, and torch 2.16 no
+# longer has torch.jit.script. Eager forward passes (all this script runs) never use the
+# scripted class, so where it is missing an identity stands in for it.
+if not hasattr(torch.jit, "script"):
+    torch.jit.script = lambda obj, *args, **kwargs: obj
+from torch_geometric.nn import GENConv, global_mean_pool  # noqa: E402
 
 TOL = 1e-4
 
@@ -85,6 +91,10 @@ def main():
     weights = {k.replace(".mlp.lins.0.", ".mlp.0.").replace(".mlp.lins.1.", ".mlp.3."): v for k, v in weights.items()}
     model.load_state_dict(weights, strict=True)
     model.eval()
+    timing = json.loads((folder / "timing.json").read_text())
+    # Both stacks on as many threads as candle had (dumps from before it was recorded: torch's).
+    if "rayon_threads" in timing:
+        torch.set_num_threads(timing["rayon_threads"])
     print(f"torch {torch.__version__}, threads {torch.get_num_threads()}")
     print(f"parameters: {sum(p.numel() for p in model.parameters())}")
     worst = 0.0
@@ -114,7 +124,6 @@ def main():
                     ts.append((time.perf_counter() - t) * 1e3)
             ts.sort()
             torch_ms = ts[len(ts) // 2]
-    timing = json.loads((folder / "timing.json").read_text())
     print(f"forward, 100 graphs x 6 nodes (median of 20): torch+PyG {torch_ms:.1f} ms, "
           f"candle index {timing['candle_index_ms']:.1f} ms, candle dense {timing['candle_dense_ms']:.1f} ms")
     print(f"time ratio candle(index)/torch = {timing['candle_index_ms'] / torch_ms:.2f}, "
