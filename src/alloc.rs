@@ -13,17 +13,22 @@ static GLOBAL: mimalloc::MiMalloc = mimalloc::MiMalloc;
 /// the sys crate builds, which leaves it unnamed; a test reads its default back).
 const MI_OPTION_PURGE_DELAY: libmimalloc_sys::mi_option_t = 15;
 
+/// How long mimalloc keeps freed memory before giving it back, in ms: an hour, longer than any
+/// unit of work (a trial, an arrangement), so within one nothing is given back, and
+/// [`release_freed_memory`] gives it back between them. (mimalloc's default, a second, had a
+/// training step's big buffers come back from the kernel freshly zeroed: a tenth of the CPU
+/// time in page faults. Never giving back, -1, also marks nothing for a later release, so the
+/// resident set only grew: a 101-trial g2n2 run's peak rose from 269 to 312 MiB at trial 51
+/// and stayed there.)
+const KEEP_FREED_MS: std::ffi::c_long = 3_600_000;
+
 /// What is still allocated through glibc's malloc (MuJoCo's C code) keeps its freed memory in
 /// the process: big blocks come from the heap, and its top is not trimmed. (Before mimalloc
 /// this was for candle's buffers: every op page-faulted and zeroed its memory again, ~15% of a
-/// G2N2 training step.) Only glibc; elsewhere a no-op.
-///
-/// mimalloc gives freed memory back a second after it was freed; a training step's big buffers
-/// then came back from the kernel freshly zeroed (a tenth of the CPU time in page faults), so
-/// it never gives memory back. A process's resident set is then its peak.
+/// G2N2 training step.) The glibc part only on glibc; elsewhere a no-op.
 pub fn keep_freed_memory() {
     // SAFETY: sets one of mimalloc's tuning options (any thread, any time).
-    unsafe { libmimalloc_sys::mi_option_set(MI_OPTION_PURGE_DELAY, -1) };
+    unsafe { libmimalloc_sys::mi_option_set(MI_OPTION_PURGE_DELAY, KEEP_FREED_MS) };
     #[cfg(all(target_os = "linux", target_env = "gnu"))]
     // SAFETY: mallopt only changes malloc's tuning parameters; called before other threads
     // start allocating.
@@ -33,6 +38,21 @@ pub fn keep_freed_memory() {
         libc::mallopt(libc::M_MMAP_MAX, 0);
         libc::mallopt(libc::M_TRIM_THRESHOLD, 1 << 30);
         libc::mallopt(libc::M_TOP_PAD, 256 << 20);
+    }
+}
+
+/// Gives the memory freed so far back to the system: the calling thread's mimalloc pages that
+/// hold nothing, every arena's free memory, and glibc's free heap memory. Called by a worker
+/// between units of work (after a trial, after an arrangement), so a long run's resident set
+/// between them is what is still in use, not the largest unit so far; the next unit faults its
+/// memory in once (a fraction of a percent of a trial).
+pub fn release_freed_memory() {
+    // SAFETY: mi_collect only frees what no one holds (any thread, any time).
+    unsafe { libmimalloc_sys::mi_collect(true) };
+    #[cfg(all(target_os = "linux", target_env = "gnu"))]
+    // SAFETY: malloc_trim only returns free memory; glibc locks its arenas itself.
+    unsafe {
+        libc::malloc_trim(0);
     }
 }
 
@@ -46,7 +66,7 @@ mod tests {
         unsafe {
             assert_eq!(libmimalloc_sys::mi_option_get(MI_OPTION_PURGE_DELAY), 1000, "not mimalloc v3's purge_delay (default 1000 ms)");
             keep_freed_memory();
-            assert_eq!(libmimalloc_sys::mi_option_get(MI_OPTION_PURGE_DELAY), -1);
+            assert_eq!(libmimalloc_sys::mi_option_get(MI_OPTION_PURGE_DELAY), KEEP_FREED_MS);
         }
     }
 }

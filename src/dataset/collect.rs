@@ -261,6 +261,7 @@ pub fn run(req: &CollectRequest<'_>) -> Result<CollectSummary> {
     pool.install(|| {
         todo.par_iter().with_max_len(1).try_for_each(|&a| -> Result<()> {
             let (arr, cands, t) = collect_arrangement(&req.config, &req.world, req.blocks, a, req.completion, req.on_collected)?;
+            crate::alloc::release_freed_memory();
             times.lock().map_err(|_| anyhow!("a worker panicked"))?.merge(&t);
             let (n, pos) = (cands.len() as u64, cands.iter().filter(|c| c.label == 1).count() as u64);
             sink.lock().map_err(|_| anyhow!("a worker panicked"))?.append(arr, cands)?;

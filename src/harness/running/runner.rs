@@ -218,6 +218,7 @@ pub fn run(req: &RunRequest<'_>) -> Result<SummaryRow> {
     pool.install(|| {
         todo.par_iter().with_max_len(1).try_for_each(|&i| -> Result<()> {
             let (rec, error) = trial_row(&ctx, i)?;
+            crate::alloc::release_freed_memory();
             let mut s = sink.lock().map_err(|_| anyhow!("a worker panicked"))?;
             // The message before the row: a crash between the two repeats a line, never loses one.
             if let Some(message) = error {
