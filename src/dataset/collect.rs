@@ -403,7 +403,16 @@ mod tests {
             let b = std::fs::read_to_string(tmp.join("parts").join(f)).unwrap();
             assert_eq!(a, b, "{f}: resumed collection differs from the uninterrupted one");
         }
-        let (_, arrangements, candidates) = super::super::store::read(&tmp.join("whole")).unwrap();
+        // The manifest names the code that collected; a resume by other code that collects
+        // nothing adds none.
+        let (m, arrangements, candidates) = super::super::store::read(&tmp.join("whole")).unwrap();
+        assert_eq!(m.commits.len(), 1, "{:?}", m.commits);
+        assert!(arrangements.iter().all(|a| a.commit.as_ref() == Some(&m.commits[0])));
+        let mpath = tmp.join("whole/manifest.json");
+        let other_code = std::fs::read_to_string(&mpath).unwrap().replace(&format!("\"{}\"", m.commits[0]), "\"0000000\"");
+        std::fs::write(&mpath, &other_code).unwrap();
+        assert_eq!(run(&req(3, 1, "whole")).unwrap().new_candidates, 0);
+        assert_eq!(std::fs::read_to_string(&mpath).unwrap(), other_code, "a resume that collected nothing changed the manifest");
         assert!(candidates.iter().all(|c| c.arrangement < 3 && c.label == (c.outcome == Outcome::Success) as u8));
         for a in &arrangements {
             verify_rebuild(&config, &world, &blocks, a).unwrap();

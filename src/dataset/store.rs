@@ -52,6 +52,9 @@ pub struct Dataset {
     arr_file: std::fs::File,
     /// This code's commit, recorded on every arrangement appended.
     code: String,
+    /// The manifest as written; this code's commit joins its `commits` with the first
+    /// arrangement it appends (a resume that collects nothing adds no commit).
+    manifest: DatasetManifest,
 }
 
 /// Reads a file of lines, dropping a last line cut short by a crash (no final newline).
@@ -113,7 +116,7 @@ impl Dataset {
             collect: collect.clone(),
             world: serde_json::to_value(world)?,
             version: env!("CARGO_PKG_VERSION").to_string(),
-            commits: vec![this_code.clone()],
+            commits: Vec::new(),
             object_files: crate::provenance::object_files_sha256(blocks)?,
         };
         let mpath = dir.join("manifest.json");
@@ -128,9 +131,6 @@ impl Dataset {
                 bail!("{} holds a dataset collected with other settings ({}); use the same flags to resume, or another --out", dir.display(), diffs.join("; "));
             }
             want.commits = have.commits;
-            if !want.commits.contains(&this_code) {
-                want.commits.push(this_code.clone());
-            }
         }
         crate::report::write_atomic(&mpath, (serde_json::to_string_pretty(&want)? + "\n").as_bytes())?;
         // Drop unfinished tails, then candidates of arrangements that never finished.
@@ -153,7 +153,7 @@ impl Dataset {
         let file = std::fs::OpenOptions::new().create(true).append(true).open(&cpath).with_context(|| format!("opening {}", cpath.display()))?;
         let cand_writer = csv::WriterBuilder::new().has_headers(fresh).from_writer(file);
         let arr_file = std::fs::OpenOptions::new().create(true).append(true).open(&apath).with_context(|| format!("opening {}", apath.display()))?;
-        Ok(Dataset { dir: dir.to_path_buf(), arrangements, candidates, cand_writer, arr_file, code: this_code })
+        Ok(Dataset { dir: dir.to_path_buf(), arrangements, candidates, cand_writer, arr_file, code: this_code, manifest: want })
     }
 
     /// The folder.
@@ -169,6 +169,10 @@ impl Dataset {
     /// Appends one finished arrangement: its candidates first, then its line.
     pub fn append(&mut self, mut arrangement: ArrangementRecord, candidates: Vec<CandidateRecord>) -> Result<()> {
         arrangement.commit.get_or_insert_with(|| self.code.clone());
+        if !self.manifest.commits.contains(&self.code) {
+            self.manifest.commits.push(self.code.clone());
+            crate::report::write_atomic(&self.dir.join("manifest.json"), (serde_json::to_string_pretty(&self.manifest)? + "\n").as_bytes())?;
+        }
         for c in &candidates {
             self.cand_writer.serialize(c)?;
         }
