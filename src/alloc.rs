@@ -26,9 +26,20 @@ const KEEP_FREED_MS: std::ffi::c_long = 3_600_000;
 /// the process: big blocks come from the heap, and its top is not trimmed. (Before mimalloc
 /// this was for candle's buffers: every op page-faulted and zeroed its memory again, ~15% of a
 /// G2N2 training step.) The glibc part only on glibc; elsewhere a no-op.
+///
+/// Transparent huge pages are turned off for the process: mimalloc asks for them on its
+/// arenas, and on this project's (virtual) machines each 2 MiB page's first touch cost more
+/// kernel time than 512 small ones (a 100-arrangement g2n2 training epoch: 1.83 s of kernel
+/// time with them, 0.39 s without, the same user time and weights).
 pub fn keep_freed_memory() {
     // SAFETY: sets one of mimalloc's tuning options (any thread, any time).
     unsafe { libmimalloc_sys::mi_option_set(MI_OPTION_PURGE_DELAY, KEEP_FREED_MS) };
+    #[cfg(target_os = "linux")]
+    // SAFETY: prctl with PR_SET_THP_DISABLE only sets a flag of this process; on a kernel
+    // without it the call fails and nothing changes.
+    unsafe {
+        libc::prctl(libc::PR_SET_THP_DISABLE, 1, 0, 0, 0);
+    }
     #[cfg(all(target_os = "linux", target_env = "gnu"))]
     // SAFETY: mallopt only changes malloc's tuning parameters; called before other threads
     // start allocating.
@@ -67,6 +78,8 @@ mod tests {
             assert_eq!(libmimalloc_sys::mi_option_get(MI_OPTION_PURGE_DELAY), 1000, "not mimalloc v3's purge_delay (default 1000 ms)");
             keep_freed_memory();
             assert_eq!(libmimalloc_sys::mi_option_get(MI_OPTION_PURGE_DELAY), KEEP_FREED_MS);
+            #[cfg(target_os = "linux")]
+            assert_eq!(libc::prctl(libc::PR_GET_THP_DISABLE, 0, 0, 0, 0), 1, "transparent huge pages still allowed");
         }
     }
 }
