@@ -159,6 +159,22 @@ struct State {
     curve: Vec<CurveRow>,
     untrained: Option<MetricsRecord>,
     stopped: bool,
+    /// The files carry their epoch (`weights-e3.safetensors`): state.json, written last and
+    /// atomically, is what says which epoch the checkpoint holds, so a kill while the files of
+    /// the next epoch are being written leaves the last one whole. Checkpoints written before
+    /// this have untagged files and resume from those.
+    #[serde(default)]
+    tagged: bool,
+}
+
+impl State {
+    fn file(&self, what: &str, epoch: usize) -> String {
+        if self.tagged {
+            format!("{what}-e{epoch}.safetensors")
+        } else {
+            format!("{what}.safetensors")
+        }
+    }
 }
 
 #[derive(Clone, Copy, Serialize, Deserialize)]
@@ -307,14 +323,14 @@ pub fn fit(task: &dyn Task, varmap: &VarMap, cfg: &FitConfig, ckpt: &Checkpoint,
         if (FitConfig { epochs: cfg.epochs, ..s.config.clone() }) != *cfg {
             bail!("{} holds a training with other settings; delete {} to start again, or pass the same flags", ckpt.dir.display(), ckpt.dir.display());
         }
-        crate::nn::checkpoint::load_into(varmap, &ckpt.path("weights.safetensors"), &candle_core::Device::Cpu)?;
-        adam.load(&ckpt.path("adam.safetensors"), s.adam_steps)?;
+        crate::nn::checkpoint::load_into(varmap, &ckpt.path(&s.file("weights", s.epochs_done)), &candle_core::Device::Cpu)?;
+        adam.load(&ckpt.path(&s.file("adam", s.epochs_done)), s.adam_steps)?;
         s
     } else {
         let (_, m) = validate(task, &val, cfg.batch_size)?;
-        State { config: cfg.clone(), epochs_done: 0, adam_steps: 0, best_epoch: 0, best_value: f64::NEG_INFINITY, curve: Vec::new(), untrained: m.map(Into::into), stopped: false }
+        State { config: cfg.clone(), epochs_done: 0, adam_steps: 0, best_epoch: 0, best_value: f64::NEG_INFINITY, curve: Vec::new(), untrained: m.map(Into::into), stopped: false, tagged: true }
     };
-    let mut best = if state.best_epoch > 0 { Some(load_snapshot(&ckpt.path("best.safetensors"))?) } else { None };
+    let mut best = if state.best_epoch > 0 { Some(load_snapshot(&ckpt.path(&state.file("best", state.best_epoch)))?) } else { None };
     state.config = cfg.clone();
     while !state.stopped && state.epochs_done < cfg.epochs {
         let epoch = state.epochs_done + 1;
@@ -344,20 +360,35 @@ pub fn fit(task: &dyn Task, varmap: &VarMap, cfg: &FitConfig, ckpt: &Checkpoint,
             Some(m) => cfg.select.value(&m),
             None => -val_loss,
         };
+        // This epoch's files under new names, then the state that points at them, then the
+        // files it no longer names.
+        let (last_best, last_tagged) = (state.best_epoch, state.tagged);
+        state.tagged = true;
         if value > state.best_value {
             state.best_value = value;
             state.best_epoch = epoch;
             let snap = snapshot(varmap)?;
-            candle_core::safetensors::save(&snap, ckpt.path("best.safetensors"))?;
+            candle_core::safetensors::save(&snap, ckpt.path(&state.file("best", epoch)))?;
             best = Some(snap);
+        } else if !last_tagged {
+            if let Some(snap) = &best {
+                candle_core::safetensors::save(snap, ckpt.path(&state.file("best", last_best)))?;
+            }
         }
         state.curve.push(row);
         state.epochs_done = epoch;
         state.adam_steps = adam.t;
         state.stopped = epoch - state.best_epoch >= cfg.patience;
-        varmap.save(ckpt.path("weights.safetensors"))?;
-        adam.save(&ckpt.path("adam.safetensors"))?;
+        varmap.save(ckpt.path(&state.file("weights", epoch)))?;
+        adam.save(&ckpt.path(&state.file("adam", epoch)))?;
         crate::report::write_atomic(&state_path, serde_json::to_string_pretty(&state)?.as_bytes())?;
+        let keep = [state.file("weights", epoch), state.file("adam", epoch), state.file("best", state.best_epoch), "state.json".to_string()];
+        for entry in std::fs::read_dir(&ckpt.dir).with_context(|| format!("reading {}", ckpt.dir.display()))? {
+            let name = entry?.file_name().to_string_lossy().into_owned();
+            if name.ends_with(".safetensors") && !keep.contains(&name) {
+                std::fs::remove_file(ckpt.path(&name)).with_context(|| format!("removing {}", ckpt.path(&name).display()))?;
+            }
+        }
     }
     if let Some(snap) = &best {
         restore(varmap, snap)?;

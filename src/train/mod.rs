@@ -470,7 +470,7 @@ mod tests {
         let tmp = tmp_scratch.path().join("cb_resume");
         let _ = std::fs::remove_dir_all(&tmp);
         let cfg = FitConfig { epochs: 3, batch_size: 8, patience: 10, val_fraction: 0.3, ..Default::default() };
-        let train = |epochs_first: Option<usize>, dir: &str| {
+        let train = |epochs_first: Option<usize>, dir: &str, torn: bool, legacy: bool| {
             let varmap = VarMap::new();
             let net = Fcn::new(crate::nn::init::SeededInit::var_builder(&varmap, 5, &Device::Cpu), &Default::default()).unwrap();
             let task = tasks::GraphTask { net: &net, graphs: &graphs, features: &features };
@@ -478,18 +478,37 @@ mod tests {
             if let Some(e) = epochs_first {
                 // The first run "is killed" after e epochs: its checkpoint stays.
                 fit::fit(&task, &varmap, &FitConfig { epochs: e, ..cfg.clone() }, &ckpt, |_| {}).unwrap();
+                if legacy {
+                    // A checkpoint of a build before the files carried their epoch.
+                    for what in ["weights", "adam", "best"] {
+                        std::fs::rename(ckpt.dir().join(format!("{what}-e{e}.safetensors")), ckpt.dir().join(format!("{what}.safetensors"))).unwrap();
+                    }
+                    let state = ckpt.dir().join("state.json");
+                    let mut v: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&state).unwrap()).unwrap();
+                    v.as_object_mut().unwrap().remove("tagged").unwrap();
+                    std::fs::write(&state, v.to_string()).unwrap();
+                }
+                if torn {
+                    // Killed again while writing the next epoch's files, before its state.
+                    std::fs::write(ckpt.dir().join(format!("weights-e{}.safetensors", e + 1)), b"torn").unwrap();
+                    std::fs::write(ckpt.dir().join(format!("adam-e{}.safetensors", e + 1)), b"torn").unwrap();
+                }
             }
             let r = fit::fit(&task, &varmap, &cfg, &ckpt, |_| {}).unwrap();
             let mut w: Vec<(String, Vec<f32>)> = varmap.data().lock().unwrap().iter().map(|(k, v)| (k.clone(), v.flatten_all().unwrap().to_vec1().unwrap())).collect();
             w.sort_by(|a, b| a.0.cmp(&b.0));
             (r.curve, w)
         };
-        let (curve_a, w_a) = train(None, "a");
-        let (curve_b, w_b) = train(Some(1), "b");
+        let (curve_a, w_a) = train(None, "a", false, false);
+        let (curve_b, w_b) = train(Some(1), "b", false, false);
+        let (curve_c, w_c) = train(Some(1), "c", true, false);
+        let (curve_d, w_d) = train(Some(1), "d", false, true);
         assert_eq!(curve_a.len(), 3);
         let losses = |c: &[fit::CurveRow]| c.iter().map(|r| (r.train_loss, r.val_loss)).collect::<Vec<_>>();
         assert_eq!(losses(&curve_a), losses(&curve_b), "same curve");
         assert_eq!(w_a, w_b, "same final weights");
+        assert_eq!((losses(&curve_a), &w_a), (losses(&curve_c), &w_c), "a kill while the next epoch's files were written changed the training");
+        assert_eq!((losses(&curve_a), &w_a), (losses(&curve_d), &w_d), "a checkpoint with untagged files resumed differently");
         let _ = std::fs::remove_dir_all(&tmp);
     }
 }
