@@ -57,6 +57,10 @@ pub struct RunArgs {
     save_candidates: bool,
     #[command(flatten)]
     reflex: ReflexArgs,
+    /// MuJoCo's sleeping in settling and in the trial's execution: objects at rest are not
+    /// simulated until touched (off: the published setting; recorded in run.json).
+    #[arg(long)]
+    sleep: bool,
 }
 
 pub(super) fn run(a: RunArgs) -> Result<()> {
@@ -73,8 +77,8 @@ pub(super) fn run(a: RunArgs) -> Result<()> {
         jobs: a.jobs,
         plan: PlanConfig { candidates_per_instance: a.candidates as usize },
         camera: a.camera.config(),
-        settle: SettleConfig::default(),
-        exec: crate::sim::execute::ExecConfig { reflex, ..Default::default() },
+        settle: SettleConfig { sleep: a.sleep, ..SettleConfig::default() },
+        exec: crate::sim::execute::ExecConfig { reflex, sleep: a.sleep, ..Default::default() },
         kinds: &kinds,
         objects_dir: a.objects.source().manifest_dir(a.scenario),
         force_resume: a.force_resume,

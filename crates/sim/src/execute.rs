@@ -56,6 +56,11 @@ pub struct ExecConfig {
     /// The collision reflex (on by default, as on the real robot).
     #[serde(default)]
     pub reflex: ReflexConfig,
+    /// MuJoCo's sleeping during the execution (objects at rest are not simulated until
+    /// something touches them). Off: the published setting; the speed issue's sleeping study
+    /// turns it on. Left out of records when off, so they read as before it existed.
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub sleep: bool,
 }
 
 impl Default for ExecConfig {
@@ -77,6 +82,7 @@ impl Default for ExecConfig {
             line_waypoints: 6,
             stop_when_hopeless: false,
             reflex: ReflexConfig::default(),
+            sleep: false,
         }
     }
 }
@@ -629,6 +635,17 @@ mod tests {
     use crate::scenario::Scenario;
     use crate::scene::{test_kinds, Scene, SettleConfig};
     use geometry::math::rotation_from_z_x;
+
+    #[test]
+    fn sleeping_is_left_out_of_records_while_off() {
+        // Records (run.json, dataset manifests) made before the switch existed stay the same.
+        let off = (serde_json::to_string(&ExecConfig::default()).unwrap(), serde_json::to_string(&SettleConfig::default()).unwrap());
+        assert!(!off.0.contains("sleep") && !off.1.contains("sleep"), "{off:?}");
+        let on: ExecConfig = serde_json::from_str(&serde_json::to_string(&ExecConfig { sleep: true, ..Default::default() }).unwrap()).unwrap();
+        assert!(on.sleep);
+        let old: SettleConfig = serde_json::from_str(&off.1).unwrap();
+        assert!(!old.sleep);
+    }
 
     fn top_down(p: Vector3<f64>, closing: Vector3<f64>) -> Pose {
         // Approach straight down; fingers close along `closing` (the TCP's y axis).

@@ -8,14 +8,14 @@
 //!
 //! [`Rehearsal::sleeping`] runs the attempts on a copy of the scene's model with MuJoCo's
 //! sleeping enabled: objects at rest are not simulated until something touches them. That
-//! is a shortcut for data collection only (trials never sleep); its labels are checked
+//! is a shortcut for data collection (trials sleep only when `ExecConfig::sleep` asks, for the
+//! sleeping study); its labels are checked
 //! against full execution before they are relied on (`clutterbench collect --verify-shortcut`).
 use super::execute::{self, ArmPlan, ExecConfig, Execution};
 use super::ik::ArmIk;
 use super::scene::Scene;
 use super::timers::MjTimes;
 use anyhow::Result;
-use mujoco_rs::mujoco_c::mjtEnableBit;
 use mujoco_rs::prelude::*;
 use std::sync::Arc;
 
@@ -30,17 +30,19 @@ pub struct Rehearsal<'s> {
 }
 
 impl<'s> Rehearsal<'s> {
-    /// Prepares attempts on `scene` with the execution settings `exec`.
+    /// Prepares attempts on `scene` with the execution settings `exec` (sleeping where
+    /// `exec.sleep` asks for it).
     pub fn new(scene: &'s Scene, exec: ExecConfig) -> Result<Rehearsal<'s>> {
+        if exec.sleep {
+            return Rehearsal::sleeping(scene, exec);
+        }
         Rehearsal::on_model(scene, scene.model.clone(), exec)
     }
 
     /// Like [`Rehearsal::new`], on a copy of the scene's model with MuJoCo's sleeping
     /// enabled (the flag must be set before MjData exists).
     pub fn sleeping(scene: &'s Scene, exec: ExecConfig) -> Result<Rehearsal<'s>> {
-        let mut model = MjModel::clone(&scene.model);
-        model.opt_mut().enableflags |= mjtEnableBit::mjENBL_SLEEP as i32;
-        Rehearsal::on_model(scene, Arc::new(model), exec)
+        Rehearsal::on_model(scene, Arc::new(super::scene::with_sleep(&scene.model)), exec)
     }
 
     fn on_model(scene: &'s Scene, model: Arc<MjModel>, exec: ExecConfig) -> Result<Rehearsal<'s>> {

@@ -46,11 +46,15 @@ pub struct SettleConfig {
     /// Drops of the whole pile after the first when it did not come to rest in `max_time`.
     #[serde(default)]
     pub max_rebuilds: usize,
+    /// Settle with MuJoCo's sleeping (objects at rest stop being simulated). Off: the
+    /// published setting; left out of records when off.
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub sleep: bool,
 }
 
 impl Default for SettleConfig {
     fn default() -> Self {
-        SettleConfig { max_linear: 0.002, max_angular: 0.02, max_time: 15.0, min_time: 0.4, max_redrops: 5, max_rebuilds: 3 }
+        SettleConfig { max_linear: 0.002, max_angular: 0.02, max_time: 15.0, min_time: 0.4, max_redrops: 5, max_rebuilds: 3, sleep: false }
     }
 }
 
@@ -191,6 +195,13 @@ impl Dropped {
     }
 }
 
+/// A copy of `model` with MuJoCo's sleeping enabled.
+pub fn with_sleep(model: &MjModel) -> MjModel {
+    let mut copy = MjModel::clone(model);
+    copy.opt_mut().enableflags |= mujoco_rs::mujoco_c::mjtEnableBit::mjENBL_SLEEP as i32;
+    copy
+}
+
 /// Fresh data with the arm at its ready pose holding it, the fingers open, objects at their
 /// drop poses.
 fn ready_data(model: &Arc<MjModel>, layout: &Layout) -> MjData<Arc<MjModel>> {
@@ -223,7 +234,9 @@ impl Scene {
         let build_s = t0.elapsed().as_secs_f64();
 
         let t1 = Instant::now();
-        let mut data = ready_data(&model, &layout);
+        // Sleeping needs its flag set before MjData exists: settle on a copy of the model.
+        let settle_model = if settle.sleep { Arc::new(with_sleep(&model)) } else { model.clone() };
+        let mut data = ready_data(&settle_model, &layout);
         let mut stats = settle_objects(&mut data, &layout, &kinds, &instances, settle, &mut rng)?;
         stats.build_s = build_s;
         stats.settle_s = t1.elapsed().as_secs_f64();

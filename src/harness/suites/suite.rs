@@ -12,6 +12,8 @@
 //! noise = "giga"                             # none (default), d415 or giga
 //! width = 640                                # image size (default 640 x 480)
 //! height = 480
+//! sleep = true                               # MuJoCo's sleeping in settling and execution
+//!                                            # (default false: the published setting)
 //! scenarios = ["block-dense", "novel-dense"]
 //!
 //! [[planners]]
@@ -57,6 +59,7 @@ struct SuiteToml {
     noise: Option<Spanned<String>>,
     width: Option<Spanned<u64>>,
     height: Option<Spanned<u64>>,
+    sleep: Option<bool>,
 }
 
 #[derive(Deserialize)]
@@ -98,6 +101,8 @@ pub struct Suite {
     pub candidates: usize,
     /// Camera: resolution and noise model.
     pub camera: CameraConfig,
+    /// MuJoCo's sleeping in settling and in trial execution (the sleeping study).
+    pub sleep: bool,
 }
 
 /// 1-based line of byte offset `at`.
@@ -177,6 +182,7 @@ impl Suite {
             seeds: TrialSeeds { split, seed: raw.seed },
             candidates,
             camera: CameraConfig { width, height, noise, ..defaults },
+            sleep: raw.sleep.unwrap_or(false),
         })
     }
 
@@ -212,6 +218,8 @@ mod tests {
         assert!(matches!(s.camera.noise, Some(DepthNoise::Giga(_))));
         assert_eq!(s.sha256, sha256_hex(GOOD.as_bytes()));
         assert_eq!(s.build_planners().unwrap()[1].name(), "oracle");
+        assert!(!s.sleep, "sleeping is off unless asked");
+        assert!(parse(&format!("sleep = true\n{GOOD}")).unwrap().sleep);
     }
 
     #[test]
@@ -245,9 +253,9 @@ mod tests {
     #[test]
     fn the_committed_suites_parse_and_the_published_ones_run_on_the_test_split() {
         let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("benchmarks/suites");
-        for name in ["paper-sim", "ablation", "noise", "quick", "memory"] {
+        for name in ["paper-sim", "ablation", "noise", "quick", "memory", "sleep-study"] {
             let s = Suite::load(&dir.join(format!("{name}.toml"))).unwrap_or_else(|e| panic!("{name}: {e:#}"));
-            let want = if matches!(name, "quick" | "memory") { Split::Dev } else { Split::Test };
+            let want = if matches!(name, "quick" | "memory" | "sleep-study") { Split::Dev } else { Split::Test };
             assert_eq!(s.seeds.split, want, "{name}");
         }
         let paper = Suite::load(&dir.join("paper-sim.toml")).unwrap();
