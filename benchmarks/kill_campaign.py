@@ -124,7 +124,18 @@ def compare_train(ref, got):
 
 def compare_merge(ref, got):
     files = [p.relative_to(ref) for p in ref.rglob("*") if p.is_file() and p.suffix in (".csv", ".md", ".tex", ".json", ".log", ".toml")]
-    diffs = sum(1 for f in files if not (got / f).exists() or not filecmp.cmp(ref / f, got / f, shallow=False))
+
+    def same(f):
+        # Tables name the run folders they read (table-details.md's provenance): the two
+        # destinations' own paths are the one difference allowed.
+        if not (got / f).exists():
+            return False
+        if filecmp.cmp(ref / f, got / f, shallow=False):
+            return True
+        a, b = (ref / f).read_text(), (got / f).read_text()
+        return a.replace(str(ref), "DIR") == b.replace(str(got), "DIR")
+
+    diffs = sum(1 for f in files if not same(f))
     extra = sum(1 for p in got.rglob("*") if p.is_file() and not (ref / p.relative_to(got)).exists() and p.suffix != ".png")
     return len(files), 0, diffs + extra
 
@@ -157,7 +168,7 @@ def main():
     commands = {
         "run": (lambda d: [b, "run", "--planner", "random", "--scenario", "block-normal", "--trials", "12", "--seed", "3", *SMALL, "--out", str(d)], compare_trials),
         "suite": (lambda d: [b, "suite", str(suite_file), "--out", str(d), "--jobs", "2"], compare_trials),
-        "collect": (lambda d: [b, "collect", "--out", str(d), "--arrangements", "8", "--attempts", "4", "--objects-per-scene", "10-12", "--seed", "9", *SMALL], compare_collect),
+        "collect": (lambda d: [b, "collect", "--out", str(d), "--arrangements", "20", "--attempts", "4", "--objects-per-scene", "10-12", "--seed", "9", *SMALL], compare_collect),
         "train": (lambda d: [b, "train", "gsp", "--data", str(data), "--out", str(d / "w.safetensors"), "--report-dir", str(d / "report"), "--epochs", "6", "--patience", "6", "--batch-size", "4", "--val-fraction", "0.3", *SMALL], compare_train),
         "merge": (lambda d: [b, "merge", str(work / "shard1"), str(work / "shard2"), "--out", str(d)], compare_merge),
     }
