@@ -30,6 +30,9 @@ def pose(r):
 
 
 def same_grasp(a, b):
+    """Both trials executed a grasp (an empty or nan pose: none) and the two poses agree."""
+    if "" in (a["x"], b["x"]):
+        return False
     (pa, qa), (pb, qb) = pose(a), pose(b)
     if any(math.isnan(v) for v in pa + pb):
         return False
@@ -56,11 +59,10 @@ def main():
         for t in sorted(set(a) & set(b)):
             ra, rb = a[t], b[t]
             ok_a, ok_b = ra["outcome"] == "success", rb["outcome"] == "success"
-            grasp = ra["x"] not in ("", "nan") and rb["x"] not in ("", "nan") and same_grasp(ra, rb)
             c[0] += 1
             c[1] += ra["outcome"] == rb["outcome"]
             c[2] += ok_a == ok_b
-            c[3] += grasp
+            c[3] += same_grasp(ra, rb)
             c[4] += ok_a and not ok_b
             c[5] += ok_b and not ok_a
             c[6] += (float(ra["settle_ms"]) + float(ra["sim_ms"])) / 1e3

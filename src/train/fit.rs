@@ -382,7 +382,7 @@ pub fn fit(task: &dyn Task, varmap: &VarMap, cfg: &FitConfig, ckpt: &Checkpoint,
         varmap.save(ckpt.path(&state.file("weights", epoch)))?;
         adam.save(&ckpt.path(&state.file("adam", epoch)))?;
         crate::report::write_atomic(&state_path, serde_json::to_string_pretty(&state)?.as_bytes())?;
-        let keep = [state.file("weights", epoch), state.file("adam", epoch), state.file("best", state.best_epoch), "state.json".to_string()];
+        let keep = [state.file("weights", epoch), state.file("adam", epoch), state.file("best", state.best_epoch)];
         for entry in std::fs::read_dir(&ckpt.dir).with_context(|| format!("reading {}", ckpt.dir.display()))? {
             let name = entry?.file_name().to_string_lossy().into_owned();
             if name.ends_with(".safetensors") && !keep.contains(&name) {
