@@ -118,6 +118,26 @@ fn replays_reproduce_the_recorded_outcomes_and_disturbance() {
     assert!(std::fs::read_to_string(slip.join("summary.md")).unwrap().contains("| (all) | success | 1 |"));
     let bad = bin().args(["slip-study"]).arg(&run).args(["--outcomes", "slipped,flew", "--out"]).arg(root.join("bad")).output().unwrap();
     assert!(!bad.status.success() && String::from_utf8_lossy(&bad.stderr).contains("'flew' is not an outcome"), "{}", String::from_utf8_lossy(&bad.stderr));
+    // Moved along its approach, the oracle's grasp is a second execution of its own: the
+    // as-recorded row is still the recorded trial, the moved one a new grasp 1 cm shallower
+    // (its centre of mass 1 cm further beyond the TCP; deeper, this top-down grasp meets the table).
+    let deeper = root.join("deeper");
+    ok(bin().args(["slip-study"]).arg(&oracle).args(["--deeper=-10", "--centred", "--out"]).arg(&deeper).output().unwrap());
+    let moved = csv_rows(&deeper.join("grip.csv"));
+    assert_eq!(moved.iter().map(|g| g["move"].as_str()).collect::<Vec<_>>(), ["as recorded", "deeper -10.0 mm", "centred across the pads"], "{moved:?}");
+    assert_eq!((moved[1]["shift_x_mm"].as_str(), moved[1]["shift_z_mm"].as_str()), ("0.0", "-10.0"));
+    assert_eq!(moved[0]["replayed"], held["replayed"]);
+    let com = |g: &std::collections::HashMap<String, String>, c: &str| g[c].parse::<f64>().unwrap();
+    assert!((com(&moved[1], "com_z_mm") - com(&moved[0], "com_z_mm") - 10.0).abs() < 2.0, "{moved:?}");
+    // Centred: moved across the pads by the centre of mass's offset from their mid-line (the
+    // execution may turn the hand 180 degrees about its approach, which flips x's sign;
+    // here the centred grasp meets a neighbour before closing).
+    assert!((com(&moved[2], "shift_x_mm").abs() - com(&moved[0], "com_x_mm").abs()).abs() < 2.0 && com(&moved[0], "com_x_mm").abs() > 5.0, "{moved:?}");
+    assert_eq!(moved[2]["shift_z_mm"], "0.0");
+    let summary = std::fs::read_to_string(deeper.join("summary.md")).unwrap();
+    assert!(summary.contains("| (all) | success | deeper -10.0 mm | 1 |") && summary.contains("| (all) | success | centred across the pads | 1 |"), "{summary}");
+    let bad = bin().args(["slip-study"]).arg(&oracle).args(["--deeper", "99", "--out"]).arg(root.join("bad")).output().unwrap();
+    assert!(!bad.status.success() && String::from_utf8_lossy(&bad.stderr).contains("--deeper: '99'"), "{}", String::from_utf8_lossy(&bad.stderr));
 
     // A record the execution cannot give (the grasp moved 2 cm) is caught, not passed off.
     let text = std::fs::read_to_string(run.join("trials.csv")).unwrap();

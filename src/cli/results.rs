@@ -131,12 +131,24 @@ pub struct SlipStudyArgs {
     /// Output folder.
     #[arg(long)]
     out: PathBuf,
+    /// Also execute each grasp moved these distances along its approach, mm, comma-separated
+    /// (positive: deeper into the hand; e.g. 10,20): does a slipped grasp hold deeper?
+    #[arg(long, default_value = "")]
+    deeper: String,
+    /// Also execute each grasp moved along the pads' width until the target's settled centre
+    /// of mass lies in the plane the fingers close in: does an off-centre grasp hold centred?
+    #[arg(long)]
+    centred: bool,
 }
 
 pub(super) fn slip_study(a: SlipStudyArgs) -> Result<()> {
     let outcomes = slip::parse_outcomes(&a.outcomes)?;
-    let rows = slip::run(&slip::SlipRequest { runs: a.runs, outcomes, max_per_run: a.max_per_run, jobs: a.jobs, out: a.out.clone() })?;
-    println!("{} trials measured; wrote {} and {}", rows.len(), a.out.join("grip.csv").display(), a.out.join("summary.md").display());
+    let mut moves: Vec<slip::Move> = slip::parse_depths(&a.deeper)?.into_iter().map(slip::Move::Deeper).collect();
+    if a.centred {
+        moves.push(slip::Move::Centred);
+    }
+    let rows = slip::run(&slip::SlipRequest { runs: a.runs, outcomes, max_per_run: a.max_per_run, jobs: a.jobs, out: a.out.clone(), moves })?;
+    println!("{} executions measured; wrote {} and {}", rows.len(), a.out.join("grip.csv").display(), a.out.join("summary.md").display());
     Ok(())
 }
 

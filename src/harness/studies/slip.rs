@@ -6,8 +6,12 @@
 //! need to carry the object's weight, and, while lifting and holding, the weakest squeeze,
 //! how far the object slid and turned in the hand, and when it lost a pad. The execution
 //! does not read any of it, so the replayed outcome is the recorded one whenever the code
-//! and settings are (grip.csv has both). Writes OUT/grip.csv (one row per trial) and
-//! OUT/summary.md (per target kind and replayed outcome).
+//! and settings are (grip.csv has both). With moves to try (`--deeper`, `--centred`), each
+//! grasp is also executed moved in its own frame, nothing else changed: a centimetre or two
+//! deeper into the hand, or across the pads' width until the target's centre of mass lies
+//! in the plane the fingers close in. Whether a slipped grasp then holds tells the choice of
+//! grasp from the physics. Writes OUT/grip.csv (one row per trial and move) and
+//! OUT/summary.md (per target kind and replayed outcome; per kind, recorded outcome and move).
 use super::super::results::recorded::RecordedRun;
 use crate::harness::running::records::TrialRecord;
 use crate::harness::running::trial::execute_recorded;
@@ -41,6 +45,43 @@ pub struct SlipRequest {
     pub jobs: usize,
     /// Output folder.
     pub out: PathBuf,
+    /// Besides each grasp as recorded, the same grasp moved so, each its own execution.
+    pub moves: Vec<Move>,
+}
+
+/// How a recorded grasp is moved, in its own frame, for one of the study's executions; the
+/// orientation, opening and scene stay as recorded.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Move {
+    /// As recorded.
+    None,
+    /// Along its approach (TCP +z), metres; positive: deeper into the hand, so the object
+    /// sits that much further up the pads.
+    Deeper(f64),
+    /// Along the pads' width (TCP x) until the target's settled centre of mass lies in the
+    /// TCP's y-z plane, the plane the fingers close in.
+    Centred,
+}
+
+impl Move {
+    /// The move's name in grip.csv and summary.md.
+    pub fn label(&self) -> String {
+        match self {
+            Move::None => "as recorded".into(),
+            Move::Deeper(d) => format!("deeper {:+.1} mm", d * 1e3),
+            Move::Centred => "centred across the pads".into(),
+        }
+    }
+
+    /// The shift in the grasp's frame, metres, given the target's settled centre of mass in
+    /// that frame.
+    fn shift(&self, com_in_grasp: &Vector3<f64>) -> Vector3<f64> {
+        match self {
+            Move::None => Vector3::zeros(),
+            Move::Deeper(d) => Vector3::new(0.0, 0.0, *d),
+            Move::Centred => Vector3::new(com_in_grasp.x, 0.0, 0.0),
+        }
+    }
 }
 
 /// The grip on the instance aimed at, over one execution.
@@ -185,6 +226,10 @@ pub struct GripRow {
     pub kind: String,
     /// The instance aimed at.
     pub instance: usize,
+    /// How the recorded grasp was moved for this execution.
+    pub moved: Move,
+    /// The shift that move made, in the grasp's frame, metres.
+    pub shift_m: Vector3<f64>,
     /// Its mass, kg.
     pub mass_kg: f64,
     /// The recorded outcome.
@@ -221,15 +266,19 @@ fn selected<'r>(run: &'r RecordedRun, req: &SlipRequest) -> Vec<&'r TrialRecord>
     rows.take(req.max_per_run.unwrap_or(usize::MAX)).collect()
 }
 
-/// Executes one recorded trial's grasp again and measures the grip.
-fn study_trial(run: &RecordedRun, kinds: &[crate::objects::ObjectKind], row: &TrialRecord) -> Result<GripRow> {
+/// Executes one recorded trial's grasp again, moved so, and measures the grip.
+fn study_trial(run: &RecordedRun, kinds: &[crate::objects::ObjectKind], row: &TrialRecord, moved: Move) -> Result<GripRow> {
     let (grasp, instance) = row.executed_grasp().ok_or_else(|| anyhow!("trial {} executed no grasp", row.trial))?;
     let scene = run.scene(row, kinds)?;
     let mut rehearsal = Rehearsal::new(&scene, run.exec)?;
     let mut tracker = Tracker::new(instance, scene.model.opt().timestep);
     let layout = &scene.layout;
     let mut rec = TrialRecord::new(&row.scenario, &row.planner, row.trial, row.seed);
-    let reached = execute_recorded(&mut rehearsal, &grasp.pose, grasp.width, instance, &mut rec, &mut |data, _, phase| tracker.observe(data, layout, phase));
+    // The rehearsal starts from the settled scene, its kinematics computed.
+    let com = rehearsal.data().xipos()[layout.object_body[instance]];
+    let shift_m = moved.shift(&grasp.pose.inverse_transform_point(&nalgebra::Point3::new(com[0], com[1], com[2])).coords);
+    let pose = shifted(&grasp.pose, &shift_m);
+    let reached = execute_recorded(&mut rehearsal, &pose, grasp.width, instance, &mut rec, &mut |data, _, phase| tracker.observe(data, layout, phase));
     let replayed = if reached { rec.outcome } else { Outcome::IkFailed };
     Ok(GripRow {
         run: run.dir.display().to_string(),
@@ -239,11 +288,20 @@ fn study_trial(run: &RecordedRun, kinds: &[crate::objects::ObjectKind], row: &Tr
         seed: row.seed,
         kind: row.target_kind.clone(),
         instance,
+        moved,
+        shift_m,
         mass_kg: grip::mass(&scene.model, layout, instance),
         recorded: row.outcome,
         replayed,
         trace: tracker.finish(),
     })
+}
+
+/// `pose` moved by `shift`, given in its own frame, its orientation kept.
+fn shifted(pose: &crate::math::Pose, shift: &Vector3<f64>) -> crate::math::Pose {
+    let mut p = *pose;
+    p.translation.vector += pose.rotation * shift;
+    p
 }
 
 /// Runs the study: OUT/grip.csv and OUT/summary.md.
@@ -253,18 +311,20 @@ pub fn run(req: &SlipRequest) -> Result<Vec<GripRow>> {
     }
     let runs: Vec<RecordedRun> = req.runs.iter().map(|d| RecordedRun::open(d)).collect::<Result<_>>()?;
     let kinds: Vec<_> = runs.iter().map(|r| r.load_kinds()).collect::<Result<_>>()?;
-    let jobs: Vec<(usize, &TrialRecord)> = runs.iter().enumerate().flat_map(|(k, r)| selected(r, req).into_iter().map(move |row| (k, row))).collect();
+    let moves: Vec<Move> = std::iter::once(Move::None).chain(req.moves.iter().copied().filter(|m| *m != Move::None && *m != Move::Deeper(0.0))).collect();
+    let moves = &moves;
+    let jobs: Vec<(usize, &TrialRecord, Move)> = runs.iter().enumerate().flat_map(|(k, r)| selected(r, req).into_iter().flat_map(move |row| moves.iter().map(move |&m| (k, row, m)))).collect();
     if jobs.is_empty() {
         bail!("no trial of {} executed a grasp with a recorded outcome in --outcomes", req.runs.iter().map(|d| d.display().to_string()).collect::<Vec<_>>().join(", "));
     }
     std::fs::create_dir_all(&req.out).with_context(|| format!("creating {}", req.out.display()))?;
-    eprintln!("slip-study: {} trials from {} run folders", jobs.len(), runs.len());
+    eprintln!("slip-study: {} executions ({} trials x {} moves) from {} run folders", jobs.len(), jobs.len() / moves.len(), moves.len(), runs.len());
     let pool = rayon::ThreadPoolBuilder::new().num_threads(req.jobs.max(1)).build().map_err(|e| anyhow!("{e}"))?;
     let done = std::sync::atomic::AtomicUsize::new(0);
     let rows: Vec<GripRow> = pool.install(|| {
         jobs.par_iter()
-            .map(|&(k, row)| {
-                let r = study_trial(&runs[k], &kinds[k], row).with_context(|| format!("{}: trial {}", runs[k].dir.display(), row.trial));
+            .map(|&(k, row, m)| {
+                let r = study_trial(&runs[k], &kinds[k], row, m).with_context(|| format!("{}: trial {} ({})", runs[k].dir.display(), row.trial, m.label()));
                 let n = done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
                 if n.is_multiple_of(10) {
                     eprintln!("slip-study: {n} of {}", jobs.len());
@@ -286,7 +346,7 @@ fn opt(v: Option<f64>, scale: f64) -> String {
 /// the forces and points: the last [`WINDOW`] steps of closing; `hold_*`: of the hold.
 pub fn grip_csv(rows: &[GripRow]) -> String {
     let mut s = String::from(
-        "run,planner,scenario,trial,seed,target_kind,instance,mass_g,recorded,replayed,com_x_mm,com_y_mm,com_z_mm,closed_left_n,closed_right_n,closed_left_contacts,closed_right_contacts,\
+        "run,planner,scenario,trial,seed,target_kind,instance,move,shift_x_mm,shift_z_mm,mass_g,recorded,replayed,com_x_mm,com_y_mm,com_z_mm,closed_left_n,closed_right_n,closed_left_contacts,closed_right_contacts,\
          left_fx_n,left_fy_n,left_fz_n,right_fx_n,right_fy_n,right_fz_n,left_px_mm,left_py_mm,left_pz_mm,right_px_mm,right_py_mm,right_pz_mm,squeeze_share,\
          friction_needed,lift_normal_n,lost_phase,lost_after_s,slide_mm,turn_deg,hold_left_n,hold_right_n\n",
     );
@@ -303,7 +363,7 @@ pub fn grip_csv(rows: &[GripRow]) -> String {
         let (lost_phase, lost_s) = t.lost.map(|(p, s)| (p.name().to_string(), format!("{s:.3}"))).unwrap_or_default();
         let _ = writeln!(
             s,
-            "{},{},{},{},{},{},{},{:.1},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{:.2},{:.2},{},{}",
+            "{},{},{},{},{},{},{},{},{:.1},{:.1},{:.1},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{:.2},{:.2},{},{}",
             r.run,
             r.planner,
             r.scenario,
@@ -311,6 +371,9 @@ pub fn grip_csv(rows: &[GripRow]) -> String {
             r.seed,
             r.kind,
             r.instance,
+            r.moved.label(),
+            r.shift_m.x * 1e3,
+            r.shift_m.z * 1e3,
             r.mass_kg * 1e3,
             r.recorded,
             r.replayed,
@@ -343,9 +406,10 @@ fn pad_span() -> String {
 }
 
 /// summary.md: per target kind and replayed outcome, the medians of the grip's measures.
-pub fn summary_md(rows: &[GripRow]) -> String {
+pub fn summary_md(all: &[GripRow]) -> String {
+    let rows: Vec<&GripRow> = all.iter().filter(|r| r.moved == Move::None).collect();
     let mut groups: BTreeMap<(String, String), Vec<&GripRow>> = BTreeMap::new();
-    for r in rows {
+    for &r in &rows {
         groups.entry((r.kind.clone(), r.replayed.to_string())).or_default().push(r);
         groups.entry(("(all)".into(), r.replayed.to_string())).or_default().push(r);
     }
@@ -379,6 +443,40 @@ pub fn summary_md(rows: &[GripRow]) -> String {
             rs.iter().filter(|r| r.trace.lost.is_some()).count(),
         );
     }
+    s.push_str(&moves_md(all));
+    s
+}
+
+/// summary.md's second part, when grasps were also executed moved: per target kind,
+/// recorded outcome and move (in the order first met), how the executions ended.
+fn moves_md(rows: &[GripRow]) -> String {
+    if rows.iter().all(|r| r.moved == Move::None) {
+        return String::new();
+    }
+    let mut order: Vec<String> = Vec::new();
+    let mut groups: BTreeMap<(String, String, usize), Vec<&GripRow>> = BTreeMap::new();
+    for r in rows {
+        let label = r.moved.label();
+        let m = order.iter().position(|l| *l == label).unwrap_or_else(|| {
+            order.push(label);
+            order.len() - 1
+        });
+        groups.entry((r.kind.clone(), r.recorded.to_string(), m)).or_default().push(r);
+        groups.entry(("(all)".into(), r.recorded.to_string(), m)).or_default().push(r);
+    }
+    let mut s = String::from(
+        "\n## The same grasps moved\n\nEach trial's executed grasp executed again moved in its own frame, the orientation, opening and scene unchanged: \
+         `deeper` along its approach (positive: deeper into the hand, so the object sits that much further up the pads); `centred across the pads` along the pads' width \
+         until the target's settled centre of mass lies in the plane the fingers close in (grip.csv gives each shift). \
+         A slipped grasp that holds when moved was lost to where it took the object, not to the contact's friction or the hand's force.\n\n\
+         | kind | recorded | move | trials | success | slipped | collision | empty | wrong object | other |\n|---|---|---|---:|---:|---:|---:|---:|---:|---:|\n",
+    );
+    for ((kind, recorded, m), rs) in &groups {
+        let n = |o: Outcome| rs.iter().filter(|r| r.replayed == o).count();
+        let named = [Outcome::Success, Outcome::Slipped, Outcome::Collision, Outcome::Empty, Outcome::WrongObject].map(n);
+        let other = rs.len() - named.iter().sum::<usize>();
+        let _ = writeln!(s, "| {kind} | {recorded} | {} | {} | {} | {} | {} | {} | {} | {other} |", order[*m], rs.len(), named[0], named[1], named[2], named[3], named[4]);
+    }
     s
 }
 
@@ -386,6 +484,22 @@ pub fn summary_md(rows: &[GripRow]) -> String {
 pub fn parse_outcomes(text: &str) -> Result<Vec<Outcome>> {
     let names = || Outcome::ALL.map(Outcome::name).join(", ");
     text.split(',').map(str::trim).filter(|t| !t.is_empty()).map(|t| Outcome::parse(t).ok_or_else(|| anyhow!("--outcomes: '{t}' is not an outcome (one of {})", names()))).collect()
+}
+
+/// The longest move `--deeper` takes, mm: the pads are 54 mm long, so a grasp moved further
+/// would put the object beyond them or the palm into it.
+pub const MAX_DEPTH_MM: f64 = 40.0;
+
+/// Parses `--deeper 10,20` (mm) into metres.
+pub fn parse_depths(text: &str) -> Result<Vec<f64>> {
+    text.split(',')
+        .map(str::trim)
+        .filter(|t| !t.is_empty())
+        .map(|t| match t.parse::<f64>() {
+            Ok(mm) if mm.is_finite() && mm.abs() <= MAX_DEPTH_MM => Ok(mm * 1e-3),
+            _ => Err(anyhow!("--deeper: '{t}' is not a distance in mm within +-{MAX_DEPTH_MM} (e.g. --deeper 10,20)")),
+        })
+        .collect()
 }
 
 #[cfg(test)]
@@ -406,6 +520,8 @@ mod tests {
             mass_kg: 0.5,
             recorded: Outcome::Slipped,
             replayed: Outcome::Slipped,
+            moved: Move::None,
+            shift_m: Vector3::zeros(),
             trace: GripTrace { closed: Some([pad(2, 60.0), pad(1, 40.0)]), ..Default::default() },
         };
         assert!((row.friction_needed().unwrap() - 0.5 * GRAVITY / 100.0).abs() < 1e-12);
@@ -424,6 +540,26 @@ mod tests {
         assert!((m[0].point_tcp[2] - 0.004).abs() < 1e-12, "{:?}", m[0].point_tcp);
         assert!((m[1].point_tcp[2] - 0.006).abs() < 1e-12, "{:?}", m[1].point_tcp);
         assert_eq!(mean_pads(&Default::default()), None);
+    }
+
+    #[test]
+    fn depths_parse_to_metres_and_a_moved_grasp_keeps_its_orientation() {
+        assert_eq!(parse_depths("").unwrap(), Vec::<f64>::new());
+        assert_eq!(parse_depths("10, -5").unwrap(), vec![0.01, -0.005]);
+        for bad in ["x", "41", "nan"] {
+            assert!(parse_depths(bad).unwrap_err().to_string().contains("--deeper"), "{bad}");
+        }
+        // Approach along world -z (a top-down grasp): 2 cm deeper is 2 cm lower.
+        let pose = crate::math::Pose::from_parts(nalgebra::Translation3::new(0.1, 0.2, 0.3), UnitQuaternion::from_axis_angle(&Vector3::x_axis(), std::f64::consts::PI));
+        let com = Vector3::new(0.007, -0.003, 0.015);
+        let moved = shifted(&pose, &Move::Deeper(0.02).shift(&com));
+        assert!((moved.translation.vector - Vector3::new(0.1, 0.2, 0.28)).norm() < 1e-12, "{moved:?}");
+        assert_eq!(moved.rotation, pose.rotation);
+        // Centred: only along the pads' width (TCP x, here world x), by the centre of mass's offset.
+        assert_eq!(Move::Centred.shift(&com), Vector3::new(0.007, 0.0, 0.0));
+        let centred = shifted(&pose, &Move::Centred.shift(&com));
+        assert!((centred.translation.vector - Vector3::new(0.107, 0.2, 0.3)).norm() < 1e-12, "{centred:?}");
+        assert_eq!(Move::None.shift(&com), Vector3::zeros());
     }
 
     #[test]
