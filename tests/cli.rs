@@ -555,3 +555,37 @@ fn table_refuses_two_weights_under_one_label_unless_allowed() {
     assert!(details.contains("## Provenance") && details.contains(&"| 000000000000 | w.safetensors aaaaaaaaaaaa |".to_string()) && details.contains("w.safetensors bbbbbbbbbbbb"), "{details}");
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// Sleeping in execution alone keeps the settled scene (and so the plan) of a run without
+/// it; sleeping in settling too settles another pile. Both are recorded in run.json, a resume
+/// that changes them is refused, and the two flags together are refused.
+#[test]
+fn sleeping_in_execution_alone_keeps_the_settled_scenes() {
+    let dir = temp_dir("sleep");
+    let run = |out: &Path, flags: &[&str]| {
+        let mut c = bin();
+        c.args(["run", "--planner", "random", "--scenario", "block-dense", "--trials", "2", "--seed", "3", "--width", "160", "--height", "120", "--candidates", "10", "--out"]).arg(out).args(flags);
+        c.output().unwrap()
+    };
+    let settled = |d: &Path| -> Vec<(String, String)> {
+        let (h, rows) = csv_rows(&d.join("trials.csv"));
+        let col = |n: &str| h.iter().position(|c| c == n).unwrap();
+        rows.iter().map(|r| (r[col("settle_steps")].clone(), r[col("x")].clone())).collect()
+    };
+    let json = |d: &Path| serde_json::from_str::<serde_json::Value>(&std::fs::read_to_string(d.join("run.json")).unwrap()).unwrap();
+    let (off, exec, all) = (dir.join("off"), dir.join("exec"), dir.join("all"));
+    ok(run(&off, &[]));
+    ok(run(&exec, &["--sleep-execution"]));
+    ok(run(&all, &["--sleep"]));
+    assert_eq!(settled(&exec), settled(&off), "the same settled scenes, the same grasps");
+    assert_ne!(settled(&all).iter().map(|s| &s.0).collect::<Vec<_>>(), settled(&off).iter().map(|s| &s.0).collect::<Vec<_>>(), "sleeping while settling settles otherwise");
+    let (je, ja, jo) = (json(&exec), json(&all), json(&off));
+    assert_eq!((je["exec"]["sleep"].as_bool(), je["settle"].get("sleep")), (Some(true), None), "{je}");
+    assert_eq!((ja["exec"]["sleep"].as_bool(), ja["settle"]["sleep"].as_bool()), (Some(true), Some(true)), "{ja}");
+    assert!(jo["exec"].get("sleep").is_none() && jo["settle"].get("sleep").is_none(), "{jo}");
+    let e = err(run(&off, &["--sleep-execution"]));
+    assert!(e.contains("exec.sleep"), "{e}");
+    let e = err(run(&dir.join("both"), &["--sleep", "--sleep-execution"]));
+    assert!(e.contains("--sleep-execution") && e.contains("--sleep"), "{e}");
+    let _ = std::fs::remove_dir_all(&dir);
+}

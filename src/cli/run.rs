@@ -61,6 +61,10 @@ pub struct RunArgs {
     /// simulated until touched (off: the published setting; recorded in run.json).
     #[arg(long)]
     sleep: bool,
+    /// MuJoCo's sleeping in the trial's execution only: the settled scene is the one a run
+    /// without sleeping settles (recorded in run.json as exec.sleep).
+    #[arg(long, conflicts_with = "sleep")]
+    sleep_execution: bool,
 }
 
 pub(super) fn run(a: RunArgs) -> Result<()> {
@@ -78,7 +82,7 @@ pub(super) fn run(a: RunArgs) -> Result<()> {
         plan: PlanConfig { candidates_per_instance: a.candidates as usize },
         camera: a.camera.config(),
         settle: SettleConfig { sleep: a.sleep, ..SettleConfig::default() },
-        exec: crate::sim::execute::ExecConfig { reflex, sleep: a.sleep, ..Default::default() },
+        exec: crate::sim::execute::ExecConfig { reflex, sleep: a.sleep || a.sleep_execution, ..Default::default() },
         kinds: &kinds,
         objects_dir: a.objects.source().manifest_dir(a.scenario),
         force_resume: a.force_resume,

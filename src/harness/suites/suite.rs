@@ -14,6 +14,8 @@
 //! height = 480
 //! sleep = true                               # MuJoCo's sleeping in settling and execution
 //!                                            # (default false: the published setting)
+//! sleep_execution = true                     # ... in trial execution only: the settled
+//!                                            # scenes stay those of a run without it
 //! scenarios = ["block-dense", "novel-dense"]
 //!
 //! [[planners]]
@@ -60,6 +62,7 @@ struct SuiteToml {
     width: Option<Spanned<u64>>,
     height: Option<Spanned<u64>>,
     sleep: Option<bool>,
+    sleep_execution: Option<bool>,
 }
 
 #[derive(Deserialize)]
@@ -103,6 +106,8 @@ pub struct Suite {
     pub camera: CameraConfig,
     /// MuJoCo's sleeping in settling and in trial execution (the sleeping study).
     pub sleep: bool,
+    /// MuJoCo's sleeping in trial execution only (implied by `sleep`).
+    pub sleep_execution: bool,
 }
 
 /// 1-based line of byte offset `at`.
@@ -183,6 +188,7 @@ impl Suite {
             candidates,
             camera: CameraConfig { width, height, noise, ..defaults },
             sleep: raw.sleep.unwrap_or(false),
+            sleep_execution: raw.sleep_execution.unwrap_or(false),
         })
     }
 
@@ -220,6 +226,9 @@ mod tests {
         assert_eq!(s.build_planners().unwrap()[1].name(), "oracle");
         assert!(!s.sleep, "sleeping is off unless asked");
         assert!(parse(&format!("sleep = true\n{GOOD}")).unwrap().sleep);
+        let exec_only = parse(&format!("sleep_execution = true\n{GOOD}")).unwrap();
+        assert!(exec_only.sleep_execution && !exec_only.sleep);
+        assert!(!s.sleep_execution);
     }
 
     #[test]

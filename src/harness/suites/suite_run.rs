@@ -130,7 +130,7 @@ pub fn run(req: &SuiteRequest<'_>) -> Result<Vec<SummaryRow>> {
                 plan: PlanConfig { candidates_per_instance: suite.candidates },
                 camera: suite.camera,
                 settle: SettleConfig { sleep: suite.sleep, ..SettleConfig::default() },
-                exec: ExecConfig { sleep: suite.sleep, ..ExecConfig::default() },
+                exec: ExecConfig { sleep: suite.sleep || suite.sleep_execution, ..ExecConfig::default() },
                 kinds,
                 objects_dir: req.objects.manifest_dir(scenario),
                 force_resume: req.force_resume,
