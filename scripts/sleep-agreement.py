@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """The sleeping study's summary (scripts/sleep-study.sh): the same trials without (OFF) and with
-(ON) MuJoCo's sleeping in settling and execution, paired by planner, scenario and trial.
+(ON) MuJoCo's sleeping (in settling and execution, or in execution only, as ON's run.json
+says), paired by planner, scenario and trial.
 
     scripts/sleep-agreement.py OFF_RUNS ON_RUNS      (each holds LABEL/SCENARIO/trials.csv)
 
@@ -41,6 +42,18 @@ def same_grasp(a, b):
     return dist <= 1e-3 and math.degrees(2 * math.acos(dot)) <= 1.0
 
 
+def sleeping_where(root):
+    """Where the ON runs slept, from their run.json: settling and execution (`sleep = true`) or
+    trial execution only (`sleep_execution = true`)."""
+    import json
+    run = json.load(open(next(Path(root).glob("*/*/run.json"))))
+    if run.get("settle", {}).get("sleep"):
+        return "settling and execution"
+    if run.get("exec", {}).get("sleep"):
+        return "trial execution only (the same settled scenes)"
+    sys.exit(f"{root}: its runs did not sleep (run.json has neither settle.sleep nor exec.sleep)")
+
+
 def rows(path):
     with open(path) as f:
         return {int(r["trial"]): r for r in csv.DictReader(f)}
@@ -69,11 +82,12 @@ def main():
             c[7] += (float(rb["settle_ms"]) + float(rb["sim_ms"])) / 1e3
     if not per:
         sys.exit(f"no trials.csv under {off_root}")
-    print("# MuJoCo's sleeping in settling and execution: agreement with the trials without it\n")
+    print(f"# MuJoCo's sleeping in {sleeping_where(on_root)}: agreement with the trials without it\n")
     print("`scripts/sleep-study.sh` (benchmarks/suites/sleep-study.toml, dev split, seed 4), paired by")
     print("planner, scenario and trial. Executed grasp: the same pose within 1 mm and 1 degree.")
     print("Discordant: a success only without sleeping / only with it; p: exact two-sided binomial")
-    print("test of their split. Settle + execute: worker seconds summed over the trials.\n")
+    print("test of their split. Settle + execute: worker seconds summed over the trials (wall")
+    print("clock per trial: they move with whatever shared the cores, so they are no speed measure).\n")
     print("| planner | trials | same outcome | same success | same executed grasp | discordant (off only / on only) | p | settle + execute s, off / on |")
     print("|---|---:|---:|---:|---:|---|---:|---|")
     tot = [0] * 6 + [0.0, 0.0]
