@@ -58,11 +58,13 @@ pub struct RunArgs {
     #[command(flatten)]
     reflex: ReflexArgs,
     /// MuJoCo's sleeping in settling and in the trial's execution: objects at rest are not
-    /// simulated until touched (off: the published setting; recorded in run.json).
+    /// simulated until touched (off by default; recorded in run.json; it failed the
+    /// sleeping study's agreement rule, results/speed/sleeping/summary.md).
     #[arg(long)]
     sleep: bool,
     /// MuJoCo's sleeping in the trial's execution only: the settled scene is the one a run
-    /// without sleeping settles (recorded in run.json as exec.sleep).
+    /// without sleeping settles (recorded in run.json as exec.sleep; the published suites
+    /// use it, results/speed/sleeping/summary-execution.md).
     #[arg(long, conflicts_with = "sleep")]
     sleep_execution: bool,
 }

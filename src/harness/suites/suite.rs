@@ -13,9 +13,10 @@
 //! width = 640                                # image size (default 640 x 480)
 //! height = 480
 //! sleep = true                               # MuJoCo's sleeping in settling and execution
-//!                                            # (default false: the published setting)
+//!                                            # (default false; it failed the sleeping study)
 //! sleep_execution = true                     # ... in trial execution only: the settled
-//!                                            # scenes stay those of a run without it
+//!                                            # scenes stay those of a run without it (default
+//!                                            # false; the published suites set it)
 //! scenarios = ["block-dense", "novel-dense"]
 //!
 //! [[planners]]
@@ -266,6 +267,10 @@ mod tests {
             let s = Suite::load(&dir.join(format!("{name}.toml"))).unwrap_or_else(|e| panic!("{name}: {e:#}"));
             let want = if matches!(name, "quick" | "memory" | "sleep-study") { Split::Dev } else { Split::Test };
             assert_eq!(s.seeds.split, want, "{name}");
+            // The sleeping study's rule was met by sleeping in execution alone, not in settling.
+            if matches!(name, "paper-sim" | "ablation" | "noise" | "quick") {
+                assert!(s.sleep_execution && !s.sleep, "{name}: sleep_execution = true and no sleep in settling");
+            }
         }
         let paper = Suite::load(&dir.join("paper-sim.toml")).unwrap();
         let specs: Vec<&str> = paper.planners.iter().map(|p| p.spec.as_str()).collect();
