@@ -12,6 +12,7 @@ and the exact two-sided binomial test of their split. The speed issue's rule: sl
 adopted only if at least 98% of the outcomes agree and the discordant pairs show no direction
 (p >= 0.05)."""
 import csv
+import json
 import math
 import sys
 from pathlib import Path
@@ -45,7 +46,6 @@ def same_grasp(a, b):
 def sleeping_where(root):
     """Where the ON runs slept, from their run.json: settling and execution (`sleep = true`) or
     trial execution only (`sleep_execution = true`)."""
-    import json
     run = json.load(open(next(Path(root).glob("*/*/run.json"))))
     if run.get("settle", {}).get("sleep"):
         return "settling and execution"

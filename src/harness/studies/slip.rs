@@ -266,11 +266,17 @@ fn selected<'r>(run: &'r RecordedRun, req: &SlipRequest) -> Vec<&'r TrialRecord>
     rows.take(req.max_per_run.unwrap_or(usize::MAX)).collect()
 }
 
-/// Executes one recorded trial's grasp again, moved so, and measures the grip.
-fn study_trial(run: &RecordedRun, kinds: &[crate::objects::ObjectKind], row: &TrialRecord, moved: Move) -> Result<GripRow> {
-    let (grasp, instance) = row.executed_grasp().ok_or_else(|| anyhow!("trial {} executed no grasp", row.trial))?;
+/// Executes one recorded trial's grasp again, once per move, each from the trial's settled
+/// scene (rebuilt once), and measures the grip.
+fn study_trial(run: &RecordedRun, kinds: &[crate::objects::ObjectKind], row: &TrialRecord, moves: &[Move]) -> Result<Vec<GripRow>> {
     let scene = run.scene(row, kinds)?;
-    let mut rehearsal = Rehearsal::new(&scene, run.exec)?;
+    moves.iter().map(|&m| execute_moved(run, &scene, row, m).with_context(|| m.label())).collect()
+}
+
+/// One execution of `row`'s grasp, moved so, from `scene`'s settled state.
+fn execute_moved(run: &RecordedRun, scene: &crate::sim::scene::Scene, row: &TrialRecord, moved: Move) -> Result<GripRow> {
+    let (grasp, instance) = row.executed_grasp().ok_or_else(|| anyhow!("trial {} executed no grasp", row.trial))?;
+    let mut rehearsal = Rehearsal::new(scene, run.exec)?;
     let mut tracker = Tracker::new(instance, scene.model.opt().timestep);
     let layout = &scene.layout;
     let mut rec = TrialRecord::new(&row.scenario, &row.planner, row.trial, row.seed);
@@ -312,19 +318,18 @@ pub fn run(req: &SlipRequest) -> Result<Vec<GripRow>> {
     let runs: Vec<RecordedRun> = req.runs.iter().map(|d| RecordedRun::open(d)).collect::<Result<_>>()?;
     let kinds: Vec<_> = runs.iter().map(|r| r.load_kinds()).collect::<Result<_>>()?;
     let moves: Vec<Move> = std::iter::once(Move::None).chain(req.moves.iter().copied().filter(|m| *m != Move::None && *m != Move::Deeper(0.0))).collect();
-    let moves = &moves;
-    let jobs: Vec<(usize, &TrialRecord, Move)> = runs.iter().enumerate().flat_map(|(k, r)| selected(r, req).into_iter().flat_map(move |row| moves.iter().map(move |&m| (k, row, m)))).collect();
+    let jobs: Vec<(usize, &TrialRecord)> = runs.iter().enumerate().flat_map(|(k, r)| selected(r, req).into_iter().map(move |row| (k, row))).collect();
     if jobs.is_empty() {
         bail!("no trial of {} executed a grasp with a recorded outcome in --outcomes", req.runs.iter().map(|d| d.display().to_string()).collect::<Vec<_>>().join(", "));
     }
     std::fs::create_dir_all(&req.out).with_context(|| format!("creating {}", req.out.display()))?;
-    eprintln!("slip-study: {} executions ({} trials x {} moves) from {} run folders", jobs.len(), jobs.len() / moves.len(), moves.len(), runs.len());
+    eprintln!("slip-study: {} executions ({} trials x {} moves) from {} run folders", jobs.len() * moves.len(), jobs.len(), moves.len(), runs.len());
     let pool = rayon::ThreadPoolBuilder::new().num_threads(req.jobs.max(1)).build().map_err(|e| anyhow!("{e}"))?;
     let done = std::sync::atomic::AtomicUsize::new(0);
-    let rows: Vec<GripRow> = pool.install(|| {
+    let per_trial: Vec<Vec<GripRow>> = pool.install(|| {
         jobs.par_iter()
-            .map(|&(k, row, m)| {
-                let r = study_trial(&runs[k], &kinds[k], row, m).with_context(|| format!("{}: trial {} ({})", runs[k].dir.display(), row.trial, m.label()));
+            .map(|&(k, row)| {
+                let r = study_trial(&runs[k], &kinds[k], row, &moves).with_context(|| format!("{}: trial {}", runs[k].dir.display(), row.trial));
                 let n = done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
                 if n.is_multiple_of(10) {
                     eprintln!("slip-study: {n} of {}", jobs.len());
@@ -333,6 +338,7 @@ pub fn run(req: &SlipRequest) -> Result<Vec<GripRow>> {
             })
             .collect::<Result<_>>()
     })?;
+    let rows: Vec<GripRow> = per_trial.into_iter().flatten().collect();
     crate::report::write_atomic(&req.out.join("grip.csv"), grip_csv(&rows).as_bytes())?;
     crate::report::write_atomic(&req.out.join("summary.md"), summary_md(&rows).as_bytes())?;
     Ok(rows)
