@@ -130,6 +130,17 @@ pub struct CurveRow {
     pub train_samples_per_s: f64,
     /// Wall seconds of the epoch (training and validation).
     pub seconds: f64,
+    /// The epoch's largest batch loss and largest gradient L2 norm (before Adam's step): where
+    /// a training diverges, the step that did it shows here. Absent in curves from before.
+    #[serde(default)]
+    pub max_batch_loss: Option<f64>,
+    /// See `max_batch_loss`.
+    #[serde(default)]
+    pub max_grad_norm: Option<f64>,
+    /// Whether every validation example got the same logit (a collapsed network: its AUC is
+    /// 0.5 whatever the labels). Classifiers only.
+    #[serde(default)]
+    pub val_collapsed: Option<bool>,
 }
 
 /// What a finished (or resumed and finished) training reports.
@@ -209,8 +220,9 @@ fn bce_of_logits(logits: &[f32], labels: &[u8]) -> f64 {
     s / logits.len().max(1) as f64
 }
 
-/// Validation pass: (loss, metrics).
-fn validate(task: &dyn Task, val: &[usize], batch: usize) -> candle_core::Result<(f64, Option<Metrics>)> {
+/// Validation pass: (loss, metrics, whether every logit was the same; the last two for
+/// classifiers).
+fn validate(task: &dyn Task, val: &[usize], batch: usize) -> candle_core::Result<(f64, Option<Metrics>, Option<bool>)> {
     match task.objective() {
         Objective::Classify => {
             let mut logits = Vec::with_capacity(val.len());
@@ -222,7 +234,8 @@ fn validate(task: &dyn Task, val: &[usize], batch: usize) -> candle_core::Result
             }
             let labels: Vec<u8> = val.iter().map(|&i| task.label(i)).collect();
             let scores: Vec<f32> = logits.iter().map(|&x| sigmoid(x)).collect();
-            Ok((bce_of_logits(&logits, &labels), Some(evaluate(&scores, &labels, 0.5))))
+            let collapsed = logits.windows(2).all(|w| w[0] == w[1]);
+            Ok((bce_of_logits(&logits, &labels), Some(evaluate(&scores, &labels, 0.5)), Some(collapsed)))
         }
         Objective::Reconstruct => {
             let mut sum = 0.0;
@@ -232,7 +245,7 @@ fn validate(task: &dyn Task, val: &[usize], batch: usize) -> candle_core::Result
                     EvalOut::Logits(_) => candle_core::bail!("a reconstruction network returned logits"),
                 }
             }
-            Ok((sum / val.len().max(1) as f64, None))
+            Ok((sum / val.len().max(1) as f64, None, None))
         }
     }
 }
@@ -327,7 +340,7 @@ pub fn fit(task: &dyn Task, varmap: &VarMap, cfg: &FitConfig, ckpt: &Checkpoint,
         adam.load(&ckpt.path(&s.file("adam", s.epochs_done)), s.adam_steps)?;
         s
     } else {
-        let (_, m) = validate(task, &val, cfg.batch_size)?;
+        let (_, m, _) = validate(task, &val, cfg.batch_size)?;
         State { config: cfg.clone(), epochs_done: 0, adam_steps: 0, best_epoch: 0, best_value: f64::NEG_INFINITY, curve: Vec::new(), untrained: m.map(Into::into), stopped: false, tagged: true }
     };
     let mut best = if state.best_epoch > 0 { Some(load_snapshot(&ckpt.path(&state.file("best", state.best_epoch)))?) } else { None };
@@ -337,14 +350,16 @@ pub fn fit(task: &dyn Task, varmap: &VarMap, cfg: &FitConfig, ckpt: &Checkpoint,
         let t0 = Instant::now();
         let mut order = train.clone();
         order.shuffle(&mut rng::stream(rng::derive_index(rng::derive(cfg.seed, "epoch-order"), epoch as u64)));
-        let mut loss_sum = 0.0;
+        let (mut loss_sum, mut max_loss, mut max_norm) = (0.0, f64::NEG_INFINITY, 0.0f64);
         for chunk in order.chunks(cfg.batch_size) {
             let loss = task.loss(chunk, weights, adam.t)?;
-            loss_sum += loss.to_scalar::<f32>()? as f64 * chunk.len() as f64;
-            adam.backward_step(&loss)?;
+            let l = loss.to_scalar::<f32>()? as f64;
+            loss_sum += l * chunk.len() as f64;
+            max_loss = max_loss.max(l);
+            max_norm = max_norm.max(adam.backward_step(&loss)?);
         }
         let train_s = t0.elapsed().as_secs_f64();
-        let (val_loss, m) = validate(task, &val, cfg.batch_size)?;
+        let (val_loss, m, collapsed) = validate(task, &val, cfg.batch_size)?;
         let row = CurveRow {
             epoch,
             train_loss: loss_sum / train.len() as f64,
@@ -354,6 +369,9 @@ pub fn fit(task: &dyn Task, varmap: &VarMap, cfg: &FitConfig, ckpt: &Checkpoint,
             val_precision: m.and_then(|m| m.precision),
             train_samples_per_s: train.len() as f64 / train_s.max(1e-9),
             seconds: t0.elapsed().as_secs_f64(),
+            max_batch_loss: Some(max_loss),
+            max_grad_norm: Some(max_norm),
+            val_collapsed: collapsed,
         };
         on_epoch(&row);
         let value = match m {
@@ -407,9 +425,23 @@ fn load_snapshot(path: &Path) -> Result<HashMap<String, Tensor>> {
 /// The learning curve as CSV.
 pub fn curve_csv(curve: &[CurveRow]) -> String {
     let f = |x: Option<f64>| x.map(|v| format!("{v:.5}")).unwrap_or_default();
-    let mut s = String::from("epoch,train_loss,val_loss,val_auc,val_accuracy,val_precision,train_samples_per_s,seconds\n");
+    let mut s = String::from("epoch,train_loss,val_loss,val_auc,val_accuracy,val_precision,train_samples_per_s,seconds,max_batch_loss,max_grad_norm,val_collapsed\n");
     for r in curve {
-        s.push_str(&format!("{},{:.6},{:.6},{},{},{},{:.1},{:.1}\n", r.epoch, r.train_loss, r.val_loss, f(r.val_auc), f(r.val_accuracy), f(r.val_precision), r.train_samples_per_s, r.seconds));
+        let collapsed = r.val_collapsed.map(|c| c.to_string()).unwrap_or_default();
+        s.push_str(&format!(
+            "{},{:.6},{:.6},{},{},{},{:.1},{:.1},{},{},{}\n",
+            r.epoch,
+            r.train_loss,
+            r.val_loss,
+            f(r.val_auc),
+            f(r.val_accuracy),
+            f(r.val_precision),
+            r.train_samples_per_s,
+            r.seconds,
+            f(r.max_batch_loss),
+            f(r.max_grad_norm),
+            collapsed
+        ));
     }
     s
 }
@@ -418,6 +450,67 @@ pub fn curve_csv(curve: &[CurveRow]) -> String {
 mod tests {
     use super::*;
     use crate::train::metrics::Metrics;
+
+    /// A one-feature linear scorer, logit `w x + b`, trained on the mean logit: its gradient
+    /// is `(mean x, 1)`, known without the network.
+    struct Linear1 {
+        x: Vec<f32>,
+        w: Tensor,
+        b: Tensor,
+    }
+
+    impl Task for Linear1 {
+        fn objective(&self) -> Objective {
+            Objective::Classify
+        }
+        fn len(&self) -> usize {
+            self.x.len()
+        }
+        fn arrangement(&self, i: usize) -> usize {
+            i
+        }
+        fn label(&self, i: usize) -> u8 {
+            (i % 2) as u8
+        }
+        fn loss(&self, items: &[usize], _: (f64, f64), _: u64) -> candle_core::Result<Tensor> {
+            let x = Tensor::new(items.iter().map(|&i| self.x[i]).collect::<Vec<_>>(), &candle_core::Device::Cpu)?;
+            x.broadcast_mul(&self.w)?.broadcast_add(&self.b)?.mean_all()
+        }
+        fn eval(&self, items: &[usize]) -> candle_core::Result<EvalOut> {
+            let x = Tensor::new(items.iter().map(|&i| self.x[i]).collect::<Vec<_>>(), &candle_core::Device::Cpu)?;
+            Ok(EvalOut::Logits(x.broadcast_mul(&self.w)?.broadcast_add(&self.b)?.to_vec1()?))
+        }
+    }
+
+    fn fit_linear(x: Vec<f32>) -> (Vec<f32>, Vec<usize>, CurveRow) {
+        let varmap = VarMap::new();
+        let dev = candle_core::Device::Cpu;
+        let w = varmap.get(1, "w", candle_nn::Init::Const(0.5), candle_core::DType::F32, &dev).unwrap();
+        let b = varmap.get(1, "b", candle_nn::Init::Const(0.1), candle_core::DType::F32, &dev).unwrap();
+        let task = Linear1 { x, w, b };
+        let scratch = tempfile::tempdir().unwrap();
+        let ckpt = Checkpoint::for_weights(&scratch.path().join("lin.safetensors"));
+        let cfg = FitConfig { epochs: 1, batch_size: 1000, val_fraction: 0.5, ..Default::default() };
+        let (train, _) = super::super::split::split_indices((0..task.len()).map(|i| task.arrangement(i)), cfg.split_seed, cfg.val_fraction);
+        let report = fit(&task, &varmap, &cfg, &ckpt, |_| {}).unwrap();
+        (task.x.clone(), train, report.curve[0].clone())
+    }
+
+    #[test]
+    fn the_curve_records_the_largest_gradient_norm_and_batch_loss_and_a_collapse() {
+        // One step on the whole training split: gradient (mean x, 1), loss 0.5 mean x + 0.1.
+        let (x, train, row) = fit_linear((0..20).map(|i| i as f32 / 10.0).collect());
+        let mean_x = train.iter().map(|&i| x[i] as f64).sum::<f64>() / train.len() as f64;
+        let norm = (mean_x * mean_x + 1.0).sqrt();
+        assert!((row.max_grad_norm.unwrap() - norm).abs() < 1e-5, "{:?} vs {norm}", row.max_grad_norm);
+        assert!((row.max_batch_loss.unwrap() - (0.5 * mean_x + 0.1)).abs() < 1e-5, "{:?}", row.max_batch_loss);
+        assert_eq!(row.val_collapsed, Some(false), "distinct features give distinct logits");
+        assert!(curve_csv(std::slice::from_ref(&row)).lines().nth(1).unwrap().ends_with(",false"));
+        // Every feature zero: one logit (b) for every example, whatever was learnt.
+        let (_, _, row) = fit_linear(vec![0.0; 20]);
+        assert_eq!(row.val_collapsed, Some(true));
+        assert_eq!(row.val_auc, Some(0.5));
+    }
 
     #[test]
     fn selection_judges_on_auc_or_accuracy_and_old_checkpoints_read_as_accuracy() {

@@ -151,14 +151,17 @@ pub fn run(req: &TrainRequest<'_>) -> Result<TrainSummary> {
     let ckpt = Checkpoint::for_weights(&req.out);
     let progress = |r: &fit::CurveRow| {
         eprintln!(
-            "train {}: epoch {} train loss {:.4} val loss {:.4}{} ({:.0} samples/s, {:.0} s)",
+            "train {}: epoch {} train loss {:.4} val loss {:.4}{} ({:.0} samples/s, {:.0} s; largest batch loss {:.3}, gradient norm {:.3}){}",
             req.net,
             r.epoch,
             r.train_loss,
             r.val_loss,
             r.val_auc.map(|a| format!(" val AUC {a:.3} acc {:.3}", r.val_accuracy.unwrap_or(0.0))).unwrap_or_default(),
             r.train_samples_per_s,
-            r.seconds
+            r.seconds,
+            r.max_batch_loss.unwrap_or(f64::NAN),
+            r.max_grad_norm.unwrap_or(f64::NAN),
+            if r.val_collapsed == Some(true) { "; COLLAPSED: every validation example got the same score" } else { "" }
         )
     };
     let fit_with = |task: &dyn Task| fit::fit(task, &varmap, &req.fit, &ckpt, progress);

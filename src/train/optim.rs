@@ -31,20 +31,23 @@ impl Adam {
         Ok(Adam { vars, m, v, t: 0, lr, beta1: 0.9, beta2: 0.999, eps: 1e-8, fused: true })
     }
 
-    /// One step on the gradients of `loss`.
-    pub fn backward_step(&mut self, loss: &Tensor) -> Result<()> {
+    /// One step on the gradients of `loss`; returns the gradients' global L2 norm (read, not
+    /// clipped: a diagnostic for the training log, the update is plain Adam's).
+    pub fn backward_step(&mut self, loss: &Tensor) -> Result<f64> {
         let grads = loss.backward()?;
         self.t += 1;
         let c = self.corrections();
+        let mut sq = 0.0f64;
         for k in 0..self.vars.len() {
             let Some(g) = grads.get(&self.vars[k].1) else { continue };
+            sq += g.sqr()?.sum_all()?.to_dtype(DType::F64)?.to_scalar::<f64>()?;
             if self.fused && self.vars[k].1.dtype() == DType::F32 {
                 self.update_fused(k, g, c)?;
             } else {
                 self.update_composed(k, g, c)?;
             }
         }
-        Ok(())
+        Ok(sq.sqrt())
     }
 
     /// The bias corrections `1 - beta^t` after step `t`.
