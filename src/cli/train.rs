@@ -123,6 +123,9 @@ pub(super) fn train(a: TrainArgs) -> Result<()> {
     if let Some(row) = r.curve.last() {
         println!("training speed: {:.0} samples/s (last epoch)", row.train_samples_per_s);
     }
+    if let Some(e) = r.collapsed_epoch {
+        println!("stopped on a collapse: epoch {e} gave every validation example the same score (the weights kept are epoch {}'s)", r.best_epoch);
+    }
     let show = |m: &crate::train::metrics::Metrics| {
         format!("AUC {} accuracy {:.3} precision {}", m.auc.map(|a| format!("{a:.3}")).unwrap_or("-".into()), m.accuracy, m.precision.map(|p| format!("{p:.3}")).unwrap_or("-".into()))
     };

@@ -158,6 +158,9 @@ pub struct FitReport {
     pub examples: (usize, usize),
     /// Training arrangements and validation arrangements.
     pub arrangements: (usize, usize),
+    /// The epoch whose validation collapsed (every example one score), which ended the
+    /// training; `None` when patience or the epoch cap ended it.
+    pub collapsed_epoch: Option<usize>,
 }
 
 #[derive(Serialize, Deserialize)]
@@ -345,6 +348,8 @@ pub fn fit(task: &dyn Task, varmap: &VarMap, cfg: &FitConfig, ckpt: &Checkpoint,
     };
     let mut best = if state.best_epoch > 0 { Some(load_snapshot(&ckpt.path(&state.file("best", state.best_epoch)))?) } else { None };
     state.config = cfg.clone();
+    // A checkpoint written before collapses ended a training may hold one still running.
+    state.stopped |= collapsed_epoch(&state.curve).is_some();
     while !state.stopped && state.epochs_done < cfg.epochs {
         let epoch = state.epochs_done + 1;
         let t0 = Instant::now();
@@ -396,7 +401,10 @@ pub fn fit(task: &dyn Task, varmap: &VarMap, cfg: &FitConfig, ckpt: &Checkpoint,
         state.curve.push(row);
         state.epochs_done = epoch;
         state.adam_steps = adam.t;
-        state.stopped = epoch - state.best_epoch >= cfg.patience;
+        // A collapsed network (one score for every validation example) has no active path
+        // from its input to its output, and a dead ReLU layer passes no gradient back to
+        // revive it: its later epochs cannot beat the best, so patience would only spend them.
+        state.stopped = epoch - state.best_epoch >= cfg.patience || collapsed_epoch(&state.curve).is_some();
         varmap.save(ckpt.path(&state.file("weights", epoch)))?;
         adam.save(&ckpt.path(&state.file("adam", epoch)))?;
         crate::report::write_atomic(&state_path, serde_json::to_string_pretty(&state)?.as_bytes())?;
@@ -415,7 +423,21 @@ pub fn fit(task: &dyn Task, varmap: &VarMap, cfg: &FitConfig, ckpt: &Checkpoint,
         Objective::Classify => validate(task, &val, cfg.batch_size)?.1,
         Objective::Reconstruct => None,
     };
-    Ok(FitReport { curve: state.curve, best_epoch: state.best_epoch, best_metrics, untrained_metrics: state.untrained.map(Into::into), examples: (train.len(), val.len()), arrangements })
+    let collapsed_epoch = collapsed_epoch(&state.curve);
+    Ok(FitReport {
+        curve: state.curve,
+        best_epoch: state.best_epoch,
+        best_metrics,
+        untrained_metrics: state.untrained.map(Into::into),
+        examples: (train.len(), val.len()),
+        arrangements,
+        collapsed_epoch,
+    })
+}
+
+/// The first epoch of `curve` whose validation collapsed.
+fn collapsed_epoch(curve: &[CurveRow]) -> Option<usize> {
+    curve.iter().find(|r| r.val_collapsed == Some(true)).map(|r| r.epoch)
 }
 
 fn load_snapshot(path: &Path) -> Result<HashMap<String, Tensor>> {
@@ -482,7 +504,7 @@ mod tests {
         }
     }
 
-    fn fit_linear(x: Vec<f32>) -> (Vec<f32>, Vec<usize>, CurveRow) {
+    fn fit_linear(x: Vec<f32>, epochs: usize) -> (Vec<f32>, Vec<usize>, FitReport) {
         let varmap = VarMap::new();
         let dev = candle_core::Device::Cpu;
         let w = varmap.get(1, "w", candle_nn::Init::Const(0.5), candle_core::DType::F32, &dev).unwrap();
@@ -490,16 +512,17 @@ mod tests {
         let task = Linear1 { x, w, b };
         let scratch = tempfile::tempdir().unwrap();
         let ckpt = Checkpoint::for_weights(&scratch.path().join("lin.safetensors"));
-        let cfg = FitConfig { epochs: 1, batch_size: 1000, val_fraction: 0.5, ..Default::default() };
+        let cfg = FitConfig { epochs, batch_size: 1000, val_fraction: 0.5, patience: 5, ..Default::default() };
         let (train, _) = super::super::split::split_indices((0..task.len()).map(|i| task.arrangement(i)), cfg.split_seed, cfg.val_fraction);
         let report = fit(&task, &varmap, &cfg, &ckpt, |_| {}).unwrap();
-        (task.x.clone(), train, report.curve[0].clone())
+        (task.x.clone(), train, report)
     }
 
     #[test]
     fn the_curve_records_the_largest_gradient_norm_and_batch_loss_and_a_collapse() {
         // One step on the whole training split: gradient (mean x, 1), loss 0.5 mean x + 0.1.
-        let (x, train, row) = fit_linear((0..20).map(|i| i as f32 / 10.0).collect());
+        let (x, train, report) = fit_linear((0..20).map(|i| i as f32 / 10.0).collect(), 1);
+        let row = report.curve[0].clone();
         let mean_x = train.iter().map(|&i| x[i] as f64).sum::<f64>() / train.len() as f64;
         let norm = (mean_x * mean_x + 1.0).sqrt();
         assert!((row.max_grad_norm.unwrap() - norm).abs() < 1e-5, "{:?} vs {norm}", row.max_grad_norm);
@@ -507,9 +530,19 @@ mod tests {
         assert_eq!(row.val_collapsed, Some(false), "distinct features give distinct logits");
         assert!(curve_csv(std::slice::from_ref(&row)).lines().nth(1).unwrap().ends_with(",false"));
         // Every feature zero: one logit (b) for every example, whatever was learnt.
-        let (_, _, row) = fit_linear(vec![0.0; 20]);
-        assert_eq!(row.val_collapsed, Some(true));
-        assert_eq!(row.val_auc, Some(0.5));
+        let (_, _, report) = fit_linear(vec![0.0; 20], 1);
+        assert_eq!(report.curve[0].val_collapsed, Some(true));
+        assert_eq!(report.curve[0].val_auc, Some(0.5));
+    }
+
+    #[test]
+    fn a_collapse_ends_the_training_and_is_reported_patience_alone_does_not() {
+        // Collapsed from its first epoch: stopped there, though 5 epochs and patience 5 allow more.
+        let (_, _, collapsed) = fit_linear(vec![0.0; 20], 5);
+        assert_eq!((collapsed.curve.len(), collapsed.collapsed_epoch), (1, Some(1)));
+        // A working scorer runs every epoch it is given.
+        let (_, _, working) = fit_linear((0..20).map(|i| i as f32 / 10.0).collect(), 3);
+        assert_eq!((working.curve.len(), working.collapsed_epoch), (3, None));
     }
 
     #[test]

@@ -337,6 +337,10 @@ fn save_with<N: Network>(varmap: &VarMap, cfg: &N::Config, req: &TrainRequest<'_
         validation.insert("val_loss".to_string(), row.val_loss);
     }
     validation.insert("best_epoch".to_string(), r.best_epoch as f64);
+    if let Some(e) = r.collapsed_epoch {
+        // The training ended on this epoch's collapse, not on a plateau.
+        validation.insert("collapsed_epoch".to_string(), e as f64);
+    }
     if r.best_metrics.is_some() {
         // 1: the best epoch is the one of highest validation AUC; 0: of highest accuracy.
         validation.insert("selected_on_auc".to_string(), (req.fit.select == fit::Selection::Auc) as u8 as f64);
