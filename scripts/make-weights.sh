@@ -110,11 +110,12 @@ sixdof() {
   train 6gn-sampler "$W" "$REP" "${house[@]}" "${PLATEAU[@]}" --batch-size 16 --lr 0.001 --kl-warmup-steps 300
 }
 
-# Lane A: g2n2 (the longest), then the two smaller ablations; lane B: gsp, the 6gn pair and
-# the message-less ablation, which is as large as g2n2.
-( scorer g2n2 && scorer g2n2-fcn && scorer g2n2-gcn ) &
+# Lane A: g2n2 (the longest), then its three ablations, which train 3-25x faster than it
+# (one thread: g2n2 about 80 samples/s, nomsg 255, gcn 490, fcn 1,950); lane B: gsp and the
+# 6gn pair (PointNet++ on 1,024 points a grasp: 25-63 samples/s).
+( scorer g2n2 && scorer g2n2-fcn && scorer g2n2-gcn && scorer g2n2-nomsg ) &
 lane_a=$!
-( scorer gsp && sixdof && scorer g2n2-nomsg ) &
+( scorer gsp && sixdof ) &
 lane_b=$!
 fail=0
 wait "$lane_a" || fail=1
