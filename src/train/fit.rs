@@ -237,7 +237,8 @@ fn validate(task: &dyn Task, val: &[usize], batch: usize) -> candle_core::Result
             }
             let labels: Vec<u8> = val.iter().map(|&i| task.label(i)).collect();
             let scores: Vec<f32> = logits.iter().map(|&x| sigmoid(x)).collect();
-            let collapsed = logits.windows(2).all(|w| w[0] == w[1]);
+            // (One example is not a collapse: it has nothing to be told apart from.)
+            let collapsed = logits.len() > 1 && logits.windows(2).all(|w| w[0] == w[1]);
             Ok((bce_of_logits(&logits, &labels), Some(evaluate(&scores, &labels, 0.5)), Some(collapsed)))
         }
         Objective::Reconstruct => {
