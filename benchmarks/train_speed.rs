@@ -131,7 +131,10 @@ fn graph_steps(batch: usize, steps: usize) -> anyhow::Result<()> {
     let glabels: Vec<u8> = (0..batch).map(|i| (i % 2) as u8).collect();
     fn graph_step<N: GraphScorer>(name: &str, net: &N, vm: &VarMap, graphs: &[GraphBatch], labels: &[u8], steps: usize, batch: usize) -> anyhow::Result<()> {
         let mut opt = clutterbench::train::optim::Adam::new(vm, 1e-3)?;
-        let r = rate(steps, batch, |i| Ok(opt.backward_step(&weighted_bce(&net.logits(&graphs[i % graphs.len()])?, labels, (1.0, 1.0))?).map(|_| ())?))?;
+        let r = rate(steps, batch, |i| {
+            opt.backward_step(&weighted_bce(&net.logits(&graphs[i % graphs.len()])?, labels, (1.0, 1.0))?)?;
+            Ok(())
+        })?;
         report(name, steps, r, None);
         Ok(())
     }

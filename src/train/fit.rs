@@ -482,6 +482,13 @@ mod tests {
         b: Tensor,
     }
 
+    impl Linear1 {
+        fn logits(&self, items: &[usize]) -> candle_core::Result<Tensor> {
+            let x = Tensor::new(items.iter().map(|&i| self.x[i]).collect::<Vec<_>>(), &candle_core::Device::Cpu)?;
+            x.broadcast_mul(&self.w)?.broadcast_add(&self.b)
+        }
+    }
+
     impl Task for Linear1 {
         fn objective(&self) -> Objective {
             Objective::Classify
@@ -496,12 +503,10 @@ mod tests {
             (i % 2) as u8
         }
         fn loss(&self, items: &[usize], _: (f64, f64), _: u64) -> candle_core::Result<Tensor> {
-            let x = Tensor::new(items.iter().map(|&i| self.x[i]).collect::<Vec<_>>(), &candle_core::Device::Cpu)?;
-            x.broadcast_mul(&self.w)?.broadcast_add(&self.b)?.mean_all()
+            self.logits(items)?.mean_all()
         }
         fn eval(&self, items: &[usize]) -> candle_core::Result<EvalOut> {
-            let x = Tensor::new(items.iter().map(|&i| self.x[i]).collect::<Vec<_>>(), &candle_core::Device::Cpu)?;
-            Ok(EvalOut::Logits(x.broadcast_mul(&self.w)?.broadcast_add(&self.b)?.to_vec1()?))
+            Ok(EvalOut::Logits(self.logits(items)?.to_vec1()?))
         }
     }
 

@@ -40,12 +40,7 @@ impl Adam {
         let mut sq = 0.0f64;
         for k in 0..self.vars.len() {
             let Some(g) = grads.get(&self.vars[k].1) else { continue };
-            sq += g.sqr()?.sum_all()?.to_dtype(DType::F64)?.to_scalar::<f64>()?;
-            if self.fused && self.vars[k].1.dtype() == DType::F32 {
-                self.update_fused(k, g, c)?;
-            } else {
-                self.update_composed(k, g, c)?;
-            }
+            sq += if self.fused && self.vars[k].1.dtype() == DType::F32 { self.update_fused(k, g, c)? } else { self.update_composed(k, g, c)? };
         }
         Ok(sq.sqrt())
     }
@@ -56,20 +51,24 @@ impl Adam {
     }
 
     /// Variable `k`'s update as candle ops, one tensor per operation: the definition, and the
-    /// reference the fused update is tested against bit for bit.
-    fn update_composed(&mut self, k: usize, g: &Tensor, (c1, c2): (f64, f64)) -> Result<()> {
+    /// reference the fused update is tested against bit for bit. Returns the gradient's sum
+    /// of squares (for the step's norm) from the square the update needs anyway.
+    fn update_composed(&mut self, k: usize, g: &Tensor, (c1, c2): (f64, f64)) -> Result<f64> {
         let var = &self.vars[k].1;
+        let g2 = g.sqr()?;
         self.m[k] = ((&self.m[k] * self.beta1)? + (g * (1.0 - self.beta1))?)?;
-        self.v[k] = ((&self.v[k] * self.beta2)? + (g.sqr()? * (1.0 - self.beta2))?)?;
+        self.v[k] = ((&self.v[k] * self.beta2)? + (&g2 * (1.0 - self.beta2))?)?;
         let update = ((&self.m[k] / c1)? / ((&self.v[k] / c2)?.sqrt()? + self.eps)?)?;
-        var.set(&(var.as_tensor() - (update * self.lr)?)?)
+        var.set(&(var.as_tensor() - (update * self.lr)?)?)?;
+        g2.sum_all()?.to_dtype(DType::F64)?.to_scalar::<f64>()
     }
 
     /// The same arithmetic as [`Adam::update_composed`] in one pass over plain slices: candle's
     /// `t * s` is `t * s + 0` and `t / s` is `t * (1 / s) + 0` in the tensor's type, and they
     /// are written out so here, so the result is the same to the bit. (Twelve tensor
-    /// operations a variable were a sixth of a G2N2 training step.)
-    fn update_fused(&mut self, k: usize, g: &Tensor, (c1, c2): (f64, f64)) -> Result<()> {
+    /// operations a variable were a sixth of a G2N2 training step.) Returns the gradient's sum
+    /// of squares, summed in f64 in the same pass.
+    fn update_fused(&mut self, k: usize, g: &Tensor, (c1, c2): (f64, f64)) -> Result<f64> {
         let var = &self.vars[k].1;
         let f = |x: f64| x as f32;
         let (b1, nb1, b2, nb2) = (f(self.beta1), f(1.0 - self.beta1), f(self.beta2), f(1.0 - self.beta2));
@@ -78,7 +77,9 @@ impl Adam {
         let mut m = self.m[k].flatten_all()?.to_vec1::<f32>()?;
         let mut v = self.v[k].flatten_all()?.to_vec1::<f32>()?;
         let mut w = var.as_tensor().flatten_all()?.to_vec1::<f32>()?;
+        let mut sq = 0.0f64;
         for i in 0..w.len() {
+            sq += g[i] as f64 * g[i] as f64;
             m[i] = (m[i] * b1 + 0.0) + (g[i] * nb1 + 0.0);
             v[i] = (v[i] * b2 + 0.0) + ((g[i] * g[i]) * nb2 + 0.0);
             let update = (m[i] * ic1 + 0.0) / ((v[i] * ic2 + 0.0).sqrt() * 1.0 + eps);
@@ -87,7 +88,8 @@ impl Adam {
         let (shape, dev) = (var.shape().clone(), var.device().clone());
         self.m[k] = Tensor::from_vec(m, shape.clone(), &dev)?;
         self.v[k] = Tensor::from_vec(v, shape.clone(), &dev)?;
-        var.set(&Tensor::from_vec(w, shape, &dev)?)
+        var.set(&Tensor::from_vec(w, shape, &dev)?)?;
+        Ok(sq)
     }
 
     /// Saves the moments (safetensors, names `m.VAR` / `v.VAR`); `t` goes in the caller's state.
