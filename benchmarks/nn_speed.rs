@@ -73,6 +73,21 @@ fn main() -> anyhow::Result<()> {
     println!("encode sparse: {t_sparse:.3} s  ({:.0} grids/s), best of 3", n as f64 / t_sparse);
     println!("encode sparse CPU time: {cpu_sparse:.3} CPU-s per {n} grids ({:.0} grids per CPU-second; load average {})", n as f64 / cpu_sparse, load_average());
     println!("sparse speed-up: {:.1}x, max |dense - sparse| = {diff:.2e}", t_dense / t_sparse);
+    // The sparse kernels' AVX-512 build against their AVX2 build, alternating, best of 3 each
+    // (on a CPU without AVX-512 both are the AVX2 build).
+    let (mut best, mut same) = ([f64::INFINITY; 2], true);
+    for _ in 0..3 {
+        let mut bits = Vec::new();
+        for (i, avx512) in [false, true].into_iter().enumerate() {
+            clutterbench::nn::allow_avx512(avx512);
+            let (f, t) = secs(|| enc.encode(&grids));
+            bits.push(f?.flatten_all()?.to_vec1::<f32>()?.into_iter().map(f32::to_bits).collect::<Vec<_>>());
+            best[i] = best[i].min(t);
+        }
+        same &= bits[0] == bits[1];
+    }
+    clutterbench::nn::allow_avx512(true);
+    println!("encode sparse, AVX2 kernels {:.3} s, AVX-512 kernels {:.3} s: {:.2}x, the same bits: {same}", best[0], best[1], best[0] / best[1]);
 
     // Graph networks on 100 graphs x 6 nodes.
     let batch = GraphBatch::random(&[6; 100], 128, 2, &dev)?;

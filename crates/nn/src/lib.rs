@@ -91,3 +91,5 @@ pub use layers::ConvTrunk;
 pub use nomsg::{NoMsg, NoMsgConfig};
 pub use shape_completion::{ShapeCompletion, ShapeCompletionConfig};
 pub use sparse::{SparseEncoder, SparseGrid};
+#[doc(hidden)]
+pub use sparse_trunk::allow_avx512;

@@ -417,7 +417,7 @@ impl Decoder {
     fn run(&self, a0: &[f32], pool: Option<&PoolArgs>, target: &SparseGrid, s: &mut Scratch, g: &mut Grads, ga0: Option<&mut [f32]>) {
         #[cfg(target_arch = "x86_64")]
         {
-            if has_avx512() {
+            if super::sparse_trunk::has_avx512() {
                 // SAFETY: the features were just detected.
                 unsafe { self.run_avx512(a0, pool, target, s, g, ga0) };
                 return;
@@ -552,11 +552,6 @@ fn hsum<const N: usize>(mut a: [f32; N]) -> f32 {
     }
     let b: [f32; 4] = std::array::from_fn(|i| a[i] + a[i + 4]);
     (b[0] + b[2]) + (b[1] + b[3])
-}
-
-#[cfg(target_arch = "x86_64")]
-fn has_avx512() -> bool {
-    is_x86_feature_detected!("avx512f") && is_x86_feature_detected!("avx512vl") && super::sparse_trunk::has_fma()
 }
 
 /// The kid of pool1 cell `c` where channel `ci` sits (0 when upsampling: one sum for all).

@@ -25,8 +25,8 @@
 //!
 //! conv2 and its gradients run tap by tap over (reached cell, output) pairs, so each tap's 4 kB
 //! weight block stays in L1. Each grid runs start to end in one task with cache-resident
-//! scratch; the kernels are built for AVX2 + FMA as well and picked at run time (the crate
-//! targets baseline x86-64).
+//! scratch; the kernels are built for AVX2 + FMA and for AVX-512 as well and picked at run
+//! time (the crate targets baseline x86-64).
 use super::layers::{ConvTrunk, GRID, TRUNK_CHANNELS as C};
 use candle_core::{Result, Tensor};
 
@@ -226,6 +226,11 @@ impl Kernels {
     pub(crate) fn forward(&self, occupied: &[u32], tape: &mut Tape, s: &mut Scratch, feat: &mut [f32]) {
         #[cfg(target_arch = "x86_64")]
         {
+            if has_avx512() {
+                // SAFETY: the features were just detected.
+                unsafe { self.forward_avx512(occupied, tape, s, feat) };
+                return;
+            }
             if has_fma() {
                 // SAFETY: the features were just detected.
                 unsafe { self.forward_fma(occupied, tape, s, feat) };
@@ -233,6 +238,12 @@ impl Kernels {
             }
         }
         self.forward_generic::<false>(occupied, tape, s, feat)
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2,fma,avx512f,avx512vl")]
+    unsafe fn forward_avx512(&self, occupied: &[u32], tape: &mut Tape, s: &mut Scratch, feat: &mut [f32]) {
+        self.forward_generic::<true>(occupied, tape, s, feat)
     }
 
     #[cfg(target_arch = "x86_64")]
@@ -308,6 +319,11 @@ impl Kernels {
     pub(crate) fn backward(&self, tape: &Tape, s: &mut Scratch, feat: &[f32], gfeat: &[f32], g: &mut Grads) {
         #[cfg(target_arch = "x86_64")]
         {
+            if has_avx512() {
+                // SAFETY: the features were just detected.
+                unsafe { self.backward_avx512(tape, s, feat, gfeat, g) };
+                return;
+            }
             if has_fma() {
                 // SAFETY: the features were just detected.
                 unsafe { self.backward_fma(tape, s, feat, gfeat, g) };
@@ -315,6 +331,12 @@ impl Kernels {
             }
         }
         self.backward_generic::<false>(tape, s, feat, gfeat, g)
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2,fma,avx512f,avx512vl")]
+    unsafe fn backward_avx512(&self, tape: &Tape, s: &mut Scratch, feat: &[f32], gfeat: &[f32], g: &mut Grads) {
+        self.backward_generic::<true>(tape, s, feat, gfeat, g)
     }
 
     #[cfg(target_arch = "x86_64")]
@@ -422,6 +444,24 @@ impl Kernels {
 #[cfg(target_arch = "x86_64")]
 pub(crate) fn has_fma() -> bool {
     is_x86_feature_detected!("avx2") && is_x86_feature_detected!("fma")
+}
+
+/// AVX-512 as well: the same kernels on 16-lane vectors. Every sum keeps its order (the
+/// kernels vectorise across channels, never within one), so the results are the AVX2 build's
+/// to the bit.
+#[cfg(target_arch = "x86_64")]
+pub(crate) fn has_avx512() -> bool {
+    AVX512_ALLOWED.load(std::sync::atomic::Ordering::Relaxed) && is_x86_feature_detected!("avx512f") && is_x86_feature_detected!("avx512vl") && has_fma()
+}
+
+static AVX512_ALLOWED: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(true);
+
+/// Lets the sparse kernels use AVX-512 where the CPU has it (the default), or holds them to
+/// their AVX2 build: for benchmarks/nn_speed.rs, which times both in one run. The results are
+/// the same either way.
+#[doc(hidden)]
+pub fn allow_avx512(allowed: bool) {
+    AVX512_ALLOWED.store(allowed, std::sync::atomic::Ordering::Relaxed);
 }
 
 /// The (index into `cells`, conv2 output) pairs that conv2 tap `t` joins, for reached pool1
@@ -547,4 +587,46 @@ pub(crate) fn pack(parts: &[&Tensor]) -> Result<Tensor> {
         candle_core::bail!("sparse ops: f32 weights only, got {:?}", packed.dtype());
     }
     Ok(packed)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::sparse::random_grids;
+    use candle_core::{DType, Device};
+    use candle_nn::{VarBuilder, VarMap};
+
+    /// The AVX-512 build of the kernels gives the AVX2 build's features and weight gradients
+    /// to the bit (where the CPU has AVX-512; elsewhere both calls run the same kernels).
+    #[cfg(target_arch = "x86_64")]
+    #[test]
+    fn avx512_kernels_equal_the_avx2_ones_to_the_bit() {
+        if !has_avx512() {
+            eprintln!("no AVX-512 here: nothing to compare");
+            return;
+        }
+        let vm = VarMap::new();
+        let trunk = ConvTrunk::new(VarBuilder::from_varmap(&vm, DType::F32, &Device::Cpu)).unwrap();
+        let k = Kernels::new(&packed_weights(&trunk).unwrap().to_vec1::<f32>().unwrap());
+        let n = C * CELLS2;
+        for (i, grid) in random_grids(4, 0.05, 11).iter().enumerate() {
+            let gfeat: Vec<f32> = (0..n).map(|j| ((j * 7 + i) % 13) as f32 / 13.0 - 0.5).collect();
+            let run = |avx512: bool| {
+                let (mut tape, mut s, mut g, mut feat) = (Tape::default(), Scratch::new(), Grads::new(), vec![0f32; n]);
+                // SAFETY: AVX-512 (and so AVX2 and FMA) was detected above.
+                unsafe {
+                    if avx512 {
+                        k.forward_avx512(&grid.occupied, &mut tape, &mut s, &mut feat);
+                        k.backward_avx512(&tape, &mut s, &feat, &gfeat, &mut g);
+                    } else {
+                        k.forward_fma(&grid.occupied, &mut tape, &mut s, &mut feat);
+                        k.backward_fma(&tape, &mut s, &feat, &gfeat, &mut g);
+                    }
+                }
+                let bits = |v: &[f32]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+                (bits(&feat), bits(&k.packed_grad(&g)))
+            };
+            assert_eq!(run(true), run(false), "grid {i}");
+        }
+    }
 }

@@ -263,12 +263,12 @@ mod tests {
     #[test]
     fn the_committed_suites_parse_and_the_published_ones_run_on_the_test_split() {
         let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("benchmarks/suites");
-        for name in ["paper-sim", "ablation", "noise", "quick", "memory", "sleep-study"] {
+        for name in ["paper-sim", "ablation", "noise", "quick", "memory", "sleep-study", "simd-study"] {
             let s = Suite::load(&dir.join(format!("{name}.toml"))).unwrap_or_else(|e| panic!("{name}: {e:#}"));
-            let want = if matches!(name, "quick" | "memory" | "sleep-study") { Split::Dev } else { Split::Test };
+            let want = if matches!(name, "quick" | "memory" | "sleep-study" | "simd-study") { Split::Dev } else { Split::Test };
             assert_eq!(s.seeds.split, want, "{name}");
             // The sleeping study's rule was met by sleeping in execution alone, not in settling.
-            if matches!(name, "paper-sim" | "ablation" | "noise" | "quick") {
+            if matches!(name, "paper-sim" | "ablation" | "noise" | "quick" | "simd-study") {
                 assert!(s.sleep_execution && !s.sleep, "{name}: sleep_execution = true and no sleep in settling");
             }
         }
