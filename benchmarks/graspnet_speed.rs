@@ -10,7 +10,7 @@
 //! `cargo bench --bench graspnet_speed [-- BATCH STEPS]` (defaults 8 and 3).
 use candle_core::{DType, Device, Tensor};
 use candle_nn::{AdamW, Optimizer, ParamsAdamW, VarMap};
-use clutterbench::nn::graspnet::{grasp_tensors, GraspEvaluator, GraspNetConfig, GraspVae};
+use clutterbench::nn::graspnet::{grasp_tensors, GraspEvaluator, GraspNetConfig, GraspVae, RefineConfig};
 use clutterbench::nn::ops3d::bce_with_logits;
 use clutterbench::nn::pointnet::{points_tensor, PointNetConfig};
 use rand::{Rng, SeedableRng};
@@ -54,6 +54,21 @@ fn main() -> anyhow::Result<()> {
     let (res, step_s) = secs(|| (0..steps).try_for_each(|_| opt.backward_step(&bce_with_logits(&ev.logits(&xyz, &r, &t)?, &labels)?)));
     res?;
 
+    // Refinement steps (forward and backward to the grasp) with the weights as variables
+    // (candle's matmul, computing every weight's gradient too) and as loaded plain tensors (the
+    // planner's case: the input's gradient alone); the same bits, alternating, best of 2.
+    let plain: std::collections::HashMap<String, Tensor> = vm.data().lock().unwrap().iter().map(|(k, v)| (k.clone(), v.as_tensor().detach())).collect();
+    let loaded = GraspEvaluator::new(candle_nn::VarBuilder::from_tensors(plain, DType::F32, &dev), &cfg)?;
+    let refine_cfg = RefineConfig { steps, max_translation_step: 0.01 };
+    let mut refine_s = [f64::INFINITY; 2];
+    for _ in 0..2 {
+        for (i, net) in [&ev, &loaded].into_iter().enumerate() {
+            let (res, s) = secs(|| net.refine(&xyz, &grasps, &refine_cfg).map(drop));
+            res?;
+            refine_s[i] = refine_s[i].min(s);
+        }
+    }
+
     let vm2 = VarMap::new();
     let vae = GraspVae::new(clutterbench::nn::init::SeededInit::var_builder(&vm2, 2, &dev), &cfg)?;
     let mut opt2 = AdamW::new(vm2.all_vars(), ParamsAdamW { lr: 2e-4, weight_decay: 0.0, ..Default::default() })?;
@@ -77,6 +92,12 @@ fn main() -> anyhow::Result<()> {
         per(step_s),
         per(step_s) * 6.0 * eval_macs / 1e9,
         per(step_s) * 6.0 * eval_macs / gemm
+    );
+    println!(
+        "refinement ({steps} steps): {:.1} grasps/s with the weights as variables, {:.1} as loaded tensors (no weight gradients): {:.2}x",
+        batch as f64 / refine_s[0],
+        batch as f64 / refine_s[1],
+        refine_s[0] / refine_s[1]
     );
     println!("sampler training step: {:.1} samples/s ({:.1} GFLOP/s = {:.2} of the reference)", per(vae_s), per(vae_s) * 6.0 * vae_macs / 1e9, per(vae_s) * 6.0 * vae_macs / gemm);
     Ok(())

@@ -5,7 +5,8 @@
 //! dimension): `perf` put 20% of a 6gn training step in that sum and ~30% in elementwise
 //! passes, against ~33% in the matrix products.
 //! - [`linear_relu`]: `relu(x W^T + b)`; backward: one pass for the ReLU mask and one column
-//!   sum for the bias.
+//!   sum for the bias; with a loaded weight (no variable), no weight gradient (candle's matmul
+//!   computes one for any operand, a second product as large as the forward's).
 //! - [`group_max`]: the maximum over the middle axis of `[G, K, C]`, and [`segment_max`] over
 //!   segments of rows of any lengths; backward: each gradient goes to the first member that
 //!   holds the maximum.
@@ -36,7 +37,36 @@ pub fn linear_relu(x: &Tensor, lin: &Linear) -> Result<Tensor> {
     if x.dtype() != DType::F32 || x.rank() != 2 {
         return candle_core::Module::forward(lin, x)?.relu();
     }
-    x.matmul(&lin.weight().t()?)?.contiguous()?.apply_op2(&b.contiguous()?, BiasRelu)
+    let wt = lin.weight().t()?;
+    // A loaded weight (inference: 6gn's refinement takes the gradient to the grasp through
+    // every layer) needs no gradient of its own; candle's matmul would compute it anyway, as
+    // costly as the forward product. Trained weights are variables and keep candle's matmul.
+    let y = if lin.weight().is_variable() { x.matmul(&wt)? } else { x.apply_op2(&wt, MatmulInputGradOnly)? };
+    y.contiguous()?.apply_op2(&b.contiguous()?, BiasRelu)
+}
+
+/// `x w` for 2-d `x` and a `w` that is no variable: the product candle's matmul computes (the
+/// same storage call, so the same bits); backward: the input's gradient alone, as candle
+/// computes it (`grad w^T`).
+struct MatmulInputGradOnly;
+
+impl CustomOp2 for MatmulInputGradOnly {
+    fn name(&self) -> &'static str {
+        "matmul-input-grad-only"
+    }
+
+    fn cpu_fwd(&self, s1: &CpuStorage, l1: &Layout, s2: &CpuStorage, l2: &Layout) -> Result<(CpuStorage, Shape)> {
+        use candle_core::backend::BackendStorage;
+        let ((m, k), (k2, n)) = (l1.shape().dims2()?, l2.shape().dims2()?);
+        if k != k2 {
+            candle_core::bail!("matmul-input-grad-only: [{m}, {k}] x [{k2}, {n}]");
+        }
+        Ok((s1.matmul(s2, (1, m, n, k), l1, l2)?, Shape::from((m, n))))
+    }
+
+    fn bwd(&self, _x: &Tensor, w: &Tensor, _res: &Tensor, grad: &Tensor) -> Result<(Option<Tensor>, Option<Tensor>)> {
+        Ok((Some(grad.matmul(&w.t()?)?), None))
+    }
 }
 
 /// `relu(y + b)` row by row; backward `g * (out > 0)` and its column sum.
@@ -210,6 +240,23 @@ mod tests {
     fn close(a: &Tensor, b: &Tensor, tol: f32) -> bool {
         let d = (a - b).unwrap().abs().unwrap().max_all().unwrap().to_scalar::<f32>().unwrap();
         d <= tol
+    }
+
+    /// With a weight that is no variable (a loaded network), the values and the input's
+    /// gradient are candle's matmul's to the bit (the time saved: benchmarks/graspnet_speed.rs).
+    #[test]
+    fn a_loaded_weight_gives_the_same_bits_and_no_weight_gradient() {
+        let x = Var::from_tensor(&random(&[700, 9], 1)).unwrap();
+        let lin = Linear::new(random(&[13, 9], 2), Some(random(&[13], 3)));
+        assert!(!lin.weight().is_variable());
+        let up = random(&[700, 13], 4);
+        let ours = linear_relu(x.as_tensor(), &lin).unwrap();
+        let theirs = x.as_tensor().matmul(&lin.weight().t().unwrap()).unwrap().contiguous().unwrap().apply_op2(lin.bias().unwrap(), BiasRelu).unwrap();
+        let bits = |t: &Tensor| t.flatten_all().unwrap().to_vec1::<f32>().unwrap().into_iter().map(f32::to_bits).collect::<Vec<_>>();
+        assert_eq!(bits(&ours), bits(&theirs), "values");
+        let go = (&ours * &up).unwrap().sum_all().unwrap().backward().unwrap();
+        let gt = (&theirs * &up).unwrap().sum_all().unwrap().backward().unwrap();
+        assert_eq!(bits(go.get(x.as_tensor()).unwrap()), bits(gt.get(x.as_tensor()).unwrap()), "the input's gradient");
     }
 
     #[test]

@@ -641,6 +641,29 @@ mod tests {
         }
     }
 
+    /// Refinement with loaded weights (plain tensors, as the planner has them: no weight
+    /// gradient is computed) gives the trained variables' refinement to the bit.
+    #[test]
+    fn refinement_with_loaded_weights_equals_refinement_with_variables() {
+        let dev = Device::Cpu;
+        let vm = VarMap::new();
+        let trained = GraspEvaluator::new(crate::init::SeededInit::var_builder(&vm, 8, &dev), &small()).unwrap();
+        let plain: std::collections::HashMap<String, Tensor> = vm.data().lock().unwrap().iter().map(|(k, v)| (k.clone(), v.as_tensor().detach())).collect();
+        let loaded = GraspEvaluator::new(VarBuilder::from_tensors(plain, DType::F32, &dev), &small()).unwrap();
+        let xyz = points_tensor(&(0..3).map(|i| cloud(40 + i as u64)).collect::<Vec<_>>(), &dev).unwrap();
+        let grasps: Vec<_> = (0..3).map(|i| down([0.01 * i as f32, 0.005, 0.015])).collect();
+        let cfg = RefineConfig { steps: 4, max_translation_step: 0.01 };
+        let (a, b) = (trained.refine(&xyz, &grasps, &cfg).unwrap(), loaded.refine(&xyz, &grasps, &cfg).unwrap());
+        let bits = |r: &Refined| {
+            let mut v: Vec<u32> = r.score.iter().chain(&r.start_score).map(|x| x.to_bits()).collect();
+            v.extend(r.translation.iter().flatten().map(|x| x.to_bits()));
+            v.extend(r.rotation.iter().flatten().flatten().map(|x| x.to_bits()));
+            v
+        };
+        assert_eq!(bits(&a), bits(&b));
+        assert!(a.score.iter().zip(&a.start_score).any(|(s, s0)| s > s0), "refinement moved no grasp: nothing compared");
+    }
+
     #[test]
     fn one_cloud_in_chunks_gives_what_one_batch_gives() {
         let dev = Device::Cpu;
