@@ -245,7 +245,7 @@ mod tests {
     /// With a weight that is no variable (a loaded network), the values and the input's
     /// gradient are candle's matmul's to the bit (the time saved: benchmarks/graspnet_speed.rs).
     #[test]
-    fn a_loaded_weight_gives_the_same_bits_and_no_weight_gradient() {
+    fn a_loaded_weight_gives_the_bits_of_candles_matmul() {
         let x = Var::from_tensor(&random(&[700, 9], 1)).unwrap();
         let lin = Linear::new(random(&[13, 9], 2), Some(random(&[13], 3)));
         assert!(!lin.weight().is_variable());
