@@ -57,8 +57,7 @@ fn main() -> anyhow::Result<()> {
     // Refinement steps (forward and backward to the grasp) with the weights as variables
     // (candle's matmul, computing every weight's gradient too) and as loaded plain tensors (the
     // planner's case: the input's gradient alone); the same bits, alternating, best of 2.
-    let plain: std::collections::HashMap<String, Tensor> = vm.data().lock().unwrap().iter().map(|(k, v)| (k.clone(), v.as_tensor().detach())).collect();
-    let loaded = GraspEvaluator::new(candle_nn::VarBuilder::from_tensors(plain, DType::F32, &dev), &cfg)?;
+    let loaded = GraspEvaluator::new(clutterbench::nn::checkpoint::frozen(&vm, &dev), &cfg)?;
     let refine_cfg = RefineConfig { steps, max_translation_step: 0.01 };
     let mut refine_s = [f64::INFINITY; 2];
     for _ in 0..2 {

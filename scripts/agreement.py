@@ -126,3 +126,9 @@ def rule_line(tot, met, not_met):
     return (f"Rule (at least {100 * MIN_SAME_OUTCOME:.0f}% of outcomes the same, discordant pairs without direction, "
             f"p >= {MIN_P}): {met if tot.rule_met() else not_met} "
             f"({100 * tot.same_outcome / tot.n:.1f}% the same, p = {tot.p():.3g}).")
+
+
+def summary(title, intro, per, names, secs_heading, met, not_met):
+    """The whole Markdown summary: the title, the intro lines, the table and the rule's verdict."""
+    lines, tot = table(per, names, secs_heading)
+    return "\n".join([f"# {title}", "", *intro, "", *lines, "", rule_line(tot, met, not_met)])

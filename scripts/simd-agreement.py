@@ -12,7 +12,7 @@ import sys
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from agreement import pair, rule_line, table  # noqa: E402
+from agreement import pair, summary  # noqa: E402
 
 
 def main():
@@ -20,17 +20,17 @@ def main():
     # The AVX-512 suite's planners only (the AVX2 runs also hold the oracle's and random's).
     labels = {p.name for p in avx512.iterdir() if p.is_dir()}
     per = pair(avx2, avx512, lambda r: float(r["plan_ms"]) / 1e3, "run scripts/simd-study.sh to the end", labels)
-    print("# gemm's AVX-512 kernels against its AVX2 ones: agreement of the same trials\n")
-    print("`scripts/simd-study.sh`: benchmarks/suites/simd-study.toml (the sleeping study's trials with")
-    print("sleeping in execution, dev split, seed 4) planned with the AVX-512 kernels, paired by")
-    print(f"planner, scenario and trial with the AVX2 runs in {avx2}.")
-    print("Executed grasp: the same pose within 1 mm and 1 degree. Discordant: a success only with")
-    print("AVX2 / only with AVX-512; p: exact two-sided binomial test of their split. Plan: worker")
-    print("seconds of planning summed over the trials (wall clock: the two runs did not share one")
-    print("machine state, so benchmarks/simd.sh, not this column, is the speed measure).\n")
-    lines, tot = table(per, ("avx2", "avx512"), "plan s")
-    print("\n".join(lines))
-    print("\n" + rule_line(tot, "met: the AVX-512 kernels may be adopted", "not met: the default build keeps the AVX2 kernels"))
+    intro = [
+        "`scripts/simd-study.sh`: benchmarks/suites/simd-study.toml (the sleeping study's trials with",
+        "sleeping in execution, dev split, seed 4) planned with the AVX-512 kernels, paired by",
+        f"planner, scenario and trial with the AVX2 runs in {avx2}.",
+        "Executed grasp: the same pose within 1 mm and 1 degree. Discordant: a success only with",
+        "AVX2 / only with AVX-512; p: exact two-sided binomial test of their split. Plan: worker",
+        "seconds of planning summed over the trials (wall clock: the two runs did not share one",
+        "machine state, so benchmarks/simd.sh, not this column, is the speed measure).",
+    ]
+    title = "gemm's AVX-512 kernels against its AVX2 ones: agreement of the same trials"
+    print(summary(title, intro, per, ("avx2", "avx512"), "plan s", "met: the AVX-512 kernels may be adopted", "not met: the default build keeps the AVX2 kernels"))
 
 
 if __name__ == "__main__":

@@ -16,7 +16,7 @@ import sys
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from agreement import pair, rule_line, table  # noqa: E402
+from agreement import pair, summary  # noqa: E402
 
 
 def sleeping_where(root):
@@ -33,15 +33,15 @@ def sleeping_where(root):
 def main():
     off_root, on_root = Path(sys.argv[1]), Path(sys.argv[2])
     per = pair(off_root, on_root, lambda r: (float(r["settle_ms"]) + float(r["sim_ms"])) / 1e3, "run scripts/sleep-study.sh to the end")
-    print(f"# MuJoCo's sleeping in {sleeping_where(on_root)}: agreement with the trials without it\n")
-    print("`scripts/sleep-study.sh` (benchmarks/suites/sleep-study.toml, dev split, seed 4), paired by")
-    print("planner, scenario and trial. Executed grasp: the same pose within 1 mm and 1 degree.")
-    print("Discordant: a success only without sleeping / only with it; p: exact two-sided binomial")
-    print("test of their split. Settle + execute: worker seconds summed over the trials (wall")
-    print("clock per trial: they move with whatever shared the cores, so they are no speed measure).\n")
-    lines, tot = table(per, ("off", "on"), "settle + execute s")
-    print("\n".join(lines))
-    print("\n" + rule_line(tot, "met: sleeping may be adopted", "not met: sleeping stays off"))
+    intro = [
+        "`scripts/sleep-study.sh` (benchmarks/suites/sleep-study.toml, dev split, seed 4), paired by",
+        "planner, scenario and trial. Executed grasp: the same pose within 1 mm and 1 degree.",
+        "Discordant: a success only without sleeping / only with it; p: exact two-sided binomial",
+        "test of their split. Settle + execute: worker seconds summed over the trials (wall",
+        "clock per trial: they move with whatever shared the cores, so they are no speed measure).",
+    ]
+    title = f"MuJoCo's sleeping in {sleeping_where(on_root)}: agreement with the trials without it"
+    print(summary(title, intro, per, ("off", "on"), "settle + execute s", "met: sleeping may be adopted", "not met: sleeping stays off"))
 
 
 if __name__ == "__main__":

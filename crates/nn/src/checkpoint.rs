@@ -188,9 +188,15 @@ fn load_trainable<N: Network>(path: &Path, dev: &Device) -> Result<(N, VarMap, S
 pub fn load_frozen<N: Network>(path: &Path, dev: &Device) -> Result<(N, Sidecar), WeightsError> {
     // Built over variables first, so names and shapes are checked as `load` checks them.
     let (_, varmap, side, cfg) = load_trainable::<N>(path, dev)?;
-    let tensors: HashMap<String, Tensor> = varmap.data().lock().expect("varmap lock").iter().map(|(k, v)| (k.clone(), v.as_tensor().detach())).collect();
-    let net = N::build(VarBuilder::from_tensors(tensors, DType::F32, dev), &cfg).map_err(|source| WeightsError::Candle { path: path.into(), source })?;
+    let net = N::build(frozen(&varmap, dev), &cfg).map_err(|source| WeightsError::Candle { path: path.into(), source })?;
     Ok((net, side))
+}
+
+/// A builder over plain-tensor copies of `varmap`'s variables: a network built on it holds
+/// its weights as [`load_frozen`] gives them (no variable, so no gradient of its own).
+pub fn frozen(varmap: &VarMap, dev: &Device) -> VarBuilder<'static> {
+    let tensors: HashMap<String, Tensor> = varmap.data().lock().expect("varmap lock").iter().map(|(k, v)| (k.clone(), v.as_tensor().detach())).collect();
+    VarBuilder::from_tensors(tensors, DType::F32, dev)
 }
 
 /// Copies every variable of `varmap` from the safetensors file at `path`, after checking names

@@ -648,8 +648,7 @@ mod tests {
         let dev = Device::Cpu;
         let vm = VarMap::new();
         let trained = GraspEvaluator::new(crate::init::SeededInit::var_builder(&vm, 8, &dev), &small()).unwrap();
-        let plain: std::collections::HashMap<String, Tensor> = vm.data().lock().unwrap().iter().map(|(k, v)| (k.clone(), v.as_tensor().detach())).collect();
-        let loaded = GraspEvaluator::new(VarBuilder::from_tensors(plain, DType::F32, &dev), &small()).unwrap();
+        let loaded = GraspEvaluator::new(crate::checkpoint::frozen(&vm, &dev), &small()).unwrap();
         let xyz = points_tensor(&(0..3).map(|i| cloud(40 + i as u64)).collect::<Vec<_>>(), &dev).unwrap();
         let grasps: Vec<_> = (0..3).map(|i| down([0.01 * i as f32, 0.005, 0.015])).collect();
         let cfg = RefineConfig { steps: 4, max_translation_step: 0.01 };
