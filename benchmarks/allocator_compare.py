@@ -68,7 +68,7 @@ def main():
                 out = work / f"{planner}-{which}-{rep}"
                 if planner == "train":
                     out.mkdir()
-                    cmd = [binary, "train", "g2n2", "--data", "data/train-blocks", "--max-arrangements", "100", "--epochs", "1", "--encoder", "weights/autoencoder.safetensors", "--out", str(out / "g2n2.safetensors"), "--report-dir", str(out), "--jobs", "1"]
+                    cmd = [binary, "train", "g2n2", "--data", "data/train-blocks", "--max-arrangements", "100", "--epochs", "1", "--encoder", "weights/next/autoencoder.safetensors", "--out", str(out / "g2n2.safetensors"), "--report-dir", str(out), "--jobs", "1"]
                 else:
                     cmd = [binary, "run", "--planner", planner, "--scenario", "block-dense", "--trials", "2", "--seed", "5", "--jobs", "1", "--save-candidates", "--out", str(out)]
                 m = run(cmd, work / f"{planner}-{which}-{rep}.log")

@@ -9,8 +9,9 @@
 #
 # Each step resumes where a killed run stopped (collection per arrangement, training per
 # epoch) and skips what is already there: delete a data/ folder or a weights file to redo a
-# step. WEIGHTS (default weights/) is where the weights go, REPORTS (default results/training)
-# where their learning curves and logs go; ARRANGEMENTS (3000),
+# step. WEIGHTS (default weights/next/, the folder the planners load) is where the weights go,
+# REPORTS (default results/training/next) where their learning curves and logs go;
+# ARRANGEMENTS (3000),
 # BOOT_ARRANGEMENTS (500, the first round's 200 of 1,185 scaled to 3,000) and
 # HOUSEHOLD_ARRANGEMENTS (1500) change the datasets' sizes; BIN (default target/release/clutterbench)
 # is the binary, a copy of it for a run of many hours that outlasts rebuilds.
@@ -22,8 +23,8 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BIN="${BIN:-target/release/clutterbench}"
-W="${WEIGHTS:-weights}"
-REP="${REPORTS:-results/training}"
+W="${WEIGHTS:-weights/next}"
+REP="${REPORTS:-results/training/next}"
 ARRANGEMENTS="${ARRANGEMENTS:-3000}"
 BOOT_ARRANGEMENTS="${BOOT_ARRANGEMENTS:-500}"
 HOUSEHOLD_ARRANGEMENTS="${HOUSEHOLD_ARRANGEMENTS:-1500}"

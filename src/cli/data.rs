@@ -74,7 +74,7 @@ pub struct CollectArgs {
     #[arg(long, default_value_t = SamplerShares(CollectConfig::default().samplers))]
     samplers: SamplerShares,
     /// Shape-completion weights of the normal_completed sampler [default:
-    /// weights/shape-completion.safetensors]; its sha256 goes into the manifest.
+    /// weights/next/shape-completion.safetensors]; its sha256 goes into the manifest.
     #[arg(long)]
     completion: Option<PathBuf>,
     /// Execute every attempt in full (no stop once no target is between the pads).

@@ -77,7 +77,7 @@ pub enum Command {
     /// Collect labelled grasp attempts on random clutter of the training blocks (resumable
     /// per arrangement): OUT/manifest.json, arrangements.jsonl, candidates.csv.
     Collect(data::CollectArgs),
-    /// Train one network on a collected dataset (resumable per epoch): weights/<NET>.safetensors
+    /// Train one network on a collected dataset (resumable per epoch): weights/next/<NET>.safetensors
     /// with its sidecar, and the learning curve in --report-dir.
     Train(train::TrainArgs),
     /// The trained scorers on the same held-out candidates (the validation arrangements of

@@ -14,7 +14,7 @@ use std::path::PathBuf;
 #[derive(Args, Debug)]
 pub struct RunArgs {
     /// Planner spec NAME[:KEY=VALUE,...] (see `clutterbench planners`); learned planners load
-    /// weights/<net>.safetensors unless e.g. `g2n2:weights=PATH,encoder=PATH,completion=PATH`.
+    /// weights/next/<net>.safetensors unless e.g. `g2n2:weights=PATH,encoder=PATH,completion=PATH`.
     #[arg(long)]
     planner: String,
     /// The planner's name in trials.csv, summary.csv and tables [default: its own name]

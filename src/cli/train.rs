@@ -18,7 +18,7 @@ pub struct TrainArgs {
     /// set (a collection and its bootstrap round).
     #[arg(long, default_value = crate::dataset::TRAINING_SET)]
     data: Vec<PathBuf>,
-    /// Weights file to write [default: weights/<NET>.safetensors].
+    /// Weights file to write [default: weights/next/<NET>.safetensors].
     #[arg(long)]
     out: Option<PathBuf>,
     /// Folder for curve.csv [default: results/training/<NET>].
@@ -143,7 +143,7 @@ pub struct EvaluateArgs {
     /// Dataset folder; repeat it to pool several (their held-out arrangements).
     #[arg(long, default_value = crate::dataset::TRAINING_SET)]
     data: Vec<PathBuf>,
-    /// Scorers, comma separated, each loaded from weights/<net>.safetensors.
+    /// Scorers, comma separated, each loaded from weights/next/<net>.safetensors.
     #[arg(long, value_delimiter = ',', default_values_t = NetKind::SCORERS, value_parser = scorer)]
     nets: Vec<NetKind>,
     /// The trained autoencoder (node features of the graph networks).

@@ -173,7 +173,7 @@ pub trait Planner: Send + Sync {
 }
 
 /// Builds a planner from a spec, `NAME[:KEY=VALUE,...]` (see [`spec`]), through the
-/// [`registry`]: learned planners load `weights/<net>.safetensors` unless an option names
+/// [`registry`]: learned planners load `weights/next/<net>.safetensors` unless an option names
 /// other weights.
 pub fn by_name(spec: &str) -> Result<Box<dyn Planner>> {
     let spec = PlannerSpec::parse(spec)?;

@@ -47,7 +47,7 @@ impl PlannerSpec {
         Ok(())
     }
 
-    /// The weights file under `key`, or the committed default `weights/<default>.safetensors`.
+    /// The weights file under `key`, or the committed default `weights/next/<default>.safetensors`.
     pub fn weights(&self, key: &str, default: NetKind) -> PathBuf {
         self.options.get(key).map(PathBuf::from).unwrap_or_else(|| committed_weights(default))
     }
@@ -88,11 +88,13 @@ fn unquote(v: &str) -> &str {
     v
 }
 
-/// The folder of the weights files, relative to the working directory (or the checkout).
-pub const WEIGHTS_DIR: &str = "weights";
+/// The folder of the shipped weights files, relative to the working directory (or the checkout):
+/// weights/next/, where the networks of the 3,000-arrangement round were trained beside the
+/// earlier set (moving 74 MB of weights would add twice that to the history for good).
+pub const WEIGHTS_DIR: &str = "weights/next";
 
 /// Where `train` writes a network's weights by default, relative to the working directory:
-/// `weights/<net>.safetensors`.
+/// `weights/next/<net>.safetensors`.
 pub fn weights_file(net: NetKind) -> PathBuf {
     weights_file_in(Path::new(WEIGHTS_DIR), net)
 }

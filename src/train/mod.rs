@@ -1,5 +1,5 @@
 //! `clutterbench train <net>`: trains one network on a collected dataset and writes
-//! `weights/<net>.safetensors` with its sidecar (config, provenance, validation metrics under
+//! `weights/next/<net>.safetensors` with its sidecar (config, provenance, validation metrics under
 //! `validation`, ROC-AUC as `val_auc`), the learning curve as CSV, and a checkpoint after every
 //! epoch (`<weights>.ckpt/`, removed when training ends) so a killed run resumes.
 //! - [`collection`]: `clutterbench collect`, caching each arrangement's examples as it lands;

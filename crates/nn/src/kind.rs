@@ -1,5 +1,5 @@
 //! Which network: one name per network, used alike by `train NET`, `evaluate --nets`, the
-//! weights file (`weights/NAME.safetensors`) and its sidecar's `network` field.
+//! weights file (`weights/next/NAME.safetensors`) and its sidecar's `network` field.
 
 /// Every network the tool trains.
 // The variants' comments are not doc comments: clap would print each as a paragraph of
