@@ -23,5 +23,7 @@ for s in $SUITES; do
   order=$(python3 -c 'import sys, tomllib; s = tomllib.load(open(sys.argv[1], "rb")); print(",".join(p.get("label", p["spec"].split(":")[0]) for p in s["planners"]))' "$src/suite.toml")
   "$BIN" report --runs "results/$s.tmp/runs" --out "results/$s.tmp" --per-cell 2 --order "$order" --jobs "$(nproc)" --title "clutterbench suite $s"
   rm -rf "results/$s" && mv "results/$s.tmp" "results/$s"
+  # The page names the run folders it was built from: the published ones, not the staging copy.
+  sed -i "s#results/$s\.tmp/#results/$s/#g" "results/$s/index.html"
   echo "published $src -> results/$s (git add results/$s && git commit; full galleries: make galleries)"
 done

@@ -6,7 +6,7 @@ scenes, so its trials pair with nothing in the old table (paired comparisons bet
 of one table are in that table's table-details.md). BEFORE may be a git object
 (`REV:results/paper-sim/summary.csv`), read with `git show`.
 
-usage: scripts/table-before-after.py BEFORE AFTER [--label-before L] [--label-after L] > before-after.md
+usage: scripts/table-before-after.py BEFORE AFTER [--label-before L] [--label-after L] [--note TEXT] > before-after.md
 """
 import argparse
 import csv
@@ -55,10 +55,13 @@ def main():
     ap.add_argument("after")
     ap.add_argument("--label-before", default="before")
     ap.add_argument("--label-after", default="after")
+    ap.add_argument("--note", default="", help="a sentence under the title: what each table was made with")
     args = ap.parse_args()
     before, after = read_summary(args.before), read_summary(args.after)
     lb, la = args.label_before, args.label_after
     print(f"# {la} beside {lb}\n")
+    if args.note:
+        print(args.note + "\n")
     print(f"Written by `scripts/table-before-after.py {args.before} {args.after}`.")
     print("Successes per cell; p: two-sided Fisher exact test on the two counts (unpaired: the")
     print("two tables' trials are other scenes). Clean success where both tables record it.\n")
