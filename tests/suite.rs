@@ -285,3 +285,32 @@ fn merge_refuses_shards_of_two_suites_and_missing_shards() {
     assert_eq!(std::fs::read_to_string(busy.join("summary.csv")).unwrap(), "mine\n");
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// `make publish`'s check (scripts/publish-check.py) on fabricated run folders: a run of
+/// HEAD's committed code whose weights are committed passes; one built dirty, one whose weights
+/// no committed file has, and one of a commit this checkout lacks are refused, each naming its
+/// run.json. Needs the git checkout (CI's clean clone) and python3.
+#[test]
+fn publish_check_wants_committed_code_and_weights() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let head = std::process::Command::new("git").args(["rev-parse", "HEAD"]).current_dir(root).output().unwrap();
+    assert!(head.status.success(), "the test needs the git checkout");
+    let head = String::from_utf8(head.stdout).unwrap().trim().to_string();
+    let weights = clutterbench::planner::spec::committed_weights(clutterbench::nn::NetKind::Gsp);
+    let sha = clutterbench::provenance::sha256_hex(&std::fs::read(&weights).unwrap());
+    let check = |tag: &str, manifest: serde_json::Value| {
+        let dir = temp_dir(tag);
+        std::fs::create_dir_all(dir.join("gsp/block-normal")).unwrap();
+        std::fs::write(dir.join("gsp/block-normal/run.json"), manifest.to_string()).unwrap();
+        let out = std::process::Command::new("python3").arg("scripts/publish-check.py").arg(&*dir).current_dir(root).output().unwrap();
+        (out.status.success(), String::from_utf8_lossy(&out.stdout).to_string() + &String::from_utf8_lossy(&out.stderr))
+    };
+    let (passed, said) = check("pub-ok", serde_json::json!({"commit": head, "dirty": false, "weights": {"gsp.safetensors": sha}}));
+    assert!(passed, "{said}");
+    let (passed, said) = check("pub-dirty", serde_json::json!({"commit": head, "dirty": true, "weights": {}}));
+    assert!(!passed && said.contains("run.json") && said.contains("uncommitted code"), "{said}");
+    let (passed, said) = check("pub-weights", serde_json::json!({"commit": head, "dirty": false, "weights": {"gsp.safetensors": "0".repeat(64)}}));
+    assert!(!passed && said.contains("gsp.safetensors") && said.contains("no committed"), "{said}");
+    let (passed, said) = check("pub-commit", serde_json::json!({"commit": "f".repeat(40), "dirty": false, "weights": {}}));
+    assert!(!passed && said.contains("does not have"), "{said}");
+}
