@@ -15,15 +15,22 @@ for s in $SUITES; do
   src="$OUT/$s"
   [ -f "$src/table.md" ] || { echo "$src: not a finished suite (no table.md); run SUITES=$s make bench first" >&2; exit 1; }
   python3 scripts/publish-check.py "$src/runs" || exit 1
-  rm -rf "results/$s.tmp" && cp -r "$src" "results/$s.tmp"
+  order=$(python3 -c 'import sys, tomllib; s = tomllib.load(open(sys.argv[1], "rb")); print(",".join(p.get("label", p["spec"].split(":")[0]) for p in s["planners"]))' "$src/suite.toml")
+  # The earlier publication steps aside (restored if anything below fails), so the page is
+  # built in the published folder itself and names its run folders as they will stay.
+  dst="results/$s" old="results/$s.old"
+  rm -rf "$old"
+  [ ! -d "$dst" ] || mv "$dst" "$old"
   # Two trial pictures a cell, not the suite's full galleries: the page is rebuilt with
   # --per-cell 2 so it shows only what is committed (`make galleries` rebuilds the full ones
   # into out/galleries/ from the recorded seeds).
-  rm -rf "results/$s.tmp/cells"
-  order=$(python3 -c 'import sys, tomllib; s = tomllib.load(open(sys.argv[1], "rb")); print(",".join(p.get("label", p["spec"].split(":")[0]) for p in s["planners"]))' "$src/suite.toml")
-  "$BIN" report --runs "results/$s.tmp/runs" --out "results/$s.tmp" --per-cell 2 --order "$order" --jobs "$(nproc)" --title "clutterbench suite $s"
-  rm -rf "results/$s" && mv "results/$s.tmp" "results/$s"
-  # The page names the run folders it was built from: the published ones, not the staging copy.
-  sed -i "s#results/$s\.tmp/#results/$s/#g" "results/$s/index.html"
+  if ! { cp -r "$src" "$dst" && rm -rf "$dst/cells" &&
+         "$BIN" report --runs "$dst/runs" --out "$dst" --per-cell 2 --order "$order" --jobs "$(nproc)" --title "clutterbench suite $s"; }; then
+    rm -rf "$dst"
+    [ ! -d "$old" ] || mv "$old" "$dst"
+    echo "publish: copying or reporting $src failed; $dst is as it was" >&2
+    exit 1
+  fi
+  rm -rf "$old"
   echo "published $src -> results/$s (git add results/$s && git commit; full galleries: make galleries)"
 done
