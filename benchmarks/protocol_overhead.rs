@@ -45,7 +45,7 @@ fn main() -> anyhow::Result<()> {
                 let mut times = PlanTimes::default();
                 let t = Instant::now();
                 p.plan(
-                    PlanInput { obs: &obs, config: PlanConfig::default(), privileged: None, times: &mut times, trial: TrialInfo { index: k as u64, ..info } },
+                    PlanInput { obs: &obs, config: PlanConfig::default(), privileged: None, times: &mut times, trial: TrialInfo { index: k as u64, ..info }, memo: None },
                     &mut clutterbench::rng::stream(k as u64),
                 )?;
                 Ok(t.elapsed().as_secs_f64() * 1e3)

@@ -155,6 +155,93 @@ fn a_suite_settles_each_scene_once_and_its_pairs_equal_separate_runs() {
     let _ = std::fs::remove_dir_all(&dir);
 }
 
+/// Two pairs of planners that share a stage: 6gn's rows (their samples and first scores)
+/// and two g2n2 scorers (their node features).
+const SHARING: &str = r#"# Tests' sharing suite.
+trials = 2
+split = "dev"
+seed = 3
+candidates = 10
+width = 160
+height = 120
+scenarios = ["block-normal"]
+
+[[planners]]
+spec = "6gn:refine=2"
+label = "6gn-a"
+
+[[planners]]
+spec = "6gn:refine=0"
+label = "6gn-b"
+
+[[planners]]
+spec = "g2n2-fcn"
+
+[[planners]]
+spec = "g2n2-gcn"
+"#;
+
+#[test]
+fn rows_that_share_a_stage_equal_separate_runs_and_book_its_time() {
+    // The second planner of each pair takes the first's result from the suite's memo: its
+    // rows must be those of a `run` of it alone (which computes everything itself) in every
+    // column but the wall-clock times, and its planning time must still hold the stage's.
+    let (dir, file) = suite_file("suite-sharing", SHARING);
+    let out = dir.join("suite");
+    let o = suite(&file, &out, &[]).output().unwrap();
+    let log = String::from_utf8_lossy(&o.stderr).to_string();
+    ok(o);
+    assert!(log.contains("6gn-a, 6gn-b share their 6gn samples and first scores"), "{log}");
+    assert!(log.contains("g2n2-fcn, g2n2-gcn share their node features"), "{log}");
+    for (spec, label, first) in [("6gn:refine=2", "6gn-a", true), ("6gn:refine=0", "6gn-b", false), ("g2n2-fcn", "g2n2-fcn", true), ("g2n2-gcn", "g2n2-gcn", false)] {
+        let alone = dir.join(label);
+        let args = [
+            "run",
+            "--planner",
+            spec,
+            "--label",
+            label,
+            "--scenario",
+            "block-normal",
+            "--trials",
+            "2",
+            "--split",
+            "dev",
+            "--seed",
+            "3",
+            "--candidates",
+            "10",
+            "--width",
+            "160",
+            "--height",
+            "120",
+            "--jobs",
+            "2",
+        ];
+        ok(bin().args(args).arg("--out").arg(&alone).output().unwrap());
+        let (h, mut a) = trial_rows(&out.join("runs").join(label).join("block-normal"));
+        let (hb, mut b) = trial_rows(&alone);
+        assert_eq!(h, hb);
+        for rows in [&mut a, &mut b] {
+            rows.sort_by_key(|r| r[2].parse::<u64>().unwrap());
+        }
+        let kept: Vec<usize> = (0..h.len()).filter(|&i| !h[i].ends_with("_ms")).collect();
+        let strip = |rows: &[csv::StringRecord]| rows.iter().map(|r| kept.iter().map(|&i| r[i].to_string()).collect::<Vec<_>>()).collect::<Vec<_>>();
+        assert_eq!(strip(&a), strip(&b), "{label}: the suite's rows differ from a run of it alone");
+        let col = |name: &str| h.iter().position(|c| c == name).unwrap();
+        let (plan, reused) = (col("plan_ms"), col("plan_reused_ms"));
+        for (r, alone) in a.iter().zip(&b) {
+            let (p, u): (f64, f64) = (r[plan].parse().unwrap(), r[reused].parse().unwrap());
+            assert_eq!(alone[reused].parse::<f64>().unwrap(), 0.0, "{label}: a run alone reuses nothing");
+            if first {
+                assert_eq!(u, 0.0, "{label} computes the stage itself");
+            } else {
+                assert!(u > 0.0 && p > u, "{label}: plan_ms {p} must hold the reused stage's {u} ms and its own time");
+            }
+        }
+    }
+}
+
 #[test]
 fn shards_merged_equal_the_whole_run() {
     let (file, whole) = whole();

@@ -90,6 +90,7 @@ pub(super) fn run(a: RunArgs) -> Result<()> {
         force_resume: a.force_resume,
         save_candidates: a.save_candidates,
         scenes: None,
+        memo: None,
     };
     let s = crate::harness::running::runner::run(&req)?;
     println!(

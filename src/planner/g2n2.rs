@@ -10,15 +10,18 @@
 //!
 //! The completed grid is the network's output thresholded at 0.5, united with the observed
 //! voxels (what the camera saw is occupied whatever the completion says).
+use super::memo::{self, KeyBuilder, StageMemo};
 use super::sampling::{completed_grid, sample_instance, sample_normal, SamplerKind, Sources};
 use super::spec::{load_weights, PlannerSpec};
 use super::{Candidate, Lap, PlanInput, PlanTimes, Planner};
 use crate::grasp::Grasp;
 use crate::nn::checkpoint::Network;
+use crate::nn::GraphBatch;
 use crate::nn::{bridge, Fcn, Gcn, GraphScorer, NetKind, NoMsg, ShapeCompletion, SparseEncoder, VoxelAutoencoder, G2N2};
 use crate::observation::Observation;
 use crate::perception::{GraspGraphs, SceneClouds};
 use anyhow::{bail, Result};
+use candle_core::Tensor;
 use rand::Rng;
 use rand_chacha::ChaCha8Rng;
 use std::path::PathBuf;
@@ -52,6 +55,9 @@ pub struct G2N2Planner {
     encoder: SparseEncoder,
     completion: Option<ShapeCompletion>,
     weights: Vec<PathBuf>,
+    /// The node features, named with the encoder's sha256: what g2n2 and its ablations
+    /// compute alike from the same node grids ([`super::memo`]).
+    stage: String,
 }
 
 fn load<N: Network>(spec: &PlannerSpec, key: &str, files: &mut Vec<PathBuf>) -> Result<N> {
@@ -77,8 +83,10 @@ impl G2N2Planner {
         };
         let ae: VoxelAutoencoder = load(spec, "encoder", &mut files)?;
         let encoder = SparseEncoder::new(&ae.encoder)?;
+        let candidates = if shape_completion { COMPLETED } else { SamplerKind::Uniform.name() };
+        let stage = format!("node features: encoder {}, candidates {candidates}", memo::weights_digest(files.last().expect("the encoder was just loaded"))?);
         let completion = if shape_completion { Some(load(spec, "completion", &mut files)?) } else { None };
-        Ok(G2N2Planner { name: spec.name.clone(), scorer, encoder, completion, weights: files })
+        Ok(G2N2Planner { name: spec.name.clone(), scorer, encoder, completion, weights: files, stage })
     }
 
     fn sample(&self, obs: &Observation, instance: usize, k: usize, seed: u64, lap: &mut Lap, times: &mut PlanTimes) -> Result<(Vec<Grasp>, &'static str)> {
@@ -97,6 +105,33 @@ impl G2N2Planner {
                 Ok((grasps, COMPLETED))
             }
         }
+    }
+}
+
+impl G2N2Planner {
+    /// The network batch of `graphs`, its node features from the suite's memo where another
+    /// row encoded the same grids (the encoder's time booked as it was measured there).
+    fn encoded(&self, graphs: &GraspGraphs, shared: Option<&StageMemo>, lap: &mut Lap, times: &mut PlanTimes) -> Result<GraphBatch> {
+        let Some(m) = shared else { return Ok(bridge::encode_graphs(&self.encoder, graphs)?) };
+        let grids = bridge::node_grids(graphs);
+        let key = grids.iter().fold(KeyBuilder::new(&self.stage), |k, g| k.u32s(&g.occupied)).finish();
+        let x = match m.get::<Tensor>(&key) {
+            Some((x, seconds)) => {
+                times.network += seconds;
+                times.reused += seconds;
+                (*x).clone()
+            }
+            None => {
+                lap.lap(&mut times.graphs);
+                let before = times.network;
+                let x = self.encoder.encode(&grids)?;
+                lap.lap(&mut times.network);
+                let seconds = times.network - before;
+                m.put(key, x.clone(), x.elem_count() * 4, seconds);
+                x
+            }
+        };
+        Ok(bridge::batch_with_features(x, graphs)?)
     }
 }
 
@@ -136,7 +171,8 @@ impl Planner for G2N2Planner {
             let graphs = GraspGraphs::build_until(&clouds, &pairs[start..(start + SCORE_CHUNK).min(pairs.len())], EDGE_BUDGET);
             start += graphs.len();
             lap.lap(&mut times.graphs);
-            scores.extend(self.scorer.as_dyn().score_graphs(&bridge::encode_graphs(&self.encoder, &graphs)?)?);
+            let batch = self.encoded(&graphs, memo::for_stage(input.memo, Some(&self.stage)), &mut lap, times)?;
+            scores.extend(self.scorer.as_dyn().score_graphs(&batch)?);
             lap.lap(&mut times.network);
         }
         let mut out: Vec<Candidate> = pairs.iter().zip(scores).map(|((g, inst), s)| Candidate { pose: g.pose, width: g.width, score: s as f64, instance: *inst, sampler, collides: None }).collect();
@@ -151,6 +187,10 @@ impl Planner for G2N2Planner {
 
     fn weights(&self) -> Vec<PathBuf> {
         self.weights.clone()
+    }
+
+    fn shared_stage(&self) -> Option<&str> {
+        Some(&self.stage)
     }
 }
 
@@ -171,7 +211,7 @@ mod tests {
         let scene = Scene::build(Scenario::BlockNormal, 11, test_kinds::three(), &SettleConfig::default()).unwrap();
         let (_, obs) = scene.observe(&mut scene.settled_data(), &CameraConfig { width: 160, height: 120, ..Default::default() }).unwrap();
         let mut times = PlanTimes::default();
-        let input = PlanInput { obs: &obs, config: PlanConfig { candidates_per_instance: 40 }, privileged: None, times: &mut times, trial: Default::default() };
+        let input = PlanInput { obs: &obs, config: PlanConfig { candidates_per_instance: 40 }, privileged: None, times: &mut times, trial: Default::default(), memo: None };
         let ranked = planner.plan(input, &mut crate::rng::stream(5)).unwrap();
         assert!(ranked.len() > SCORE_CHUNK, "{} candidates: too few to span two chunks", ranked.len());
         assert!(times.completion > 0.0 && times.network > 0.0 && times.sampling > 0.0, "{times:?}");

@@ -22,6 +22,7 @@ use std::time::Instant;
 pub mod external;
 mod g2n2;
 mod gsp;
+pub mod memo;
 mod oracle;
 pub mod protocol;
 mod random;
@@ -94,6 +95,9 @@ pub struct PlanTimes {
     pub network: f64,
     /// Collision checking, the scene reconstruction included.
     pub collision: f64,
+    /// Of the phases above, the seconds a shared stage took when another row of the suite
+    /// computed it ([`memo`]): booked, not spent, in this trial.
+    pub reused: f64,
 }
 
 impl PlanTimes {
@@ -132,6 +136,9 @@ pub struct PlanInput<'a> {
     pub times: &'a mut PlanTimes,
     /// Which trial this is (scenario, index, seed).
     pub trial: TrialInfo,
+    /// Results of stages this planner shares with other rows of the suite (None outside a
+    /// suite, or where no other row shares them).
+    pub memo: Option<&'a memo::StageMemo>,
 }
 
 /// A planner's failure on one trial (its own error, or an external planner's fault): the
@@ -170,6 +177,13 @@ pub trait Planner: Send + Sync {
     /// The run's output folder, given before its trials (an external planner keeps its
     /// processes' stderr there).
     fn set_output_dir(&self, _dir: &std::path::Path) {}
+
+    /// The name of an expensive stage whose result other planners may compute alike (with
+    /// its weights' sha256 in the name), if the planner has one: a suite with two planners of
+    /// the same stage gives them a [`memo::StageMemo`] for it.
+    fn shared_stage(&self) -> Option<&str> {
+        None
+    }
 }
 
 /// Builds a planner from a spec, `NAME[:KEY=VALUE,...]` (see [`spec`]), through the

@@ -16,6 +16,7 @@
 //! the published suites run: refinement is 10 forward and backward passes of a 0.77 GFLOP
 //! network per grasp, so refining all 100 samples of each of block-dense's ~5 target
 //! instances costs ~12 TFLOP a trial on this CPU (see the README).
+use super::memo::{self, KeyBuilder};
 use super::spec::{load_weights, PlannerSpec};
 use super::{scene_collider, Candidate, Lap, PlanInput, Planner};
 use crate::grasp::{opening_for, Grasp, HandGeometry, WidthFit, MAX_WIDTH};
@@ -59,6 +60,18 @@ pub struct SixDofPlanner {
     refine: RefineConfig,
     refine_best: Option<usize>,
     weights: Vec<PathBuf>,
+    /// The sampling and first scoring, named with both networks' sha256: what every 6gn row
+    /// computes alike before refinement ([`super::memo`]).
+    stage: String,
+}
+
+/// One instance's decoded samples and their first scores.
+struct Sampled {
+    grasps: Vec<GraspArrays>,
+    scores: Vec<f32>,
+    /// Seconds decoding, then scoring, when it was computed.
+    sampling_s: f64,
+    network_s: f64,
 }
 
 impl SixDofPlanner {
@@ -78,7 +91,8 @@ impl SixDofPlanner {
                 Err(_) => bail!("--planner {}: refine={v} must be a whole number of candidates (0: no refinement) or `all`", spec.name),
             },
         };
-        Ok(SixDofPlanner { sampler, evaluator, refine: RefineConfig::default(), refine_best, weights: vec![sp, ep] })
+        let stage = format!("6gn samples and first scores: sampler {}, evaluator {}, chunk {CHUNK}", memo::weights_digest(&sp)?, memo::weights_digest(&ep)?);
+        Ok(SixDofPlanner { sampler, evaluator, refine: RefineConfig::default(), refine_best, weights: vec![sp, ep], stage })
     }
 }
 
@@ -110,11 +124,33 @@ impl Planner for SixDofPlanner {
             }
             let (mean, points) = subsample_centred(&cloud.points, CLOUD_POINTS, crate::rng::derive(seed, "cloud"));
             // Latents from the prior, drawn from the trial's stream.
-            let z = standard_normal(crate::rng::derive(seed, "latent"), k, self.sampler.latent())?;
-            let grasps = self.sampler.decode_on_cloud(&points, &z, CHUNK)?;
-            lap.lap(&mut times.sampling);
-            let scores = self.evaluator.scores_on_cloud(&points, &grasps, CHUNK)?;
-            lap.lap(&mut times.network);
+            let latent_seed = crate::rng::derive(seed, "latent");
+            let shared = memo::for_stage(input.memo, Some(&self.stage));
+            let key = KeyBuilder::new(&self.stage).f32s(points.iter().flatten().copied()).u64(latent_seed).u64(k as u64).finish();
+            let (grasps, scores) = match shared.and_then(|m| m.get::<Sampled>(&key)) {
+                Some((done, _)) => {
+                    // The other row's result, booked as it was measured there.
+                    lap.lap(&mut times.sampling);
+                    times.sampling += done.sampling_s;
+                    times.network += done.network_s;
+                    times.reused += done.sampling_s + done.network_s;
+                    (done.grasps.clone(), done.scores.clone())
+                }
+                None => {
+                    let z = standard_normal(latent_seed, k, self.sampler.latent())?;
+                    let (t0, n0) = (times.sampling, times.network);
+                    let grasps = self.sampler.decode_on_cloud(&points, &z, CHUNK)?;
+                    lap.lap(&mut times.sampling);
+                    let scores = self.evaluator.scores_on_cloud(&points, &grasps, CHUNK)?;
+                    lap.lap(&mut times.network);
+                    if let Some(m) = shared {
+                        let (sampling_s, network_s) = (times.sampling - t0, times.network - n0);
+                        let bytes = grasps.len() * std::mem::size_of::<GraspArrays>() + scores.len() * 4;
+                        m.put(key, Sampled { grasps: grasps.clone(), scores: scores.clone(), sampling_s, network_s }, bytes, sampling_s + network_s);
+                    }
+                    (grasps, scores)
+                }
+            };
             instances.push(Instance { inst, mean, points, grasps, scores });
         }
         // Which samples to refine: all, or the trial's K best by the first score (the others
@@ -176,5 +212,9 @@ impl Planner for SixDofPlanner {
 
     fn weights(&self) -> Vec<PathBuf> {
         self.weights.clone()
+    }
+
+    fn shared_stage(&self) -> Option<&str> {
+        Some(&self.stage)
     }
 }

@@ -4,7 +4,7 @@
 //! it, so the networks see the same layout at training and at test time.
 use super::graph::GraphBatch;
 use super::sparse::{SparseEncoder, SparseGrid};
-use candle_core::Result;
+use candle_core::{Result, Tensor};
 use geometry::perception::GraspGraphs;
 
 /// The occupied voxels of a dense 0/1 grid (perception's flat layout, unchanged).
@@ -30,4 +30,11 @@ pub fn target_grids(graphs: &GraspGraphs) -> Vec<SparseGrid> {
 /// The network batch of `graphs`: node features from `encoder`, complete directed graphs.
 pub fn encode_graphs(encoder: &SparseEncoder, graphs: &GraspGraphs) -> Result<GraphBatch> {
     GraphBatch::from_grids(encoder, &node_grids(graphs), graphs.centres.clone(), &nodes_per_graph(graphs))
+}
+
+/// The network batch of `graphs` with node features `x` `[N, 128]` already encoded (from
+/// [`node_grids`] of the same graphs): what [`encode_graphs`] gives when `x` is the
+/// encoder's output.
+pub fn batch_with_features(x: Tensor, graphs: &GraspGraphs) -> Result<GraphBatch> {
+    GraphBatch::fully_connected(x, graphs.centres.clone(), &nodes_per_graph(graphs))
 }

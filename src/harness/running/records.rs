@@ -56,7 +56,8 @@ pub struct TrialRecord {
     pub qz: Option<f64>,
     /// Planned opening, m.
     pub width: Option<f64>,
-    /// Planner wall time, ms.
+    /// Planning time, ms: the planner's wall time, with the time of any stage it took from
+    /// another row of the suite (`plan_reused_ms`) as it was measured there.
     pub plan_ms: f64,
     /// IK + grasp execution wall time, ms.
     pub sim_ms: f64,
@@ -143,6 +144,11 @@ pub struct TrialRecord {
     pub clean_success: Option<u8>,
     /// 1: another object ended 5 cm or more above its settled height while something was held.
     pub co_lifted: Option<u8>,
+    /// Of `plan_ms`, the time of stages another row of the suite computed for the same
+    /// observation and this planner took from it (the planner's own cost, measured in that
+    /// row's trial; see [`crate::planner::memo`]); 0 when it computed everything itself. The
+    /// worker time the trial took is `plan_ms - plan_reused_ms`.
+    pub plan_reused_ms: Option<f64>,
     /// The git commit of the code that computed the trial (the build's, as run.json's
     /// `commit`; its `dirty` flag is in run.json): an adopted or force-resumed folder keeps
     /// each row's own.
@@ -212,6 +218,7 @@ impl TrialRecord {
             settle_rebuilds: None,
             clean_success: None,
             co_lifted: None,
+            plan_reused_ms: None,
             commit: None,
         }
     }
@@ -545,7 +552,7 @@ mod tests {
         assert_eq!((s.trials, s.successes, s.clean_successes, s.co_lifted), (1, 0, None, None));
         let err = TrialWriter::open(&path).err().expect("an old header is refused").to_string();
         assert!(err.contains("older version") && err.contains("--out"), "{err}");
-        assert!(trials_header().ends_with("held_instance,scene_at_rest,still_moving,redrops,off_table,exec_qw,exec_qx,exec_qy,exec_qz,tcp_error_mm,tcp_error_deg,arrived,sampler,plan_sampling_ms,plan_completion_ms,plan_graphs_ms,plan_network_ms,plan_collision_ms,disturb_mean_mm,disturb_max_mm,disturb_moved,peak_torque_ratio,peak_force_n,peak_load_ratio,peak_finger_speed,finger_speed_by_phase,reflex_phase,reflex_axis,reflex_value,settle_rebuilds,clean_success,co_lifted,commit"));
+        assert!(trials_header().ends_with("held_instance,scene_at_rest,still_moving,redrops,off_table,exec_qw,exec_qx,exec_qy,exec_qz,tcp_error_mm,tcp_error_deg,arrived,sampler,plan_sampling_ms,plan_completion_ms,plan_graphs_ms,plan_network_ms,plan_collision_ms,disturb_mean_mm,disturb_max_mm,disturb_moved,peak_torque_ratio,peak_force_n,peak_load_ratio,peak_finger_speed,finger_speed_by_phase,reflex_phase,reflex_axis,reflex_value,settle_rebuilds,clean_success,co_lifted,plan_reused_ms,commit"));
         let log = dir.join("errors.log");
         append_error(&log, 3, 99, "settling\ndiverged").unwrap();
         append_error(&log, 4, 100, "again").unwrap();

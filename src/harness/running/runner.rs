@@ -15,6 +15,7 @@ use super::trial::{run_trial, TrialContext};
 use super::trial_set::TrialSet;
 use crate::objects::ObjectKind;
 use crate::outcome::Outcome;
+use crate::planner::memo::StageMemo;
 use crate::planner::{PlanConfig, Planner, PlannerFailure};
 use crate::report::table::SummaryRow;
 use crate::sim::camera::CameraConfig;
@@ -62,6 +63,8 @@ pub struct RunRequest<'a> {
     pub save_candidates: bool,
     /// Settled scenes shared with the other pairs of a suite (None: settle every scene).
     pub scenes: Option<&'a SceneCache>,
+    /// Stages shared with the other pairs of a suite (None: every planner computes its own).
+    pub memo: Option<&'a StageMemo>,
 }
 
 impl RunRequest<'_> {
@@ -197,6 +200,7 @@ pub fn run(req: &RunRequest<'_>) -> Result<SummaryRow> {
         exec: req.exec,
         save_candidates: req.save_candidates.then(|| req.out.join("candidates")),
         scenes: req.scenes,
+        memo: req.memo,
     };
     if let Some(dir) = &ctx.save_candidates {
         std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
@@ -262,6 +266,7 @@ mod tests {
             force_resume: false,
             save_candidates: false,
             scenes: None,
+            memo: None,
         }
     }
 

@@ -12,6 +12,7 @@ use super::split::TrialSeeds;
 use crate::math::{pos, quat_wxyz, Pose};
 use crate::objects::ObjectKind;
 use crate::outcome::Outcome;
+use crate::planner::memo::StageMemo;
 use crate::planner::{PlanConfig, PlanInput, PlanTimes, Planner, PlannerFailure, Privileged, TrialInfo};
 use crate::rng;
 use crate::sim::camera::CameraConfig;
@@ -49,6 +50,8 @@ pub struct TrialContext<'a> {
     pub save_candidates: Option<std::path::PathBuf>,
     /// Settled scenes shared with the other pairs of a suite (None: settle every scene).
     pub scenes: Option<&'a SceneCache>,
+    /// Stages the suite's planners share (None: every planner computes its own).
+    pub memo: Option<&'a StageMemo>,
 }
 
 /// Runs trial `index`.
@@ -70,7 +73,7 @@ pub fn run_trial(ctx: &TrialContext<'_>, index: u64) -> Result<TrialRecord> {
     let mut times = PlanTimes::default();
     let candidates = ctx
         .planner
-        .plan(PlanInput { obs: &obs, config: ctx.plan, privileged, times: &mut times, trial: TrialInfo { scenario: ctx.scenario.name(), index, seed } }, &mut planner_rng)
+        .plan(PlanInput { obs: &obs, config: ctx.plan, privileged, times: &mut times, trial: TrialInfo { scenario: ctx.scenario.name(), index, seed }, memo: ctx.memo }, &mut planner_rng)
         // Any planner's error is a failure of this trial (a planner_error row), not of the run.
         .map_err(|e| if e.is::<PlannerFailure>() { e } else { anyhow::Error::new(PlannerFailure(format!("{e:#}"))) })
         .with_context(|| format!("planner '{}' failed on trial {index}", ctx.planner.name()))?;
@@ -105,7 +108,9 @@ pub fn run_trial(ctx: &TrialContext<'_>, index: u64) -> Result<TrialRecord> {
         // Nothing executed: nothing lifted, nothing moved.
         (rec.clean_success, rec.co_lifted) = (Some(0), Some(0));
     }
-    rec.plan_ms = plan_ms;
+    // A shared stage's time counts as this planner's, as it was measured when computed.
+    rec.plan_ms = plan_ms + times.reused * 1e3;
+    rec.plan_reused_ms = Some(times.reused * 1e3);
     let ms = |s: f64| Some(s * 1e3);
     (rec.plan_sampling_ms, rec.plan_completion_ms, rec.plan_graphs_ms, rec.plan_network_ms, rec.plan_collision_ms) =
         (ms(times.sampling), ms(times.completion), ms(times.graphs), ms(times.network), ms(times.collision));

@@ -14,6 +14,7 @@ use crate::harness::running::object_source::ObjectSource;
 use crate::harness::running::runner::{self, RunRequest};
 use crate::harness::running::scene_cache::SceneCache;
 use crate::harness::running::trial_set::TrialSet;
+use crate::planner::memo::{self, StageMemo};
 use crate::planner::PlanConfig;
 use crate::report::table::SummaryRow;
 use crate::shard::Shard;
@@ -113,6 +114,14 @@ pub fn run(req: &SuiteRequest<'_>) -> Result<Vec<SummaryRow>> {
     // Every planner meets the same scenes: settle each once (the first planner), restore it
     // for the others.
     let scenes = SceneCache::default();
+    // Planners that compute a stage alike (6gn's rows their samples, g2n2's rows their node
+    // features) compute it once a trial: the first row to meet an input keeps its result.
+    let stages = StageMemo::shared(planners.iter().filter_map(|p| p.shared_stage()));
+    for stage in &stages {
+        let labels: Vec<&str> = suite.planners.iter().zip(&planners).filter(|(_, p)| p.shared_stage() == Some(stage.as_str())).map(|(s, _)| s.label.as_str()).collect();
+        eprintln!("suite: {} share their {} (computed once a trial)", labels.join(", "), stage.split(':').next().unwrap_or(stage));
+    }
+    let memo = StageMemo::new(stages, memo::DEFAULT_BUDGET);
     let mut summaries = Vec::new();
     let cells = suite.planners.len() * suite.scenarios.len();
     let mut suite_progress = SuiteProgress::new(cells);
@@ -136,6 +145,7 @@ pub fn run(req: &SuiteRequest<'_>) -> Result<Vec<SummaryRow>> {
                 force_resume: req.force_resume,
                 save_candidates: false,
                 scenes: Some(&scenes),
+                memo: Some(&memo),
             };
             summaries.push(runner::run(&run).with_context(|| format!("{} on {} (suite {})", p.label, scenario, suite.path.display()))?);
             suite_progress.finish();
@@ -143,6 +153,10 @@ pub fn run(req: &SuiteRequest<'_>) -> Result<Vec<SummaryRow>> {
     }
     let (settled, restored) = scenes.counts();
     eprintln!("suite: {settled} scenes settled once and restored {restored} times for the other planners");
+    let (hits, misses) = memo.counts();
+    if hits + misses > 0 {
+        eprintln!("suite: shared stages: {hits} taken from another row, {misses} computed");
+    }
     if !trials.is_shard() {
         write_suite_outputs(&req.out, suite, req.jobs)?;
     }
