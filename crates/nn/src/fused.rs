@@ -45,6 +45,77 @@ pub fn linear_relu(x: &Tensor, lin: &Linear) -> Result<Tensor> {
     y.contiguous()?.apply_op2(&b.contiguous()?, BiasRelu)
 }
 
+/// A loaded layer's weights as the chain kernel reads them ([`crate::chain_matmul`]): its
+/// weight transposed (row-major `[I, O]`) and its bias, kept beside the layer so that no pass
+/// transposes them again.
+#[derive(Debug, Clone)]
+pub struct FrozenLinear {
+    /// The weight `[O, I]` (the tensor, for candle's product, and its values).
+    w: Tensor,
+    wf: std::sync::Arc<Vec<f32>>,
+    wt: std::sync::Arc<Vec<f32>>,
+    b: std::sync::Arc<Vec<f32>>,
+}
+
+impl FrozenLinear {
+    /// The layer's, if its weight is no variable (loaded weights) and it has an `f32` bias;
+    /// None for a trained layer, which keeps candle's ops.
+    pub fn of(lin: &Linear) -> Result<Option<FrozenLinear>> {
+        let (w, Some(b)) = (lin.weight(), lin.bias()) else { return Ok(None) };
+        if w.is_variable() || b.is_variable() || w.dtype() != DType::F32 || w.rank() != 2 {
+            return Ok(None);
+        }
+        let (wf, wt) = (w.flatten_all()?.to_vec1::<f32>()?, w.t()?.contiguous()?.flatten_all()?.to_vec1::<f32>()?);
+        Ok(Some(FrozenLinear { w: w.clone(), wf: std::sync::Arc::new(wf), wt: std::sync::Arc::new(wt), b: std::sync::Arc::new(b.to_vec1::<f32>()?) }))
+    }
+}
+
+/// [`linear_relu`] of a loaded layer: where the CPU has AVX-512 and gemm sums each output as
+/// one chain ([`crate::chain_matmul::chain_applies`]), the chain kernel computes product, bias
+/// and ReLU in one pass to the same bits, and the input's gradient the same way; otherwise
+/// [`linear_relu`].
+pub fn frozen_linear_relu(x: &Tensor, frozen: &FrozenLinear, lin: &Linear) -> Result<Tensor> {
+    use crate::chain_matmul::{available, chain_applies};
+    let (o, i) = frozen.w.dims2()?;
+    let applies = x.dtype() == DType::F32 && x.rank() == 2 && x.dim(1)? == i && chain_applies(x.dim(0)?, o, i) && available();
+    if !applies {
+        return linear_relu(x, lin);
+    }
+    x.contiguous()?.apply_op1(ChainLinearRelu(frozen.clone()))
+}
+
+/// `relu(x W^T + b)` by the chain kernel; backward: the input's gradient, `(g * (out > 0)) W`.
+struct ChainLinearRelu(FrozenLinear);
+
+impl CustomOp1 for ChainLinearRelu {
+    fn name(&self) -> &'static str {
+        "chain-linear-relu"
+    }
+
+    fn cpu_fwd(&self, s: &CpuStorage, l: &Layout) -> Result<(CpuStorage, Shape)> {
+        let x = f32_slice(s, l, "chain-linear-relu")?;
+        let ((m, k), (n, _)) = (l.shape().dims2()?, self.0.w.dims2()?);
+        match crate::chain_matmul::chain_product(x, &self.0.wt, m, n, k, crate::chain_matmul::Store::BiasRelu(&self.0.b)) {
+            Some(out) => Ok((CpuStorage::F32(out), Shape::from((m, n)))),
+            None => candle_core::bail!("chain-linear-relu: this CPU has no AVX-512"),
+        }
+    }
+
+    fn bwd(&self, _x: &Tensor, res: &Tensor, grad: &Tensor) -> Result<Option<Tensor>> {
+        let g = res.apply_op2_no_bwd(&grad.contiguous()?, &ReluMask)?;
+        // The product candle's backward takes through linear_relu's ops: grad W, with W's own
+        // layout; the chain kernel where it gives gemm's bits.
+        let ((m, n), (_, k)) = (g.dims2()?, self.0.w.dims2()?);
+        if crate::chain_matmul::chain_applies(m, k, n) {
+            let gs = g.flatten_all()?.to_vec1::<f32>()?;
+            if let Some(out) = crate::chain_matmul::chain_product(&gs, &self.0.wf, m, k, n, crate::chain_matmul::Store::Sum) {
+                return Tensor::from_vec(out, (m, k), g.device()).map(Some);
+            }
+        }
+        g.matmul(&self.0.w).map(Some)
+    }
+}
+
 /// `x w` for 2-d `x` and a `w` that is no variable: the product candle's matmul computes (the
 /// same storage call, so the same bits); backward: the input's gradient alone, as candle
 /// computes it (`grad w^T`).
@@ -257,6 +328,29 @@ mod tests {
         let go = (&ours * &up).unwrap().sum_all().unwrap().backward().unwrap();
         let gt = (&theirs * &up).unwrap().sum_all().unwrap().backward().unwrap();
         assert_eq!(bits(go.get(x.as_tensor()).unwrap()), bits(gt.get(x.as_tensor()).unwrap()), "the input's gradient");
+    }
+
+    /// The chain kernel's layer gives linear_relu's bits, values and the input's gradient
+    /// (where the CPU has AVX-512; elsewhere frozen_linear_relu is linear_relu).
+    #[test]
+    fn a_frozen_layer_gives_the_bits_of_linear_relu() {
+        let bits = |t: &Tensor| t.flatten_all().unwrap().to_vec1::<f32>().unwrap().into_iter().map(f32::to_bits).collect::<Vec<_>>();
+        for (s, (m, i, o)) in [(700, 9, 13), (257, 64, 128), (40, 131, 256), (33, 512, 70)].into_iter().enumerate() {
+            let s = 10 * s as u64;
+            let x = Var::from_tensor(&random(&[m, i], s + 1)).unwrap();
+            let lin = Linear::new(random(&[o, i], s + 2), Some(random(&[o], s + 3)));
+            let frozen = FrozenLinear::of(&lin).unwrap().expect("a loaded layer");
+            let up = random(&[m, o], s + 4);
+            let ours = frozen_linear_relu(x.as_tensor(), &frozen, &lin).unwrap();
+            let theirs = linear_relu(x.as_tensor(), &lin).unwrap();
+            assert!(bits(&theirs).contains(&0), "some outputs clamped by the ReLU");
+            assert_eq!(bits(&ours), bits(&theirs), "values of {m} x {i} -> {o}");
+            let go = (&ours * &up).unwrap().sum_all().unwrap().backward().unwrap();
+            let gt = (&theirs * &up).unwrap().sum_all().unwrap().backward().unwrap();
+            assert_eq!(bits(go.get(x.as_tensor()).unwrap()), bits(gt.get(x.as_tensor()).unwrap()), "the input's gradient of {m} x {i} -> {o}");
+        }
+        let trained = Linear::new(Var::from_tensor(&random(&[4, 3], 5)).unwrap().as_tensor().clone(), Some(random(&[4], 6)));
+        assert!(FrozenLinear::of(&trained).unwrap().is_none(), "a variable keeps candle's ops");
     }
 
     #[test]

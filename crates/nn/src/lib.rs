@@ -55,6 +55,7 @@
 
 pub mod autoencoder;
 pub mod bridge;
+pub mod chain_matmul;
 pub mod checkpoint;
 pub mod fcn;
 pub mod fused;

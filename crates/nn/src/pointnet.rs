@@ -94,6 +94,8 @@ impl PointNetConfig {
 #[derive(Debug, Clone)]
 struct SharedMlp {
     lins: Vec<Linear>,
+    /// Each layer as the chain kernel reads it, where its weights are loaded (not trained).
+    frozen: Vec<Option<super::fused::FrozenLinear>>,
 }
 
 impl SharedMlp {
@@ -104,13 +106,17 @@ impl SharedMlp {
             lins.push(linear_he(vb.pp(format!("{k}")), i, o)?);
             i = o;
         }
-        Ok(Self { lins })
+        let frozen = lins.iter().map(super::fused::FrozenLinear::of).collect::<Result<Vec<_>>>()?;
+        Ok(Self { lins, frozen })
     }
 
     fn forward(&self, x: &Tensor) -> Result<Tensor> {
         let mut h = x.clone();
-        for l in &self.lins {
-            h = super::fused::linear_relu(&h, l)?;
+        for (l, f) in self.lins.iter().zip(&self.frozen) {
+            h = match f {
+                Some(f) => super::fused::frozen_linear_relu(&h, f, l)?,
+                None => super::fused::linear_relu(&h, l)?,
+            };
         }
         Ok(h)
     }
@@ -138,15 +144,22 @@ struct Groups {
 /// The [`Groups`] of one level for clouds `xyz` of `n` points each.
 fn group_indices(xyz: &[Vec<[f32; 3]>], cfg: &SaConfig, n: usize) -> Groups {
     let mut out = Groups { centres: Vec::new(), members: Vec::new(), member_groups: Vec::new(), offsets: vec![0] };
+    let m = cfg.npoint.unwrap_or(1);
+    // One cloud's centres and groups, as indices into it.
+    let (mut c, mut groups) = (Vec::new(), Vec::new());
     for (b, pts) in xyz.iter().enumerate() {
-        let m = cfg.npoint.unwrap_or(1);
-        let c = farthest_point_sample(pts, m, 0);
-        let cxyz: Vec<[f32; 3]> = c.iter().map(|&i| pts[i]).collect();
+        // The sampler decodes many latents on one cloud: the same points give the same
+        // centres and groups (they depend on the positions alone), so they are found once.
+        if b == 0 || pts != &xyz[b - 1] {
+            c = farthest_point_sample(pts, m, 0);
+            let cxyz: Vec<[f32; 3]> = c.iter().map(|&i| pts[i]).collect();
+            groups = ball_query_distinct(pts, &cxyz, cfg.radius, cfg.nsample);
+        }
         let base = (b * n) as u32;
-        for (g, &centre) in ball_query_distinct(pts, &cxyz, cfg.radius, cfg.nsample).into_iter().zip(&c) {
+        for (g, &centre) in groups.iter().zip(&c) {
             out.member_groups.extend(std::iter::repeat_n(out.centres.len() as u32, g.len()));
             out.centres.push(base + centre as u32);
-            out.members.extend(g.into_iter().map(|i| base + i as u32));
+            out.members.extend(g.iter().map(|&i| base + i as u32));
             out.offsets.push(out.members.len());
         }
     }
