@@ -8,7 +8,7 @@ const HEADER: &str = "scenario,planner,trial,seed,target_kind,n_objects,n_target
 settle_ms,settle_steps,exec_steps,candidates,ik_tried,visible_targets,held_instance,\
 scene_at_rest,still_moving,redrops,off_table,exec_qw,exec_qx,exec_qy,exec_qz,tcp_error_mm,tcp_error_deg,arrived,sampler,\
 plan_sampling_ms,plan_completion_ms,plan_graphs_ms,plan_network_ms,plan_collision_ms,disturb_mean_mm,disturb_max_mm,disturb_moved,\
-peak_torque_ratio,peak_force_n,peak_load_ratio,peak_finger_speed,finger_speed_by_phase,reflex_phase,reflex_axis,reflex_value,settle_rebuilds,clean_success,co_lifted,commit";
+peak_torque_ratio,peak_force_n,peak_load_ratio,peak_finger_speed,finger_speed_by_phase,reflex_phase,reflex_axis,reflex_value,settle_rebuilds,clean_success,co_lifted,plan_reused_ms,commit";
 const OUTCOMES: [&str; 8] = ["success", "wrong_object", "empty", "ik_failed", "slipped", "sim_error", "no_grasp", "collision"];
 
 /// Trial `t`'s saved candidates file of run `out`: the indices of the columns `names` and the
