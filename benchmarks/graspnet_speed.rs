@@ -58,6 +58,11 @@ fn main() -> anyhow::Result<()> {
     // (candle's matmul, computing every weight's gradient too) and as loaded plain tensors (the
     // planner's case: the input's gradient alone); the same bits, alternating, best of 2.
     let loaded = GraspEvaluator::new(clutterbench::nn::checkpoint::frozen(&vm, &dev), &cfg)?;
+    // The planner's forward: loaded weights take the exact AVX-512 chain kernel where the CPU
+    // has it (crates/nn/src/chain_matmul.rs), against the variables' forward above.
+    loaded.logits(&xyz, &r, &t)?;
+    let (res, loaded_fwd_s) = secs(|| (0..steps).try_for_each(|_| loaded.logits(&xyz, &r, &t).map(drop)));
+    res?;
     let refine_cfg = RefineConfig { steps, max_translation_step: 0.01 };
     let mut refine_s = [f64::INFINITY; 2];
     for _ in 0..2 {
@@ -85,6 +90,12 @@ fn main() -> anyhow::Result<()> {
         per(fwd_s) * 2.0 * eval_macs / 1e9,
         per(fwd_s) * 2.0 * eval_macs / gemm,
         fwd_cpu / (batch * steps) as f64
+    );
+    println!(
+        "evaluator forward, loaded weights (chain kernel: {}): {:.1} samples/s, {:.2}x the variables' forward",
+        if clutterbench::nn::chain_matmul::available() { "AVX-512" } else { "not on this CPU" },
+        per(loaded_fwd_s),
+        fwd_s / loaded_fwd_s
     );
     println!(
         "evaluator training step: {:.1} samples/s ({:.1} GFLOP/s counting backward as 2x forward = {:.2} of the reference)",
