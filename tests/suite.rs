@@ -71,6 +71,22 @@ fn trial_rows(dir: &Path) -> (csv::StringRecord, Vec<csv::StringRecord>) {
     (rdr.headers().unwrap().clone(), rdr.records().map(Result::unwrap).collect())
 }
 
+/// Asserts that run folder `suite_run` (a suite's pair) holds the rows of `alone` (a run of
+/// that pair by itself) in every column but the wall-clock times (`*_ms`); `what` names the
+/// pair in the failure. Returns the header and both folders' rows in trial order.
+fn same_rows_but_timings(suite_run: &Path, alone: &Path, what: &str) -> (csv::StringRecord, Vec<csv::StringRecord>, Vec<csv::StringRecord>) {
+    let (h, mut a) = trial_rows(suite_run);
+    let (hb, mut b) = trial_rows(alone);
+    assert_eq!(h, hb);
+    for rows in [&mut a, &mut b] {
+        rows.sort_by_key(|r| r[2].parse::<u64>().unwrap());
+    }
+    let kept: Vec<usize> = (0..h.len()).filter(|&i| !h[i].ends_with("_ms")).collect();
+    let strip = |rows: &[csv::StringRecord]| rows.iter().map(|r| kept.iter().map(|&i| r[i].to_string()).collect::<Vec<_>>()).collect::<Vec<_>>();
+    assert_eq!(strip(&a), strip(&b), "{what}: the suite's rows differ from a run of the pair alone");
+    (h, a, b)
+}
+
 #[test]
 fn a_tiny_suite_runs_every_pair_and_its_summary_is_its_trials() {
     let (file, out) = whole();
@@ -141,15 +157,7 @@ fn a_suite_settles_each_scene_once_and_its_pairs_equal_separate_runs() {
             let alone = dir.join(p).join(s);
             let args = ["run", "--planner", p, "--scenario", s, "--trials", "3", "--seed", "1", "--candidates", "10", "--noise-model", "giga", "--width", "160", "--height", "120", "--jobs", "2"];
             ok(bin().args(args).arg("--out").arg(&alone).output().unwrap());
-            let (h, mut a) = trial_rows(&out.join("runs").join(p).join(s));
-            let (hb, mut b) = trial_rows(&alone);
-            assert_eq!(h, hb);
-            for rows in [&mut a, &mut b] {
-                rows.sort_by_key(|r| r[2].parse::<u64>().unwrap());
-            }
-            let kept: Vec<usize> = (0..h.len()).filter(|&i| !h[i].ends_with("_ms")).collect();
-            let strip = |rows: &[csv::StringRecord]| rows.iter().map(|r| kept.iter().map(|&i| r[i].to_string()).collect::<Vec<_>>()).collect::<Vec<_>>();
-            assert_eq!(strip(&a), strip(&b), "{p} on {s}: the suite's rows differ from a run of the pair alone");
+            same_rows_but_timings(&out.join("runs").join(p).join(s), &alone, &format!("{p} on {s}"));
         }
     }
     let _ = std::fs::remove_dir_all(&dir);
@@ -219,15 +227,7 @@ fn rows_that_share_a_stage_equal_separate_runs_and_book_its_time() {
             "2",
         ];
         ok(bin().args(args).arg("--out").arg(&alone).output().unwrap());
-        let (h, mut a) = trial_rows(&out.join("runs").join(label).join("block-normal"));
-        let (hb, mut b) = trial_rows(&alone);
-        assert_eq!(h, hb);
-        for rows in [&mut a, &mut b] {
-            rows.sort_by_key(|r| r[2].parse::<u64>().unwrap());
-        }
-        let kept: Vec<usize> = (0..h.len()).filter(|&i| !h[i].ends_with("_ms")).collect();
-        let strip = |rows: &[csv::StringRecord]| rows.iter().map(|r| kept.iter().map(|&i| r[i].to_string()).collect::<Vec<_>>()).collect::<Vec<_>>();
-        assert_eq!(strip(&a), strip(&b), "{label}: the suite's rows differ from a run of it alone");
+        let (h, a, b) = same_rows_but_timings(&out.join("runs").join(label).join("block-normal"), &alone, label);
         let col = |name: &str| h.iter().position(|c| c == name).unwrap();
         let (plan, reused) = (col("plan_ms"), col("plan_reused_ms"));
         for (r, alone) in a.iter().zip(&b) {

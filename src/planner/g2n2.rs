@@ -171,7 +171,7 @@ impl Planner for G2N2Planner {
             let graphs = GraspGraphs::build_until(&clouds, &pairs[start..(start + SCORE_CHUNK).min(pairs.len())], EDGE_BUDGET);
             start += graphs.len();
             lap.lap(&mut times.graphs);
-            let batch = self.encoded(&graphs, memo::for_stage(input.memo, Some(&self.stage)), &mut lap, times)?;
+            let batch = self.encoded(&graphs, memo::for_stage(input.memo, &self.stage), &mut lap, times)?;
             scores.extend(self.scorer.as_dyn().score_graphs(&batch)?);
             lap.lap(&mut times.network);
         }

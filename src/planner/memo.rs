@@ -175,11 +175,8 @@ impl StageMemo {
 }
 
 /// The memo a planner may use for `stage` in this trial: the suite's, if it keeps the stage.
-pub fn for_stage<'a>(memo: Option<&'a StageMemo>, stage: Option<&str>) -> Option<&'a StageMemo> {
-    match (memo, stage) {
-        (Some(m), Some(s)) if m.keeps(s) => Some(m),
-        _ => None,
-    }
+pub fn for_stage<'a>(memo: Option<&'a StageMemo>, stage: &str) -> Option<&'a StageMemo> {
+    memo.filter(|m| m.keeps(stage))
 }
 
 #[cfg(test)]
@@ -206,8 +203,8 @@ mod tests {
         assert_eq!(StageMemo::shared(["a", "b", "a", "c", "b", "a"]), vec!["a".to_string(), "b".to_string()]);
         let m = StageMemo::new(["a".to_string()], 100);
         assert!(m.keeps("a") && !m.keeps("b"));
-        assert!(for_stage(Some(&m), Some("a")).is_some());
-        assert!(for_stage(Some(&m), Some("b")).is_none() && for_stage(None, Some("a")).is_none() && for_stage(Some(&m), None).is_none());
+        assert!(for_stage(Some(&m), "a").is_some());
+        assert!(for_stage(Some(&m), "b").is_none() && for_stage(None, "a").is_none());
         let key = |i: u64| KeyBuilder::new("a").u64(i).finish();
         m.put(key(1), vec![1u8], 60, 0.5);
         assert_eq!(m.get::<Vec<u8>>(&key(1)).map(|(v, s)| (v.to_vec(), s)), Some((vec![1u8], 0.5)));

@@ -116,6 +116,7 @@ impl Planner for SixDofPlanner {
             scores: Vec<f32>,
         }
         let mut instances = Vec::new();
+        let shared = memo::for_stage(input.memo, &self.stage);
         for &inst in &obs.target_instances {
             let seed: u64 = rng.gen();
             let Some(cloud) = obs.cloud(inst) else { continue };
@@ -125,9 +126,9 @@ impl Planner for SixDofPlanner {
             let (mean, points) = subsample_centred(&cloud.points, CLOUD_POINTS, crate::rng::derive(seed, "cloud"));
             // Latents from the prior, drawn from the trial's stream.
             let latent_seed = crate::rng::derive(seed, "latent");
-            let shared = memo::for_stage(input.memo, Some(&self.stage));
-            let key = KeyBuilder::new(&self.stage).f32s(points.iter().flatten().copied()).u64(latent_seed).u64(k as u64).finish();
-            let (grasps, scores) = match shared.and_then(|m| m.get::<Sampled>(&key)) {
+            // Keyed only where a suite shares the stage (no hashing for a planner alone).
+            let keyed = shared.map(|m| (m, KeyBuilder::new(&self.stage).f32s(points.iter().flatten().copied()).u64(latent_seed).u64(k as u64).finish()));
+            let (grasps, scores) = match keyed.as_ref().and_then(|(m, key)| m.get::<Sampled>(key)) {
                 Some((done, _)) => {
                     // The other row's result, booked as it was measured there.
                     lap.lap(&mut times.sampling);
@@ -143,7 +144,7 @@ impl Planner for SixDofPlanner {
                     lap.lap(&mut times.sampling);
                     let scores = self.evaluator.scores_on_cloud(&points, &grasps, CHUNK)?;
                     lap.lap(&mut times.network);
-                    if let Some(m) = shared {
+                    if let Some((m, key)) = keyed {
                         let (sampling_s, network_s) = (times.sampling - t0, times.network - n0);
                         let bytes = grasps.len() * std::mem::size_of::<GraspArrays>() + scores.len() * 4;
                         m.put(key, Sampled { grasps: grasps.clone(), scores: scores.clone(), sampling_s, network_s }, bytes, sampling_s + network_s);
